@@ -1,0 +1,15 @@
+within Modelica.Mechanics.Translational.Interfaces;
+partial model PartialTwoFlangesAndSupport
+  "Component with two flanges and an optional support (support made available through InternalSupport)"
+  parameter Boolean useSupport = false "If true, the support flange exists; else the component is fixed to ground"
+    annotation(Evaluate=true);
+  Flange_a flange_a "Left flange";
+  Flange_b flange_b "Right flange";
+  Support support if useSupport "Optional support or housing";
+protected
+  InternalSupport internalSupport(f=-flange_a.f - flange_b.f) "Support as seen by the equations of the component";
+  Modelica.Mechanics.Translational.Components.Fixed fixed if not useSupport "Ground used when there is no support";
+equation
+  connect(internalSupport.flange, support);
+  connect(internalSupport.flange, fixed.flange);
+end PartialTwoFlangesAndSupport;

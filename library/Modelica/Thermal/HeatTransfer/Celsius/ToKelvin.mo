@@ -1,0 +1,7 @@
+within Modelica.Thermal.HeatTransfer.Celsius;
+block ToKelvin "Conversion block: degree Celsius to kelvin"
+  Modelica.Blocks.Interfaces.RealInput Celsius(unit="degC") "Temperature in degC";
+  Modelica.Blocks.Interfaces.RealOutput Kelvin(unit="K") "Temperature in K";
+equation
+  Kelvin = Modelica.Units.Conversions.from_degC(Celsius);
+end ToKelvin;

@@ -1,0 +1,15 @@
+"""pymodelica_lite (`pml`): a compiler and simulator for a strict subset of Modelica 3.6.
+
+The pipeline (see STYLE.md): text -> syntax.ast -> instance tree -> flat model -> structure
+-> DAE -> CasADi -> results. This package exposes the public API; the phases live in the
+sub-packages `syntax`, `frontend`, ...
+"""
+
+from importlib.metadata import PackageNotFoundError, version as _version
+
+try:
+    __version__ = _version("pymodelica_lite")
+except PackageNotFoundError:  # running from a source checkout without installation
+    __version__ = "0.1.0+src"
+
+__all__ = ["__version__"]

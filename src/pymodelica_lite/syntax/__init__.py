@@ -1,0 +1,1 @@
+"""Syntax phase: grammar, parser, AST and printer (P1xx diagnostics)."""

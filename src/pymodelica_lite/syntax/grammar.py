@@ -1,0 +1,48 @@
+"""Build the one LALR parser for grammars/nmo.lark (cached per process and on disk).
+
+Consumes the grammar file (found through `resources`) and the callbacks of
+`syntax.transformer`; produces `(Lark, AstBuilder)`. lark's own analysis cache is kept in
+the pml user cache directory, keyed by lark on the grammar text and options.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import cache
+
+from lark import Lark, Token
+
+from ..resources import grammar_path, user_cache_dir
+from .transformer import AstBuilder
+
+
+@cache
+def grammar_text() -> str:
+    return grammar_path().read_text(encoding="utf-8")
+
+
+def build_parser(lexer_callbacks: dict[str, Callable[[Token], Token]], *,
+                 strict: bool = False) -> tuple[Lark, AstBuilder]:
+    """A new LALR parser whose callbacks build the AST. `strict=True` makes lark reject
+    any shift/reduce conflict or terminal collision (used by the grammar's own test)."""
+    builder = AstBuilder()
+    cache_file: str | bool = False
+    cdir = user_cache_dir()
+    if cdir is not None and not strict:
+        try:
+            cdir.mkdir(parents=True, exist_ok=True)
+            cache_file = str(cdir / "lark-nmo.cache")
+        except OSError:
+            cache_file = False
+    parser = Lark(
+        grammar_text(),
+        parser="lalr",
+        lexer="basic",
+        transformer=builder,
+        lexer_callbacks=lexer_callbacks,
+        maybe_placeholders=True,
+        propagate_positions=False,  # spans are computed by the callbacks from tokens
+        strict=strict,
+        cache=cache_file,
+    )
+    return parser, builder
