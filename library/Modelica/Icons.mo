@@ -1,6 +1,6 @@
 within Modelica;
 package Icons "Empty partial classes used as base classes to mark the role of a class"
-  extends Modelica.Icons.IconsPackage;
+  // The package does not extend one of its own children (MSL does), to keep lookup acyclic.
 
   partial package Package "Marks an ordinary package"
   end Package;

@@ -1,5 +1,6 @@
 package Modelica "Modelica Standard Library: starter subset written for pymodelica_lite (MSL 4 class paths)"
-  extends Modelica.Icons.Package;
+  // No "extends Modelica.Icons.Package" here (unlike MSL): it would make the lookup of the
+  // top package depend on one of its own children.
 
   annotation(version="4.0.0",
     Documentation(info="<html><p>A small, independently written subset of the Modelica Standard Library 4.

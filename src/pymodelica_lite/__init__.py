@@ -12,4 +12,8 @@ try:
 except PackageNotFoundError:  # running from a source checkout without installation
     __version__ = "0.1.0+src"
 
-__all__ = ["__version__"]
+from .api import CheckReport, Library, LibraryClass, check, library, parse, parse_file  # noqa: E402
+from .diagnostics import PmlError  # noqa: E402
+
+__all__ = ["__version__", "PmlError", "parse", "parse_file", "library", "check", "CheckReport",
+           "Library", "LibraryClass"]

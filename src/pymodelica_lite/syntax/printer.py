@@ -343,7 +343,7 @@ def _redeclaration(r: ast.ElementRedeclaration) -> str:
     match r.element:
         case ast.ComponentClause() as cc:
             if len(cc.components) != 1 or cc.type_subscripts:
-                raise ValueError("a redeclared component has one declaration and no type subscripts")
+                raise ValueError("a redeclared component has one declaration, no type subscripts")
             if cc.prefixes != ast.ElementPrefixes() or cc.constraining is not None:
                 raise ValueError("prefixes of a redeclaration belong on ElementRedeclaration")
             body = _component_clause(cc)

@@ -672,12 +672,14 @@ class AstBuilder(Transformer):
             return A.RefPart(name=str(name), span=self._tok_span(name))
         return A.RefPart(name=str(name), subscripts=tuple(subs), span=self._span(c))
 
+    # lark keeps the anonymous "." of these rules (it shares the named DOT terminal), so
+    # the callbacks select the IDENT tokens
     def name(self, c):
-        return A.Name(parts=tuple(str(t) for t in c), span=self._span(c))
+        return A.Name(parts=tuple(str(t) for t in c if t.type == "IDENT"), span=self._span(c))
 
     def global_name(self, c):
-        dot, *parts = c
-        return A.Name(parts=tuple(str(t) for t in parts), is_global=True, span=self._span(c))
+        return A.Name(parts=tuple(str(t) for t in c if t.type == "IDENT"), is_global=True,
+                      span=self._span(c))
 
     def function_call_args(self, c):
         lpar, fargs, rpar = c

@@ -1,0 +1,79 @@
+"""The public Python API: load libraries, parse and check models.
+
+`import pymodelica_lite as pml` exposes these. The façade orders the phases and holds no
+algorithms of its own; later stages (flatten, compile, simulate) join it as they land.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+
+from .frontend.library import EXTENSIONS, Library, LibraryClass, search_path
+from .frontend.parse_cache import ParseCache
+from .syntax import ast as A
+from .syntax.parser import parse
+
+__all__ = ["parse", "parse_file", "library", "check", "CheckReport", "Library", "LibraryClass"]
+
+
+def library(path: Iterable[str | os.PathLike] = (), *, cache: bool = True) -> Library:
+    """A lazy view of the classes on the search path (`path` first, then the current
+    directory, `PML_PATH` and the bundled library)."""
+    pc = ParseCache.default() if cache else ParseCache(None)
+    return Library(search_path(path), pc)
+
+
+def parse_file(file: str | os.PathLike, *, cache: bool = True) -> A.StoredDefinition:
+    """Parse one file (through the on-disk cache unless `cache=False`)."""
+    return library((), cache=cache).load_file(Path(file))
+
+
+@dataclass(frozen=True, slots=True)
+class CheckReport:
+    """What `check` looked at: the classes found and how many files it parsed."""
+
+    target: str
+    classes: tuple[str, ...]
+    files: int
+
+
+def looks_like_file(target: str) -> bool:
+    return target.endswith(EXTENSIONS) or os.sep in target or Path(target).is_file()
+
+
+def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = True) -> CheckReport:
+    """Check a file or a class (with everything inside it). Raises `PmlError` on the first
+    problem. For now this is the syntax and the package layout; later the whole front end."""
+    lib = library(path, cache=cache)
+    if looks_like_file(target):
+        p = Path(target)
+        if p.is_dir():
+            # a directory package: load it as a class from its parent directory
+            lib = Library((p.resolve().parent, *lib.path), lib.cache)
+            target = p.resolve().name
+        else:
+            sd = lib.load_file(p)
+            names = tuple(_walk_names(sd.classes, _prefix(sd)))
+            return CheckReport(str(p), names, lib.files_loaded)
+    root = lib.find(target)
+    names = tuple(c.dotted for c in lib.walk(root))
+    return CheckReport(root.dotted, names, lib.files_loaded)
+
+
+def _prefix(sd: A.StoredDefinition) -> tuple[str, ...]:
+    return sd.within.parts if sd.within is not None else ()
+
+
+def _walk_names(classes: Iterable[A.ClassDef], prefix: tuple[str, ...]) -> Iterable[str]:
+    for cd in classes:
+        full = (*prefix, cd.name)
+        yield ".".join(full)
+        spec = cd.specifier
+        if isinstance(spec, A.LongClassSpecifier):
+            yield from _walk_names((e for e in spec.elements if isinstance(e, A.ClassDef)), full)
+
+
+

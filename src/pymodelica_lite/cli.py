@@ -1,0 +1,118 @@
+"""`pml`: the command line. Parses arguments, calls `api`, prints diagnostics, sets the
+exit code: 0 ok, 1 an error in the user's model, 2 bad command-line usage, 3 an internal
+error (a bug in pml: reported in one line with a request to report it; `PML_DEBUG=1`
+shows the traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import traceback
+from collections.abc import Sequence
+
+from . import __version__, api
+from .diagnostics import PmlError
+
+EXIT_OK, EXIT_USER, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+def _add_path_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--path", "-p", action="append", default=[], metavar="DIR",
+                   help="add DIR in front of the library search path (repeatable)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="do not read or write the on-disk parse cache")
+
+
+def _parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="pml",
+        description="pymodelica_lite: compile and check models written in the .nmo subset "
+                    "of Modelica. Library search path: --path, the current directory, "
+                    "PML_PATH, then the bundled library.",
+    )
+    ap.add_argument("--version", action="version", version=f"pml {__version__}")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+
+    check = sub.add_parser("check", help="check a file or a class (and all classes inside it)",
+                           description="Check a .nmo/.mo file, a package directory, or a class "
+                                       "given by its full name (e.g. Modelica.Mechanics).")
+    check.add_argument("target", metavar="FILE-or-CLASS")
+    _add_path_option(check)
+    check.add_argument("--quiet", "-q", action="store_true", help="print nothing when all is well")
+
+    parse = sub.add_parser("parse", help="parse one file; --dump prints its syntax tree",
+                           description="Parse one .nmo/.mo file and report syntax errors.")
+    parse.add_argument("file", metavar="FILE")
+    parse.add_argument("--dump", action="store_true", help="print the syntax tree with spans")
+    parse.add_argument("--print", dest="print_source", action="store_true",
+                       help="print the file back as canonical Modelica text")
+    parse.add_argument("--no-cache", action="store_true",
+                       help="do not read or write the on-disk parse cache")
+    return ap
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    report = api.check(args.target, args.path, cache=not args.no_cache)
+    if not args.quiet:
+        n = len(report.classes)
+        print(f"ok: {report.target} ({n} class{'es' if n != 1 else ''}, "
+              f"{report.files} file{'s' if report.files != 1 else ''} parsed)")
+    return EXIT_OK
+
+
+def _cmd_parse(args: argparse.Namespace) -> int:
+    sd = api.parse_file(args.file, cache=not args.no_cache)
+    if args.dump:
+        from .syntax.dump import dump
+
+        print(dump(sd))
+    if args.print_source:
+        from .syntax.printer import print_stored_definition
+
+        sys.stdout.write(print_stored_definition(sd))
+    if not (args.dump or args.print_source):
+        print(f"ok: {args.file} ({len(sd.classes)} top-level class"
+              f"{'es' if len(sd.classes) != 1 else ''})")
+    return EXIT_OK
+
+
+_COMMANDS = {"check": _cmd_check, "parse": _cmd_parse}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run `pml` with `argv` (default: sys.argv[1:]) and return the exit code."""
+    ap = _parser()
+    try:
+        args = ap.parse_args(argv)
+    except SystemExit as e:  # argparse exits 0 for --help/--version, 2 for bad usage
+        return int(e.code or 0)
+    if args.command is None:
+        ap.print_help(sys.stderr)
+        return EXIT_USAGE
+    try:
+        return _COMMANDS[args.command](args)
+    except PmlError as e:
+        print(e.render(), file=sys.stderr)
+        n = len(e.diagnostics)
+        if n > 1:
+            print(f"{n} errors", file=sys.stderr)
+        return EXIT_USER
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return EXIT_OK
+    except Exception as e:  # noqa: BLE001 - every other exception is a bug in pml
+        if os.environ.get("PML_DEBUG"):
+            traceback.print_exc()
+        print(f"internal error: {type(e).__name__}: {e}\n"
+              f"This is a bug in pml {__version__}, not in your model; please report it with "
+              f"the command you ran and the files it used (PML_DEBUG=1 shows the traceback).",
+              file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,123 @@
+"""An on-disk cache of parsed files, so that a second run does not parse again.
+
+Consumes a file path; produces its `StoredDefinition`, from the cache when an entry for the
+same content, path and pml version exists, else by parsing (and then storing it).
+
+Entries are keyed by a SHA-256 of (format, pml version, grammar text, path, content), live
+in `<user cache dir>/ast/`, and hold a header that is checked again on load. A corrupt,
+truncated, stale or foreign entry is ignored and rebuilt, never trusted; entries are
+written to a temporary file and renamed, so a crash never leaves half an entry.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import tempfile
+from functools import cache
+from pathlib import Path
+
+from .. import __version__
+from ..diagnostics import Span
+from ..resources import user_cache_dir
+from ..syntax import ast as A
+from ..syntax.grammar import grammar_text
+from ..syntax.parser import parse
+from .errors import LoadError
+
+_FORMAT = "pml-ast-1"
+
+__all__ = ["ParseCache", "parse_file"]
+
+
+@cache
+def _salt() -> bytes:
+    h = hashlib.sha256()
+    for part in (_FORMAT, __version__, grammar_text()):
+        h.update(part.encode("utf-8"))
+        h.update(b"\0")
+    return h.digest()
+
+
+class ParseCache:
+    """A directory of pickled ASTs; `directory=None` disables caching."""
+
+    def __init__(self, directory: Path | None) -> None:
+        self.directory = directory
+        self.hits = 0
+        self.misses = 0
+
+    @classmethod
+    def default(cls) -> ParseCache:
+        base = user_cache_dir()
+        return cls(base / "ast" if base is not None else None)
+
+    def key(self, path: str, content: bytes) -> str:
+        h = hashlib.sha256(_salt())
+        h.update(path.encode("utf-8", "surrogateescape"))
+        h.update(b"\0")
+        h.update(content)
+        return h.hexdigest()
+
+    def get(self, key: str, path: str) -> A.StoredDefinition | None:
+        if self.directory is None:
+            return None
+        entry = self.directory / key[:2] / f"{key}.pickle"
+        try:
+            with open(entry, "rb") as f:
+                header, sd = pickle.load(f)
+        except FileNotFoundError:
+            return None
+        except Exception:  # noqa: BLE001 - any damage means: rebuild the entry
+            return None
+        if header != (_FORMAT, key) or not isinstance(sd, A.StoredDefinition) or sd.file != path:
+            return None
+        return sd
+
+    def put(self, key: str, sd: A.StoredDefinition) -> None:
+        if self.directory is None:
+            return
+        target_dir = self.directory / key[:2]
+        try:
+            target_dir.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=target_dir, prefix=".tmp-", suffix=".pickle")
+            try:
+                with os.fdopen(fd, "wb") as f:
+                    pickle.dump(((_FORMAT, key), sd), f, protocol=pickle.HIGHEST_PROTOCOL)
+                os.replace(tmp, target_dir / f"{key}.pickle")
+            except BaseException:
+                Path(tmp).unlink(missing_ok=True)
+                raise
+        except (OSError, pickle.PicklingError, RecursionError):
+            pass  # a cache that cannot be written only costs time
+
+
+def parse_file(path: Path, cache_: ParseCache | None = None) -> A.StoredDefinition:
+    """Parse the file at `path` (UTF-8), through `cache_` when given."""
+    name = str(path)
+    try:
+        content = Path(path).read_bytes()
+    except OSError as e:
+        raise LoadError("L206", f"cannot read {name}: {e.strerror}", None) from None
+    key = None
+    if cache_ is not None and cache_.directory is not None:
+        key = cache_.key(name, content)
+        sd = cache_.get(key, name)
+        if sd is not None:
+            cache_.hits += 1
+            return sd
+        cache_.misses += 1
+    try:
+        text = content.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = content.count(b"\n", 0, e.start) + 1
+        col = e.start - (content.rfind(b"\n", 0, e.start) + 1) + 1
+        raise LoadError("L206", f"{name} is not valid UTF-8 (byte 0x{content[e.start]:02x})",
+                        Span(name, line, col, line, col + 1),
+                        hint="Modelica files are UTF-8; re-save the file in that encoding") from None
+    sd = parse(text, name)
+    if key is not None:
+        cache_.put(key, sd)
+    return sd
+
