@@ -166,18 +166,22 @@ class Library:
 
     def children(self, cls: LibraryClass) -> list[str]:
         """Names of the classes directly inside `cls`, in `package.order` order if given."""
-        names = _nested_names(cls.definition)
-        if cls.directory is not None:
-            order_file = cls.directory / "package.order"
-            listed = []
-            if order_file.is_file():
-                listed = [ln.strip() for ln in order_file.read_text(encoding="utf-8").splitlines()
-                          if ln.strip()]
-            on_disk = sorted(n for n in (self._entry_name(c) for c in cls.directory.iterdir())
-                             if n and n != "package")
-            for n in [*listed, *on_disk]:
-                if n not in names and (n in on_disk or _nested(cls.definition, n)):
-                    names.append(n)
+        nested = _nested_names(cls.definition)
+        if cls.directory is None:
+            return nested
+        order_file = cls.directory / "package.order"
+        listed = []
+        if order_file.is_file():
+            listed = [ln.strip() for ln in order_file.read_text(encoding="utf-8").splitlines()
+                      if ln.strip()]
+        on_disk = sorted(n for n in (self._entry_name(c) for c in cls.directory.iterdir())
+                         if n and n != "package")
+        # package.order orders the nested classes of package.mo too (spec 13.4.2.2); the
+        # classes it does not list follow, nested ones first, in source order.
+        names: list[str] = []
+        for n in [*listed, *nested, *on_disk]:
+            if n not in names and (n in nested or n in on_disk):
+                names.append(n)
         return names
 
     def walk(self, cls: LibraryClass) -> Iterable[LibraryClass]:
@@ -215,7 +219,7 @@ class Library:
                 "L205", f"the class '{name}' is defined twice in the package '{parent.dotted}'",
                 nested.name_span,
                 hint=f"keep one: remove it from {parent.file.name} or delete {hit[0]}",
-                notes=[Note("also defined by this file", None), Note(str(hit[0]), None)],
+                notes=[Note(f"also defined by the file {hit[0]}")],
             )
         full = (*parent.full_name, name)
         if nested is not None:

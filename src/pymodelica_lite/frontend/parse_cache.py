@@ -3,10 +3,11 @@
 Consumes a file path; produces its `StoredDefinition`, from the cache when an entry for the
 same content, path and pml version exists, else by parsing (and then storing it).
 
-Entries are keyed by a SHA-256 of (format, pml version, grammar text, path, content), live
-in `<user cache dir>/ast/`, and hold a header that is checked again on load. A corrupt,
-truncated, stale or foreign entry is ignored and rebuilt, never trusted; entries are
-written to a temporary file and renamed, so a crash never leaves half an entry.
+Entries are keyed by a SHA-256 of (format, pml version, grammar text, the source of the
+syntax modules, path, content), live in `<user cache dir>/ast/`, and hold a header that is
+checked again on load. A corrupt, truncated, stale or foreign entry is ignored and rebuilt,
+never trusted; entries are written to a temporary file and renamed, so a crash never
+leaves half an entry.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from functools import cache
 from pathlib import Path
 
 from .. import __version__
+from .. import syntax as syntax_package
 from ..diagnostics import Span
 from ..resources import user_cache_dir
 from ..syntax import ast as A
@@ -31,12 +33,31 @@ _FORMAT = "pml-ast-1"
 __all__ = ["ParseCache", "parse_file"]
 
 
+# The modules whose code decides what AST a text parses to. In a source checkout the version
+# stays the same while they change, so their text is part of the key: an edit to the
+# transformer must make the old entries stale, not serve ASTs of the old code.
+_AST_MODULES = ("ast.py", "transformer.py", "parser.py", "grammar.py")
+
+
+def _code_digest(directory: Path, names: tuple[str, ...] = _AST_MODULES) -> bytes:
+    """A digest of the files `names` in `directory` (a missing file counts as empty)."""
+    h = hashlib.sha256()
+    for n in names:
+        try:
+            h.update((directory / n).read_bytes())
+        except OSError:
+            pass  # e.g. a bytecode-only install; the version still tells releases apart
+        h.update(b"\0")
+    return h.digest()
+
+
 @cache
 def _salt() -> bytes:
     h = hashlib.sha256()
     for part in (_FORMAT, __version__, grammar_text()):
         h.update(part.encode("utf-8"))
         h.update(b"\0")
+    h.update(_code_digest(Path(syntax_package.__file__).parent))
     return h.digest()
 
 
@@ -112,7 +133,10 @@ def parse_file(path: Path, cache_: ParseCache | None = None) -> A.StoredDefiniti
         text = content.decode("utf-8")
     except UnicodeDecodeError as e:
         line = content.count(b"\n", 0, e.start) + 1
-        col = e.start - (content.rfind(b"\n", 0, e.start) + 1) + 1
+        line_start = content.rfind(b"\n", 0, e.start) + 1
+        # columns count characters, as in every other span; the bytes before the bad one
+        # are valid UTF-8 (decoding stops at the first error)
+        col = len(content[line_start:e.start].decode("utf-8")) + 1
         raise LoadError("L206", f"{name} is not valid UTF-8 (byte 0x{content[e.start]:02x})",
                         Span(name, line, col, line, col + 1),
                         hint="Modelica files are UTF-8; re-save the file in that encoding") from None
