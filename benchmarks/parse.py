@@ -111,19 +111,19 @@ class Gen:
     def expr(self, sc: list[str], ar: list[str], depth: int = 0) -> str:
         """An arithmetic expression (no relations), precedence-correct."""
         r = self.r
-        n = 1 if depth > 2 else r.randrange(1, 4)
+        n = 1 if depth > 1 else r.randrange(1, 4 - depth)
         out = []
         for i in range(n):
             t = self.term(sc, ar, depth)
             if i == 0:
-                out.append(("-" if r.random() < 0.1 else "") + t)
+                out.append(f"(-{t})" if r.random() < 0.1 else t)
             else:
                 out.append(r.choice((" + ", " - ", " + ", " .+ ", " .- ")) + t)
         return "".join(out)
 
     def term(self, sc, ar, depth) -> str:
         r = self.r
-        n = 1 if depth > 2 else r.randrange(1, 3)
+        n = 1 if depth > 0 else r.randrange(1, 3)
         out = [self.factor(sc, ar, depth)]
         for _ in range(n - 1):
             out.append(r.choice(("*", "/", " * ", " / ", " .* ", " ./ ")) + self.factor(sc, ar, depth))
@@ -138,7 +138,7 @@ class Gen:
 
     def primary(self, sc, ar, depth) -> str:
         r = self.r
-        k = r.randrange(12) if depth < 3 else r.randrange(4)
+        k = r.randrange(12) if depth < 2 else r.randrange(4)
         if k in (0, 1):
             return self.num()
         if k in (2, 3):
@@ -517,6 +517,7 @@ def main() -> int:
     from pymodelica_lite.frontend.library import Library
     from pymodelica_lite.frontend.parse_cache import ParseCache
     from pymodelica_lite.resources import library_dir
+    from pymodelica_lite.syntax import ast as A
     from pymodelica_lite.syntax.parser import parse
 
     # ------------------------------------------------------------- inputs
@@ -528,7 +529,7 @@ def main() -> int:
     gen_bytes = len(gen_text.encode())
     gen_sd = parse(gen_text, str(gen_file))  # validates the generator; also the warm-up
     packages = [c for c in gen_sd.classes[0].specifier.sections[0].elements
-                if getattr(c, "name", "").startswith("P")]
+                if isinstance(c, A.ClassDef) and c.name.startswith("P")]
     gen_class = f"{GEN_PACKAGE}.{packages[len(packages) // 2].name}.M{packages[len(packages) // 2].name[1:]}_1"
     lib_root = library_dir()
     lib_files = sorted(str(p) for p in lib_root.rglob("*.mo"))

@@ -27,7 +27,7 @@ from ..diagnostics import Note, Span
 from ..resources import library_dir
 from ..syntax import ast as A
 from .errors import LoadError
-from .parse_cache import ParseCache, parse_file
+from .parse_cache import ParseCache, parse_file, read_text
 
 EXTENSIONS = (".nmo", ".mo")
 
@@ -172,8 +172,7 @@ class Library:
         order_file = cls.directory / "package.order"
         listed = []
         if order_file.is_file():
-            listed = [ln.strip() for ln in order_file.read_text(encoding="utf-8").splitlines()
-                      if ln.strip()]
+            listed = [ln.strip() for ln in read_text(order_file).splitlines() if ln.strip()]
         on_disk = sorted(n for n in (self._entry_name(c) for c in cls.directory.iterdir())
                          if n and n != "package")
         # package.order orders the nested classes of package.mo too (spec 13.4.2.2); the

@@ -30,7 +30,7 @@ from .errors import LoadError
 
 _FORMAT = "pml-ast-1"
 
-__all__ = ["ParseCache", "parse_file"]
+__all__ = ["ParseCache", "parse_file", "read_text"]
 
 
 # The modules whose code decides what AST a text parses to. In a source checkout the version
@@ -114,23 +114,21 @@ class ParseCache:
             pass  # a cache that cannot be written only costs time
 
 
-def parse_file(path: Path, cache_: ParseCache | None = None) -> A.StoredDefinition:
-    """Parse the file at `path` (UTF-8), through `cache_` when given."""
-    name = str(path)
+def read_text(path: Path) -> str:
+    """The text of the UTF-8 file at `path`; `LoadError` L206 if it cannot be read."""
+    return _decode(_read_bytes(path), str(path))
+
+
+def _read_bytes(path: Path) -> bytes:
     try:
-        content = Path(path).read_bytes()
+        return Path(path).read_bytes()
     except OSError as e:
-        raise LoadError("L206", f"cannot read {name}: {e.strerror}", None) from None
-    key = None
-    if cache_ is not None and cache_.directory is not None:
-        key = cache_.key(name, content)
-        sd = cache_.get(key, name)
-        if sd is not None:
-            cache_.hits += 1
-            return sd
-        cache_.misses += 1
+        raise LoadError("L206", f"cannot read {path}: {e.strerror}", None) from None
+
+
+def _decode(content: bytes, name: str) -> str:
     try:
-        text = content.decode("utf-8")
+        return content.decode("utf-8")
     except UnicodeDecodeError as e:
         line = content.count(b"\n", 0, e.start) + 1
         line_start = content.rfind(b"\n", 0, e.start) + 1
@@ -139,9 +137,23 @@ def parse_file(path: Path, cache_: ParseCache | None = None) -> A.StoredDefiniti
         col = len(content[line_start:e.start].decode("utf-8")) + 1
         raise LoadError("L206", f"{name} is not valid UTF-8 (byte 0x{content[e.start]:02x})",
                         Span(name, line, col, line, col + 1),
-                        hint="Modelica files are UTF-8; re-save the file in that encoding") from None
-    sd = parse(text, name)
+                        hint="Modelica files are UTF-8; re-save the file in that encoding",
+                        ) from None
+
+
+def parse_file(path: Path, cache_: ParseCache | None = None) -> A.StoredDefinition:
+    """Parse the file at `path` (UTF-8), through `cache_` when given."""
+    name = str(path)
+    content = _read_bytes(path)
+    key = None
+    if cache_ is not None and cache_.directory is not None:
+        key = cache_.key(name, content)
+        sd = cache_.get(key, name)
+        if sd is not None:
+            cache_.hits += 1
+            return sd
+        cache_.misses += 1
+    sd = parse(_decode(content, name), name)
     if key is not None:
         cache_.put(key, sd)
     return sd
-

@@ -142,6 +142,18 @@ def test_children_without_package_order(write_tree, make_library) -> None:
     assert [c.dotted for c in lib.walk(lib.find("P"))] == ["P", "P.N", "P.B", "P.C"]
 
 
+def test_non_utf8_package_order_is_L206(write_tree, make_library) -> None:
+    root = write_tree({"P/package.mo": _package("P"), "P/B.mo": _model("B", "P"),
+                       "P/package.order": b"B\n\xff\n"})
+    lib = make_library(root)
+    with pytest.raises(LoadError) as info:
+        lib.children(lib.find("P"))
+    assert info.value.code == "L206"
+    assert info.value.span is not None
+    assert info.value.span.file == str(root.resolve() / "P" / "package.order")
+    assert (info.value.span.line, info.value.span.col) == (2, 1)
+
+
 # ---------------------------------------------------------------------------------------
 # Layout errors
 
@@ -329,22 +341,23 @@ def _dirs(tmp_path: Path, *names: str) -> list[Path]:
 def test_search_path_order(tmp_path) -> None:
     p1, p2, cwd, e1, e2 = _dirs(tmp_path, "p1", "p2", "cwd", "e1", "e2")
     env = {"PML_PATH": os.pathsep.join([str(e1), "", str(e2)])}
-    assert search_path([p1, str(p2)], cwd=cwd, env=env) == (p1, p2, cwd, e1, e2, library_dir())
+    bundled = library_dir().resolve()
+    assert search_path([p1, str(p2)], cwd=cwd, env=env) == (p1, p2, cwd, e1, e2, bundled)
     assert search_path([p1], cwd=cwd, env={}, bundled=False) == (p1, cwd)
 
 
 def test_search_path_drops_duplicates_keeping_the_first(tmp_path) -> None:
     p1, cwd = _dirs(tmp_path, "p1", "cwd")
-    env = {"PML_PATH": os.pathsep.join([str(cwd), str(p1), str(library_dir())])}
+    env = {"PML_PATH": os.pathsep.join([str(cwd), str(p1), str(library_dir().resolve())])}
     assert search_path([p1, tmp_path / "p1" / ".." / "p1"], cwd=cwd, env=env) == (
-        p1, cwd, library_dir())
+        p1, cwd, library_dir().resolve())
 
 
 def test_search_path_reads_the_environment_by_default(tmp_path, monkeypatch) -> None:
     (e1,) = _dirs(tmp_path, "e1")
     monkeypatch.setenv("PML_PATH", str(e1))
     monkeypatch.chdir(tmp_path)
-    assert search_path() == (tmp_path.resolve(), e1, library_dir())
+    assert search_path() == (tmp_path.resolve(), e1, library_dir().resolve())
 
 
 def _define_p(directory: Path, marker: str) -> None:
@@ -379,4 +392,4 @@ def test_pml_path_shadows_the_bundled_library(tmp_path) -> None:
     assert shadowed.find("Modelica").file == env_dir / "Modelica" / "package.mo"
 
     bundled = Library(search_path([], cwd=cwd, env={}), cache)
-    assert bundled.find("Modelica").file.is_relative_to(library_dir())
+    assert bundled.find("Modelica").file.is_relative_to(library_dir().resolve())

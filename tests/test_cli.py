@@ -1,0 +1,211 @@
+"""The `pml` command line (`cli.py`), run in-process: output, diagnostics and exit codes
+(0 ok, 1 user error, 2 bad usage, 3 internal error)."""
+
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+import pytest
+
+import pymodelica_lite
+from pymodelica_lite import api, cli
+
+GOOD = "model M\n  Real x(start = 1);\nequation\n  der(x) = -x;\nend M;\n"
+BAD = "model M\n  Real x\n  Real y;\nend M;\n"  # missing ';' after 'Real x'
+BUNDLED = "Modelica.Mechanics.Translational.Examples.Accelerate"
+
+
+@pytest.fixture(autouse=True)
+def _isolated(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A private cache, no user search path, no debug tracebacks, and a current directory
+    (which is on the search path) that holds nothing."""
+    monkeypatch.setenv("PML_CACHE_DIR", str(tmp_path / "pml-cache"))
+    for var in ("PML_PATH", "PML_DEBUG", "PML_NO_CACHE"):
+        monkeypatch.delenv(var, raising=False)
+    work = tmp_path / "cwd"
+    work.mkdir()
+    monkeypatch.chdir(work)
+
+
+def _write(path: Path, text: str) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def _subcommands() -> list[str]:
+    (sub,) = [a for a in cli._parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    return sorted(sub.choices)
+
+
+def test_version(capsys) -> None:
+    assert cli.main(["--version"]) == 0
+    out = capsys.readouterr().out
+    assert out.strip() == f"pml {pymodelica_lite.__version__}"
+
+
+def test_check_good_file(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["check", str(f)]) == 0
+    captured = capsys.readouterr()
+    assert captured.out.startswith(f"ok: {f}")
+    assert "1 class," in captured.out
+    assert captured.err == ""
+
+
+def test_check_quiet_prints_nothing(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["check", "--quiet", str(f)]) == 0
+    assert capsys.readouterr().out == ""
+
+
+def test_check_syntax_error(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "bad.mo", BAD)
+    assert cli.main(["check", str(f)]) == 1
+    captured = capsys.readouterr()
+    lines = captured.err.splitlines()
+    assert re.match(rf"{re.escape(str(f))}:2:9: error\[P1\d\d\]: ", lines[0]), lines[0]
+    assert " 2 |   Real x" in lines
+    caret = lines[lines.index(" 2 |   Real x") + 1]
+    assert re.fullmatch(r" +\| {9}\^+", caret), caret  # the caret under column 9
+    assert "Traceback" not in captured.err + captured.out
+    assert captured.out == ""
+
+
+def test_check_missing_file_is_a_user_error(tmp_path, capsys) -> None:
+    assert cli.main(["check", str(tmp_path / "nowhere.mo")]) == 1
+    err = capsys.readouterr().err
+    assert "error[L201]" in err and "nowhere.mo" in err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("argv", [
+    ["bogus"],
+    ["check"],
+    ["parse"],
+    ["check", "--no-such-option", "x.mo"],
+    [],
+])
+def test_bad_usage_exits_2(argv, capsys) -> None:
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert "usage: pml" in err
+    assert "Traceback" not in err
+
+
+def test_every_subcommand_has_help(capsys) -> None:
+    commands = _subcommands()
+    assert {"check", "parse"} <= set(commands)
+    for cmd in commands:
+        assert cli.main([cmd, "--help"]) == 0, cmd
+        assert capsys.readouterr().out.startswith(f"usage: pml {cmd}"), cmd
+    assert cli.main(["--help"]) == 0
+    out = capsys.readouterr().out
+    assert all(cmd in out for cmd in commands)
+
+
+def test_parse_dump_prints_the_tree(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["parse", str(f), "--dump"]) == 0
+    out = capsys.readouterr().out
+    first, *rest = out.splitlines()
+    assert first.startswith("StoredDefinition @1:1-")
+    assert any(re.match(r"\s+classes\[0\]: ClassDef @1:1-5:\d+ name='M'", ln) for ln in rest)
+    assert any("name='x'" in ln for ln in rest)
+
+
+def test_parse_without_dump_reports_ok(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["parse", str(f)]) == 0
+    assert capsys.readouterr().out.strip() == f"ok: {f} (1 top-level class)"
+
+
+def test_parse_syntax_error_exits_1(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "bad.mo", BAD)
+    assert cli.main(["parse", str(f), "--dump"]) == 1
+    captured = capsys.readouterr()
+    assert f"{f}:2:9: error[P1" in captured.err
+    assert captured.out == ""
+
+
+def _boom(*args, **kwargs):
+    raise RuntimeError("kaboom")
+
+
+def test_internal_error_exits_3_without_traceback(tmp_path, monkeypatch, capsys) -> None:
+    monkeypatch.setattr(api, "check", _boom)
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["check", str(f)]) == 3
+    captured = capsys.readouterr()
+    err = captured.err
+    assert err.startswith("internal error: RuntimeError: kaboom")
+    assert err.count("please report") == 1
+    assert "Traceback" not in err + captured.out
+
+
+def test_internal_error_in_parse_exits_3(tmp_path, monkeypatch, capsys) -> None:
+    monkeypatch.setattr(api, "parse_file", _boom)
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["parse", str(f)]) == 3
+    assert "internal error" in capsys.readouterr().err
+
+
+def test_pml_debug_shows_the_traceback(tmp_path, monkeypatch, capsys) -> None:
+    monkeypatch.setattr(api, "check", _boom)
+    monkeypatch.setenv("PML_DEBUG", "1")
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["check", str(f)]) == 3
+    err = capsys.readouterr().err
+    assert "Traceback" in err and "internal error" in err
+
+
+def test_check_bundled_example(capsys) -> None:
+    assert cli.main(["check", BUNDLED]) == 0
+    assert capsys.readouterr().out.startswith(f"ok: {BUNDLED} (")
+
+
+def test_check_misspelled_class_suggests_the_right_one(capsys) -> None:
+    assert cli.main(["check", BUNDLED[:-1]]) == 1
+    err = capsys.readouterr().err
+    assert "error[L202]" in err
+    assert f"did you mean '{BUNDLED}'?" in err
+    assert "Traceback" not in err
+
+
+def _user_package(root: Path) -> Path:
+    _write(root / "P" / "package.mo", "package P\nend P;\n")
+    _write(root / "P" / "M.mo", "within P;\n" + GOOD)
+    return root
+
+
+def test_check_class_on_path_option(tmp_path, capsys) -> None:
+    root = _user_package(tmp_path / "lib")
+    assert cli.main(["check", "P.M"]) == 1  # not on the search path
+    assert "error[L202]" in capsys.readouterr().err
+    assert cli.main(["check", "P.M", "--path", str(root)]) == 0
+    assert capsys.readouterr().out.startswith("ok: P.M (1 class,")
+
+
+def test_check_package_directory(tmp_path, capsys) -> None:
+    root = _user_package(tmp_path / "lib")
+    assert cli.main(["check", str(root / "P") + "/"]) == 0
+    assert capsys.readouterr().out.startswith("ok: P (2 classes, 2 files parsed)")
+
+
+def test_no_cache_option_writes_no_cache_entries(tmp_path) -> None:
+    f = _write(tmp_path / "good.mo", GOOD)
+    assert cli.main(["check", "--no-cache", str(f)]) == 0
+    assert list((tmp_path / "pml-cache").rglob("*.pickle")) == []
+    assert cli.main(["check", str(f)]) == 0
+    assert list((tmp_path / "pml-cache").rglob("*.pickle"))
+
+
+def test_unreadable_package_order_is_a_user_error(tmp_path, capsys) -> None:
+    root = _user_package(tmp_path / "lib")
+    (root / "P" / "package.order").write_bytes(b"M\n\xff\n")
+    assert cli.main(["check", "P", "--path", str(root)]) == 1
+    err = capsys.readouterr().err
+    assert "package.order:2:1: error[L206]" in err
+    assert "internal error" not in err
