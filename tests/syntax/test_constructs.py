@@ -363,7 +363,8 @@ def test_enumeration_empty() -> None:
 
 
 def test_extends_with_modification_and_annotation() -> None:
-    e = element("  extends Base(k = 1, final n = 2) annotation(IconMap(primitivesVisible = false));")
+    e = element("  extends Base(k = 1, final n = 2)"
+                " annotation(IconMap(primitivesVisible = false));")
     assert e == A.ExtendsClause(
         name=name("Base"), modification=cmod(emod("k", i(1)), emod("n", i(2), final=True)),
         annotation=ann(emod("IconMap", cm=cmod(emod("primitivesVisible", boolean(False))))),
@@ -387,8 +388,8 @@ def test_extends_global_name() -> None:
      A.ImportClause(kind=A.ImportKind.MULTIPLE, name=name("Modelica.Math"),
                     names=("sin", "cos"), span=S)),
     ('import Modelica "the library";',
-     A.ImportClause(kind=A.ImportKind.QUALIFIED, name=name("Modelica"), description=desc("the library"),
-                    span=S)),
+     A.ImportClause(kind=A.ImportKind.QUALIFIED, name=name("Modelica"),
+                    description=desc("the library"), span=S)),
 ], ids=["qualified", "renaming", "unqualified", "multiple", "described"])
 def test_import(text: str, expected: A.ImportClause) -> None:
     assert element("  " + text) == expected
@@ -492,7 +493,8 @@ def test_modification_forms() -> None:
 
 
 def test_redeclarations_in_a_modification() -> None:
-    e = element("  M m(redeclare Real x = 1, redeclare each final model B = C, replaceable Real y);")
+    e = element("  M m(redeclare Real x = 1, redeclare each final model B = C,"
+                " replaceable Real y);")
     (dc,) = e.components
     rx, rb, ry = dc.modification.class_modification.arguments
     assert rx == A.ElementRedeclaration(
@@ -515,7 +517,8 @@ def test_constrainedby_on_a_component() -> None:
 
 
 def test_constrainedby_on_a_class() -> None:
-    (cd,) = elements('  replaceable model Inner = Default(n = 2) constrainedby Partial(n = 2) "doc";')
+    (cd,) = elements("  replaceable model Inner = Default(n = 2)"
+                     ' constrainedby Partial(n = 2) "doc";')
     assert isinstance(cd, A.ClassDef) and cd.name == "Inner"
     assert cd.prefixes == EP(replaceable=True)
     assert cd.specifier == A.ShortClassSpecifier(type_name=name("Default"),
@@ -530,8 +533,8 @@ def test_constrainedby_in_a_redeclaration() -> None:
     (r,) = e.components[0].modification.class_modification.arguments
     assert isinstance(r, A.ElementRedeclaration)
     assert (r.redeclare, r.replaceable) == (True, True)
-    assert r.constraining == A.ConstrainingClause(name=name("P"), modification=cmod(emod("k", i(1))),
-                                                  span=S)
+    assert r.constraining == A.ConstrainingClause(
+        name=name("P"), modification=cmod(emod("k", i(1))), span=S)
 
 
 def test_conditional_component() -> None:
@@ -728,7 +731,8 @@ def test_while_break_return() -> None:
 
 
 def test_if_statement_with_elseif_else() -> None:
-    st = statement("if a then\n  x := 1;\nelseif b then\n  x := 2;\nelse\n  x := 3;\n  y := 3;\nend if;")
+    st = statement("if a then\n  x := 1;\nelseif b then\n  x := 2;\n"
+                   "else\n  x := 3;\n  y := 3;\nend if;")
     assert st == A.IfStatement(
         branches=((a, (A.Assignment(target=x, value=i(1), span=S),)),
                   (b, (A.Assignment(target=x, value=i(2), span=S),))),
@@ -858,13 +862,9 @@ def test_real_literal_value() -> None:
     ("Modelica.Math.sin(a)", call("Modelica.Math.sin", a)),
     (".Modelica.Math.sin(a)", call(ref("Modelica.Math.sin", is_global=True), a)),
     ("f(g(a), -b)", call("f", call("g", a), neg(b))),
-    ("f(a)[1]", None),  # not in the grammar: see test_rejects
-], ids=["none", "positional", "named", "mixed", "dotted", "global", "nested", "subscripted"])
-def test_call(text: str, expected: A.Call | None) -> None:
-    if expected is None:
-        rejects(f"model M equation x = {text}; end M;")
-    else:
-        assert expr(text) == expected
+], ids=["none", "positional", "named", "mixed", "dotted", "global", "nested"])
+def test_call(text: str, expected: A.Call) -> None:
+    assert expr(text) == expected
 
 
 def test_reductions() -> None:
@@ -1046,6 +1046,7 @@ def test_identifier_forms(ident: str) -> None:
     "a == b <> c",
     "a:b:c:d",
     "f(k = 1, 2)",
+    "f(a)[1]",
     "a +",
     "(a",
     "{}",
@@ -1097,3 +1098,14 @@ def test_equation_without_equals() -> None:
 ])
 def test_rejected_structures(text: str) -> None:
     rejects(text)
+
+
+# Modelica 3.6, section 2.3.1: Q-IDENT = "'" (Q-CHAR | S-ESCAPE) {Q-CHAR | S-ESCAPE} "'",
+# where Q-CHAR is a printable character (no line break, no tab) and S-ESCAPE one of
+# \' \" \? \\ \a \b \f \n \r \t \v.
+@pytest.mark.xfail(strict=True, reason="BUG: the IDENT regex `'(?:[^'\\\\]|\\\\.)*'` accepts an "
+                   "empty quoted name, line breaks and tabs inside one, and any escape")
+@pytest.mark.parametrize("ident", ["''", "'a\nb'", "'a\tb'", "'a\\qb'"],
+                         ids=["empty", "newline", "tab", "bad-escape"])
+def test_invalid_quoted_identifier_is_rejected(ident: str) -> None:
+    rejects(f"model M\n  Real {ident};\nend M;\n")

@@ -1,0 +1,245 @@
+"""The grammar itself (STYLE.md section 5): it builds as a conflict-free LALR(1) parser with
+lark's `strict=True` (shift/reduce conflicts and terminal collisions are errors; needs
+`interegular`), keywords are reserved everywhere a name may stand, and names that merely
+start with a keyword stay names."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+
+import pytest
+from lark import Lark
+from lark.exceptions import GrammarError, LexError
+
+from pymodelica_lite.syntax import ast as A
+from pymodelica_lite.syntax.grammar import build_parser, grammar_text
+from pymodelica_lite.syntax.parser import KEYWORDS, ParseError, parse
+
+# ------------------------------------------------------------------ building
+
+
+@pytest.fixture(scope="module")
+def strict_parser() -> Lark:
+    parser, _builder = build_parser({}, strict=True)
+    return parser
+
+
+def test_interegular_is_installed() -> None:
+    # without it lark cannot check terminal collisions, and strict=True is weaker
+    assert importlib.util.find_spec("interegular") is not None
+
+
+def test_grammar_builds_strict_as_lalr(strict_parser: Lark) -> None:
+    assert strict_parser.options.parser == "lalr"
+    assert strict_parser.options.strict is True
+    tree = strict_parser.parse("model M\n  Real x;\nequation\n  der(x) = -x;\nend M;\n")
+    assert isinstance(tree, A.StoredDefinition)
+    assert [cd.name for cd in tree.classes] == ["M"]
+
+
+def test_default_parser_is_lalr_too() -> None:
+    parser, _builder = build_parser({})
+    assert parser.options.parser == "lalr"
+
+
+AMBIGUOUS = 'start: e\ne: e "+" e | "x"\n'  # shift/reduce on "+"
+
+
+def test_strict_mode_does_reject_a_conflict() -> None:
+    # the check above can fail: lark resolves this shift/reduce conflict silently unless
+    # strict, and strict rejects it
+    Lark(AMBIGUOUS, parser="lalr", lexer="basic")
+    with pytest.raises(GrammarError, match="Shift/Reduce"):
+        Lark(AMBIGUOUS, parser="lalr", lexer="basic", strict=True)
+
+
+def test_strict_mode_does_reject_a_terminal_collision() -> None:
+    with pytest.raises(LexError, match="Collision"):
+        Lark("start: A | B\nA: /a+/\nB: /a/\n", parser="lalr", lexer="basic", strict=True)
+
+
+def test_grammar_declares_exactly_the_keywords() -> None:
+    declared = {m.group(2) for m in re.finditer(r'^([A-Z_]+): "([a-z]+)"$', grammar_text(), re.M)}
+    assert declared == KEYWORDS
+
+
+KEYWORD_LIST = sorted(KEYWORDS)
+_EXTERNAL_UNUSED = pytest.mark.xfail(
+    strict=True, reason="BUG: the EXTERNAL terminal is used by no rule, so lark drops it and "
+    "`external` is lexed as an identifier")
+
+
+def _kw_params(bad: dict[str, pytest.MarkDecorator] | None = None):
+    bad = {"external": _EXTERNAL_UNUSED, **(bad or {})}
+    return [pytest.param(kw, marks=[bad[kw]] if kw in bad else []) for kw in KEYWORD_LIST]
+
+
+@pytest.mark.parametrize("kw", _kw_params())
+def test_keyword_is_lexed_as_a_keyword(strict_parser: Lark, kw: str) -> None:
+    (tok,) = list(strict_parser.lex(kw))
+    assert tok.type != "IDENT"
+    assert tok.type == kw.upper()
+
+
+# ------------------------------------------------------------------ keywords are reserved
+
+# (template, keywords that are legal in that place). `{kw}` is where a name would go.
+POSITIONS = {
+    "component": ("model M Real {kw}; end M;", set()),
+    "second-component": ("model M Real x, {kw}; end M;", set()),
+    "class": ("model {kw} end {kw};", set()),
+    "short-class": ("type {kw} = Real;", set()),
+    # `extends x;` and `import x;` are elements in their own right
+    "type": ("model M {kw} x; end M;", {"extends", "import"}),
+    "modifier": ("model M Real x({kw} = 1); end M;", set()),
+    "for-index": ("model M equation for {kw} in 1:3 loop end for; end M;", set()),
+    "named-arg": ("model M equation x = f({kw} = 1); end M;", set()),
+    "ref-part": ("model M equation x = a.{kw}; end M;", set()),
+    "enum-literal": ("type E = enumeration({kw});", set()),
+    "import-alias": ("model M import {kw} = A.B; end M;", set()),
+    "within": ("within {kw}; model M end M;", set()),
+    # `true` and `false` are literals
+    "expression": ("model M equation x = {kw}; end M;", {"true", "false"}),
+}
+
+
+def _cases():
+    for pos_name, (template, legal) in POSITIONS.items():
+        for kw in KEYWORD_LIST:
+            marks = [_EXTERNAL_UNUSED] if kw == "external" else []
+            yield pytest.param(template.format(kw=kw), kw in legal, id=f"{pos_name}-{kw}",
+                               marks=marks)
+
+
+@pytest.mark.parametrize(("text", "legal"), list(_cases()))
+def test_keyword_as_name(text: str, legal: bool) -> None:
+    if legal:
+        assert isinstance(parse(text, "kw.nmo"), A.StoredDefinition)
+    else:
+        with pytest.raises(ParseError) as info:
+            parse(text, "kw.nmo")
+        assert info.value.code.startswith("P1")
+        assert info.value.span is not None and info.value.span.line == 1
+        info.value.render()
+
+
+@pytest.mark.parametrize("kw", _kw_params())
+def test_keyword_as_component_name_points_at_the_keyword(kw: str) -> None:
+    with pytest.raises(ParseError) as info:
+        parse(f"model M Real {kw}; end M;", "kw.nmo")
+    sp = info.value.span
+    assert (sp.line, sp.col, sp.end_line, sp.end_col) == (1, 14, 1, 14 + len(kw))
+
+
+_WRONG_CODE = pytest.mark.xfail(
+    strict=True, reason="BUG (diagnostic): `Real <kw>;` gives P101 (for else/elseif/elsewhen: "
+    "\"'else' without an open 'if'\") instead of P108 'keyword used as a name'")
+
+
+@pytest.mark.parametrize("kw", _kw_params({k: _WRONG_CODE for k in
+                                           ("else", "elseif", "elsewhen", "end")}))
+def test_keyword_as_component_name_is_p108(kw: str) -> None:
+    with pytest.raises(ParseError) as info:
+        parse(f"model M Real {kw}; end M;", "kw.nmo")
+    assert info.value.code == "P108"
+    assert f"'{kw}'" in info.value.message
+
+
+def test_external_clause_is_outside_the_subset() -> None:
+    with pytest.raises(ParseError) as info:
+        parse('function f\n  input Real u;\nexternal "C";\nend f;\n', "ext.nmo")
+    assert info.value.code == "P112"
+    assert info.value.span.line == 3
+
+
+# ------------------------------------------------------------------ names that start with a keyword
+
+PREFIXED = ["modelx", "end_", "initialValue", "der2", "endTime", "Model", "END", "If", "inx",
+            "or_", "notX", "forward", "format", "types", "within_", "each1", "pureX",
+            "initial_", "enda", "_end"]
+
+
+@pytest.mark.parametrize("ident", PREFIXED)
+def test_keyword_prefixed_name_as_component(ident: str) -> None:
+    cd = parse(f"model M\n  Real {ident};\nend M;\n", "p.nmo").classes[0]
+    (clause,) = cd.specifier.elements
+    assert clause.components[0].name == ident
+
+
+@pytest.mark.parametrize("ident", PREFIXED)
+def test_keyword_prefixed_name_as_class(ident: str) -> None:
+    cd = parse(f"model {ident}\nend {ident};\n", "p.nmo").classes[0]
+    assert cd.name == ident == cd.specifier.end_name
+
+
+def _rhs(text: str) -> A.Expr:
+    cd = parse(f"model M\nequation\n  x = {text};\nend M;\n", "p.nmo").classes[0]
+    return cd.specifier.sections[1].equations[0].rhs
+
+
+@pytest.mark.parametrize(("text", "op", "left"), [
+    ("end_ - 1", A.BinaryOperator.SUB, "end_"),
+    ("endTime * 2", A.BinaryOperator.MUL, "endTime"),
+    ("initialx + 1", A.BinaryOperator.ADD, "initialx"),
+])
+def test_keyword_prefixed_name_as_operand(text: str, op: A.BinaryOperator, left: str) -> None:
+    rhs = _rhs(text)
+    assert isinstance(rhs, A.BinaryOp) and rhs.op is op
+    assert isinstance(rhs.left, A.ComponentRef) and rhs.left.dotted == left
+
+
+@pytest.mark.parametrize(("text", "func"), [
+    ("initialValue(1)", "initialValue"), ("initial_ (1)", "initial_"), ("der2(y)", "der2"),
+    ("pureX(y)", "pureX"), ("Der(y)", "Der"),
+])
+def test_keyword_prefixed_name_as_function(text: str, func: str) -> None:
+    rhs = _rhs(text)
+    assert isinstance(rhs, A.Call) and rhs.func.dotted == func
+
+
+@pytest.mark.parametrize(("text", "name"), [("v[end_]", "end_"), ("v[endx + 1]", "endx")])
+def test_keyword_prefixed_name_in_subscript(text: str, name: str) -> None:
+    rhs = _rhs(text)
+    (sub,) = rhs.parts[0].subscripts
+    sub = sub.left if isinstance(sub, A.BinaryOp) else sub
+    assert isinstance(sub, A.ComponentRef) and sub.dotted == name
+
+
+# ------------------------------------------------------------------ look-ahead for `end`, `initial`
+
+
+@pytest.mark.parametrize("text", [
+    "v[end]", "v[end ]", "v[end\n]", "v[end-1]", "v[end - 1]", "v[end*2]", "v[end/2]",
+    "v[end^2]", "v[1:end]", "v[end:-1:1]", "v[end, 1]", "v[f(end)]", "v[end>1]",
+])
+def test_end_as_expression_inside_subscripts(text: str) -> None:
+    cd = parse(f"model M\nequation\n  x = {text};\nend M;\n", "e.nmo").classes[0]
+    rhs = cd.specifier.sections[1].equations[0].rhs
+    assert isinstance(rhs, A.ComponentRef)
+    assert "End(" in repr(rhs.parts[0].subscripts)
+
+
+@pytest.mark.xfail(strict=True, reason="BUG: the look-ahead that makes `end` an expression "
+                   "allows only blanks, so a comment between `end` and `]` breaks the parse")
+@pytest.mark.parametrize("text", ["v[end /* last */]", "v[end // last\n]"])
+def test_end_followed_by_a_comment(text: str) -> None:
+    cd = parse(f"model M\nequation\n  x = {text};\nend M;\n", "e.nmo").classes[0]
+    assert cd.specifier.sections[1].equations[0].rhs.parts[0].subscripts == (A.End(span=None),)
+
+
+@pytest.mark.xfail(strict=True, reason="BUG: the look-ahead that makes `initial` a call "
+                   "allows only blanks, so `initial /* c */ ()` is rejected")
+def test_initial_followed_by_a_comment() -> None:
+    cd = parse("model M\nequation\n  when initial /* c */ () then\n  end when;\nend M;\n",
+               "e.nmo").classes[0]
+    assert cd.specifier.sections[1].equations[0].branches[0][0].func.dotted == "initial"
+
+
+def test_end_keyword_before_operators_of_the_next_line() -> None:
+    # `end` then a name is always the keyword, even when an operator follows later
+    cd = parse("model M\nequation\n  if a then\n    x = 1;\n  end if;\n  -x = y;\nend M;\n",
+               "e.nmo").classes[0]
+    first, second = cd.specifier.sections[1].equations
+    assert isinstance(first, A.IfEquation)
+    assert isinstance(second.lhs, A.UnaryOp)
