@@ -17,3 +17,8 @@ os.environ["PML_CACHE_DIR"] = _CACHE.name
 
 def pytest_unconfigure(config):
     _CACHE.cleanup()
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update-golden", action="store_true", default=False,
+                     help="rewrite the expected results of the golden files")

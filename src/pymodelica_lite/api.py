@@ -16,7 +16,8 @@ from .frontend.parse_cache import ParseCache
 from .syntax import ast as A
 from .syntax.parser import parse
 
-__all__ = ["parse", "parse_file", "library", "check", "CheckReport", "Library", "LibraryClass"]
+__all__ = ["parse", "parse_file", "library", "check", "CheckReport", "Library", "LibraryClass",
+           "flatten", "find_model"]
 
 
 def library(path: Iterable[str | os.PathLike] = (), *, cache: bool = True) -> Library:
@@ -77,3 +78,84 @@ def _walk_names(classes: Iterable[A.ClassDef], prefix: tuple[str, ...]) -> Itera
 
 
 
+
+
+def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None) -> str:
+    """The full name of a model given by full name, by a unique suffix (`Accelerate`), or
+    as the only/named class of `file`. Raises `LoadError` L202 listing candidates."""
+    from .frontend.errors import LoadError
+
+    if file is not None:
+        sd = lib.load_file(Path(file))
+        prefix = _prefix(sd)
+        names = list(_walk_names(sd.classes, prefix))
+        if name:
+            hits = [n for n in names if n == name or n.endswith("." + name)]
+        else:
+            hits = [".".join((*prefix, c.name)) for c in sd.classes]
+        if len(hits) == 1:
+            return hits[0]
+        if not hits:
+            raise LoadError("L202", f"class '{name}' not found in {file}", None,
+                            hint="it defines: " + ", ".join(names[:12]))
+        raise LoadError("L202", f"'{name}' is ambiguous in {file}", None,
+                        hint="candidates: " + ", ".join(hits[:12]))
+    if lib.lookup(tuple(name.split("."))) is not None:
+        return name
+    hits = [c for c in _all_classes(lib) if c.endswith("." + name)]
+    if len(hits) == 1:
+        return hits[0]
+    if len(hits) > 1:
+        raise LoadError("L202", f"'{name}' is ambiguous", None,
+                        hint="candidates: " + ", ".join(sorted(hits)[:12]))
+    lib.find(name)  # raises the usual not-found error with suggestions
+    return name
+
+
+def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
+            file: str | os.PathLike | None = None, cache: bool = True, check: bool = True):
+    """The `FlatModel` of a model (full name or unique suffix); with `check`, also verify
+    that it is balanced."""
+    from .flat.balance import check_balance
+    from .frontend.flatten import flatten as _flatten
+
+    extra = list(path)
+    if file is not None:
+        extra.insert(0, Path(file).resolve().parent)
+    lib = library(extra, cache=cache)
+    full = find_model(name, lib, file=file)
+    model = _flatten(lib, full)
+    if check:
+        check_balance(model)
+    return model
+
+
+def _all_classes(lib: Library) -> list[str]:
+    """Full names of every class on the path that loads; a file that does not load (for
+    example an unrelated broken file in the current directory) only hides its own classes."""
+    from .diagnostics import PmlError
+
+    out: list[str] = []
+
+    def visit(cls: LibraryClass) -> None:
+        out.append(cls.dotted)
+        try:
+            children = lib.children(cls)
+        except PmlError:
+            return
+        for n in children:
+            try:
+                child = lib.lookup((*cls.full_name, n))
+            except PmlError:
+                continue
+            if child is not None:
+                visit(child)
+
+    for top in lib.top_level_names():
+        try:
+            root = lib.lookup((top,))
+        except PmlError:
+            continue
+        if root is not None:
+            visit(root)
+    return out

@@ -50,7 +50,24 @@ def _parser() -> argparse.ArgumentParser:
                        help="print the file back as canonical Modelica text")
     parse.add_argument("--no-cache", action="store_true",
                        help="do not read or write the on-disk parse cache")
+    flat = sub.add_parser("flatten", help="print the flat model of a class",
+                          description="Instantiate and flatten a model and print the flat "
+                                      "model as canonical text.")
+    flat.add_argument("model", metavar="MODEL", help="full name or unique suffix of the model")
+    flat.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
+    flat.add_argument("--no-balance-check", action="store_true",
+                      help="print the flat model even if it is not balanced")
+    _add_path_option(flat)
     return ap
+
+
+def _cmd_flatten(args: argparse.Namespace) -> int:
+    from .flat.printer import print_flat
+
+    model = api.flatten(args.model, args.path, file=args.file, cache=not args.no_cache,
+                        check=not args.no_balance_check)
+    sys.stdout.write(print_flat(model))
+    return EXIT_OK
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
@@ -78,7 +95,7 @@ def _cmd_parse(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-_COMMANDS = {"check": _cmd_check, "parse": _cmd_parse}
+_COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,1 @@
+"""Flat IR and its printer (the output of the front end)."""

@@ -1,0 +1,148 @@
+"""The balance check of a flat model (spec 4.8): as many equations as unknowns. F410.
+
+Consumes a `FlatModel`; raises `BalanceError` naming the model, both counts, the unknowns
+that appear in no equation and the equations that mention no unknown. Unknowns are the
+continuous and discrete variables that are not top-level inputs. An if-equation counts as
+one of its branches, a when-equation as the equations of its first branch, an algorithm
+section as the variables it assigns, assert/terminate/reinit as none.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import Note, PmlError
+from . import ir as F
+
+
+class BalanceError(PmlError):
+    """F410: the flat model has more or fewer equations than unknowns."""
+
+    phase = "flatten"
+
+
+@dataclass(frozen=True, slots=True)
+class BalanceReport:
+    unknowns: int
+    equations: int
+
+
+def _vars_of(e, out: set[str]) -> None:
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        match x:
+            case F.Var(name=n):
+                out.add(n)
+            case F.Unary(operand=a):
+                stack.append(a)
+            case F.Binary(left=a, right=b):
+                stack.extend((a, b))
+            case F.IfExp(condition=c, then=t, else_=f):
+                stack.extend((c, t, f))
+            case F.Call(args=args):
+                stack.extend(args)
+            case F.ArrayLit(elements=els):
+                stack.extend(els)
+
+
+def _equation_vars(eq, out: set[str]) -> None:
+    match eq:
+        case F.FlatEquation(lhs=l, rhs=r):
+            _vars_of(l, out)
+            _vars_of(r, out)
+        case F.FlatCallEquation(call=c):
+            _vars_of(c, out)
+        case F.FlatIfEquation(branches=bs, else_body=eb):
+            for c, body in bs:
+                _vars_of(c, out)
+                for e in body:
+                    _equation_vars(e, out)
+            for e in eb:
+                _equation_vars(e, out)
+        case F.FlatWhenEquation(branches=bs):
+            for c, body in bs:
+                _vars_of(c, out)
+                for e in body:
+                    _equation_vars(e, out)
+
+
+def count_equations(eqs) -> int:
+    n = 0
+    for e in eqs:
+        match e:
+            case F.FlatEquation():
+                n += 1
+            case F.FlatIfEquation(branches=bs, else_body=eb):
+                n += count_equations(bs[0][1]) if bs else count_equations(eb)
+            case F.FlatWhenEquation(branches=bs):
+                n += count_equations(bs[0][1]) if bs else 0
+    return n
+
+
+def _assigned(stmts, out: set[str]) -> None:
+    for s in stmts:
+        match s:
+            case F.FlatAssign(target=F.Var(name=n)):
+                out.add(n)
+            case F.FlatTupleAssign(targets=ts):
+                out.update(t.name for t in ts if isinstance(t, F.Var))
+            case F.FlatIfStatement(branches=bs, else_body=eb):
+                for _, body in bs:
+                    _assigned(body, out)
+                _assigned(eb, out)
+            case F.FlatForStatement(body=body) | F.FlatWhileStatement(body=body):
+                _assigned(body, out)
+            case F.FlatWhenStatement(branches=bs):
+                for _, body in bs:
+                    _assigned(body, out)
+
+
+def unknowns(model: F.FlatModel) -> list[F.FlatVar]:
+    return [v for v in model.variables
+            if v.variability in (F.Variability.CONTINUOUS, F.Variability.DISCRETE)
+            and v.causality is not F.Causality.INPUT]
+
+
+def check_balance(model: F.FlatModel) -> BalanceReport:
+    """Raise `BalanceError` unless the model has as many equations as unknowns."""
+    unk = unknowns(model)
+    n_eq = count_equations(model.equations)
+    used: set[str] = set()
+    for eq in model.equations:
+        _equation_vars(eq, used)
+    for alg in model.algorithms:
+        assigned: set[str] = set()
+        _assigned(alg.statements, assigned)
+        n_eq += len(assigned)
+        used |= assigned
+    if n_eq == len(unk):
+        return BalanceReport(len(unk), n_eq)
+    names = {v.name for v in unk}
+    unused = [v for v in unk if v.name not in used]
+    no_unknown = []
+    for eq in model.equations:
+        if isinstance(eq, F.FlatEquation):
+            vs: set[str] = set()
+            _equation_vars(eq, vs)
+            if not vs & names:
+                no_unknown.append(eq)
+    more = "more" if n_eq > len(unk) else "fewer"
+    msg = (f"the model '{model.name}' is not balanced: it has {n_eq} equation"
+           f"{'s' if n_eq != 1 else ''} and {len(unk)} unknown{'s' if len(unk) != 1 else ''} "
+           f"({abs(n_eq - len(unk))} {more} equation{'s' if abs(n_eq - len(unk)) != 1 else ''} "
+           f"than unknowns)")
+    notes = [Note(f"'{v.name}' appears in no equation", v.span) for v in unused[:10]]
+    from .printer import expr
+
+    notes += [Note(f"this equation mentions no unknown: {expr(e.lhs)} = {expr(e.rhs)}", e.span)
+              for e in no_unknown[:10]]
+    if unused and n_eq < len(unk):
+        hint = "add equations for " + ", ".join(f"'{v.name}'" for v in unused[:10]) + \
+               (" (or declare them parameters with a value)" if unused else "")
+    elif n_eq > len(unk):
+        hint = ("remove the extra equations, or check for a variable that should be unknown "
+                "but is a parameter")
+    else:
+        hint = "every unknown needs exactly one equation"
+    raise BalanceError("F410", msg, model.span, hint=hint, notes=notes)

@@ -1,0 +1,337 @@
+"""Flat IR: the `FlatModel` produced by flattening, consumed by structural analysis.
+
+Data only. A flat model is a list of scalar variables with dotted instance names
+(`mass.flange_a.s`, `m[2].v`), their attributes and bindings, and equations in residual
+form `lhs - rhs = 0`, each with a typed origin and the span of the source construct that
+produced it. Parameters keep their bindings as expressions (so they can be changed at
+simulation time); only structural parameters (array sizes, for ranges, conditions of
+conditional components and of parameter if-equations) were evaluated while flattening.
+
+Expressions (`Expr`) are small frozen nodes with resolved names: `Var("mass.s")`,
+`Call("der", (Var("mass.s"),))`, `Call("Modelica.Math.sin", ...)`. Arrays appear only as
+`ArrayLit` arguments of function calls; equations are scalar. Expression nodes carry no
+span (the equation they belong to does).
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+from ..diagnostics import Span
+
+
+def _node(cls):
+    return dataclass(frozen=True, slots=True)(cls)
+
+
+# ---------------------------------------------------------------------------------------
+# Expressions
+
+
+@_node
+class Lit:
+    """A literal: float, int, bool or str."""
+
+    value: float | int | bool | str
+
+
+@_node
+class EnumLit:
+    """An enumeration literal, e.g. `StateSelect.prefer` (index is 1-based)."""
+
+    type_name: str
+    name: str
+    index: int
+
+
+@_node
+class Var:
+    """A reference to a flat variable, or to `time`."""
+
+    name: str
+
+
+@_node
+class Unary:
+    op: str  # '-', 'not'
+    operand: Expr
+
+
+@_node
+class Binary:
+    op: str  # + - * / ^ < <= > >= == <> and or
+    left: Expr
+    right: Expr
+
+
+@_node
+class IfExp:
+    condition: Expr
+    then: Expr
+    else_: Expr
+
+
+@_node
+class Call:
+    """A call of a built-in (`der`, `pre`, `sin`, `noEvent`, ...) or of a Modelica function
+    by its full name (`Modelica.Math.sin`); `index` selects one output of a function with
+    several outputs (1-based; 1 for the first)."""
+
+    func: str
+    args: tuple[Expr, ...]
+    index: int = 1
+
+
+@_node
+class ArrayLit:
+    """An array value passed to a function: `{1, 2, 3}`; nested for matrices."""
+
+    elements: tuple[Expr, ...]
+
+
+Expr = Lit | EnumLit | Var | Unary | Binary | IfExp | Call | ArrayLit
+
+TIME = Var("time")
+
+
+# ---------------------------------------------------------------------------------------
+# Variables
+
+
+class BaseType(enum.Enum):
+    REAL = "Real"
+    INTEGER = "Integer"
+    BOOLEAN = "Boolean"
+    STRING = "String"
+    ENUMERATION = "enumeration"
+
+
+class Variability(enum.Enum):
+    CONSTANT = "constant"
+    PARAMETER = "parameter"
+    DISCRETE = "discrete"
+    CONTINUOUS = "continuous"
+
+
+class Causality(enum.Enum):
+    NONE = ""
+    INPUT = "input"
+    OUTPUT = "output"
+
+
+@_node
+class FlatVar:
+    """One scalar variable of the flat model."""
+
+    name: str
+    type: BaseType
+    variability: Variability
+    span: Span = field(compare=False, hash=False, repr=False)
+    causality: Causality = Causality.NONE
+    flow: bool = False
+    stream: bool = False
+    enum_type: str | None = None  # the enumeration's class name when type is ENUMERATION
+    binding: Expr | None = None  # parameters and constants (other bindings become equations)
+    attributes: tuple[tuple[str, Expr], ...] = ()  # start, fixed, min, max, nominal, unit, ...
+    description: str = ""
+    protected: bool = False
+    declared_in: str = ""  # the class whose declaration produced this variable
+
+    def attribute(self, name: str) -> Expr | None:
+        for k, v in self.attributes:
+            if k == name:
+                return v
+        return None
+
+
+# ---------------------------------------------------------------------------------------
+# Equations
+
+
+class OriginKind(enum.Enum):
+    DECLARED = "declared"  # written in an equation section
+    BINDING = "binding"  # `Real x = e` of a non-parameter variable
+    CONNECT_EQUALITY = "connect equality"  # potential variables of one connection set
+    FLOW_SUM = "flow sum"  # the flow variables of one connection set sum to zero
+    UNCONNECTED_FLOW = "unconnected flow"  # an unconnected flow variable is zero
+    RECORD = "record equation"  # one field of an equation between records
+
+
+@_node
+class EquationOrigin:
+    """Why an equation exists: its kind and a few words of detail (for messages)."""
+
+    kind: OriginKind
+    detail: str = ""  # e.g. the class it was declared in, or the bound variable
+
+
+@_node
+class FlatEquation:
+    """`lhs = rhs`, that is the residual `lhs - rhs = 0`."""
+
+    lhs: Expr
+    rhs: Expr
+    origin: EquationOrigin
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatCallEquation:
+    """`assert(...)`, `terminate(...)`, `reinit(x, e)` as an equation (no unknown)."""
+
+    call: Call
+    origin: EquationOrigin
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatIfEquation:
+    """An if-equation whose conditions are not parameter expressions; every branch has
+    the same number of equations (checked when flattening)."""
+
+    branches: tuple[tuple[Expr, tuple[AnyEquation, ...]], ...]
+    else_body: tuple[AnyEquation, ...]
+    origin: EquationOrigin
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatWhenEquation:
+    branches: tuple[tuple[Expr, tuple[AnyEquation, ...]], ...]
+    origin: EquationOrigin
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+AnyEquation = FlatEquation | FlatCallEquation | FlatIfEquation | FlatWhenEquation
+
+
+# ---------------------------------------------------------------------------------------
+# Algorithms and functions
+
+
+@_node
+class FlatAssign:
+    target: Expr  # Var, or Call("[]", ...) is never produced: targets are scalar names
+    value: Expr
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatTupleAssign:
+    targets: tuple[Expr | None, ...]
+    value: Call
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatCallStatement:
+    call: Call
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatIfStatement:
+    branches: tuple[tuple[Expr, tuple[Statement, ...]], ...]
+    else_body: tuple[Statement, ...]
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatForStatement:
+    """A for-loop kept as a loop (function bodies are not unrolled)."""
+
+    index: str
+    range: Expr
+    body: tuple[Statement, ...]
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatWhileStatement:
+    condition: Expr
+    body: tuple[Statement, ...]
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatWhenStatement:
+    branches: tuple[tuple[Expr, tuple[Statement, ...]], ...]
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatBreak:
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FlatReturn:
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+Statement = (
+    FlatAssign | FlatTupleAssign | FlatCallStatement | FlatIfStatement | FlatForStatement
+    | FlatWhileStatement | FlatWhenStatement | FlatBreak | FlatReturn
+)
+
+
+@_node
+class FlatAlgorithm:
+    statements: tuple[Statement, ...]
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+@_node
+class FunctionParam:
+    """An input, output or protected variable of a function (possibly an array: `dims`)."""
+
+    name: str
+    type: BaseType
+    dims: tuple[int | None, ...] = ()  # None for `:`
+    default: Expr | None = None
+
+
+@_node
+class FlatFunction:
+    """A Modelica function, by full name, kept as a call target (not inlined)."""
+
+    name: str
+    inputs: tuple[FunctionParam, ...]
+    outputs: tuple[FunctionParam, ...]
+    protected: tuple[FunctionParam, ...]
+    algorithm: tuple[Statement, ...]
+    span: Span = field(compare=False, hash=False, repr=False)
+
+
+# ---------------------------------------------------------------------------------------
+# The model
+
+
+@_node
+class Experiment:
+    """The `experiment` annotation of the top class (None where not given)."""
+
+    start_time: float | None = None
+    stop_time: float | None = None
+    interval: float | None = None
+    tolerance: float | None = None
+
+
+@_node
+class FlatModel:
+    name: str
+    variables: tuple[FlatVar, ...]
+    equations: tuple[AnyEquation, ...]
+    initial_equations: tuple[AnyEquation, ...] = ()
+    algorithms: tuple[FlatAlgorithm, ...] = ()
+    initial_algorithms: tuple[FlatAlgorithm, ...] = ()
+    functions: tuple[FlatFunction, ...] = ()
+    experiment: Experiment = Experiment()
+    span: Span = field(compare=False, hash=False, repr=False, default=None)
+
+    def variable(self, name: str) -> FlatVar | None:
+        for v in self.variables:
+            if v.name == name:
+                return v
+        return None

@@ -1,0 +1,231 @@
+"""Connection equations (spec 9.1–9.3): connect statements -> connection sets -> equations.
+
+Consumes the connect statements collected while flattening (each with the environment of
+the class it is written in) and the list of flow variables; produces flat equations.
+Three steps, as in other tools: (1) collect: each `connect(a, b)` is expanded to the
+matching primitive variables of `a` and `b`, each tagged inside or outside (`c.x` for a
+connector `c` of the class itself is outside, `m.c.x` for a connector of a component `m`
+is inside); (2) sets: the tagged variables are the nodes of a networkx graph, every flow
+variable also being an inside node of its own, and the connected components are the
+connection sets; (3) equations: n-1 equalities for a set of potentials, one sum (inside
++, outside -) for a set of flows, so an unconnected flow variable is zero. F407.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import networkx as nx
+
+from ..diagnostics import Note, Span
+from ..flat import ir as F
+from ..syntax import ast as A
+from .lower import FlattenError, leaf, lower
+from .scope import Env, GlobalEnv, lookup_first
+from .values import ArrayVal, InstRef
+
+INSIDE, OUTSIDE = "inside", "outside"
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ConnectStatement:
+    a: A.ComponentRef
+    b: A.ComponentRef
+    env: Env
+    span: Span
+
+
+@dataclass(frozen=True, slots=True)
+class _Primitive:
+    rel: str  # the name relative to the connected connector: "", ".v", "[2].i"
+    var: str  # the flat variable name
+    flow: bool
+    stream: bool
+    causality: A.Causality
+
+
+def connection_equations(connects: list[ConnectStatement], flow_vars: list[str],
+                         g: GlobalEnv) -> list[F.FlatEquation]:
+    order = {name: i for i, name in enumerate(g.leaves)}
+    graph = nx.Graph()
+    seen_span: dict[tuple[str, str], Span] = {}
+    causal: dict[tuple[str, str], tuple[A.Causality, Span]] = {}
+    for st in connects:
+        pairs = _expand(st, g)
+        for (pa, sa), (pb, sb) in pairs:
+            na, nb = (pa.var, sa), (pb.var, sb)
+            graph.add_edge(na, nb)
+            seen_span.setdefault(na, st.span)
+            seen_span.setdefault(nb, st.span)
+            for n, p in ((na, pa), (nb, pb)):
+                if p.causality is not A.Causality.NONE:
+                    causal[n] = (p.causality, st.span)
+    for name in flow_vars:
+        graph.add_node((name, INSIDE))
+    flows = set(flow_vars)
+    out: list[F.FlatEquation] = []
+    sets = sorted((sorted(c, key=lambda n: (order.get(n[0], 0), n[1])) for c in
+                   nx.connected_components(graph)), key=lambda s: (order.get(s[0][0], 0), s[0][1]))
+    for members in sets:
+        if members[0][0] in flows:
+            out.append(_flow_sum(members, seen_span))
+        else:
+            _check_causality(members, causal)
+            out.extend(_equalities(members, seen_span))
+    return out
+
+
+def _flow_sum(members, spans) -> F.FlatEquation:
+    terms = []
+    for var, side in members:
+        terms.append((F.Var(var), side))
+    expr: F.Expr | None = None
+    for v, side in terms:
+        if expr is None:
+            expr = v if side == INSIDE else F.Unary("-", v)
+        else:
+            expr = F.Binary("+" if side == INSIDE else "-", expr, v)
+    if len(members) == 1:
+        var = members[0][0]
+        span = spans.get(members[0])
+        return F.FlatEquation(F.Var(var), F.Lit(0.0), F.EquationOrigin(
+            F.OriginKind.UNCONNECTED_FLOW, var), span or _var_span(var))
+    span = next((spans[m] for m in members if m in spans), None)
+    names = ", ".join(v for v, _ in members)
+    return F.FlatEquation(expr, F.Lit(0.0), F.EquationOrigin(F.OriginKind.FLOW_SUM, names), span)
+
+
+_SPANS_BY_VAR: dict[str, Span] = {}
+
+
+def _var_span(var: str) -> Span | None:
+    return _SPANS_BY_VAR.get(var)
+
+
+def _equalities(members, spans) -> list[F.FlatEquation]:
+    rep = members[0][0]
+    out = []
+    done = {rep}
+    for var, side in members[1:]:
+        if var in done:
+            continue  # the same variable as inside and outside element
+        done.add(var)
+        span = spans.get((var, side)) or spans.get(members[0])
+        out.append(F.FlatEquation(F.Var(rep), F.Var(var), F.EquationOrigin(
+            F.OriginKind.CONNECT_EQUALITY, f"{rep} = {var}"), span))
+    return out
+
+
+def _check_causality(members, causal) -> None:
+    info = [(m, causal[m]) for m in members if m in causal]
+    if not info:
+        return
+    sources = [m for m, (c, _) in info if (c is A.Causality.OUTPUT and m[1] == INSIDE)
+               or (c is A.Causality.INPUT and m[1] == OUTSIDE)]
+    if len(sources) > 1:
+        (a, _), (b, _) = sources[0], sources[1]
+        raise FlattenError(
+            "F407", f"'{a}' and '{b}' are both sources of the same signal (two outputs, or an "
+                    f"input of this model and an output, are connected)", causal[sources[1]][1],
+            hint="a signal can have only one source", notes=[Note("the other source is "
+                                                                  "connected here",
+                                                                  causal[sources[0]][1])])
+    if not sources and any(c is A.Causality.INPUT for _, (c, _) in info):
+        inputs = [m[0] for m, (c, _) in info if c is A.Causality.INPUT]
+        raise FlattenError(
+            "F407", f"the inputs {', '.join(repr(i) for i in inputs)} are connected to each "
+                    f"other but to no output", info[0][1][1],
+            hint="connect them to an output (or to an input of the enclosing model)")
+
+
+def _side(cref: A.ComponentRef, env: Env) -> str:
+    found = lookup_first(cref.parts[0].name, env)
+    if found is None or found.component is None:
+        raise FlattenError("F407", f"'{cref.dotted}' is not a connector of this model",
+                           cref.span)
+    comp = found.instance.component(cref.parts[0].name)
+    return OUTSIDE if comp.is_connector else INSIDE
+
+
+def _expand(st: ConnectStatement, g: GlobalEnv):
+    try:
+        va = lower(st.a, st.env)
+        vb = lower(st.b, st.env)
+    except FlattenError as e:
+        if e.code == "F406":
+            return []  # a connect to a disabled conditional component is removed (4.4.5)
+        raise
+    sa, sb = _side(st.a, st.env), _side(st.b, st.env)
+    for v, cref in ((va, st.a), (vb, st.b)):
+        if not _is_connector_value(v, g):
+            raise FlattenError("F407", f"'{cref.dotted}' is not a connector", cref.span,
+                               hint="connect takes two connectors (or elements of connectors)")
+    pa, pb = _primitives(va, "", g), _primitives(vb, "", g)
+    ka, kb = {p.rel: p for p in pa}, {p.rel: p for p in pb}
+    if set(ka) != set(kb):
+        only_a = sorted(set(ka) - set(kb))
+        only_b = sorted(set(kb) - set(ka))
+        parts = []
+        if only_a:
+            parts.append(f"only '{st.a.dotted}' has {', '.join(_rel(r) for r in only_a)}")
+        if only_b:
+            parts.append(f"only '{st.b.dotted}' has {', '.join(_rel(r) for r in only_b)}")
+        raise FlattenError("F407", f"'{st.a.dotted}' and '{st.b.dotted}' cannot be connected: "
+                                   "they have different variables", st.span,
+                           hint="; ".join(parts))
+    pairs = []
+    for rel, p in ka.items():
+        q = kb[rel]
+        if p.flow != q.flow or p.stream != q.stream:
+            kind = "flow" if p.flow else ("stream" if p.stream else "potential")
+            other = "flow" if q.flow else ("stream" if q.stream else "potential")
+            raise FlattenError("F407", f"'{p.var}' is a {kind} variable but '{q.var}' is a "
+                                       f"{other} variable", st.span,
+                               hint="flow variables connect only to flow variables")
+        if p.var == q.var and sa == sb:
+            continue
+        pairs.append(((p, sa), (q, sb)))
+    return pairs
+
+
+def _rel(r: str) -> str:
+    return repr(r.lstrip(".")) if r else "a value"
+
+
+def _is_connector_value(v, g: GlobalEnv) -> bool:
+    if isinstance(v, ArrayVal):
+        return all(_is_connector_value(x, g) for x in v.items)
+    if isinstance(v, InstRef):
+        return True
+    if isinstance(v, F.Var):
+        entry = g.leaves.get(v.name)
+        return entry is not None
+    return False
+
+
+def _primitives(v, rel: str, g: GlobalEnv) -> list[_Primitive]:
+    if isinstance(v, ArrayVal):
+        out = []
+        for i, item in enumerate(v.items, 1):
+            out.extend(_primitives(item, f"{rel}[{i}]", g))
+        return out
+    if isinstance(v, F.Var):
+        comp, _ = g.leaves[v.name]
+        if comp.prefix.variability in (A.Variability.PARAMETER, A.Variability.CONSTANT):
+            return []
+        return [_Primitive(rel, v.name, comp.prefix.connector is A.Connector.FLOW,
+                           comp.prefix.connector is A.Connector.STREAM, comp.causality)]
+    if isinstance(v, InstRef):
+        inst = v.instance
+        out = []
+        for el in inst.component_elements():
+            comp = inst.component(el.name)
+            if not comp.enabled or el.clause.type_prefix.variability in (
+                    A.Variability.PARAMETER, A.Variability.CONSTANT):
+                continue
+            for idx in (comp.indices() if comp.dims else [()]):
+                sub = f"{rel}.{el.name}" + ("[" + ",".join(map(str, idx)) + "]" if idx else "")
+                val = leaf(comp, idx, comp.span)
+                out.extend(_primitives(val, sub, g))
+        return out
+    return []

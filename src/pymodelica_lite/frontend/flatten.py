@@ -1,0 +1,455 @@
+"""Flattening: an instantiated model -> `FlatModel` (variables, equations, algorithms,
+functions). F4xx/I3xx diagnostics.
+
+Consumes the top `ClassInstance` (built on demand through `frontend.instance`); produces
+the frozen `flat.ir.FlatModel`. Walks the instance graph depth first in declaration
+order (inherited elements first): every component of a predefined type becomes scalar
+variables, bindings of non-parameters become equations, equation sections are lowered
+(for-equations unrolled, if-equations on parameters resolved, array and record equations
+split elementwise), connect-equations are handed to `frontend.connections`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import Note, Span
+from ..flat import ir as F
+from ..syntax import ast as A
+from .builtins import BuiltinType, EnumerationType
+from .connections import ConnectStatement, connection_equations
+from .evaluate import (
+    binding_value, element_of, evaluation_context, fold, iterator_values,
+)
+from .instance import ClassInstance, InstComponent
+from .library import Library
+from .lower import FlattenError, lower
+from .modifiers import EMPTY, InstantiationError
+from .scope import ClassRef, Env, GlobalEnv, resolve_global, resolve_type
+from .values import ArrayVal, InstRef, RecordVal, Value, index_tuples, shape_of
+
+_VARIABILITY = {
+    A.Variability.CONSTANT: F.Variability.CONSTANT,
+    A.Variability.PARAMETER: F.Variability.PARAMETER,
+    A.Variability.DISCRETE: F.Variability.DISCRETE,
+    A.Variability.CONTINUOUS: F.Variability.CONTINUOUS,
+}
+_RANK = [F.Variability.CONSTANT, F.Variability.PARAMETER, F.Variability.DISCRETE,
+         F.Variability.CONTINUOUS]
+_MODEL_KINDS = {A.Restriction.MODEL, A.Restriction.BLOCK, A.Restriction.CLASS}
+
+
+@dataclass(frozen=True, slots=True)
+class _Prefix:
+    """Prefixes that an enclosing structured component passes down to its elements."""
+
+    variability: F.Variability = F.Variability.CONTINUOUS
+    top_level: bool = True  # inputs/outputs keep their causality only at the top
+    protected: bool = False
+    flow: bool = False
+    stream: bool = False
+
+
+def flatten(library: Library, class_name: str) -> F.FlatModel:
+    """Instantiate and flatten the class `class_name` (a full name) of `library`."""
+    g = GlobalEnv(library)
+    with evaluation_context(g):
+        ref = resolve_global(tuple(class_name.split(".")), g, None)
+        return _Flattener(g).model(ref)
+
+
+class _Flattener:
+    def __init__(self, g: GlobalEnv) -> None:
+        self.g = g
+        self.variables: list[F.FlatVar] = []
+        self.equations: list[F.AnyEquation] = []
+        self.initial_equations: list[F.AnyEquation] = []
+        self.algorithms: list[F.FlatAlgorithm] = []
+        self.initial_algorithms: list[F.FlatAlgorithm] = []
+        self.connects: list[ConnectStatement] = []
+        self.flow_vars: list[str] = []
+
+    # ------------------------------------------------------------------ model
+    def model(self, ref: ClassRef) -> F.FlatModel:
+        rt = resolve_type(ref)
+        cd = rt.base.definition
+        if not isinstance(cd, A.ClassDef):
+            raise InstantiationError("I305", f"'{ref.full_name}' is a predefined type, not a "
+                                             f"model", None)
+        if cd.restriction not in _MODEL_KINDS:
+            raise InstantiationError(
+                "I305", f"'{ref.full_name}' is a {cd.restriction.value}; only a model, block "
+                        f"or class can be simulated", cd.name_span)
+        if cd.partial:
+            raise InstantiationError(
+                "I309", f"'{ref.full_name}' is partial and cannot be instantiated", cd.name_span,
+                hint="partial classes are meant to be extended; instantiate a class that "
+                     "extends it")
+        top = ClassInstance.create(ref, EMPTY, path="", owner=None, global_env=self.g)
+        self.instance(top, _Prefix())
+        self.equations.extend(connection_equations(self.connects, self.flow_vars, self.g))
+        from .functions import flat_functions
+
+        functions = flat_functions(self.g)
+        return F.FlatModel(
+            name=ref.full_name, variables=tuple(self.variables), equations=tuple(self.equations),
+            initial_equations=tuple(self.initial_equations), algorithms=tuple(self.algorithms),
+            initial_algorithms=tuple(self.initial_algorithms), functions=functions,
+            experiment=_experiment(top), span=cd.span,
+        )
+
+    # ------------------------------------------------------------------ components
+    def instance(self, inst: ClassInstance, prefix: _Prefix) -> None:
+        for el in inst.component_elements():
+            comp = inst.component(el.name)
+            if el.prefixes.outer:
+                comp.outer_target  # noqa: B018 - resolves now, so a missing inner is an error
+                continue
+            if not comp.enabled:
+                continue
+            p = self._prefix(prefix, comp, inst)
+            if comp.is_builtin:
+                self._variables(comp, p)
+                continue
+            for idx in comp.indices():
+                sub = comp.instance(idx)
+                if sub.definition.partial:
+                    raise InstantiationError(
+                        "I309", f"the component '{comp.path}' has the partial class "
+                                f"'{sub.full_name}' as its type", comp.span,
+                        hint=f"redeclare '{comp.name}' with a complete class, or declare it "
+                             f"with one" + (" (it is replaceable)"
+                                            if comp.element.prefixes.replaceable else ""),
+                        notes=[Note(f"'{sub.full_name}' is declared partial here",
+                                    sub.definition.name_span)])
+                self.instance(sub, p)
+                self._structured_binding(comp, idx, sub, p)
+        self._sections(inst)
+
+    def _prefix(self, outer: _Prefix, comp: InstComponent, inst: ClassInstance) -> _Prefix:
+        var = _VARIABILITY[comp.prefix.variability]
+        if _RANK.index(outer.variability) < _RANK.index(var):
+            var = outer.variability
+        top = outer.top_level and (inst.owner is None or inst.owner.is_connector)
+        return _Prefix(
+            variability=var, top_level=top and (inst.owner is None or comp.is_connector
+                                                or comp.is_builtin),
+            protected=outer.protected or comp.element.protected,
+            flow=outer.flow or comp.prefix.connector is A.Connector.FLOW,
+            stream=outer.stream or comp.prefix.connector is A.Connector.STREAM,
+        )
+
+    def _variables(self, comp: InstComponent, p: _Prefix) -> None:
+        base = comp.type.base.definition
+        if isinstance(base, EnumerationType):
+            btype, enum_name = F.BaseType.ENUMERATION, base.name
+        else:
+            btype, enum_name = base.base, None
+        var = p.variability
+        if var is F.Variability.CONTINUOUS and btype is not F.BaseType.REAL:
+            var = F.Variability.DISCRETE  # Integer, Boolean, String and enumerations
+        mod = comp.mod
+        causality = F.Causality.NONE
+        if p.top_level:
+            causality = {A.Causality.INPUT: F.Causality.INPUT,
+                         A.Causality.OUTPUT: F.Causality.OUTPUT}.get(comp.causality,
+                                                                    F.Causality.NONE)
+        attrs_allowed = base.attributes if isinstance(base, BuiltinType) else \
+            ("quantity", "min", "max", "start", "fixed")
+        for name, sub in mod.subs:
+            if name not in attrs_allowed:
+                raise InstantiationError(
+                    "I303", f"'{name}' is not an attribute of {comp.type.base.full_name} "
+                            f"(in the modification of '{comp.path}')", sub.span or comp.span,
+                    hint="the attributes are: " + ", ".join(attrs_allowed))
+        binding = binding_value(mod.binding) if mod.binding is not None else None
+        attr_values = [(n, binding_value(s.binding)) for n, s in mod.subs if s.binding is not None]
+        desc = comp.element.decl.description.text if comp.element.decl.description else ""
+        dims = comp.dims
+        if binding is not None and shape_of(binding)[:len(dims)] != dims and not (
+                not dims and not shape_of(binding)):
+            raise FlattenError(
+                "F401", f"'{comp.path}' has size {_shape(dims)} but its binding has size "
+                        f"{_shape(shape_of(binding))}", mod.binding.span)
+        for idx in (index_tuples(dims) if dims else [()]):
+            name = comp.path + ("[" + ",".join(map(str, idx)) + "]" if idx else "")
+            self.g.leaves[name] = (comp, idx)
+            attrs = tuple((n, _scalar_attr(element_of(v, idx, comp.span, comp.path), n, comp))
+                          for n, v in attr_values)
+            value = element_of(binding, idx, comp.span, comp.path) if binding is not None else None
+            if isinstance(value, (ArrayVal, InstRef, RecordVal)):
+                raise FlattenError("F402", f"the binding of '{name}' is not a scalar",
+                                   mod.binding.span)
+            keep_binding = var in (F.Variability.PARAMETER, F.Variability.CONSTANT)
+            self.variables.append(F.FlatVar(
+                name=name, type=btype, variability=var, span=comp.span, causality=causality,
+                flow=p.flow, stream=p.stream, enum_type=enum_name,
+                binding=value if keep_binding else None, attributes=attrs, description=desc,
+                protected=p.protected, declared_in=comp.element.env.code.name,
+            ))
+            if p.flow:
+                self.flow_vars.append(name)
+            if value is not None and not keep_binding:
+                self.equations.append(F.FlatEquation(
+                    F.Var(name), value, F.EquationOrigin(F.OriginKind.BINDING, name),
+                    mod.binding.span))
+
+    def _structured_binding(self, comp: InstComponent, idx, sub: ClassInstance,
+                            p: _Prefix) -> None:
+        """`Rec r = expr` for a record component: equations field by field (parameters
+        take the values through `evaluate.parameter_value` instead)."""
+        b = comp.element.mod.binding
+        if b is None or p.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT):
+            return
+        value = element_of(binding_value(b), idx, b.span, comp.path)
+        target = InstRef(comp, idx)
+        self.equations.extend(_equate(target, value, F.EquationOrigin(
+            F.OriginKind.BINDING, comp.path), b.span))
+
+    # ------------------------------------------------------------------ sections
+    def _sections(self, inst: ClassInstance) -> None:
+        for section in inst.sections:
+            node, env = section.node, section.env
+            if isinstance(node, A.EquationSection):
+                target = self.initial_equations if node.initial else self.equations
+                origin = F.EquationOrigin(F.OriginKind.DECLARED, env.code.name)
+                for eq in node.equations:
+                    target.extend(self._equation(eq, env, origin, in_when=False))
+            else:
+                from .statements import lower_statements
+
+                stmts = lower_statements(node.statements, env)
+                target = self.initial_algorithms if node.initial else self.algorithms
+                target.append(F.FlatAlgorithm(stmts, node.span))
+
+    def _equation(self, eq: A.Equation, env: Env, origin: F.EquationOrigin, *,
+                  in_when: bool) -> list[F.AnyEquation]:
+        match eq:
+            case A.SimpleEquation(lhs=lhs, rhs=rhs):
+                return _equate(lower(lhs, env), lower(rhs, env), origin, eq.span)
+            case A.CallEquation(call=call):
+                return [self._call_equation(call, env, origin, eq.span, in_when)]
+            case A.ConnectEquation(a=a, b=b):
+                if in_when:
+                    raise FlattenError("F407", "connect cannot be used inside a when-equation",
+                                       eq.span)
+                self.connects.append(ConnectStatement(a, b, env, eq.span))
+                return []
+            case A.ForEquation(indices=indices, body=body):
+                return self._for(indices, body, env, origin, in_when)
+            case A.IfEquation():
+                return self._if(eq, env, origin, in_when)
+            case A.WhenEquation(branches=branches):
+                if in_when:
+                    raise FlattenError("F409", "when-equations cannot be nested", eq.span)
+                out = []
+                for cond, body in branches:
+                    c = lower(cond, env)
+                    c = F.ArrayLit(c.items) if isinstance(c, ArrayVal) else c
+                    eqs = [x for e in body for x in self._equation(e, env, origin, in_when=True)]
+                    out.append((c, tuple(eqs)))
+                return [F.FlatWhenEquation(tuple(out), origin, eq.span)]
+        raise FlattenError("F409", f"{type(eq).__name__} is outside the subset", eq.span)
+
+    def _for(self, indices, body, env: Env, origin, in_when: bool) -> list[F.AnyEquation]:
+        it = indices[0]
+        out: list[F.AnyEquation] = []
+        for v in iterator_values(it, env):
+            inner = env.with_iterator(it.name, v)
+            if len(indices) > 1:
+                out.extend(self._for(indices[1:], body, inner, origin, in_when))
+            else:
+                for e in body:
+                    out.extend(self._equation(e, inner, origin, in_when=in_when))
+        return out
+
+    def _if(self, eq: A.IfEquation, env: Env, origin, in_when: bool) -> list[F.AnyEquation]:
+        conds = [lower(c, env) for c, _ in eq.branches]
+        if all(self._is_parameter_expr(c) for c in conds):
+            # a parameter if-equation is resolved now (spec 8.3.4)
+            for (cond, body), c in zip(eq.branches, conds):
+                if fold(c, cond.span, "the condition of an if-equation"):
+                    return [x for e in body for x in self._equation(e, env, origin,
+                                                                    in_when=in_when)]
+            return [x for e in eq.else_body for x in self._equation(e, env, origin,
+                                                                    in_when=in_when)]
+        branches = []
+        counts = []
+        for (cond, body), c in zip(eq.branches, conds):
+            eqs = [x for e in body for x in self._equation(e, env, origin, in_when=in_when)]
+            if any(isinstance(e, ConnectStatement) for e in eqs):
+                raise FlattenError("F407", "connect inside an if-equation needs a parameter "
+                                           "condition", eq.span)
+            branches.append((c, tuple(eqs)))
+            counts.append(_count(eqs))
+        else_eqs = [x for e in eq.else_body for x in self._equation(e, env, origin,
+                                                                    in_when=in_when)]
+        if not in_when and any(n != _count(else_eqs) for n in counts):
+            raise FlattenError(
+                "F408", "the branches of this if-equation have different numbers of equations "
+                        f"({', '.join(map(str, counts))} and {_count(else_eqs)} in 'else')",
+                eq.span, hint="with a condition that changes during simulation every branch "
+                              "must have the same number of equations (add an 'else')")
+        return [F.FlatIfEquation(tuple(branches), tuple(else_eqs), origin, eq.span)]
+
+    def _is_parameter_expr(self, e: F.Expr) -> bool:
+        for name in _var_names(e):
+            entry = self.g.leaves.get(name)
+            if entry is None or name == "time":
+                return False
+            comp = entry[0]
+            if comp.prefix.variability not in (A.Variability.PARAMETER, A.Variability.CONSTANT):
+                return False
+        return not _has_dynamic_call(e)
+
+    def _call_equation(self, call: A.Call, env: Env, origin, span: Span, in_when: bool):
+        name = call.func.dotted
+        if name == "reinit":
+            if not in_when:
+                raise FlattenError("F404", "reinit can only be used inside a when-equation",
+                                   span)
+            if len(call.args) != 2:
+                raise FlattenError("F404", "reinit(x, expr) takes two arguments", span)
+            target = lower(call.args[0], env)
+            if not isinstance(target, F.Var):
+                raise FlattenError("F404", "the first argument of reinit must be a variable",
+                                   call.args[0].span)
+            return F.FlatCallEquation(F.Call("reinit", (target, lower(call.args[1], env))),
+                                      origin, span)
+        if name in ("assert", "terminate"):
+            from .statements import lower_assert_like
+
+            return F.FlatCallEquation(lower_assert_like(call, env), origin, span)
+        raise FlattenError("F404", f"'{name}(...)' cannot stand alone as an equation", span,
+                           hint="a call used as an equation must be assert, terminate or reinit")
+
+
+# ---------------------------------------------------------------------------------------
+# Helpers
+
+
+def _shape(dims) -> str:
+    return "[" + ", ".join(map(str, dims)) + "]" if dims else "scalar"
+
+
+def _scalar_attr(v: Value, name: str, comp: InstComponent) -> F.Expr:
+    if isinstance(v, (ArrayVal, InstRef, RecordVal)):
+        raise InstantiationError("I307", f"the attribute '{name}' of '{comp.path}' must be a "
+                                         f"scalar (use 'each' for arrays)", comp.span)
+    return v
+
+
+def _count(eqs) -> int:
+    n = 0
+    for e in eqs:
+        if isinstance(e, F.FlatEquation):
+            n += 1
+        elif isinstance(e, F.FlatIfEquation):
+            n += _count(e.else_body)
+        elif isinstance(e, F.FlatWhenEquation):
+            n += _count(e.branches[0][1]) if e.branches else 0
+    return n
+
+
+def _var_names(e: F.Expr) -> list[str]:
+    out: list[str] = []
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        match x:
+            case F.Var(name=n):
+                out.append(n)
+            case F.Unary(operand=a):
+                stack.append(a)
+            case F.Binary(left=a, right=b):
+                stack.extend((a, b))
+            case F.IfExp(condition=c, then=t, else_=f):
+                stack.extend((c, t, f))
+            case F.Call(args=args):
+                stack.extend(args)
+            case F.ArrayLit(elements=els):
+                stack.extend(els)
+            case ArrayVal(items=items):
+                stack.extend(items)
+    return out
+
+
+def _has_dynamic_call(e) -> bool:
+    match e:
+        case F.Call(func=f, args=args):
+            if f in ("initial", "terminal", "sample", "der", "pre", "edge", "change"):
+                return True
+            return any(_has_dynamic_call(a) for a in args)
+        case F.Unary(operand=a):
+            return _has_dynamic_call(a)
+        case F.Binary(left=a, right=b):
+            return _has_dynamic_call(a) or _has_dynamic_call(b)
+        case F.IfExp(condition=c, then=t, else_=f):
+            return any(_has_dynamic_call(x) for x in (c, t, f))
+    return False
+
+
+def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> list[F.FlatEquation]:
+    """`lhs = rhs` for scalars, arrays (elementwise) and records (field by field)."""
+    if isinstance(lhs, ArrayVal) or isinstance(rhs, ArrayVal):
+        sl, sr = shape_of(lhs), shape_of(rhs)
+        if sl != sr:
+            raise FlattenError("F401", f"the two sides of this equation have different sizes: "
+                                       f"{_shape(sl)} and {_shape(sr)}", span)
+        out = []
+        for a, b in zip(lhs.items, rhs.items):
+            out.extend(_equate(a, b, origin, span))
+        return out
+    if isinstance(lhs, (InstRef, RecordVal)) or isinstance(rhs, (InstRef, RecordVal)):
+        lf, rf = _fields(lhs, span), _fields(rhs, span)
+        if [n for n, _ in lf] != [n for n, _ in rf]:
+            raise FlattenError("F405", "the two sides of this record equation have different "
+                                       "fields", span)
+        rec = F.EquationOrigin(F.OriginKind.RECORD, origin.detail)
+        out = []
+        for (_, a), (_, b) in zip(lf, rf):
+            out.extend(_equate(a, b, rec, span))
+        return out
+    return [F.FlatEquation(lhs, rhs, origin, span)]
+
+
+def _fields(v: Value, span: Span) -> list[tuple[str, Value]]:
+    from .lower import leaf
+
+    if isinstance(v, RecordVal):
+        return list(v.fields)
+    if isinstance(v, InstRef):
+        inst = v.instance
+        out = []
+        for el in inst.component_elements():
+            if el.clause.type_prefix.variability in (A.Variability.CONSTANT,
+                                                     A.Variability.PARAMETER) or el.protected:
+                continue
+            comp = inst.component(el.name)
+            if not comp.enabled:
+                continue
+            dims = comp.dims
+            vals = [leaf(comp, idx, span) for idx in (index_tuples(dims) if dims else [()])]
+            out.append((el.name, ArrayVal(dims, tuple(vals)) if dims else vals[0]))
+        return out
+    raise FlattenError("F405", "a record is equated with a non-record value", span)
+
+
+def _experiment(top: ClassInstance) -> F.Experiment:
+    keys = {"StartTime": "start_time", "StopTime": "stop_time", "Interval": "interval",
+            "Tolerance": "tolerance"}
+    values: dict[str, float] = {}
+    for ann, env in top.annotations:
+        for arg in ann.modification.arguments:
+            if isinstance(arg, A.ElementModification) and arg.name.parts == ("experiment",) \
+                    and arg.modification is not None and arg.modification.class_modification:
+                for sub in arg.modification.class_modification.arguments:
+                    if isinstance(sub, A.ElementModification) and sub.name.parts[0] in keys \
+                            and sub.modification is not None and sub.modification.binding:
+                        try:
+                            x = fold(lower(sub.modification.binding, env), sub.span,
+                                     "an experiment setting")
+                            values[keys[sub.name.parts[0]]] = float(x)
+                        except Exception:  # noqa: BLE001 - a bad annotation is ignored, as
+                            continue  # annotations must not make a model invalid (spec 18)
+    return F.Experiment(**values)

@@ -1,0 +1,577 @@
+"""Class instances: a class expanded with its modification in one place of the model.
+
+Consumes `ClassRef`s and `Mod`s; produces `ClassInstance` (the element table of a class —
+its own and its inherited elements, after redeclarations — and its equation and algorithm
+sections, each with the environment its names resolve in) and `InstComponent` (a
+component of an instance: its type, evaluated dimensions and condition, prefixes, and the
+instances of its elements). I3xx diagnostics.
+
+The instance graph is built lazily and memoized: a component's sub-instance is created on
+first use, because structural parameters (array sizes, conditions) must be evaluated on
+demand, in any order, with cycle detection. It is a working structure of the front end;
+the frozen IR it leads to is `flat.ir.FlatModel`. (STYLE.md asks for a frozen instance
+tree; on-demand evaluation is why this stage is lazy instead — see the closing note.)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from ..diagnostics import Note, Span
+from ..syntax import ast as A
+from .builtins import BuiltinType, EnumerationType
+from .modifiers import (
+    EMPTY, InstantiationError, Mod, from_class_modification, from_modification, mark_final, merge,
+)
+from .scope import (
+    ClassElement, ClassRef, ComponentElement, Env, GlobalEnv, ResolvedType, lookup_class,
+    lookup_extends_base, resolve_type,
+)
+
+if TYPE_CHECKING:
+    from collections.abc import Iterable
+
+
+_KINDS_WITH_INSTANCES = {
+    A.Restriction.MODEL, A.Restriction.BLOCK, A.Restriction.CONNECTOR,
+    A.Restriction.EXPANDABLE_CONNECTOR, A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD,
+    A.Restriction.CLASS, A.Restriction.TYPE,
+}
+
+
+@dataclass(slots=True, eq=False)
+class Section:
+    """An equation or algorithm section with the environment of the class it is in."""
+
+    node: A.EquationSection | A.AlgorithmSection
+    env: Env
+
+
+class ClassInstance:
+    """A long class expanded in one context (see the module docstring)."""
+
+    def __init__(self, ref: ClassRef, rtype: ResolvedType, mod: Mod, path: str | None,
+                 owner: InstComponent | None, global_env: GlobalEnv) -> None:
+        self.ref = ref
+        self.rtype = rtype
+        self.definition: A.ClassDef = rtype.base.definition
+        self.full_name = rtype.base.full_name
+        self.mod = mod
+        self.path = path  # the flat name prefix ("a.b[2]"); None outside a model
+        self.owner = owner  # the component this instance is the type of
+        self.global_env = global_env
+        self._elements: dict[str, ClassElement | ComponentElement] = {}
+        self._order: list[str] = []
+        self.sections: list[Section] = []
+        self.annotations: list[tuple[A.Annotation, Env]] = []
+        self._components: dict[str, InstComponent] = {}
+        self.env = Env(self, self.definition, rtype.base.env)
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def create(cls, ref: ClassRef, mod: Mod, *, path: str | None, owner: InstComponent | None,
+               global_env: GlobalEnv, span: Span | None = None) -> ClassInstance:
+        rtype = resolve_type(ref, span)
+        base = rtype.base
+        if not isinstance(base.definition, A.ClassDef):
+            raise InstantiationError("I305", f"'{ref.full_name}' is a predefined type, not a "
+                                             f"class with elements", span)
+        inst = cls(ref, rtype, merge(mod, rtype.mod), path, owner, global_env)
+        inst._expand(base.definition, base.env, inst.mod, chain=(base.full_name,))
+        inst._check_modified_names(inst.mod, span)
+        return inst
+
+    def _expand(self, cd: A.ClassDef, parent_env, mod: Mod, chain: tuple[str, ...]) -> None:
+        spec = cd.specifier
+        if not isinstance(spec, A.LongClassSpecifier):
+            raise InstantiationError("I305", f"'{cd.name}' cannot be expanded here", cd.name_span)
+        if spec.is_extends:
+            raise InstantiationError("I315", "'model extends' classes are outside the subset",
+                                     cd.name_span)
+        env = self.env if cd is self.definition else Env(self, cd, parent_env)
+        elements = [(el, s.visibility) for s in spec.sections if isinstance(s, A.ElementSection)
+                    for el in s.elements]
+        # local classes first (base-class names may refer to them, spec 7.1.4), then the
+        # inherited elements, then the local components: inherited elements come first in
+        # the instance, as in other tools, and a local `redeclare` finds what it replaces
+        for el, vis in elements:
+            if isinstance(el, A.ClassDef):
+                self._add_class(el, env, mod, vis)
+        if cd is self.definition:
+            self._add_library_children(env, mod)
+        for el, _ in elements:
+            if isinstance(el, A.ExtendsClause):
+                self._extends(el, env, mod, chain)
+        for el, vis in elements:
+            if isinstance(el, A.ComponentClause):
+                for decl in el.components:
+                    self._add_component(el, decl, env, mod, vis)
+        for section in spec.sections:
+            if not isinstance(section, A.ElementSection):
+                self.sections.append(Section(section, env))
+        if spec.annotation is not None:
+            self.annotations.append((spec.annotation, env))
+
+    def _extends(self, ext: A.ExtendsClause, env: Env, mod: Mod, chain: tuple[str, ...]) -> None:
+        base = lookup_extends_base(ext.name, env)
+        rtype = resolve_type(base, ext.name.span)
+        b = rtype.base
+        if not isinstance(b.definition, A.ClassDef):
+            raise InstantiationError("I305", f"extending the predefined type '{b.full_name}' "
+                                             f"is outside the subset", ext.name.span)
+        if b.full_name in chain:
+            cycle = " -> ".join((*chain, b.full_name))
+            raise InstantiationError("I312", f"extends cycle: {cycle}", ext.name.span,
+                                     hint="a class cannot inherit from itself")
+        own = from_class_modification(ext.modification, env)
+        base_mod = merge(mod, merge(own, rtype.mod))
+        before = set(self._elements)
+        self._expand(b.definition, b.env, base_mod, (*chain, b.full_name))
+        added = set(self._elements) - before
+        for name, sub in own.subs:
+            if name not in added and name not in before:
+                raise InstantiationError(
+                    "I303", f"'{name}' is not an element of '{b.full_name}'",
+                    sub.span or ext.span, hint=self._element_hint(name))
+
+    def _add_library_children(self, env: Env, mod: Mod) -> None:
+        for name, load in self.global_env.library_children(self.full_name):
+            if name not in self._elements:
+                el = ClassElement(name, load, env, f"{self.full_name}.{name}")
+                self._put(name, el, None)
+
+    def _add_class(self, cd: A.ClassDef, env: Env, mod: Mod, vis: A.Visibility) -> None:
+        name = cd.name
+        el = ClassElement(
+            name, (lambda cd=cd: cd), env, f"{env.instance.full_name}.{name}",
+            replaceable=cd.prefixes.replaceable, final=cd.prefixes.final,
+            constraining=cd.constraining, constraining_env=env,
+            protected=vis is A.Visibility.PROTECTED, _definition=cd,
+        )
+        if cd.constraining is not None and cd.constraining.modification is not None:
+            el.mod = from_class_modification(cd.constraining.modification, env)
+        outer = mod.sub(name)
+        if outer is not None and outer.redeclare is not None:
+            el = self._redeclare_class(el, outer)
+        if cd.prefixes.redeclare:
+            el = self._local_class_redeclare(el)
+        self._put(name, el, cd.name_span)
+
+    def _add_component(self, clause: A.ComponentClause, decl: A.ComponentDecl, env: Env,
+                       mod: Mod, vis: A.Visibility) -> None:
+        name = decl.name
+        own = from_modification(decl.modification, env, span=decl.span)
+        if clause.prefixes.final:
+            own = mark_final(own)
+        if clause.constraining is not None and clause.constraining.modification is not None:
+            own = merge(own, from_class_modification(clause.constraining.modification, env))
+        outer = mod.sub(name)
+        el = ComponentElement(
+            name, clause, decl, env, EMPTY, protected=vis is A.Visibility.PROTECTED,
+            constraining=clause.constraining, constraining_env=env,
+        )
+        if outer is not None and outer.redeclare is not None:
+            el = self._redeclare_component(el, outer, own)
+        else:
+            el.mod = merge(outer, own, name)
+        if clause.prefixes.redeclare:
+            el = self._local_component_redeclare(el)
+        self._put(name, el, decl.span)
+
+    def _put(self, name: str, el, span: Span | None) -> None:
+        existing = self._elements.get(name)
+        if existing is not None and not getattr(el, "redeclared", False):
+            if _same_declaration(existing, el):
+                return  # the same element inherited twice (spec 7.1.3)
+            raise InstantiationError(
+                "I313", f"'{name}' is declared twice in '{self.full_name}' with different "
+                        f"declarations", span,
+                hint="inherited elements with the same name must be identical",
+                notes=[Note("other declaration", _element_span(existing))],
+            )
+        if existing is None:
+            self._order.append(name)
+        self._elements[name] = el
+
+    # ------------------------------------------------------------------ redeclaration
+    def _redeclare_component(self, el: ComponentElement, outer: Mod, own: Mod) -> ComponentElement:
+        red = outer.redeclare
+        if not el.prefixes.replaceable:
+            raise InstantiationError(
+                "I310", f"'{el.name}' is not replaceable and cannot be redeclared", red.span,
+                hint=f"declare it 'replaceable' in '{el.env.instance.full_name}'",
+                notes=[Note("declared here", el.decl.span)],
+            )
+        if not isinstance(red.element, A.ComponentClause):
+            raise InstantiationError("I315", f"'{el.name}' is a component; redeclare it with a "
+                                             f"component declaration", red.span)
+        new_clause = red.element
+        new_decl = new_clause.components[0]
+        new_own = from_modification(new_decl.modification, red.env, span=new_decl.span)
+        # what the original declaration passes on (7.3.2): its constraining clause's
+        # modifiers, or without constrainedby, the modifiers of the declaration itself
+        if el.constraining is not None:
+            cons_mod = EMPTY
+            if el.constraining.modification is not None:
+                cons_mod = from_class_modification(el.constraining.modification,
+                                                   el.constraining_env)
+        else:
+            cons_mod = own
+        # other modifications of the element (from other levels) still apply on top
+        merged = merge(_strip_redeclare(outer), merge(new_own, cons_mod), el.name)
+        new = ComponentElement(
+            el.name, new_clause, new_decl, red.env, merged, protected=el.protected, redeclared=True,
+            constraining=red.constraining or el.constraining or _implied_constraint(el),
+            constraining_env=red.env if red.constraining else el.constraining_env, original=el,
+        )
+        _check_plug_compatible(new, el, self.global_env)
+        return new
+
+    def _redeclare_class(self, el: ClassElement, outer: Mod) -> ClassElement:
+        red = outer.redeclare
+        if not el.replaceable:
+            raise InstantiationError(
+                "I310", f"the class '{el.name}' is not replaceable and cannot be redeclared",
+                red.span, hint="declare it 'replaceable'",
+                notes=[Note("declared here", el.definition.name_span)],
+            )
+        if not isinstance(red.element, A.ClassDef):
+            raise InstantiationError("I315", f"'{el.name}' is a class; redeclare it with a "
+                                             f"class definition", red.span)
+        new = ClassElement(
+            el.name, (lambda cd=red.element: cd), red.env, el.full_name, mod=el.mod,
+            replaceable=red.replaceable, constraining=red.constraining or el.constraining,
+            constraining_env=red.env if red.constraining else el.constraining_env,
+            protected=el.protected, redeclared=True, _definition=red.element,
+        )
+        _check_class_plug_compatible(new, el, self.global_env, red.span)
+        return new
+
+    def _local_component_redeclare(self, el: ComponentElement) -> ComponentElement:
+        """`redeclare Foo x;` as an element of a derived class replaces the inherited x."""
+        old = self._elements.get(el.name)
+        if not isinstance(old, ComponentElement):
+            raise InstantiationError("I315", f"'redeclare {el.name}': no inherited component "
+                                             f"'{el.name}' to redeclare", el.decl.span)
+        if not old.prefixes.replaceable:
+            raise InstantiationError("I310", f"'{el.name}' is not replaceable and cannot be "
+                                             f"redeclared", el.decl.span,
+                                     notes=[Note("declared here", old.decl.span)])
+        el.redeclared, el.original = True, old
+        el.constraining = el.constraining or old.constraining or _implied_constraint(old)
+        _check_plug_compatible(el, old, self.global_env)
+        return el
+
+    def _local_class_redeclare(self, el: ClassElement) -> ClassElement:
+        old = self._elements.get(el.name)
+        if not isinstance(old, ClassElement):
+            raise InstantiationError("I315", f"'redeclare {el.name}': no inherited class "
+                                             f"'{el.name}' to redeclare", el.definition.name_span)
+        if not old.replaceable:
+            raise InstantiationError("I310", f"the class '{el.name}' is not replaceable and "
+                                             f"cannot be redeclared", el.definition.name_span)
+        el.redeclared = True
+        return el
+
+    # ------------------------------------------------------------------ queries
+    def element(self, name: str) -> ClassElement | ComponentElement | None:
+        return self._elements.get(name)
+
+    def element_names(self) -> list[str]:
+        return list(self._order)
+
+    def elements(self) -> Iterable[ClassElement | ComponentElement]:
+        return (self._elements[n] for n in self._order)
+
+    def component_elements(self) -> list[ComponentElement]:
+        return [e for e in self.elements() if isinstance(e, ComponentElement)]
+
+    def component(self, name: str) -> InstComponent:
+        """The instantiated component `name` (created on first use)."""
+        c = self._components.get(name)
+        if c is None:
+            el = self._elements.get(name)
+            if not isinstance(el, ComponentElement):
+                raise KeyError(name)
+            c = InstComponent(self, el)
+            self._components[name] = c
+        return c
+
+    @property
+    def restriction(self) -> A.Restriction:
+        return self.definition.restriction
+
+    def qualified(self, name: str) -> str:
+        return f"{self.path}.{name}" if self.path else name
+
+    def _check_modified_names(self, mod: Mod, span: Span | None) -> None:
+        for name, sub in mod.subs:
+            if name not in self._elements:
+                raise InstantiationError(
+                    "I303", f"'{name}' is not an element of '{self.full_name}'",
+                    sub.span or span, hint=self._element_hint(name))
+
+    def _element_hint(self, name: str) -> str | None:
+        import difflib
+
+        close = difflib.get_close_matches(name, self._order, n=3, cutoff=0.6)
+        if close:
+            return "did you mean " + " or ".join(f"'{c}'" for c in close) + "?"
+        return None
+
+
+def _strip_redeclare(mod: Mod) -> Mod:
+    from dataclasses import replace
+
+    return replace(mod, redeclare=None)
+
+
+def _implied_constraint(el: ComponentElement) -> A.ConstrainingClause:
+    """Without constrainedby, the declared type is the constraint (spec 7.3.2)."""
+    return A.ConstrainingClause(name=el.clause.type_name, span=el.clause.type_name.span)
+
+
+def _same_declaration(a, b) -> bool:
+    if isinstance(a, ComponentElement) and isinstance(b, ComponentElement):
+        return a.decl is b.decl or (a.decl == b.decl and a.clause.type_name == b.clause.type_name
+                                    and a.clause.type_prefix == b.clause.type_prefix)
+    if isinstance(a, ClassElement) and isinstance(b, ClassElement):
+        return a.definition is b.definition or a.definition == b.definition
+    return False
+
+
+def _element_span(el) -> Span | None:
+    if isinstance(el, ComponentElement):
+        return el.decl.span
+    try:
+        return el.definition.name_span
+    except Exception:  # noqa: BLE001 - a library class that fails to load has no span
+        return None
+
+
+# ---------------------------------------------------------------------------------------
+# Plug compatibility (spec 7.3.2, 6.4): every public element of the constraint exists in
+# the replacement with the same kind, variability, causality and flow/stream prefix.
+
+
+def _component_signature(el: ComponentElement) -> tuple:
+    tp = el.clause.type_prefix
+    return (tp.variability, tp.causality, tp.connector)
+
+
+def _interface(ref: ClassRef, g: GlobalEnv, depth: int = 0) -> dict[str, tuple]:
+    rt = resolve_type(ref)
+    if not isinstance(rt.base.definition, A.ClassDef):
+        return {}
+    inst = g.package_instance(rt.base)
+    out: dict[str, tuple] = {}
+    for el in inst.elements():
+        if isinstance(el, ComponentElement) and not el.protected:
+            try:
+                tref = lookup_class(el.clause.type_name, el.env)
+                trt = resolve_type(tref)
+                base = trt.base.definition
+                kind = base.base.value if isinstance(base, BuiltinType) else (
+                    "enumeration" if isinstance(base, EnumerationType) else "class")
+            except Exception:  # noqa: BLE001 - an unresolvable type is reported elsewhere
+                kind = "?"
+            out[el.name] = ("component", kind, *_component_signature(el))
+    return out
+
+
+def _describe(sig: tuple) -> str:
+    _, kind, var, caus, conn = sig
+    words = [w.value for w in (conn, var, caus) if w.value]
+    return " ".join([*words, kind])
+
+
+def _check_plug_compatible(new: ComponentElement, old: ComponentElement, g: GlobalEnv) -> None:
+    cons = new.constraining
+    cons_env = new.constraining_env or old.env
+    try:
+        cons_ref = lookup_class(cons.name, cons_env)
+        new_ref = lookup_class(new.clause.type_name, new.env)
+    except Exception:  # noqa: BLE001 - unknown names are reported when instantiating
+        return
+    _compare_interfaces(new_ref, cons_ref, g, new.decl.span, f"component '{new.name}'",
+                        old.decl.span)
+
+
+def _check_class_plug_compatible(new: ClassElement, old: ClassElement, g: GlobalEnv,
+                                 span: Span) -> None:
+    cons_env = new.constraining_env or old.env
+    try:
+        cons_ref = lookup_class(new.constraining.name, cons_env) if new.constraining else old.ref()
+        new_ref = new.ref()
+    except Exception:  # noqa: BLE001
+        return
+    _compare_interfaces(new_ref, cons_ref, g, span, f"class '{new.name}'",
+                        old.definition.name_span)
+
+
+def _compare_interfaces(new_ref: ClassRef, cons_ref: ClassRef, g: GlobalEnv, span: Span,
+                        what: str, decl_span: Span | None) -> None:
+    if new_ref.is_builtin or cons_ref.is_builtin:
+        nb, cb = resolve_type(new_ref).base, resolve_type(cons_ref).base
+        if nb.full_name != cb.full_name and (nb.is_builtin or cb.is_builtin):
+            raise InstantiationError(
+                "I311", f"the redeclared {what} of type '{new_ref.full_name}' is not "
+                        f"compatible with '{cons_ref.full_name}'", span)
+        return
+    want = _interface(cons_ref, g)
+    have = _interface(new_ref, g)
+    problems = []
+    for name, sig in want.items():
+        if name not in have:
+            problems.append(f"'{name}' ({_describe(sig)}) is missing")
+        elif have[name] != sig:
+            problems.append(f"'{name}' is {_describe(have[name])} but must be {_describe(sig)}")
+    if problems:
+        raise InstantiationError(
+            "I311", f"'{new_ref.full_name}' cannot replace the {what}: it is not "
+                    f"plug-compatible with '{cons_ref.full_name}'", span,
+            hint="; ".join(problems),
+            notes=[Note("the constraint comes from this declaration", decl_span)]
+            if decl_span else [],
+        )
+
+
+# ---------------------------------------------------------------------------------------
+# Components
+
+
+@dataclass(slots=True, eq=False)
+class InstComponent:
+    """A component of a class instance (see the module docstring). Its properties are
+    computed on first use."""
+
+    owner: ClassInstance
+    element: ComponentElement
+    _type: ResolvedType | None = None
+    _dims: tuple[int, ...] | None = None
+    _enabled: bool | None = None
+    _instances: dict[tuple[int, ...], ClassInstance] = field(default_factory=dict)
+    _outer_target: InstComponent | None = None
+
+    @property
+    def name(self) -> str:
+        return self.element.name
+
+    @property
+    def path(self) -> str:
+        return self.owner.qualified(self.name)
+
+    @property
+    def span(self) -> Span:
+        return self.element.decl.span
+
+    @property
+    def env(self) -> Env:
+        return self.element.env
+
+    @property
+    def type(self) -> ResolvedType:
+        if self._type is None:
+            ref = lookup_class(self.element.clause.type_name, self.element.env)
+            self._type = resolve_type(ref, self.element.clause.type_name.span)
+        return self._type
+
+    @property
+    def mod(self) -> Mod:
+        """The component's merged modification, over its type's short-class modifiers."""
+        return merge(self.element.mod, self.type.mod, self.name)
+
+    @property
+    def is_builtin(self) -> bool:
+        return isinstance(self.type.base.definition, (BuiltinType, EnumerationType))
+
+    @property
+    def prefix(self) -> A.TypePrefix:
+        return self.element.clause.type_prefix
+
+    @property
+    def causality(self) -> A.Causality:
+        c = self.prefix.causality
+        return c if c is not A.Causality.NONE else self.type.causality
+
+    @property
+    def is_connector(self) -> bool:
+        return self.type.restriction in (A.Restriction.CONNECTOR, A.Restriction.EXPANDABLE_CONNECTOR) \
+            or (not self.is_builtin and self.type.base.restriction in (
+                A.Restriction.CONNECTOR, A.Restriction.EXPANDABLE_CONNECTOR))
+
+    @property
+    def dims(self) -> tuple[int, ...]:
+        if self._dims is None:
+            from .evaluate import evaluate_dimension
+
+            subs = [(s, self.element.env) for s in self.element.clause.type_subscripts]
+            subs += [(s, self.element.env) for s in self.element.decl.subscripts]
+            subs += list(self.type.dims)
+            self._dims = tuple(evaluate_dimension(s, env, self) for s, env in subs)
+        return self._dims
+
+    @property
+    def enabled(self) -> bool:
+        """False for a conditional component whose condition is false (spec 4.4.5)."""
+        if self._enabled is None:
+            cond = self.element.decl.condition
+            if cond is None:
+                self._enabled = True
+            else:
+                from .evaluate import evaluate_condition
+
+                self._enabled = evaluate_condition(cond, self.element.env,
+                                                   f"the condition of '{self.path}'")
+        return self._enabled
+
+    def indices(self) -> list[tuple[int, ...]]:
+        import itertools
+
+        return list(itertools.product(*(range(1, n + 1) for n in self.dims)))
+
+    def instance(self, index: tuple[int, ...] = ()) -> ClassInstance:
+        """The class instance of one element of this (array of) component(s)."""
+        inst = self._instances.get(index)
+        if inst is None:
+            from .evaluate import split_mod
+
+            if self.is_builtin:
+                raise InstantiationError("I305", f"'{self.path}' has a predefined type", self.span)
+            mod = split_mod(self.element.mod, index, self.dims, self.path)
+            path = self.path + (_subscript_text(index) if index else "")
+            inst = ClassInstance.create(self.type.named, mod, path=path, owner=self,
+                                        global_env=self.owner.global_env,
+                                        span=self.element.clause.type_name.span)
+            self._instances[index] = inst
+        return inst
+
+    @property
+    def outer_target(self) -> InstComponent | None:
+        """For an `outer` component, the `inner` component it denotes (spec 5.4)."""
+        if not self.element.prefixes.outer:
+            return None
+        if self._outer_target is None:
+            self._outer_target = _find_inner(self)
+        return self._outer_target
+
+
+def _subscript_text(index: tuple[int, ...]) -> str:
+    return "[" + ",".join(str(i) for i in index) + "]"
+
+
+def _find_inner(comp: InstComponent) -> InstComponent:
+    """The nearest enclosing instance's `inner` component of the same name."""
+    inst = comp.owner
+    while inst.owner is not None:
+        inst = inst.owner.owner
+        el = inst.element(comp.name)
+        if isinstance(el, ComponentElement) and el.prefixes.inner:
+            return inst.component(comp.name)
+    raise InstantiationError(
+        "I314", f"the outer component '{comp.path}' has no matching inner declaration",
+        comp.span,
+        hint=f"declare 'inner {comp.element.clause.type_name} {comp.name}' in a model that "
+             f"contains this one (usually the top-level model)",
+    )

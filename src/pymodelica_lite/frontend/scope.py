@@ -1,0 +1,474 @@
+"""Scopes and name lookup (spec 5.3): environments, class references, element tables.
+
+Consumes the library (`frontend.library`) and class definitions; produces the answers of
+lookup: `ClassRef` (a class with the environment it was declared in and the modification
+it carries), `ComponentElement` (a declared component with its merged modification) and
+`ResolvedType` (a class reference with its short-class chain followed).
+
+An `Env` is where a piece of code is looked up: the class *instance* whose element table
+(local and inherited elements, after redeclarations) answers first-part names, the class
+*definition* the code is written in (its imports, `encapsulated`), and the enclosing
+environment of that definition. Code inherited from a base class therefore sees the
+derived instance's elements (so redeclarations apply) but the base class's own imports
+and enclosing packages (spec 5.6: inherited contents keep their lexical scope).
+
+Lookup of a name `A.B.C` (spec 5.3): `A` in iterators, then the instance elements, then
+the code's imports (qualified and renaming before unqualified), then the enclosing
+environments (stopping at an encapsulated class), then the library's top level and the
+predefined classes; `B` and `C` among the elements of what `A` is. L2xx diagnostics.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from ..diagnostics import Note, PmlError, Span
+from ..syntax import ast as A
+from .builtins import BUILTIN_ENUMS, BUILTIN_FUNCTIONS, BUILTIN_TYPES, BuiltinType, EnumerationType
+from .errors import LoadError
+from .modifiers import EMPTY, InstantiationError, Mod, from_class_modification, merge
+
+if TYPE_CHECKING:
+    from .instance import ClassInstance
+    from .library import Library
+
+
+class LookupError_(PmlError):
+    """A name that cannot be found or is the wrong kind of thing (L2xx).
+
+    L210 unknown name          L213 not a class
+    L211 unknown member        L214 not a component
+    L212 import not found      L215 component used as a class or class as a value
+    """
+
+    phase = "lookup"
+
+
+# ---------------------------------------------------------------------------------------
+# Class references and element tables
+
+
+ClassDefinition = A.ClassDef | BuiltinType | EnumerationType
+
+
+@dataclass(frozen=True, slots=True)
+class ClassRef:
+    """A class as found by lookup: its definition, the environment it was declared in
+    (its enclosing scope), its full name and the modification it carries (from a
+    redeclaration or a constraining clause)."""
+
+    definition: ClassDefinition
+    env: Env | GlobalEnv
+    full_name: str
+    mod: Mod = EMPTY
+
+    @property
+    def is_builtin(self) -> bool:
+        return isinstance(self.definition, (BuiltinType, EnumerationType))
+
+    @property
+    def restriction(self) -> A.Restriction:
+        d = self.definition
+        if isinstance(d, A.ClassDef):
+            return d.restriction
+        return A.Restriction.TYPE
+
+    @property
+    def span(self) -> Span | None:
+        return self.definition.name_span if isinstance(self.definition, A.ClassDef) else None
+
+
+@dataclass(slots=True)
+class ClassElement:
+    """A class defined inside a class (or a package), as an element of its table."""
+
+    name: str
+    load: Callable[[], A.ClassDef]  # lazy for library classes in their own files
+    env: Env  # the environment of the enclosing class's code
+    full_name: str
+    mod: Mod = EMPTY
+    replaceable: bool = False
+    final: bool = False
+    constraining: A.ConstrainingClause | None = None
+    constraining_env: Env | None = None
+    protected: bool = False
+    redeclared: bool = False
+    _definition: A.ClassDef | None = None
+
+    @property
+    def definition(self) -> A.ClassDef:
+        if self._definition is None:
+            self._definition = self.load()
+        return self._definition
+
+    def ref(self) -> ClassRef:
+        return ClassRef(self.definition, self.env, self.full_name, self.mod)
+
+
+@dataclass(slots=True)
+class ComponentElement:
+    """A declared component (one name of a component clause) in an element table."""
+
+    name: str
+    clause: A.ComponentClause
+    decl: A.ComponentDecl
+    env: Env  # where its type name, dimensions, condition and own modification resolve
+    mod: Mod  # merged: outer modifications over the declaration's own
+    protected: bool = False
+    redeclared: bool = False
+    constraining: A.ConstrainingClause | None = None  # the constraint for plug compatibility
+    constraining_env: Env | None = None
+    original: ComponentElement | None = None  # the element a redeclaration replaced
+
+    @property
+    def span(self) -> Span:
+        return self.decl.span
+
+    @property
+    def prefixes(self) -> A.ElementPrefixes:
+        return self.clause.prefixes
+
+
+Element = ClassElement | ComponentElement
+
+
+# ---------------------------------------------------------------------------------------
+# Environments
+
+
+@dataclass(slots=True, eq=False)
+class Env:
+    """Where names of one piece of code are looked up (see the module docstring)."""
+
+    instance: ClassInstance
+    code: A.ClassDef
+    parent: Env | GlobalEnv
+    iterators: dict[str, object] = field(default_factory=dict)
+
+    @property
+    def global_env(self) -> GlobalEnv:
+        p = self.parent
+        while isinstance(p, Env):
+            p = p.parent
+        return p
+
+    def with_iterator(self, name: str, value: object) -> Env:
+        its = dict(self.iterators)
+        its[name] = value
+        return Env(self.instance, self.code, self.parent, its)
+
+    def describe(self) -> str:
+        return self.instance.full_name
+
+
+class GlobalEnv:
+    """The top of every lookup chain: the library's top-level classes and the predefined
+    classes. Also the registry of package instances (one per package, unmodified)."""
+
+    def __init__(self, library: Library) -> None:
+        self.library = library
+        self._packages: dict[str, ClassInstance] = {}
+        # filled while flattening: flat variable name -> (component, index)
+        self.leaves: dict[str, tuple[object, tuple[int, ...]]] = {}
+        # Modelica functions called, by full name
+        self.function_refs: dict[str, ClassRef] = {}
+        # names being evaluated (cycle detection)
+        self.evaluating: set[str] = set()
+
+    def lookup(self, name: str) -> ClassRef | None:
+        if name in BUILTIN_TYPES:
+            return ClassRef(BUILTIN_TYPES[name], self, name)
+        if name in BUILTIN_ENUMS:
+            return ClassRef(BUILTIN_ENUMS[name], self, name)
+        lc = self.library.lookup((name,))
+        if lc is None:
+            return None
+        return ClassRef(lc.definition, self, name)
+
+    def top_names(self) -> list[str]:
+        return [*self.library.top_level_names(), *BUILTIN_TYPES, *BUILTIN_ENUMS]
+
+    def package_instance(self, ref: ClassRef) -> ClassInstance:
+        """The (unmodified) instance of a package or other class used as a namespace."""
+        inst = self._packages.get(ref.full_name)
+        if inst is None:
+            from .instance import ClassInstance
+
+            inst = ClassInstance.create(ref, EMPTY, path=None, owner=None, global_env=self)
+            self._packages[ref.full_name] = inst
+        return inst
+
+    def library_children(self, full_name: str) -> list[tuple[str, Callable[[], A.ClassDef]]]:
+        """Classes of a directory package that live in their own files (lazily loaded)."""
+        lc = self.library.lookup(tuple(full_name.split(".")))
+        if lc is None or lc.directory is None:
+            return []
+        nested = {e.name for e in _long_elements(lc.definition) if isinstance(e, A.ClassDef)}
+        out = []
+        for n in self.library.children(lc):
+            if n in nested:
+                continue
+            parts = (*lc.full_name, n)
+            out.append((n, _loader(self.library, parts)))
+        return out
+
+
+def _loader(library: Library, parts: tuple[str, ...]) -> Callable[[], A.ClassDef]:
+    def load() -> A.ClassDef:
+        found = library.lookup(parts)
+        if found is None:
+            raise LoadError("L202", f"class '{'.'.join(parts)}' not found", None)
+        return found.definition
+
+    return load
+
+
+def _long_elements(cd: A.ClassDef) -> tuple[A.Element, ...]:
+    spec = cd.specifier
+    return spec.elements if isinstance(spec, A.LongClassSpecifier) else ()
+
+
+# ---------------------------------------------------------------------------------------
+# Lookup
+
+
+@dataclass(frozen=True, slots=True)
+class Found:
+    """The first part of a name, resolved: a class, a component of an instance, or an
+    iterator value."""
+
+    cls: ClassRef | None = None
+    component: ComponentElement | None = None
+    instance: ClassInstance | None = None  # the instance the component belongs to
+    iterator: object = None
+    is_iterator: bool = False
+
+
+def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False) -> Found | None:
+    """Resolve the first part of a name (spec 5.3.1). `skip_instance` looks only at the
+    code's own local classes (for the names in extends clauses, spec 7.1.4)."""
+    while isinstance(env, Env):
+        if name in env.iterators:
+            return Found(iterator=env.iterators[name], is_iterator=True)
+        if skip_instance:
+            local = _local_class(env, name)
+            if local is not None:
+                return Found(cls=local)
+        else:
+            el = env.instance.element(name)
+            if isinstance(el, ComponentElement):
+                return Found(component=el, instance=env.instance)
+            if isinstance(el, ClassElement):
+                return Found(cls=el.ref())
+        imported = _lookup_import(name, env)
+        if imported is not None:
+            return imported
+        if env.code.encapsulated:
+            g = env.global_env
+            builtin = g.lookup(name) if name in BUILTIN_TYPES or name in BUILTIN_ENUMS else None
+            return Found(cls=builtin) if builtin else None
+        env = env.parent
+        skip_instance = False
+    ref = env.lookup(name)
+    return Found(cls=ref) if ref is not None else None
+
+
+def _local_class(env: Env, name: str) -> ClassRef | None:
+    el = env.instance.element(name)
+    if isinstance(el, ClassElement) and el.env is env:
+        return el.ref()
+    for e in _long_elements(env.code):
+        if isinstance(e, A.ClassDef) and e.name == name:
+            return ClassRef(e, env, f"{env.instance.full_name}.{name}")
+    return None
+
+
+def _lookup_import(name: str, env: Env) -> Found | None:
+    g = env.global_env
+    imports = [e for e in _long_elements(env.code) if isinstance(e, A.ImportClause)]
+    # qualified and renaming imports first, then unqualified ones (spec 13.2.1)
+    for imp in imports:
+        if imp.kind is A.ImportKind.RENAMING and imp.alias == name:
+            return Found(cls=resolve_global(imp.name.parts, g, imp.name.span))
+        if imp.kind is A.ImportKind.QUALIFIED and imp.name.parts[-1] == name:
+            return _import_target(imp.name.parts, g, imp.name.span)
+        if imp.kind is A.ImportKind.MULTIPLE and name in imp.names:
+            return _import_target((*imp.name.parts, name), g, imp.span)
+    for imp in imports:
+        if imp.kind is A.ImportKind.UNQUALIFIED:
+            pkg = resolve_global(imp.name.parts, g, imp.name.span)
+            inst = g.package_instance(pkg)
+            el = inst.element(name)
+            if isinstance(el, ClassElement):
+                return Found(cls=el.ref())
+            if isinstance(el, ComponentElement):
+                return Found(component=el, instance=inst)
+    return None
+
+
+def _import_target(parts: tuple[str, ...], g: GlobalEnv, span: Span) -> Found:
+    """An imported name may denote a class or a (constant) component of a package."""
+    pkg = resolve_global(parts[:-1], g, span) if len(parts) > 1 else None
+    if pkg is not None:
+        inst = g.package_instance(pkg)
+        el = inst.element(parts[-1])
+        if isinstance(el, ComponentElement):
+            return Found(component=el, instance=inst)
+    return Found(cls=resolve_global(parts, g, span))
+
+
+def resolve_global(parts: tuple[str, ...], g: GlobalEnv, span: Span | None) -> ClassRef:
+    """A class by its full name, from the top level (imports and `.A.B` names)."""
+    ref = g.lookup(parts[0])
+    if ref is None:
+        raise _unknown(parts[0], g.top_names(), span, "at the top level of the library")
+    for i, part in enumerate(parts[1:], 1):
+        ref = member_class(ref, part, g, span, shown=".".join(parts[: i + 1]))
+    return ref
+
+
+def member_class(ref: ClassRef, name: str, g: GlobalEnv, span: Span | None,
+                 shown: str | None = None) -> ClassRef:
+    """The class `name` inside the class `ref` (among its local and inherited elements)."""
+    if ref.is_builtin:
+        raise LookupError_("L211", f"'{ref.full_name}' is a predefined type and has no "
+                                   f"member '{name}'", span)
+    inst = g.package_instance(ref)
+    el = inst.element(name)
+    if isinstance(el, ClassElement):
+        return el.ref()
+    if isinstance(el, ComponentElement):
+        raise LookupError_("L213", f"'{shown or name}' is a component, not a class", span)
+    raise _unknown(name, inst.element_names(), span, f"in '{ref.full_name}'")
+
+
+def _unknown(name: str, candidates: list[str], span: Span | None, where: str) -> LookupError_:
+    close = difflib.get_close_matches(name, candidates, n=3, cutoff=0.6)
+    hint = ("did you mean " + " or ".join(f"'{c}'" for c in close) + "?") if close else None
+    return LookupError_("L210", f"unknown name '{name}' {where}", span, hint=hint)
+
+
+def visible_names(env: Env | GlobalEnv) -> list[str]:
+    """Every name visible from `env` (for did-you-mean lists)."""
+    names: list[str] = []
+    while isinstance(env, Env):
+        names.extend(env.iterators)
+        names.extend(env.instance.element_names())
+        for e in _long_elements(env.code):
+            if isinstance(e, A.ImportClause):
+                if e.kind is A.ImportKind.RENAMING:
+                    names.append(e.alias)
+                elif e.kind is A.ImportKind.QUALIFIED:
+                    names.append(e.name.parts[-1])
+                elif e.kind is A.ImportKind.MULTIPLE:
+                    names.extend(e.names)
+        if env.code.encapsulated:
+            break
+        env = env.parent
+    if isinstance(env, GlobalEnv):
+        names.extend(env.top_names())
+    names.extend(BUILTIN_FUNCTIONS)
+    return names
+
+
+def lookup_class(name: A.Name, env: Env | GlobalEnv) -> ClassRef:
+    """The class a type name denotes (for declarations, extends and function calls)."""
+    g = env.global_env if isinstance(env, Env) else env
+    if name.is_global:
+        return resolve_global(name.parts, g, name.span)
+    first = lookup_first(name.parts[0], env)
+    if first is None:
+        raise _unknown(name.parts[0], visible_names(env), name.span, "here")
+    if first.cls is None:
+        raise LookupError_("L213", f"'{name}' is not a class", name.span,
+                           hint="a type name must denote a class, not a component")
+    ref = first.cls
+    for i, part in enumerate(name.parts[1:], 1):
+        ref = member_class(ref, part, g, name.span, shown=".".join(name.parts[: i + 1]))
+    return ref
+
+
+def lookup_extends_base(name: A.Name, env: Env) -> ClassRef:
+    """The base class of an extends clause: looked up without inherited elements."""
+    g = env.global_env
+    if name.is_global:
+        return resolve_global(name.parts, g, name.span)
+    first = lookup_first(name.parts[0], env, skip_instance=True)
+    if first is None or first.cls is None:
+        if first is None:
+            raise _unknown(name.parts[0], visible_names(env), name.span, "here")
+        raise LookupError_("L213", f"'{name}' is not a class", name.span)
+    ref = first.cls
+    for i, part in enumerate(name.parts[1:], 1):
+        ref = member_class(ref, part, g, name.span, shown=".".join(name.parts[: i + 1]))
+    return ref
+
+
+# ---------------------------------------------------------------------------------------
+# Short classes
+
+
+@dataclass(frozen=True, slots=True)
+class ResolvedType:
+    """A class reference with its short-class chain followed to a long class, a
+    predefined type or an enumeration; `mod` merges the modifications along the chain
+    (outermost first wins); `dims` collects the chain's array dimensions."""
+
+    base: ClassRef  # the long class / predefined type / enumeration at the end
+    named: ClassRef  # the class as named in the declaration
+    mod: Mod
+    dims: tuple[tuple[A.Subscript, Env | GlobalEnv], ...] = ()
+    causality: A.Causality = A.Causality.NONE
+
+    @property
+    def restriction(self) -> A.Restriction:
+        return self.named.restriction
+
+
+def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
+    """Follow `type X = Y(mod)` chains to the class that has a body."""
+    mod = ref.mod
+    dims: list[tuple[A.Subscript, Env | GlobalEnv]] = []
+    causality = A.Causality.NONE
+    named = ref
+    seen: set[int] = set()
+    cur = ref
+    while isinstance(cur.definition, A.ClassDef):
+        cd = cur.definition
+        spec = cd.specifier
+        if isinstance(spec, A.EnumerationSpecifier):
+            enum = EnumerationType(cur.full_name, tuple(lit.name for lit in spec.literals))
+            cur = ClassRef(enum, cur.env, cur.full_name)
+            break
+        if not isinstance(spec, A.ShortClassSpecifier):
+            break
+        if id(cd) in seen:
+            raise InstantiationError("I312", f"the short class '{cd.name}' is defined in "
+                                             f"terms of itself", cd.name_span)
+        seen.add(id(cd))
+        # the short class's body is looked up in the scope enclosing it
+        own = from_class_modification(spec.modification, cur.env)
+        mod = merge(mod, own, cd.name)
+        dims.extend((s, cur.env) for s in spec.subscripts)
+        if spec.causality is not A.Causality.NONE and causality is A.Causality.NONE:
+            causality = spec.causality
+        cur = lookup_class(spec.type_name, cur.env)
+        mod = merge(mod, cur.mod)
+    return ResolvedType(base=cur, named=named, mod=mod, dims=tuple(dims), causality=causality)
+
+
+def iter_env_chain(env: Env | GlobalEnv) -> Iterator[Env]:
+    while isinstance(env, Env):
+        yield env
+        env = env.parent
+
+
+__all__ = [
+    "LookupError_", "ClassRef", "ClassElement", "ComponentElement", "Element", "Env",
+    "GlobalEnv", "Found", "lookup_first", "lookup_class", "lookup_extends_base",
+    "resolve_global", "member_class", "resolve_type", "ResolvedType", "visible_names",
+    "Note",
+]

@@ -1,0 +1,124 @@
+"""Lowering of algorithm statements (models' algorithm sections and function bodies).
+
+Consumes `syntax.ast` statements and their `Env`; produces `flat.ir` statements. Targets
+must be scalar variables (array targets are split elementwise); for-loops with ranges
+known at compile time are unrolled, so every target has a flat name.
+"""
+
+from __future__ import annotations
+
+from ..flat import ir as F
+from ..syntax import ast as A
+from .evaluate import iterator_values
+from .lower import FlattenError, lower
+from .scope import Env
+from .values import ArrayVal, InstRef, RecordVal
+
+
+def lower_statements(stmts, env: Env) -> tuple[F.Statement, ...]:
+    out: list[F.Statement] = []
+    for st in stmts:
+        out.extend(_statement(st, env))
+    return tuple(out)
+
+
+def _targets(v, span) -> list[F.Expr]:
+    if isinstance(v, ArrayVal):
+        return [t for x in v.items for t in _targets(x, span)]
+    if isinstance(v, F.Var):
+        return [v]
+    if isinstance(v, (InstRef, RecordVal)):
+        raise FlattenError("F409", "assignments to whole records are outside the subset", span)
+    raise FlattenError("F404", "the left side of ':=' must be a variable", span)
+
+
+def _values(v) -> list[F.Expr]:
+    if isinstance(v, ArrayVal):
+        return [x for item in v.items for x in _values(item)]
+    return [v]
+
+
+def _statement(st, env: Env) -> list[F.Statement]:
+    match st:
+        case A.Assignment(target=target, value=value):
+            ts = _targets(lower(target, env), target.span)
+            vs = _values(lower(value, env))
+            if len(ts) != len(vs):
+                raise FlattenError("F401", f"assignment of {len(vs)} value(s) to {len(ts)} "
+                                           f"variable(s)", st.span)
+            return [F.FlatAssign(t, v, st.span) for t, v in zip(ts, vs)]
+        case A.TupleAssignment(targets=outs, value=call):
+            value = lower(call, env)
+            if not isinstance(value, F.Call):
+                raise FlattenError("F404", "the right side of a tuple assignment must be a "
+                                           "function call", call.span)
+            targets = tuple(lower(t, env) if t is not None else None for t in outs.targets)
+            return [F.FlatTupleAssign(targets, value, st.span)]
+        case A.CallStatement(call=call):
+            name = call.func.dotted
+            if name in ("assert", "terminate"):
+                return [F.FlatCallStatement(lower_assert_like(call, env), st.span)]
+            if name == "reinit":
+                return [F.FlatCallStatement(F.Call("reinit", (lower(call.args[0], env),
+                                                              lower(call.args[1], env))),
+                                            st.span)]
+            value = lower(call, env)
+            return [F.FlatCallStatement(value if isinstance(value, F.Call) else
+                                        F.Call("noop", ()), st.span)]
+        case A.IfStatement(branches=branches, else_body=else_body):
+            bs = tuple((lower(c, env), lower_statements(b, env)) for c, b in branches)
+            return [F.FlatIfStatement(bs, lower_statements(else_body, env), st.span)]
+        case A.ForStatement(indices=indices, body=body):
+            return _for(indices, body, env)
+        case A.WhileStatement(condition=cond, body=body):
+            return [F.FlatWhileStatement(lower(cond, env), lower_statements(body, env), st.span)]
+        case A.WhenStatement(branches=branches):
+            bs = tuple((lower(c, env), lower_statements(b, env)) for c, b in branches)
+            return [F.FlatWhenStatement(bs, st.span)]
+        case A.BreakStatement():
+            return [F.FlatBreak(st.span)]
+        case A.ReturnStatement():
+            return [F.FlatReturn(st.span)]
+    raise FlattenError("F409", f"{type(st).__name__} is outside the subset", st.span)
+
+
+def _for(indices, body, env: Env) -> list[F.Statement]:
+    it = indices[0]
+    out: list[F.Statement] = []
+    for v in iterator_values(it, env):
+        inner = env.with_iterator(it.name, v)
+        if len(indices) > 1:
+            out.extend(_for(indices[1:], body, inner))
+        else:
+            for st in body:
+                if isinstance(st, (A.BreakStatement,)):
+                    raise FlattenError("F409", "'break' in an unrolled for-loop is outside the "
+                                               "subset", st.span)
+                out.extend(_statement(st, inner))
+    return out
+
+
+def lower_assert_like(call: A.Call, env: Env) -> F.Call:
+    name = call.func.dotted
+    if name == "terminate":
+        if len(call.args) != 1:
+            raise FlattenError("F404", "terminate(message) takes one argument", call.span)
+        return F.Call("terminate", (lower(call.args[0], env),))
+    args = list(call.args)
+    level = None
+    for na in call.named:
+        if na.name == "level":
+            level = na.value
+        elif na.name in ("condition", "message"):
+            args.insert(0 if na.name == "condition" else 1, na.value)
+        else:
+            raise FlattenError("F404", f"assert has no argument '{na.name}'", na.span)
+    if len(args) == 3:
+        level = args.pop()
+    if len(args) != 2:
+        raise FlattenError("F404", "assert(condition, message [, level]) takes two or three "
+                                   "arguments", call.span)
+    cond = lower(args[0], env)
+    msg = lower(args[1], env)
+    lv = lower(level, env) if level is not None else F.EnumLit("AssertionLevel", "error", 2)
+    return F.Call("assert", (cond, msg, lv))
