@@ -191,7 +191,7 @@ def test_check_class_on_path_option(tmp_path, capsys) -> None:
 def test_check_package_directory(tmp_path, capsys) -> None:
     root = _user_package(tmp_path / "lib")
     assert cli.main(["check", str(root / "P") + "/"]) == 0
-    assert capsys.readouterr().out.startswith("ok: P (2 classes, 2 files parsed)")
+    assert capsys.readouterr().out.startswith("ok: P (2 classes, 2 files parsed, 1 model flattened and balanced)")
 
 
 def test_no_cache_option_writes_no_cache_entries(tmp_path) -> None:

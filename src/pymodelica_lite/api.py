@@ -34,11 +34,13 @@ def parse_file(file: str | os.PathLike, *, cache: bool = True) -> A.StoredDefini
 
 @dataclass(frozen=True, slots=True)
 class CheckReport:
-    """What `check` looked at: the classes found and how many files it parsed."""
+    """What `check` looked at: the classes found, how many files it parsed, and the
+    models (non-partial models and blocks) it flattened and found balanced."""
 
     target: str
     classes: tuple[str, ...]
     files: int
+    models: tuple[str, ...] = ()
 
 
 def looks_like_file(target: str) -> bool:
@@ -57,11 +59,45 @@ def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = 
             target = p.resolve().name
         else:
             sd = lib.load_file(p)
+            lib.add_file(p)
             names = tuple(_walk_names(sd.classes, _prefix(sd)))
-            return CheckReport(str(p), names, lib.files_loaded)
+            models = _check_models(lib, [n for n, cd in _walk_defs(sd.classes, _prefix(sd))
+                                         if _is_model(cd)])
+            return CheckReport(str(p), names, lib.files_loaded, models)
     root = lib.find(target)
-    names = tuple(c.dotted for c in lib.walk(root))
-    return CheckReport(root.dotted, names, lib.files_loaded)
+    classes = list(lib.walk(root))
+    models = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)])
+    return CheckReport(root.dotted, tuple(c.dotted for c in classes), lib.files_loaded, models)
+
+
+def _is_model(cd: A.ClassDef) -> bool:
+    return cd.restriction in (A.Restriction.MODEL, A.Restriction.BLOCK) and not cd.partial
+
+
+def _check_models(lib: Library, names: list[str]) -> tuple[str, ...]:
+    """Flatten and balance-check each model; all their errors are reported together."""
+    from .diagnostics import PmlError
+    from .flat.balance import check_balance
+    from .frontend.flatten import flatten as _flatten
+
+    diagnostics = []
+    for name in names:
+        try:
+            check_balance(_flatten(lib, name))
+        except PmlError as e:
+            diagnostics.extend(e.diagnostics)
+    if diagnostics:
+        raise PmlError.collect(diagnostics)
+    return tuple(names)
+
+
+def _walk_defs(classes: Iterable[A.ClassDef], prefix: tuple[str, ...]):
+    for cd in classes:
+        full = (*prefix, cd.name)
+        yield ".".join(full), cd
+        spec = cd.specifier
+        if isinstance(spec, A.LongClassSpecifier):
+            yield from _walk_defs((e for e in spec.elements if isinstance(e, A.ClassDef)), full)
 
 
 def _prefix(sd: A.StoredDefinition) -> tuple[str, ...]:
@@ -119,10 +155,9 @@ def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
 
-    extra = list(path)
+    lib = library(path, cache=cache)
     if file is not None:
-        extra.insert(0, Path(file).resolve().parent)
-    lib = library(extra, cache=cache)
+        lib.add_file(Path(file))
     full = find_model(name, lib, file=file)
     model = _flatten(lib, full)
     if check:

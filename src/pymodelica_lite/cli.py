@@ -74,8 +74,10 @@ def _cmd_check(args: argparse.Namespace) -> int:
     report = api.check(args.target, args.path, cache=not args.no_cache)
     if not args.quiet:
         n = len(report.classes)
+        m = len(report.models)
         print(f"ok: {report.target} ({n} class{'es' if n != 1 else ''}, "
-              f"{report.files} file{'s' if report.files != 1 else ''} parsed)")
+              f"{report.files} file{'s' if report.files != 1 else ''} parsed, "
+              f"{m} model{'s' if m != 1 else ''} flattened and balanced)")
     return EXIT_OK
 
 

@@ -18,9 +18,20 @@ def _err(code: str, message: str, span: Span | None):
 
 
 def _b(op, a, b):
-    from .lower import binary
+    return _binary()(op, a, b)
 
-    return binary(op, a, b)
+
+def _binary():
+    """`lower.binary`, imported on first use (lower imports this module)."""
+    global _BINARY
+    if _BINARY is None:
+        from .lower import binary
+
+        _BINARY = binary
+    return _BINARY
+
+
+_BINARY = None
 
 
 def _sum(items: list[F.Expr]) -> F.Expr:

@@ -142,9 +142,7 @@ class evaluation_context:  # noqa: N801 - used as a `with` statement
 
 def binding_value(b: Binding) -> Value:
     """The lowered value of a binding, narrowed to the array element it stands for."""
-    from .lower import lower
-
-    v = lower(b.expr, b.env)
+    v = _lowered_binding(b)
     for i in b.index:
         if not isinstance(v, ArrayVal):
             raise InstantiationError(
@@ -155,6 +153,21 @@ def binding_value(b: Binding) -> Value:
             raise InstantiationError("I304", f"the array modifier has {len(rows)} elements, "
                                              f"fewer than the component array", b.span)
         v = rows[i - 1]
+    return v
+
+
+def _lowered_binding(b: Binding) -> Value:
+    """`lower(b.expr, b.env)`, once per expression and environment: the elements of an
+    array of components share one array binding, which must not be lowered per element."""
+    from .lower import lower
+
+    g = _current_global()
+    key = (id(b.expr), id(b.env))
+    hit = g.lowered.get(key)
+    if hit is not None and hit[0] is b.expr and hit[1] is b.env:
+        return hit[2]
+    v = lower(b.expr, b.env)
+    g.lowered[key] = (b.expr, b.env, v)
     return v
 
 

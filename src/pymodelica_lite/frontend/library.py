@@ -112,6 +112,21 @@ class Library:
         self._files: dict[Path, A.StoredDefinition] = {}
         self._classes: dict[tuple[str, ...], LibraryClass | None] = {}
 
+    def add_file(self, file: Path) -> list[LibraryClass]:
+        """Make the classes of one file loadable by their full names (its `within` plus
+        their names), in front of the search path, wherever the file lies: so that a
+        single file can be checked or simulated outside any package directory."""
+        file = Path(file)
+        sd = self.load_file(file)
+        prefix = sd.within.parts if sd.within is not None else ()
+        out = []
+        for cd in sd.classes:
+            full = (*prefix, cd.name)
+            lc = LibraryClass(full, cd, file, None)
+            self._classes[full] = lc
+            out.append(lc)
+        return out
+
     # ------------------------------------------------------------------ files
     def load_file(self, file: Path) -> A.StoredDefinition:
         """Parse one file (through the caches)."""

@@ -177,6 +177,8 @@ class GlobalEnv:
         self.function_refs: dict[str, ClassRef] = {}
         # names being evaluated (cycle detection)
         self.evaluating: set[str] = set()
+        # lowered bindings by (id(expr), id(env)), holding both objects to keep ids unique
+        self.lowered: dict[tuple[int, int], tuple[object, object, object]] = {}
 
     def lookup(self, name: str) -> ClassRef | None:
         if name in BUILTIN_TYPES:
