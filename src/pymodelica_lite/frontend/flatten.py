@@ -68,6 +68,7 @@ class _Flattener:
         self.initial_algorithms: list[F.FlatAlgorithm] = []
         self.connects: list[ConnectStatement] = []
         self.flow_vars: list[str] = []
+        self.checked_connectors: set[str] = set()
 
     # ------------------------------------------------------------------ model
     def model(self, ref: ClassRef) -> F.FlatModel:
@@ -122,9 +123,28 @@ class _Flattener:
                                             if comp.element.prefixes.replaceable else ""),
                         notes=[Note(f"'{sub.full_name}' is declared partial here",
                                     sub.definition.name_span)])
+                if comp.is_connector:
+                    self._check_connector(sub, comp)
                 self.instance(sub, p)
                 self._structured_binding(comp, idx, sub, p)
         self._sections(inst)
+
+    def _check_connector(self, inst: ClassInstance, comp: InstComponent) -> None:
+        """A connector class must have as many flow variables as non-causal potential
+        variables (spec 9.3.1); checked once per connector class."""
+        if inst.full_name in self.checked_connectors or \
+                inst.definition.restriction is A.Restriction.EXPANDABLE_CONNECTOR:
+            return
+        self.checked_connectors.add(inst.full_name)
+        flows, potentials = _connector_counts(inst)
+        if potentials and flows != len(potentials) or flows and not potentials:
+            raise FlattenError(
+                "F411", f"the connector '{inst.full_name}' is not balanced: it has {flows} flow "
+                        f"variable{'s' if flows != 1 else ''} and {len(potentials)} potential "
+                        f"variable{'s' if len(potentials) != 1 else ''}", inst.definition.name_span,
+                hint="a physical connector pairs each potential variable (e.g. a position) "
+                     "with one flow variable (e.g. a force); signals are declared input or "
+                     "output", notes=[Note(f"used by '{comp.path}'", comp.span)])
 
     def _prefix(self, outer: _Prefix, comp: InstComponent, inst: ClassInstance) -> _Prefix:
         var = _VARIABILITY[comp.prefix.variability]
@@ -326,6 +346,30 @@ class _Flattener:
 
 # ---------------------------------------------------------------------------------------
 # Helpers
+
+
+def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
+    """(scalar flow variables, names of non-causal potential variables) of a connector."""
+    flows, potentials = 0, []
+    for el in inst.component_elements():
+        comp = inst.component(el.name)
+        if el.clause.type_prefix.variability in (A.Variability.PARAMETER,
+                                                 A.Variability.CONSTANT) or not comp.enabled:
+            continue
+        n = 1
+        for d in comp.dims:
+            n *= d
+        if not comp.is_builtin:
+            for idx in (comp.indices() if comp.dims else [()]):
+                f, p = _connector_counts(comp.instance(idx))
+                flows += f
+                potentials += [f"{el.name}.{x}" for x in p]
+            continue
+        if comp.prefix.connector is A.Connector.FLOW:
+            flows += n
+        elif comp.prefix.connector is A.Connector.NONE and comp.causality is A.Causality.NONE:
+            potentials += [el.name] * n
+    return flows, potentials
 
 
 def _shape(dims) -> str:
