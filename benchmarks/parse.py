@@ -406,12 +406,13 @@ def pymoca_worker() -> None:
             gc.collect()
             t0 = time.perf_counter()
             try:
-                pp.parse(text, bypass_cache=True)
+                tree = pp.parse(text, bypass_cache=True)
             except Exception as e:  # noqa: BLE001 - pymoca supports another subset
                 errors[f] = f"{type(e).__name__}: {str(e).splitlines()[0][:200] if str(e) else ''}"
                 times.append(None)
                 continue
             times.append(time.perf_counter() - t0)
+            del tree
         proto.write(json.dumps({"times": times, "errors": errors}) + "\n")
 
 
@@ -451,10 +452,14 @@ def find_pymoca(explicit: str | None) -> str | None:
 
 
 def timed(fn) -> float:
+    """Seconds for one call of `fn`; its result is freed after the clock stops (freeing a
+    big AST is not part of parsing or loading it)."""
     gc.collect()
     t0 = time.perf_counter()
-    fn()
-    return time.perf_counter() - t0
+    result = fn()
+    dt = time.perf_counter() - t0
+    del result
+    return dt
 
 
 class Row:
@@ -528,9 +533,15 @@ def main() -> int:
     gen_file.write_text(gen_text, encoding="utf-8")
     gen_bytes = len(gen_text.encode())
     gen_sd = parse(gen_text, str(gen_file))  # validates the generator; also the warm-up
-    packages = [c for c in gen_sd.classes[0].specifier.sections[0].elements
+    packages = [c.name for c in gen_sd.classes[0].specifier.sections[0].elements
                 if isinstance(c, A.ClassDef) and c.name.startswith("P")]
-    gen_class = f"{GEN_PACKAGE}.{packages[len(packages) // 2].name}.M{packages[len(packages) // 2].name[1:]}_1"
+    n_models = sum(1 for p in gen_sd.classes[0].specifier.sections[0].elements
+                   if isinstance(p, A.ClassDef) and p.name.startswith("P")
+                   for c in p.specifier.sections[0].elements
+                   if isinstance(c, A.ClassDef) and c.name.startswith("M"))
+    del gen_sd  # a live AST of 2M objects would slow every later collection (fairness)
+    mid = packages[len(packages) // 2]
+    gen_class = f"{GEN_PACKAGE}.{mid}.M{mid[1:]}_1"
     lib_root = library_dir()
     lib_files = sorted(str(p) for p in lib_root.rglob("*.mo"))
     lib_texts = {f: Path(f).read_text(encoding="utf-8") for f in lib_files}
@@ -538,7 +549,7 @@ def main() -> int:
     for f, t in lib_texts.items():
         parse(t, f)
     print(f"generated file: {gen_file} ({gen_bytes / KB:.0f} KB, {gen_text.count(chr(10))} lines, "
-          f"{len(packages)} packages, {gen_text.count(' model M')} models); "
+          f"{len(packages)} packages, {n_models} models); "
           f"library: {len(lib_files)} .mo files, {lib_bytes / KB:.0f} KB", flush=True)
 
     pm = None
@@ -577,16 +588,16 @@ def main() -> int:
 
     def load(path, name, cache):
         lib = Library(path, cache=cache)
-        return lib.find(name)
+        return lib.find(name), lib
 
     def walk_all(cache):
         lib = Library(path=lib_path, cache=cache)
         n = sum(1 for _ in lib.walk(lib.find("Modelica")))
-        return n, lib.files_loaded
+        return n, lib.files_loaded, lib
 
     load(gen_path, gen_class, ParseCache(cache_dir))
     load(lib_path, DEEP_CLASS, ParseCache(cache_dir))
-    n_classes, n_files = walk_all(ParseCache(cache_dir))
+    n_classes, n_files, _ = walk_all(ParseCache(cache_dir))
     probe = ParseCache(cache_dir)
     walk_all(probe)
     assert probe.misses == 0 and probe.hits == n_files, (probe.hits, probe.misses)
@@ -690,7 +701,7 @@ def main() -> int:
 
     profile = None
     if args.profile:
-        profile = run_profile(parse, gen_text, str(gen_file))
+        profile = run_profile(parse, gen_text, str(gen_file), args.runs)
 
     if args.json:
         args.json.write_text(json.dumps({
@@ -717,11 +728,24 @@ def main() -> int:
 # Profile
 
 
-def run_profile(parse, text: str, filename: str) -> dict:
+def run_profile(parse, text: str, filename: str, runs: int) -> dict:
+    """cProfile of one cold parse, then an unprofiled split of the parse time (cProfile's
+    own overhead inflates lark's many small calls, and it misses most dataclass __init__
+    calls), then what the garbage collector and the cache's unpickling cost."""
     import cProfile
+    import dataclasses
     import io
+    import pickle
     import pstats
 
+    from lark import Lark
+
+    from pymodelica_lite import diagnostics as D
+    from pymodelica_lite.syntax import ast as A
+    from pymodelica_lite.syntax import parser as P
+    from pymodelica_lite.syntax.grammar import grammar_text
+
+    out: dict = {}
     pr = cProfile.Profile()
     gc.collect()
     pr.enable()
@@ -730,35 +754,117 @@ def run_profile(parse, text: str, filename: str) -> dict:
     s = io.StringIO()
     st = pstats.Stats(pr, stream=s)
     st.sort_stats("tottime").print_stats(15)
+    top = "\n".join(line for line in s.getvalue().splitlines() if line.strip())
     print("\ncProfile, one cold parse of the generated file, top 15 by tottime:")
-    print("\n".join(line for line in s.getvalue().splitlines() if line.strip())[:6000])
-
-    # split the (profiled) time by where the function lives
-    buckets = {"lark lexer": 0.0, "lark parser": 0.0, "lark other": 0.0,
-               "pml transformer callbacks": 0.0, "AST node construction (dataclass __init__)": 0.0,
-               "Span construction": 0.0, "pml other": 0.0, "builtins/other": 0.0}
-    total = 0.0
-    for (file, _line, func), (_cc, _nc, tt, _ct, _callers) in st.stats.items():
-        total += tt
+    print(top)
+    out["top15"] = top
+    areas: dict[str, float] = {}
+    for (file, _line, _func), (_cc, _nc, tt, _ct, _callers) in st.stats.items():
         if "/lark/" in file:
-            key = ("lark lexer" if file.endswith("lexer.py") else
-                   "lark parser" if "parser" in file or file.endswith("lalr_parser_state.py") else
-                   "lark other")
-        elif func == "__init__" and file.startswith("<string>"):
-            key = "AST node construction (dataclass __init__)"
-        elif file.endswith("transformer.py"):
-            key = "pml transformer callbacks"
-        elif file.endswith("diagnostics.py") or func == "__init__" and "Span" in file:
-            key = "Span construction" if func in ("to", "__init__", "point") else "pml other"
+            key = "lark " + Path(file).stem
         elif "pymodelica_lite" in file:
-            key = "pml other"
+            key = "pml " + Path(file).stem
         else:
-            key = "builtins/other"
-        buckets[key] += tt
-    print("\nprofiled self time by area:")
-    for k, v in sorted(buckets.items(), key=lambda kv: -kv[1]):
-        print(f"  {k:<46} {v * 1e3:8.1f} ms  {100 * v / total:5.1f}%")
-    return {"total_profiled_s": total, "buckets_s": buckets, "top15": s.getvalue()}
+            key = "builtins, dataclass __init__, other"
+        areas[key] = areas.get(key, 0.0) + tt
+    total = sum(areas.values())
+    print("\nprofiled self time by module:")
+    for k, v in sorted(areas.items(), key=lambda kv: -kv[1])[:8]:
+        print(f"  {k:<40} {v * 1e3:8.0f} ms  {100 * v / total:5.1f}%")
+    out["profiled_areas_s"] = areas
+
+    # --- unprofiled split: lexer only / lexer + LALR with do-nothing callbacks / full
+    class Null:  # every rule callback returns None: the LALR machinery without our AST
+        def __getattr__(self, name):
+            if name.startswith("_"):
+                raise AttributeError(name)
+            return _none
+
+    null_parser = Lark(grammar_text(), parser="lalr", lexer="basic", transformer=Null(),
+                       lexer_callbacks=P._LEXER_CALLBACKS, maybe_placeholders=True,  # noqa: SLF001
+                       propagate_positions=False)
+    full_parser = P._get_parser()  # noqa: SLF001
+
+    def med(fn, gc_off=False):
+        xs = []
+        for _ in range(runs):
+            gc.collect()
+            if gc_off:
+                gc.disable()
+            try:
+                t0 = time.perf_counter()
+                result = fn()
+                xs.append(time.perf_counter() - t0)
+                del result
+            finally:
+                gc.enable()
+        return statistics.median(xs)
+
+    ntok = sum(1 for _ in full_parser.lex(text))
+    split = {}
+    for gc_off in (False, True):
+        lex = med(lambda: sum(1 for _ in full_parser.lex(text)), gc_off)
+        lalr = med(lambda: null_parser.parse(text), gc_off)
+        full = med(lambda: parse(text, filename), gc_off)
+        split["gc_off" if gc_off else "gc_on"] = {"lex": lex, "lex_lalr": lalr, "full": full}
+    kb = len(text.encode()) / KB
+    print(f"\nunprofiled split of one parse ({kb:.0f} KB, {ntok} tokens; median of {runs}):")
+    print(f"  {'':<44} {'gc on':>10} {'gc off':>10}")
+    on, off = split["gc_on"], split["gc_off"]
+    for label, a, b in (
+        ("lark lexer (incl. pml's token checks)", on["lex"], off["lex"]),
+        ("lark LALR loop + child filters", on["lex_lalr"] - on["lex"], off["lex_lalr"] - off["lex"]),
+        ("pml callbacks + AST/Span construction", on["full"] - on["lex_lalr"],
+         off["full"] - off["lex_lalr"]),
+        ("total", on["full"], off["full"]),
+    ):
+        print(f"  {label:<44} {a * 1e3:8.0f}ms {b * 1e3:8.0f}ms")
+    print(f"  {'total KB/s':<44} {kb / on['full']:10.0f} {kb / off['full']:10.0f}")
+    out["split_s"] = split
+    out["tokens"] = ntok
+
+    # --- the cache's warm path: unpickling the generated file's AST
+    sd = parse(text, filename)
+    blob = pickle.dumps(sd, protocol=pickle.HIGHEST_PROTOCOL)
+    del sd
+    un_on = med(lambda: pickle.loads(blob))
+    un_off = med(lambda: pickle.loads(blob), gc_off=True)
+    classes = [c for c in vars(A).values() if isinstance(c, type) and dataclasses.is_dataclass(c)]
+    classes.append(D.Span)
+    saved = {c: c.__dict__.get("__setstate__") for c in classes}
+    try:  # what-if: a __setstate__ with the field names precomputed (dataclasses' own one
+        # calls dataclasses.fields() for every object)
+        for c in classes:
+            names = tuple(f.name for f in dataclasses.fields(c))
+
+            def setstate(self, state, _names=names, _set=object.__setattr__):
+                for n, v in zip(_names, state):
+                    _set(self, n, v)
+            c.__setstate__ = setstate
+        fast_on = med(lambda: pickle.loads(blob))
+        fast_off = med(lambda: pickle.loads(blob), gc_off=True)
+    finally:
+        for c, f in saved.items():
+            if f is None:
+                try:
+                    del c.__setstate__
+                except AttributeError:
+                    pass
+            else:
+                c.__setstate__ = f
+    print(f"\nwarm path: unpickling the cached AST of the generated file ({len(blob) / 1e6:.1f} MB "
+          f"pickle; median of {runs}):")
+    print(f"  {'':<44} {'gc on':>10} {'gc off':>10}")
+    print(f"  {'as is (dataclasses._dataclass_setstate)':<44} {un_on * 1e3:8.0f}ms {un_off * 1e3:8.0f}ms")
+    print(f"  {'what-if: precomputed-names __setstate__':<44} {fast_on * 1e3:8.0f}ms {fast_off * 1e3:8.0f}ms")
+    out["unpickle_s"] = {"as_is_gc_on": un_on, "as_is_gc_off": un_off,
+                         "fast_setstate_gc_on": fast_on, "fast_setstate_gc_off": fast_off,
+                         "pickle_bytes": len(blob)}
+    return out
+
+
+def _none(children):
+    return None
 
 
 if __name__ == "__main__":

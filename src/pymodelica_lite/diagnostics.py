@@ -20,6 +20,7 @@ import enum
 from collections import OrderedDict
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from typing import NamedTuple
 from pathlib import Path
 
 __all__ = [
@@ -35,10 +36,13 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True, slots=True)
-class Span:
+class Span(NamedTuple):
     """A range of source text. Lines and columns are 1-based; `end_col` is exclusive
-    (the column just after the last character), as lark reports it."""
+    (the column just after the last character), as lark reports it.
+
+    A named tuple rather than a dataclass: the parser makes one per syntax node, and
+    tuples are the cheapest immutable objects to build and to pickle (the parse cache
+    holds hundreds of thousands of them; see benchmarks/parse.py)."""
 
     file: str
     line: int
@@ -183,13 +187,13 @@ def _excerpt(span: Span, sources: Mapping[str, str] | None) -> list[str]:
     text = source_text(span.file, sources)
     if text is None:
         return []
-    lines = text.splitlines()
+    # lines as the lexer counts them: split at '\n' only (str.splitlines also splits at
+    # '\r', '\f', '\x85', '\u2028', ..., which would show the wrong line); a text that
+    # ends with '\n' has an empty last line, where an error at the end of input points
+    lines = text.split("\n")
     if not 1 <= span.line <= len(lines):
-        if span.line == len(lines) + 1:  # end of input after a final newline
-            lines.append("")
-        else:
-            return []
-    line = lines[span.line - 1].expandtabs(1)
+        return []
+    line = lines[span.line - 1].removesuffix("\r").expandtabs(1)
     gutter = str(span.line)
     width = len(gutter)
     start = max(span.col - 1, 0)

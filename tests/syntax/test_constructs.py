@@ -1103,9 +1103,29 @@ def test_rejected_structures(text: str) -> None:
 # Modelica 3.6, section 2.3.1: Q-IDENT = "'" (Q-CHAR | S-ESCAPE) {Q-CHAR | S-ESCAPE} "'",
 # where Q-CHAR is a printable character (no line break, no tab) and S-ESCAPE one of
 # \' \" \? \\ \a \b \f \n \r \t \v.
-@pytest.mark.xfail(strict=True, reason="BUG: the IDENT regex `'(?:[^'\\\\]|\\\\.)*'` accepts an "
-                   "empty quoted name, line breaks and tabs inside one, and any escape")
 @pytest.mark.parametrize("ident", ["''", "'a\nb'", "'a\tb'", "'a\\qb'"],
                          ids=["empty", "newline", "tab", "bad-escape"])
 def test_invalid_quoted_identifier_is_rejected(ident: str) -> None:
     rejects(f"model M\n  Real {ident};\nend M;\n")
+
+
+@pytest.mark.parametrize(("ident", "code", "col", "message"), [
+    ("''", "P109", 8, "empty quoted identifier"),
+    ("'a\nb'", "P109", 8, "unterminated quoted identifier"),
+    ("'a\\\nb'", "P109", 8, "unterminated quoted identifier"),
+    ("'a\tb'", "P104", 10, "unexpected character U+0009 in a quoted identifier"),
+    ("'a\x01b'", "P104", 10, "unexpected character U+0001 in a quoted identifier"),
+    ("'a\\qb'", "P113", 10, "invalid escape sequence '\\q' in a quoted identifier"),
+], ids=["empty", "newline", "backslash-newline", "tab", "control", "bad-escape"])
+def test_invalid_quoted_identifier_diagnostic(ident: str, code: str, col: int,
+                                              message: str) -> None:
+    err = rejects(f"model M\n  Real {ident};\nend M;\n")
+    assert (err.code, err.span.line, err.span.col) == (code, 2, col), err.render()
+    assert message in err.message
+
+
+@pytest.mark.parametrize("ident", ["'x y'", "'a\\'b'", "'\\t'", "'\\\\'", "'\u00e9t\u00e9'",
+                                   "'\"'", "'a.b[1]'"])
+def test_valid_quoted_identifier(ident: str) -> None:
+    (clause,) = one_class(f"model M\n  Real {ident};\nend M;\n").specifier.elements
+    assert clause.components[0].name == ident

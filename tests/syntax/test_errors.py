@@ -104,6 +104,24 @@ CASES = [
      "P112", 4, 1, "'external' functions are outside the .nmo subset", "algorithm section"),
     ("nul-character", "model M\n  Real x\x00;\nend M;\n",
      "P104", 2, 9, "unexpected character U+0000", None),
+    # keywords in the wrong place, which are not names
+    ("else-as-name", "model M\n  Real else;\nend M;\n",
+     "P108", 2, 8, "'else' is a reserved keyword and cannot be used as a name", "'else_'"),
+    ("not-after-comparison", "model M\nequation\n  x = a == not b;\nend M;\n",
+     "P101", 3, 12, "'not' cannot follow '=='", "'a == (not b)'"),
+    ("return-in-equation-section", "model M\nequation\n  return;\nend M;\n",
+     "P101", 3, 3, "'return' is a statement, allowed only in an algorithm section", "'algorithm'"),
+    ("connect-in-algorithm", "model M\nalgorithm\n  connect(a, b);\nend M;\n",
+     "P101", 3, 3, "'connect' is allowed only in equation sections", "'equation' section"),
+    ("reduction-without-expression", "model M\n  Real s = sum(for i in 1:3);\nend M;\n",
+     "P101", 2, 16, "expected an expression before 'for'", "sum(x[i] for i in 1:n)"),
+    ("external-section-alone", "function f\n  input Real u;\nexternal\nend f;\n",
+     "P112", 3, 1, "'external' functions are outside the .nmo subset", "algorithm section"),
+    # positions after a parenthesised expression are after its ')'
+    ("parenthesised-equation-without-equals", "model M\nequation\n  (x + 1);\nend M;\n",
+     "P111", 3, 10, "expected '=' in this equation", None),
+    ("missing-semicolon-after-parenthesis", "model M\nequation\n  x = (a) then;\nend M;\n",
+     "P102", 3, 10, "expected ';' after the equation, found the keyword 'then'", None),
 ]
 
 _LARK_NAMES = re.compile(r"\b(SEMICOLON|IDENT|UNSIGNED_NUMBER|LPAR|RPAR|\$END|__ANON|EQUALS)\b")

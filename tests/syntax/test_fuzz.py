@@ -148,10 +148,6 @@ def cases(draw) -> Case:
 
 # ------------------------------------------------------------------ the property
 
-# characters that str.splitlines() takes as line breaks but lark does not (see the xfail below)
-_ODD_BREAKS = re.compile("[\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029]")
-
-
 def check_error(err: PmlError, text: str, name: str) -> None:
     """A user error: a code of the parse phase, a span inside the text, and a rendering."""
     assert isinstance(err, ParseError)
@@ -170,9 +166,11 @@ def check_error(err: PmlError, text: str, name: str) -> None:
     rendered = err.render()
     assert isinstance(rendered, str)
     assert rendered.startswith(f"{name}:{sp.line}:{sp.col}: error[{err.code}]: ")
-    if sp.line <= len(lines) and not _ODD_BREAKS.search(text):
-        # the excerpt shows the line the span points to
-        assert f" {sp.line} | {lines[sp.line - 1].expandtabs(1)}" in rendered.split("\n")
+    if sp.line <= len(lines):
+        # the excerpt shows the line the span points to, as lark counts lines (by '\n'
+        # only, whatever other line breaks the text has; a CRLF line shown without '\r')
+        shown = lines[sp.line - 1].removesuffix("\r").expandtabs(1)
+        assert f" {sp.line} | {shown}" in rendered.split("\n")
 
 
 @settings(max_examples=2000, deadline=None, derandomize=True,
@@ -223,9 +221,6 @@ def test_error_checker_rejects_a_span_outside_the_text() -> None:
         check_error(bad, "model M\nend M;\n", "x.nmo")
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: diagnostics._excerpt numbers lines with "
-                   "str.splitlines(), which also breaks at \\f, \\r, \\x85, \\u2028 ...; lark "
-                   "counts only \\n, so the excerpt shows the wrong source line")
 @pytest.mark.parametrize("brk", ["\f", "\r", "\x85", "\u2028"], ids=["ff", "cr", "nel", "ls"])
 def test_render_shows_the_line_of_the_span(brk: str) -> None:
     text = f"model M // a{brk}b\n  Real x\n  Real y;\nend M;\n"
@@ -233,3 +228,13 @@ def test_render_shows_the_line_of_the_span(brk: str) -> None:
         parse(text, "lines.nmo")
     assert info.value.span.line == 2
     assert " 2 |   Real x" in info.value.render().split("\n")
+
+
+def test_render_shows_a_crlf_line_without_its_cr() -> None:
+    text = "model M\r\n  Real x\r\n  Real y;\r\nend M;\r\n"
+    with pytest.raises(ParseError) as info:
+        parse(text, "crlf.nmo")
+    assert info.value.span.line == 2
+    rendered = info.value.render().split("\n")
+    assert " 2 |   Real x" in rendered
+    assert not any("\r" in line for line in rendered)

@@ -65,17 +65,9 @@ def test_grammar_declares_exactly_the_keywords() -> None:
 
 
 KEYWORD_LIST = sorted(KEYWORDS)
-_EXTERNAL_UNUSED = pytest.mark.xfail(
-    strict=True, reason="BUG: the EXTERNAL terminal is used by no rule, so lark drops it and "
-    "`external` is lexed as an identifier")
 
 
-def _kw_params(bad: dict[str, pytest.MarkDecorator] | None = None):
-    bad = {"external": _EXTERNAL_UNUSED, **(bad or {})}
-    return [pytest.param(kw, marks=[bad[kw]] if kw in bad else []) for kw in KEYWORD_LIST]
-
-
-@pytest.mark.parametrize("kw", _kw_params())
+@pytest.mark.parametrize("kw", KEYWORD_LIST)
 def test_keyword_is_lexed_as_a_keyword(strict_parser: Lark, kw: str) -> None:
     (tok,) = list(strict_parser.lex(kw))
     assert tok.type != "IDENT"
@@ -107,9 +99,7 @@ POSITIONS = {
 def _cases():
     for pos_name, (template, legal) in POSITIONS.items():
         for kw in KEYWORD_LIST:
-            marks = [_EXTERNAL_UNUSED] if kw == "external" else []
-            yield pytest.param(template.format(kw=kw), kw in legal, id=f"{pos_name}-{kw}",
-                               marks=marks)
+            yield pytest.param(template.format(kw=kw), kw in legal, id=f"{pos_name}-{kw}")
 
 
 @pytest.mark.parametrize(("text", "legal"), list(_cases()))
@@ -124,7 +114,7 @@ def test_keyword_as_name(text: str, legal: bool) -> None:
         info.value.render()
 
 
-@pytest.mark.parametrize("kw", _kw_params())
+@pytest.mark.parametrize("kw", KEYWORD_LIST)
 def test_keyword_as_component_name_points_at_the_keyword(kw: str) -> None:
     with pytest.raises(ParseError) as info:
         parse(f"model M Real {kw}; end M;", "kw.nmo")
@@ -132,13 +122,7 @@ def test_keyword_as_component_name_points_at_the_keyword(kw: str) -> None:
     assert (sp.line, sp.col, sp.end_line, sp.end_col) == (1, 14, 1, 14 + len(kw))
 
 
-_WRONG_CODE = pytest.mark.xfail(
-    strict=True, reason="BUG (diagnostic): `Real <kw>;` gives P101 (for else/elseif/elsewhen: "
-    "\"'else' without an open 'if'\") instead of P108 'keyword used as a name'")
-
-
-@pytest.mark.parametrize("kw", _kw_params({k: _WRONG_CODE for k in
-                                           ("else", "elseif", "elsewhen", "end")}))
+@pytest.mark.parametrize("kw", KEYWORD_LIST)
 def test_keyword_as_component_name_is_p108(kw: str) -> None:
     with pytest.raises(ParseError) as info:
         parse(f"model M Real {kw}; end M;", "kw.nmo")
@@ -220,20 +204,95 @@ def test_end_as_expression_inside_subscripts(text: str) -> None:
     assert "End(" in repr(rhs.parts[0].subscripts)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: the look-ahead that makes `end` an expression "
-                   "allows only blanks, so a comment between `end` and `]` breaks the parse")
 @pytest.mark.parametrize("text", ["v[end /* last */]", "v[end // last\n]"])
 def test_end_followed_by_a_comment(text: str) -> None:
     cd = parse(f"model M\nequation\n  x = {text};\nend M;\n", "e.nmo").classes[0]
     assert cd.specifier.sections[1].equations[0].rhs.parts[0].subscripts == (A.End(span=None),)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: the look-ahead that makes `initial` a call "
-                   "allows only blanks, so `initial /* c */ ()` is rejected")
 def test_initial_followed_by_a_comment() -> None:
     cd = parse("model M\nequation\n  when initial /* c */ () then\n  end when;\nend M;\n",
                "e.nmo").classes[0]
     assert cd.specifier.sections[1].equations[0].branches[0][0].func.dotted == "initial"
+
+
+@pytest.mark.parametrize("text", [
+    "model M\nend /* c */ M;\n",
+    "model M\nend // c\n  M;\n",
+    "model M\nend // a + b\n  M;\n",      # an operator inside the comment does not count
+    "model M\nend /* ) */ M;\n",
+    "model M\nequation\n  if c then\n  end /* ] */ if;\nend M;\n",
+])
+def test_end_keyword_followed_by_a_comment(text: str) -> None:
+    (cd,) = parse(text, "e.nmo").classes
+    assert cd.name == "M" == cd.specifier.end_name
+
+
+def test_end_expression_after_a_comment_line() -> None:
+    cd = parse("model M\nequation\n  x = v[end // last\n    - 1];\nend M;\n", "e.nmo").classes[0]
+    (sub,) = cd.specifier.sections[1].equations[0].rhs.parts[0].subscripts
+    assert isinstance(sub, A.BinaryOp) and isinstance(sub.left, A.End)
+
+
+@pytest.mark.parametrize("text", [
+    'function f\n  input Real u;\nexternal "C";\nend f;\n',
+    'function f\n  input Real u;\nexternal "C" y = g(u);\nend f;\n',
+    "function f\n  input Real u;\nexternal;\nend f;\n",
+    "function f\n  input Real u;\nexternal\nend f;\n",
+    "function f\n  input Real u;\nexternal annotation(x = 1);\nend f;\n",
+    "function f\n  input Real u;\nexternal\nalgorithm\nend f;\n",
+])
+def test_external_section_points_at_the_keyword(text: str) -> None:
+    with pytest.raises(ParseError) as info:
+        parse(text, "ext.nmo")
+    sp = info.value.span
+    assert info.value.code == "P112"
+    assert (sp.line, sp.col, sp.end_line, sp.end_col) == (3, 1, 3, 9)
+
+
+@pytest.mark.parametrize("text", [
+    "model M\n  Real x(else = 1);\nend M;\n",
+    "model M\n  Real x, elsewhen;\nend M;\n",
+    "model M\nequation\n  for elseif in 1:3 loop\n  end for;\nend M;\n",
+    "model M\nequation\n  x = a.end;\nend M;\n",
+])
+def test_block_keyword_where_only_a_name_may_stand_is_p108(text: str) -> None:
+    with pytest.raises(ParseError) as info:
+        parse(text, "kw.nmo")
+    assert info.value.code == "P108", info.value.render()
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("model M\nequation\n  else x = 1;\nend M;\n", "'else' without an open 'if'"),
+    ("model M\nalgorithm\n  elsewhen x := 1;\nend M;\n", "'elsewhen' without an open 'when'"),
+    ("model M\n  Real x;\nend end;\n", "expected the class name after 'end'"),
+])
+def test_block_keyword_where_a_construct_may_start_is_not_p108(text: str, message: str) -> None:
+    with pytest.raises(ParseError) as info:
+        parse(text, "kw.nmo")
+    assert info.value.code == "P101"
+    assert message in info.value.message
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("x = -not b", "'not' cannot follow '-'"),
+    ("x = a + not b", "'not' cannot follow '+'"),
+    ("x = not not b", "'not' cannot follow 'not'"),
+    ("when c then break; end when", "'break' is a statement"),
+    ("while c loop end while", "'while' is a statement"),
+    ("x = {for i in 1:3}", "expected an expression before 'for'"),
+])
+def test_misplaced_keyword_in_an_equation(text: str, message: str) -> None:
+    with pytest.raises(ParseError) as info:
+        parse(f"model M\nequation\n  {text};\nend M;\n", "kw.nmo")
+    assert info.value.code == "P101"
+    assert message in info.value.message
+
+
+def test_not_after_and_is_fine() -> None:
+    eq = parse("model M\nequation\n  x = a and not b;\nend M;\n", "k.nmo").classes[0] \
+        .specifier.sections[1].equations[0]
+    assert eq.rhs.op is A.BinaryOperator.AND and eq.rhs.right.op is A.UnaryOperator.NOT
 
 
 def test_end_keyword_before_operators_of_the_next_line() -> None:

@@ -20,8 +20,6 @@ from pymodelica_lite.syntax.parser import parse
 
 ROOT = Path(__file__).resolve().parents[2]
 FILE = "tank.nmo"
-_IMPORT_BUG = pytest.mark.xfail(strict=True, reason="BUG: the span of `import A.B;` (all "
-                                "but the renaming form) covers only the keyword `import`")
 
 #         1         2         3         4         5         6
 # 234567890123456789012345678901234567890123456789012345678901234
@@ -115,8 +113,6 @@ def test_class_description_string(tank: A.ClassDef) -> None:
     assert pos(doc.span) == (2, 12, 2, 20)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: the `within` keyword is dropped from the "
-                   "stored definition's span, which starts at the package name (1, 8)")
 def test_stored_definition_starts_at_within(tree: A.StoredDefinition) -> None:
     assert pos(tree.span)[:2] == (1, 1)
 
@@ -167,16 +163,12 @@ def test_component_annotation(tank: A.ClassDef) -> None:
     assert pos(group.modification.binding.span) == (5, 47, 5, 50)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: the span of a replaceable element stops before "
-                   "its constrainedby clause (ends at 21:25)")
 def test_replaceable_component_covers_constrainedby(holder: A.ClassDef) -> None:
     clause = holder.specifier.elements[0]
     assert pos(clause.constraining.span)[:2] == (21, 26)
     assert pos(clause.span) == (21, 3, 21, 51)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: the span of a replaceable class stops before "
-                   "its constrainedby clause (ends at 2:26)")
 def test_replaceable_class_covers_constrainedby() -> None:
     text = "model H\n  replaceable model R = A constrainedby B(k = 1);\nend H;\n"
     (cd,) = parse(text, FILE).classes[0].specifier.elements
@@ -241,11 +233,54 @@ def test_nested_expression_operands(tank: A.ClassDef) -> None:
     assert pos(div.right.span) == (7, 26, 7, 30)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: parentheses are dropped from spans, so "
-                   "`(p.i - n.i) / area` starts at `p` (7, 13), inside the parenthesis")
 def test_binary_span_includes_parenthesised_operand(tank: A.ClassDef) -> None:
     div = _equations(tank)[0].rhs
     assert pos(div.span) == (7, 12, 7, 30)
+
+
+PARENS = """\
+model P
+  Real a = (1);
+equation
+  x = (a + b);
+  y = ((a)) * 2;
+  z = if c then 1 else (2);
+  w = f((2):(3), k = (1));
+  (u) = -((v));
+end P;
+"""
+
+
+def _paren_equations() -> tuple[A.ClassDef, tuple[A.Equation, ...]]:
+    (cd,) = parse(PARENS, FILE).classes
+    return cd, _equations(cd)
+
+
+def test_parentheses_are_inside_the_enclosing_spans_only() -> None:
+    cd, (x, y, z, w, u) = _paren_equations()
+    assert pos(cd.specifier.elements[0].components[0].modification.span) == (2, 10, 2, 15)
+    assert pos(cd.specifier.elements[0].components[0].modification.binding.span) == (2, 13, 2, 14)
+    assert pos(x.span) == (4, 3, 4, 14)
+    assert pos(x.rhs.span) == (4, 8, 4, 13)  # the expression inside the parentheses
+    assert pos(y.rhs.span) == (5, 7, 5, 16)
+    assert pos(y.rhs.left.span) == (5, 9, 5, 10)
+    assert pos(z.rhs.span) == (6, 7, 6, 27)
+    named, = w.rhs.named
+    assert pos(named.span) == (7, 18, 7, 25)
+    rng, = w.rhs.args
+    assert pos(rng.span) == (7, 9, 7, 16)
+    assert pos(u.span) == (8, 3, 8, 15)
+    assert pos(u.rhs.span) == (8, 9, 8, 15)
+    assert pos(u.rhs.operand.span) == (8, 12, 8, 13)
+
+
+def test_parenthesised_spans_are_nested_and_inside_the_text() -> None:
+    assert _span_problems(PARENS, FILE) == []
+
+
+def test_parentheses_leave_no_trace_in_equality() -> None:
+    plain = PARENS.replace("((a))", "a").replace("((v))", "v")
+    assert parse(plain, FILE) == parse(PARENS, FILE)
 
 
 def test_connect(tank: A.ClassDef) -> None:
@@ -286,16 +321,12 @@ def test_assignment_target(func: A.ClassDef) -> None:
     assert pos(st.value.operand.span) == (16, 10, 16, 15)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: `-(u + 1)` ends before its closing parenthesis "
-                   "(16, 15), and so does the assignment")
 def test_unary_span_includes_parenthesis(func: A.ClassDef) -> None:
     st = _statements(func)[0]
     assert pos(st.value.span) == (16, 8, 16, 16)
     assert pos(st.span) == (16, 3, 16, 16)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: a call statement's span covers only the "
-                   "function name `assert` (17, 3, 17, 9)")
 def test_call_statement(func: A.ClassDef) -> None:
     st = _statements(func)[1]
     assert isinstance(st, A.CallStatement)
@@ -307,8 +338,6 @@ def test_call_of_call_statement(func: A.ClassDef) -> None:
     assert pos(st.call.span) == (17, 3, 17, 23)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: a tuple assignment's span stops at the function "
-                   "name (18, 13) instead of the closing parenthesis")
 def test_tuple_assignment(func: A.ClassDef) -> None:
     st = _statements(func)[2]
     assert isinstance(st, A.TupleAssignment)
@@ -336,9 +365,9 @@ end I;
 
 @pytest.mark.parametrize(("index", "expected"), [
     (0, (2, 3, 2, 17)),
-    pytest.param(1, (3, 3, 3, 13), marks=_IMPORT_BUG),
-    pytest.param(2, (4, 3, 4, 15), marks=_IMPORT_BUG),
-    pytest.param(3, (5, 3, 5, 20), marks=_IMPORT_BUG),
+    (1, (3, 3, 3, 13)),
+    (2, (4, 3, 4, 15)),
+    (3, (5, 3, 5, 20)),
     (4, (6, 3, 6, 19)),
 ], ids=["renaming", "qualified", "unqualified", "multiple", "described"])
 def test_import_clause(index: int, expected: tuple[int, int, int, int]) -> None:
@@ -375,8 +404,9 @@ def _key(span: Span, end: bool = False) -> tuple[int, int]:
     return (span.end_line, span.end_col) if end else (span.line, span.col)
 
 
-def _span_problems(text: str, filename: str) -> list[str]:
-    """Every node: a Span inside the text, start <= end, and inside its parent's span."""
+def _span_problems(text: str, filename: str, tree: A.StoredDefinition | None = None) -> list[str]:
+    """Every node of `tree` (by default, the parse of `text`): a Span inside the text,
+    start <= end, and inside its parent's span."""
     lines = text.split("\n")
     problems: list[str] = []
 
@@ -400,7 +430,7 @@ def _span_problems(text: str, filename: str) -> list[str]:
         for child in _children(node):
             visit(child, node)
 
-    visit(parse(text, filename), None)
+    visit(parse(text, filename) if tree is None else tree, None)
     return problems
 
 
@@ -409,18 +439,17 @@ def _show(sp: Span) -> str:
 
 
 LIBRARY = sorted((ROOT / "library").rglob("*.mo"))
-# `import A.B;`, `import A.B.*;`, `import A.B.{c};` (not the renaming form `import C = A.B;`)
+# the library has each form of import clause, whose spans once covered only `import`
 _PATH_IMPORT = re.compile(r"\bimport\s+[\w.]+(?![\w.]|\s*=)")
 
 
 def _library_case(path: Path):
-    marks = [_IMPORT_BUG] if _PATH_IMPORT.search(path.read_text(encoding="utf-8")) else []
-    return pytest.param(path, id=str(path.relative_to(ROOT)), marks=marks)
+    return pytest.param(path, id=str(path.relative_to(ROOT)))
 
 
 def test_library_is_there() -> None:
     assert len(LIBRARY) > 10
-    assert sum(not _PATH_IMPORT.search(p.read_text(encoding="utf-8")) for p in LIBRARY) > 10
+    assert any(_PATH_IMPORT.search(p.read_text(encoding="utf-8")) for p in LIBRARY)
 
 
 @pytest.mark.parametrize("path", [_library_case(p) for p in LIBRARY])
@@ -431,13 +460,21 @@ def test_library_spans_are_nested_and_inside_the_text(path: Path) -> None:
 
 def test_span_checker_detects_a_bad_span() -> None:
     # the checker itself must be able to fail: here a child sticks out of its parent
-    assert _span_problems("model M\n  Real x;\nend M;\n", "ok.nmo") == []
-    bad = _span_problems("model M\nalgorithm\n  f(x);\nend M;\n", "bad.nmo")
+    text = "model M\nalgorithm\n  f(x);\nend M;\n"
+    assert _span_problems(text, "ok.nmo") == []
+    tree = parse(text, "bad.nmo")
+    (cd,) = tree.classes
+    (sec,) = [s for s in cd.specifier.sections if isinstance(s, A.AlgorithmSection)]
+    (st,) = sec.statements
+    short = dataclasses.replace(st, span=st.span._replace(end_col=4))  # just `f`
+    sec2 = dataclasses.replace(sec, statements=(short,))
+    spec = dataclasses.replace(cd.specifier, sections=tuple(
+        sec2 if s is sec else s for s in cd.specifier.sections))
+    tree = dataclasses.replace(tree, classes=(dataclasses.replace(cd, specifier=spec),))
+    bad = _span_problems(text, "bad.nmo", tree)
     assert any("sticks out of CallStatement" in p for p in bad)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: spans of parenthesised operands, call and tuple "
-                   "statements, and constrainedby clauses stick out of their parents")
 def test_tank_spans_are_nested_and_inside_the_text() -> None:
     assert _span_problems(TEXT, FILE) == []
 

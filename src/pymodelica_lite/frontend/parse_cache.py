@@ -12,6 +12,7 @@ leaves half an entry.
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import os
 import pickle
@@ -51,6 +52,21 @@ def _code_digest(directory: Path, names: tuple[str, ...] = _AST_MODULES) -> byte
     return h.digest()
 
 
+class no_gc:  # noqa: N801 - a context manager used like a function
+    """Pause the cyclic garbage collector while building or unpickling an AST: the tree
+    has no reference cycles, and the collector scanning it as it grows cost ~20% of a
+    parse and more than half of a cache load (benchmarks/parse.py)."""
+
+    def __enter__(self):
+        self.was_enabled = gc.isenabled()
+        gc.disable()
+
+    def __exit__(self, *exc):
+        if self.was_enabled:
+            gc.enable()
+        return False
+
+
 @cache
 def _salt() -> bytes:
     h = hashlib.sha256()
@@ -86,7 +102,7 @@ class ParseCache:
             return None
         entry = self.directory / key[:2] / f"{key}.pickle"
         try:
-            with open(entry, "rb") as f:
+            with open(entry, "rb") as f, no_gc():
                 header, sd = pickle.load(f)
         except FileNotFoundError:
             return None
@@ -153,7 +169,8 @@ def parse_file(path: Path, cache_: ParseCache | None = None) -> A.StoredDefiniti
             cache_.hits += 1
             return sd
         cache_.misses += 1
-    sd = parse(_decode(content, name), name)
+    with no_gc():
+        sd = parse(_decode(content, name), name)
     if key is not None:
         cache_.put(key, sd)
     return sd

@@ -27,7 +27,9 @@ def _span():
 
 
 def _node(cls):
-    return dataclass(frozen=True, slots=True, kw_only=True)(cls)
+    # no __slots__: unpickling slotted frozen dataclasses goes through a Python-level
+    # __setstate__ per object, which made the parse cache slower than parsing
+    return dataclass(frozen=True, kw_only=True)(cls)
 
 
 # ---------------------------------------------------------------------------------------

@@ -12,10 +12,17 @@ Codes
 
 from __future__ import annotations
 
-from ..diagnostics import PmlError
+from ..diagnostics import PmlError, Span
 
 
 class ParseError(PmlError):
     """A syntax error in a .nmo/.mo file."""
 
     phase = "parse"
+
+
+def external_error(span: Span) -> ParseError:
+    """P112 for an `external` clause at `span` (the keyword). Raised by the transformer
+    and by `syntax.messages`, whichever sees the clause first."""
+    return ParseError("P112", "'external' functions are outside the .nmo subset", span,
+                      hint="write the function body as an algorithm section")

@@ -15,7 +15,7 @@ first that applies wins, the generic "expected X, found Y" comes last.
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from lark import Token, Tree
@@ -23,7 +23,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedToken
 
 from ..diagnostics import Note, Span
 from . import ast as A
-from .errors import ParseError
+from .errors import ParseError, external_error
 
 KEYWORDS = frozenset("""
 algorithm and annotation block break class connect connector constant constrainedby der
@@ -49,10 +49,15 @@ _CHAR_HINTS = {
 }
 
 
-def explain_character(e: UnexpectedCharacters, filename: str) -> ParseError:
+def explain_character(e: UnexpectedCharacters, filename: str,
+                      text: str | None = None) -> ParseError:
+    """The character at which lexing failed; `text` (the source) tells what is wrong with a
+    quoted identifier that starts there."""
     ch = e.char
     span = Span(filename, e.line, e.column, e.line, e.column + 1)
     if ch == "'":
+        if text is not None:
+            return _explain_quoted(text, e.pos_in_stream, e.line, e.column, filename)
         return ParseError("P109", "unterminated quoted identifier", span,
                           hint="a quoted identifier ends with a second single quote: 'x y'")
     shown = repr(ch) if ch.isprintable() else f"U+{ord(ch):04X}"
@@ -60,6 +65,53 @@ def explain_character(e: UnexpectedCharacters, filename: str) -> ParseError:
     if hint is None and ch.isalpha():
         hint = "names consist of ASCII letters, digits and '_'; quote other names: 'été'"
     return ParseError("P104", f"unexpected character {shown}", span, hint=hint)
+
+
+_ESCAPES = frozenset("'\"?\\abfnrtv")
+_CONTROL_ESCAPES = {"\a": "a", "\b": "b", "\f": "f", "\t": "t", "\v": "v"}
+_ESCAPES_HINT = ("the escapes are \\' \\\" \\? \\\\ \\a \\b \\f \\n \\r \\t \\v; "
+                 "write \\\\ for a backslash")
+
+
+def _explain_quoted(text: str, pos: int, line: int, col: int, filename: str) -> ParseError:
+    """Why the quoted identifier whose quote is `text[pos]` does not lex. Modelica 3.6,
+    section 2.3.1: Q-IDENT = "'" (Q-CHAR | S-ESCAPE) {Q-CHAR | S-ESCAPE} "'", where Q-CHAR
+    is neither a quote nor a backslash (nor, here, a control character such as a line
+    break or a tab) and S-ESCAPE is one of the string escapes."""
+    def at(i: int, n: int = 1) -> Span:  # the scan stops at a line break: same line
+        return Span(filename, line, col + i - pos, line, col + i - pos + n)
+
+    unterminated = ParseError("P109", "unterminated quoted identifier", at(pos),
+                              hint="a quoted identifier ends with a second single quote on "
+                                   "the same line: 'x y'")
+    i = pos + 1
+    while i < len(text):
+        ch = text[i]
+        if ch == "'":
+            if i == pos + 1:
+                return ParseError("P109", "empty quoted identifier ''", at(pos, 2),
+                                  hint="a quoted identifier has at least one character: 'x y'")
+            break  # not reached: a well-formed quoted identifier lexes
+        if ch in "\r\n":
+            return unterminated
+        if ch == "\\":
+            esc = text[i + 1:i + 2]
+            if esc in ("", "\r", "\n"):
+                return unterminated
+            if esc not in _ESCAPES:
+                shown = f"'\\{esc}'" if esc.isprintable() else f"'\\' + U+{ord(esc):04X}"
+                return ParseError("P113", f"invalid escape sequence {shown} in a quoted "
+                                          f"identifier", at(i, 2), hint=_ESCAPES_HINT)
+            i += 2
+            continue
+        if ord(ch) < 0x20 or ch == "\x7f":
+            esc = _CONTROL_ESCAPES.get(ch)
+            hint = f"write the escape \\{esc} instead" if esc else \
+                "a quoted identifier cannot contain control characters"
+            return ParseError("P104", f"unexpected character U+{ord(ch):04X} in a quoted "
+                                      f"identifier", at(i), hint=hint)
+        i += 1
+    return unterminated
 
 
 # ---------------------------------------------------------------------------------------
@@ -157,6 +209,7 @@ class _Failure:
     span: Span  # where the offending token is (or the end of input)
     filename: str
     parser: object  # lark InteractiveParser or None
+    paren_span: Callable[[object], Span | None]  # an expression's span with its parentheses
 
     @property
     def at_eof(self) -> bool:
@@ -172,33 +225,34 @@ class _Failure:
         return v if isinstance(v, Token) else None
 
     def after_previous(self) -> Span:
-        p = _previous_end(self.stack)
+        p = _previous_end(self.stack, self.paren_span)
         return Span.point(self.filename, *p) if p else self.span
 
     def tok_span(self, t: Token) -> Span:
         return Span(self.filename, t.line, t.column, t.end_line, t.end_column)
 
 
-def _positioned_end(v) -> tuple[int, int] | None:
-    """(line, col) just after the last character of a value-stack entry, if it has one."""
+def _positioned_end(v, paren_span) -> tuple[int, int] | None:
+    """(line, col) just after the last character of a value-stack entry, if it has one
+    (after the ')' of a parenthesised expression)."""
     if isinstance(v, Token):
         return (v.end_line, v.end_column)
-    sp = getattr(v, "span", None)
+    sp = paren_span(v) or getattr(v, "span", None)
     if isinstance(sp, Span):
         return (sp.end_line, sp.end_col)
     if isinstance(v, Tree):  # lark's helper trees for `x*` repetitions, inlined later
         v = v.children
     if isinstance(v, (list, tuple)):
         for item in reversed(v):
-            p = _positioned_end(item)
+            p = _positioned_end(item, paren_span)
             if p is not None:
                 return p
     return None
 
 
-def _previous_end(stack: list) -> tuple[int, int] | None:
+def _previous_end(stack: list, paren_span) -> tuple[int, int] | None:
     for v in reversed(stack):
-        p = _positioned_end(v)
+        p = _positioned_end(v, paren_span)
         if p is not None:
             return p
     return None
@@ -277,13 +331,47 @@ def _rule_keyword_as_name(f: _Failure) -> ParseError | None:
     if f.at_eof or "IDENT" not in f.expected or str(f.tok) not in KEYWORDS:
         return None
     if f.tok.type in ("ELSE", "ELSEIF", "ELSEWHEN", "END"):
-        return None  # a misplaced block keyword, explained by _rule_block_keyword
+        # where an `if` or `when` may start (an equation, statement or expression) this is
+        # a misplaced block keyword ('else' without an open 'if'), and after 'end' a missing
+        # class name: both for _rule_block_keyword. Where only a name may stand
+        # (`Real else;`, `x(else = 1)`) it is a keyword used as a name.
+        prev = f.top_token()
+        if "IF" in f.expected or "WHEN" in f.expected or (prev is not None and prev.type == "END"):
+            return None
     hint = _keyword_hint(reversed(f.stack[-3:]))
     if hint is not None:  # `equaton der(x) = ...`: the misspelt word was taken for a type
         return ParseError("P101", f"expected a name, found the keyword '{f.tok}'", f.span,
                           hint=hint)
     return ParseError("P108", f"'{f.tok}' is a reserved keyword and cannot be used as a name",
                       f.span, hint=f"choose another name, for example '{f.tok}_'")
+
+
+def _rule_misplaced_keyword(f: _Failure) -> ParseError | None:
+    """Keywords that are not names but are in the wrong place: a statement in an equation
+    section, `connect` in an algorithm, `not` after an operator, `for` with no expression."""
+    kind = f.tok.type
+    if kind in ("RETURN", "BREAK", "WHILE") and "CONNECT" in f.expected:  # an equation starts
+        return ParseError("P101", f"'{f.tok}' is a statement, allowed only in an algorithm "
+                                  f"section", f.span,
+                          hint="equation sections hold equations; put statements in an "
+                               "'algorithm' section")
+    if kind == "CONNECT" and "RETURN" in f.expected:  # a statement starts
+        return ParseError("P101", "'connect' is allowed only in equation sections", f.span,
+                          hint="connect(a, b) is an equation; move it into an 'equation' "
+                               "section")
+    if kind == "NOT" and kind not in f.expected and (op := f.top_token()) is not None \
+            and (op.type in _OPERATORS or op.type == "NOT"):
+        # `not` binds more loosely than the arithmetic and comparison operators (spec 3.2)
+        prefix = isinstance(f.top(2), Token)  # `- not b`, `not not b`
+        return ParseError("P101", f"'not' cannot follow '{op}'", f.span,
+                          hint="Modelica needs parentheses here: write "
+                               + (f"'{op} (not b)'" if prefix else f"'a {op} (not b)'"))
+    if kind == "FOR" and "UNSIGNED_NUMBER" in f.expected and (t := f.top_token()) is not None \
+            and t.type in ("LPAR", "LBRACE"):
+        return ParseError("P101", "expected an expression before 'for'", f.span,
+                          hint="the expression comes first: sum(x[i] for i in 1:n), "
+                               "{x[i] for i in 1:n}")
+    return None
 
 
 def _rule_operator_chain(f: _Failure) -> ParseError | None:
@@ -401,24 +489,27 @@ def _rule_semicolon(f: _Failure) -> ParseError | None:
 
 
 def _rule_external(f: _Failure) -> ParseError | None:
-    t = f.tok if f.tok.type == "IDENT" else f.top()
-    if isinstance(t, A.Name) and t.parts == ("external",):
-        span = t.span
-    elif isinstance(t, Token) and str(t) == "external":
-        span = f.tok_span(t)
-    else:
-        return None
-    return ParseError("P112", "'external' functions are outside the .nmo subset", span,
-                      hint="write the function body as an algorithm section")
+    # an `external` section followed by what the subset leaves out (a language name, a call,
+    # ';'); one that ends at once is rejected by the transformer's `external_section`
+    t = f.top()
+    if isinstance(t, Token) and t.type == "EXTERNAL":
+        return external_error(f.tok_span(t))
+    return None
 
 
-_RULES = (_rule_external, _rule_keyword_as_name, _rule_operator_chain, _rule_assignment_kind,
-          _rule_unclosed_bracket, _rule_missing_semicolon, _rule_block_keyword,
-          _rule_end_of_file, _rule_semicolon)
+_RULES = (_rule_external, _rule_misplaced_keyword, _rule_keyword_as_name, _rule_operator_chain,
+          _rule_assignment_kind, _rule_unclosed_bracket, _rule_missing_semicolon,
+          _rule_block_keyword, _rule_end_of_file, _rule_semicolon)
 
 
-def explain_token(e: UnexpectedToken, filename: str) -> ParseError:
-    """The most specific explanation of an unexpected token."""
+def _no_parens(v) -> None:
+    return None
+
+
+def explain_token(e: UnexpectedToken, filename: str,
+                  paren_span: Callable[[object], Span | None] = _no_parens) -> ParseError:
+    """The most specific explanation of an unexpected token. `paren_span` gives the span
+    with its parentheses of an expression written in them (`AstBuilder.paren_span`)."""
     ip = e.interactive_parser
     stack = list(ip.parser_state.value_stack) if ip is not None else []
     try:
@@ -427,10 +518,11 @@ def explain_token(e: UnexpectedToken, filename: str) -> ParseError:
         expected = frozenset(e.expected or ())
     tok = e.token
     if tok.type == "$END":
-        span = Span.point(filename, *(_previous_end(stack) or (1, 1)))
+        span = Span.point(filename, *(_previous_end(stack, paren_span) or (1, 1)))
     else:
         span = Span(filename, tok.line, tok.column, tok.end_line, tok.end_column)
-    f = _Failure(tok=tok, stack=stack, expected=expected, span=span, filename=filename, parser=ip)
+    f = _Failure(tok=tok, stack=stack, expected=expected, span=span, filename=filename, parser=ip,
+                 paren_span=paren_span)
     for rule in _RULES:
         err = rule(f)
         if err is not None:

@@ -99,13 +99,13 @@ def parse(text: str, filename: str = "<string>") -> A.StoredDefinition:
     register_source(filename, text)
     with _lock:
         parser = _get_parser()
-        _builder.file = filename
+        _builder.begin(filename)
         try:
             return parser.parse(text)
         except UnexpectedCharacters as e:
-            raise explain_character(e, filename) from None
+            raise explain_character(e, filename, text) from None
         except UnexpectedToken as e:
-            raise explain_token(e, filename) from None
+            raise explain_token(e, filename, _builder.paren_span) from None
         except UnexpectedEOF:  # not raised by LALR in practice; kept for safety
             raise ParseError("P103", "unexpected end of file", _eof_span(text, filename)) from None
         except UnexpectedInput as e:
@@ -114,6 +114,8 @@ def parse(text: str, filename: str = "<string>") -> A.StoredDefinition:
         except RecursionError:
             raise ParseError("P101", "the expression is nested too deeply to parse",
                              Span.point(filename, 1, 1)) from None
+        finally:
+            _builder.end()
 
 
 def _eof_span(text: str, filename: str) -> Span:

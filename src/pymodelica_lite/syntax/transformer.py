@@ -5,10 +5,13 @@ Consumes the children of one grammar rule (lark `Token`s, `None` placeholders fo
 passed to lark as the inline `transformer=`, so no parse tree is ever built (the parser's
 main cost; see benchmarks/parse.py). Only changes shape: no lookup, and the only checks
 are the syntactic ones lark cannot express (end names, number and string forms, a call
-where an equation has no `=`), raised as `ParseError`.
+where an equation has no `=`, an `external` section), raised as `ParseError`.
 
 Spans: lark cannot hand node positions to inline callbacks, so each callback computes its
 span from its first and last positioned child (tokens carry line/column; nodes their span).
+The AST has no node for parentheses: a parenthesised expression keeps the span of what is
+inside them, and the builder remembers the span with the parentheses (`paren`), which the
+enclosing constructs use (`_span`, `_outer`), so that `(a + b) / c` starts at the '('.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from lark import Token, Transformer
 
 from ..diagnostics import Note, Span
 from . import ast as A
-from .errors import ParseError
+from .errors import ParseError, external_error
 
 _NUMBER = re.compile(r"[0-9]+(?:\.[0-9]*)?(?:[eE][+-]?[0-9]+)?")
 
@@ -63,23 +66,50 @@ class AstBuilder(Transformer):
     def __init__(self) -> None:
         super().__init__(visit_tokens=False)
         self.file = "<string>"
+        # id(expression) -> (the expression, its span with the parentheses around it). The
+        # expression is kept so that its id cannot be reused while the entry lives.
+        self._parens: dict[int, tuple[object, Span]] = {}
+
+    def begin(self, file: str) -> None:
+        """Prepare for the parse of one file: spans name `file`."""
+        self.file = file
+        self._parens.clear()
+
+    def end(self) -> None:
+        """Drop what the last parse left behind (the parenthesis table)."""
+        self._parens.clear()
 
     # ------------------------------------------------------------------ span helpers
     def _span(self, children) -> Span | None:
         first = last = None
-        for c in children:
-            p = _pos(c)
-            if p is not None:
-                first = p
-                break
-        for c in reversed(children):
-            p = _pos(c)
-            if p is not None:
-                last = p
+        for head in children:
+            first = _pos(head)
+            if first is not None:
                 break
         if first is None:
             return None
+        for tail in reversed(children):
+            last = _pos(tail)
+            if last is not None:
+                break
+        if self._parens:  # a first or last child written in parentheses
+            if (hit := self._parens.get(id(head))) is not None:
+                first = (hit[1].line, hit[1].col)
+            if (hit := self._parens.get(id(tail))) is not None:
+                last = (0, 0, hit[1].end_line, hit[1].end_col)
         return Span(self.file, first[0], first[1], last[2], last[3])
+
+    def _outer(self, node) -> Span:
+        """The span of `node` with the parentheses written around it, if any."""
+        if self._parens and (hit := self._parens.get(id(node))) is not None:
+            return hit[1]
+        return node.span
+
+    def paren_span(self, node) -> Span | None:
+        """The span with its parentheses of an expression of the current parse written in
+        parentheses, else None (for the error messages: 'expected ; after ...')."""
+        hit = self._parens.get(id(node))
+        return hit[1] if hit is not None else None
 
     def _tok_span(self, t: Token) -> Span:
         return Span(self.file, t.line, t.column, t.end_line, t.end_column)
@@ -91,17 +121,17 @@ class AstBuilder(Transformer):
 
     # ------------------------------------------------------------------ stored definition
     def start(self, c):
-        within, *classes = c
+        within, *classes = c  # the within clause is tagged with its span, from `within`
         return A.StoredDefinition(
-            within=within, classes=tuple(classes), file=self.file,
-            span=self._span(c) or Span(self.file, 1, 1, 1, 1),
+            within=within.value if within is not None else None, classes=tuple(classes),
+            file=self.file, span=self._span(c) or Span(self.file, 1, 1, 1, 1),
         )
 
     def within_clause(self, c):
         kw, name = c
         if name is None:
-            return A.Name(parts=(), span=self._tok_span(kw))
-        return name
+            name = A.Name(parts=(), span=self._tok_span(kw))
+        return _Tagged("within", name, self._span(c))
 
     def stored_class(self, c):
         final, cd = c
@@ -249,6 +279,9 @@ class AstBuilder(Transformer):
         return A.AlgorithmSection(statements=tuple(stmts), initial=initial is not None,
                                   span=self._span(c))
 
+    def external_section(self, c):
+        raise external_error(self._tok_span(c[0]))
+
     def element_list(self, c):
         return self._seq(c, c)
 
@@ -267,8 +300,10 @@ class AstBuilder(Transformer):
                               replaceable=replaceable)
         cons = None
         if constraining is not None:
-            clause, desc = constraining
-            cons = _replace(clause, description=desc) if desc is not None else clause
+            clause, desc = constraining.value
+            if desc is not None:  # the clause takes the description and its span
+                clause = _replace(clause, description=desc, span=constraining.span)
+            cons = clause
         span = self._span(c)
         if isinstance(node, A.ClassDef):
             return _replace(node, prefixes=p, constraining=cons, span=span)
@@ -291,8 +326,8 @@ class AstBuilder(Transformer):
         return self._prefixed(c, prefixes, cc, True, cons)
 
     def constraining_part(self, c):
-        clause, desc = c
-        return (clause, desc)
+        clause, desc = c  # tagged with its span, which the element's span runs to
+        return _Tagged("constraining", (clause, desc), self._span(c))
 
     def import_renaming(self, c):
         kw, alias, name, desc = c
@@ -300,23 +335,27 @@ class AstBuilder(Transformer):
                               description=desc, span=self._span(c))
 
     def import_path_clause(self, c):
-        kw, (kind, name, names), desc = c
+        kw, (kind, name, names, last), desc = c
         return A.ImportClause(kind=kind, name=name, names=names, description=desc,
-                              span=self._span(c))
+                              span=self._span([kw, last, desc]))
 
     def _import_name(self, toks) -> A.Name:
         idents = [t for t in toks if isinstance(t, Token) and t.type == "IDENT"]
         return A.Name(parts=tuple(str(t) for t in idents), span=self._span(idents))
 
+    # an import path is (kind, name, imported names, its last token): the clause's span
+    # ends at that token ('B', '*' or '}')
     def import_qualified(self, c):
-        return (A.ImportKind.QUALIFIED, self._import_name(c), ())
+        return (A.ImportKind.QUALIFIED, self._import_name(c), (), c[-1])
 
     def import_unqualified(self, c):
-        return (A.ImportKind.UNQUALIFIED, self._import_name(c[:-1] if c[-1].type == "DOTSTAR" else c[:-2]), ())
+        name = self._import_name(c[:-1] if c[-1].type == "DOTSTAR" else c[:-2])
+        return (A.ImportKind.UNQUALIFIED, name, (), c[-1])
 
     def import_multiple(self, c):
         names = c[-2]
-        return (A.ImportKind.MULTIPLE, self._import_name(c[:-3]), tuple(str(n) for n in names))
+        return (A.ImportKind.MULTIPLE, self._import_name(c[:-3]), tuple(str(n) for n in names),
+                c[-1])
 
     def import_list(self, c):
         return c
@@ -476,7 +515,7 @@ class AstBuilder(Transformer):
         expr, desc = c
         if not isinstance(expr, A.Call):
             raise ParseError(
-                "P111", "expected '=' in this equation", _after(expr.span),
+                "P111", "expected '=' in this equation", _after(self._outer(expr)),
                 hint="an equation is 'expression = expression;' or a call such as "
                      "'assert(...)', 'terminate(...)' or 'reinit(...)'",
             )
@@ -523,14 +562,15 @@ class AstBuilder(Transformer):
 
     def call_statement(self, c):
         func, args, desc = c
-        call = self._make_call(func, args)
-        return A.CallStatement(call=call, description=desc, span=self._span(c))
+        call = self._make_call(func, args)  # `args` has no span: the call's ends at ')'
+        return A.CallStatement(call=call, description=desc, span=self._span([call, desc]))
 
     def tuple_assignment(self, c):
         lpar, targets, rpar, op, func, args, desc = c
         outs = A.OutputList(targets=tuple(targets), span=self._span([lpar, rpar]))
         call = self._make_call(func, args)
-        return A.TupleAssignment(targets=outs, value=call, description=desc, span=self._span(c))
+        return A.TupleAssignment(targets=outs, value=call, description=desc,
+                                 span=self._span([lpar, call, desc]))
 
     def break_statement(self, c):
         return A.BreakStatement(description=c[1], span=self._span(c))
@@ -582,28 +622,31 @@ class AstBuilder(Transformer):
         rest.pop()  # ELSE
         branches = [(cond, value)] + rest
         return A.IfExpr(branches=tuple(branches), else_value=else_value,
-                        span=self._tok_span(kw).to(else_value.span))
+                        span=self._tok_span(kw).to(self._outer(else_value)))
 
     def expr_elseif(self, c):
         return (c[1], c[3])
 
     def range2(self, c):
         a, b = c
-        return A.Range(start=a, step=None, stop=b, span=a.span.to(b.span))
+        return A.Range(start=a, step=None, stop=b, span=self._outer(a).to(self._outer(b)))
 
     def range3(self, c):
         a, b, d = c
-        return A.Range(start=a, step=b, stop=d, span=a.span.to(d.span))
+        return A.Range(start=a, step=b, stop=d, span=self._outer(a).to(self._outer(d)))
 
     def binary(self, c):
         left, op, right = c
-        return A.BinaryOp(op=_BINARY_OPS[str(op)], left=left, right=right,
-                          span=left.span.to(right.span))
+        if self._parens:
+            span = self._outer(left).to(self._outer(right))
+        else:
+            span = left.span.to(right.span)
+        return A.BinaryOp(op=_BINARY_OPS[str(op)], left=left, right=right, span=span)
 
     def unary(self, c):
         op, operand = c
         return A.UnaryOp(op=_UNARY_OPS[str(op)], operand=operand,
-                         span=self._tok_span(op).to(operand.span))
+                         span=self._tok_span(op).to(self._outer(operand)))
 
     def number(self, c):
         (t,) = c
@@ -645,6 +688,10 @@ class AstBuilder(Transformer):
 
     def paren(self, c):
         lpar, expr, rpar = c
+        # no node of its own (the AST compares equal with or without redundant parentheses);
+        # the span with the parentheses is for the enclosing constructs (see `_outer`)
+        self._parens[id(expr)] = (expr, Span(self.file, lpar.line, lpar.column,
+                                             rpar.end_line, rpar.end_column))
         return expr
 
     def matrix(self, c):
@@ -712,7 +759,8 @@ class AstBuilder(Transformer):
 
     def named_argument(self, c):
         name, value = c
-        return A.NamedArg(name=str(name), value=value, span=self._tok_span(name).to(value.span))
+        return A.NamedArg(name=str(name), value=value,
+                          span=self._tok_span(name).to(self._outer(value)))
 
     def array_elements(self, c):
         return (tuple(c), ())

@@ -1,0 +1,64 @@
+"""The `DaeSystem` IR: the index-1 DAE that is integrated, as CasADi symbols.
+
+Produced by `backend.reassemble` from the flat model and the structural results; consumed
+by `backend.compile` (CasADi functions) and `backend.integrate`. Semi-explicit form, as
+IDAS needs it (notes/casadi-3.8.md): `x' = xd`, `0 = F(x, xd, z, p, c, t)`, where `x` are
+the selected states, `xd` their derivatives (algebraic unknowns of IDAS), `z` the other
+unknowns (including dummy derivatives), `p` the parameters, `c` the event conditions
+(relations held constant between events) and `t` time.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+
+from ..diagnostics import Span
+from ..flat import ir as F
+from .symbolic import Relation
+
+
+@dataclass(frozen=True, slots=True)
+class Row:
+    """Where one residual comes from (for messages): text, origin, times differentiated."""
+
+    text: str
+    origin: F.EquationOrigin
+    span: Span | None
+    differentiated: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class InitialCondition:
+    residual: ca.SX
+    text: str
+    span: Span | None
+    kind: str  # "initial equation", "fixed start", "default start"
+
+
+@dataclass(frozen=True, slots=True)
+class DaeSystem:
+    name: str
+    t: ca.SX
+    x: tuple[str, ...]
+    x_sym: ca.SX
+    xd_sym: ca.SX
+    z: tuple[str, ...]
+    z_sym: ca.SX
+    p: tuple[str, ...]
+    p_sym: ca.SX
+    p_values: tuple[float, ...]
+    residual: ca.SX  # n_x + n_z rows
+    rows: tuple[Row, ...]
+    relations: tuple[Relation, ...]
+    c_sym: ca.SX
+    initial_unknowns: tuple[str, ...]  # fixed = false parameters (solved at initialization)
+    initial_conditions: tuple[InitialCondition, ...]
+    start: dict[str, float] = field(default_factory=dict)  # start values (guesses)
+    # every result variable: name -> expression in (x, xd, z, p, c, t)
+    outputs: tuple[tuple[str, ca.SX], ...] = ()
+    when_equations: tuple[F.FlatWhenEquation, ...] = ()
+    experiment: F.Experiment = F.Experiment()
+    units: dict[str, str] = field(default_factory=dict)
+    descriptions: dict[str, str] = field(default_factory=dict)

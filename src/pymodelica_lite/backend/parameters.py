@@ -1,0 +1,130 @@
+"""Parameter values of a flat model, numerically (R7xx on failure).
+
+Consumes a `FlatModel` and overrides; produces `{name: value}` for every parameter and
+constant: bindings are evaluated in dependency order (a parameter bound to an expression
+of others follows them, unless it is overridden itself). Parameters without a binding
+take their start value (spec 4.9.4: the default of a parameter without value), with a
+warning; `fixed = false` parameters are computed by initialization and start from their
+start value here.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import casadi as ca
+
+from ..diagnostics import Note, PmlError
+from ..flat import ir as F
+
+
+class ParameterError(PmlError):
+    """R701 a parameter has no value / cannot be evaluated; R702 unknown override."""
+
+    phase = "simulate"
+
+
+def parameter_names(model: F.FlatModel) -> list[str]:
+    return [v.name for v in model.variables
+            if v.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT)]
+
+
+def _py(value) -> float:
+    if isinstance(value, F.EnumLit):
+        return float(value.index)
+    if isinstance(value, bool):
+        return 1.0 if value else 0.0
+    return float(value)
+
+
+def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None = None,
+                        functions=None) -> dict[str, float]:
+    """Numeric values (floats; Booleans 0/1, enumerations their index)."""
+    from .symbolic import SymbolContext, to_sx
+
+    overrides = dict(overrides or {})
+    params = {v.name: v for v in model.variables
+              if v.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT)}
+    for name in overrides:
+        if name not in params:
+            close = [n for n in params if n.endswith(name)][:5]
+            raise ParameterError("R702", f"'{name}' is not a parameter of {model.name}", None,
+                                 hint=("did you mean " + ", ".join(close) + "?") if close else
+                                 "list the parameters with 'pml flatten'")
+    values: dict[str, float] = {}
+    state: dict[str, int] = {}
+    fn_table = {f.name: f for f in (functions if functions is not None else model.functions)}
+
+    def value_of(name: str) -> float:
+        if name in values:
+            return values[name]
+        if state.get(name) == 1:
+            raise ParameterError("R701", f"the value of parameter '{name}' depends on itself",
+                                 params[name].span)
+        state[name] = 1
+        v = params[name]
+        if name in overrides:
+            x = _py(overrides[name])
+        elif v.binding is not None:
+            x = _eval(v.binding, v)
+        else:
+            start = v.attribute("start")
+            fixed = v.attribute("fixed")
+            if start is None:
+                x = 0.0
+            else:
+                x = _eval(start, v)
+            if not (isinstance(fixed, F.Lit) and fixed.value is False):
+                warnings.warn(f"parameter '{name}' has no value; using its start value {x}",
+                              stacklevel=3)
+        values[name] = x
+        state[name] = 2
+        return x
+
+    def _eval(e: F.Expr, v: F.FlatVar) -> float:
+        deps = sorted(_names(e))
+        symbols = {}
+        for d in deps:
+            if d in params:
+                symbols[d] = ca.SX(value_of(d))
+            else:
+                raise ParameterError(
+                    "R701", f"the binding of parameter '{v.name}' uses '{d}', which is not a "
+                            f"parameter", v.span, notes=[Note("declared here", v.span)])
+        ctx = SymbolContext(symbols, fn_table, events=False)
+        sx = to_sx(e, ctx, v.span)
+        try:
+            x = float(ca.evalf(sx))
+        except Exception as exc:  # noqa: BLE001 - casadi raises RuntimeError variants
+            raise ParameterError("R701", f"cannot evaluate the value of '{v.name}': {exc}",
+                                 v.span) from None
+        if math.isnan(x):
+            raise ParameterError("R701", f"the value of parameter '{v.name}' is not a number",
+                                 v.span)
+        return x
+
+    for name in params:
+        value_of(name)
+    return values
+
+
+def _names(e: F.Expr) -> set[str]:
+    out: set[str] = set()
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        match x:
+            case F.Var(name=n):
+                out.add(n)
+            case F.Unary(operand=a):
+                stack.append(a)
+            case F.Binary(left=a, right=b):
+                stack.extend((a, b))
+            case F.IfExp(condition=c, then=t, else_=f):
+                stack.extend((c, t, f))
+            case F.Call(args=args):
+                stack.extend(args)
+            case F.ArrayLit(elements=els):
+                stack.extend(els)
+    return out

@@ -1,0 +1,175 @@
+"""Rebuild the equations after index reduction as CasADi expressions -> `DaeSystem`.
+
+Consumes the continuous system (`structure.incidence`), Pantelides' result and the
+dummy-derivative state selection (integer graphs), and the flat model's parameters;
+produces the `DaeSystem`. This is the only place where structural results turn into
+symbolic equations: a differentiated equation is `d/dt r = (dr/dv) v' + dr/dt`, built with
+`jtimes` (notes/casadi-3.8.md: CasADi has no der() operator); it keeps the origin of the
+equation it was differentiated from.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from ..flat import ir as F
+from ..structure.graph import IndexReduction, StateSelection
+from ..structure.incidence import ContinuousSystem
+from .dae import DaeSystem, InitialCondition, Row
+from .symbolic import CompileError, SymbolContext, to_sx
+
+
+def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelection,
+               aliases: dict, original: F.FlatModel, params: dict[str, float]) -> DaeSystem:
+    g = red.graph
+    der_to_var = g.der_to_var()
+    names: list[str] = []
+    for j in range(g.n_vars):
+        if j < system.graph.n_vars:
+            names.append(system.var_name(j))
+        else:
+            names.append(f"der({names[der_to_var[j]]})")
+    syms = [ca.SX.sym(n) for n in names]
+    t = ca.SX.sym("time")
+    model = system.model
+    pvars = [v for v in model.variables if v.variability in (F.Variability.PARAMETER,
+                                                             F.Variability.CONSTANT)]
+    discrete = [v for v in model.variables if v.variability is F.Variability.DISCRETE]
+    inputs = [v for v in model.variables if v.causality is F.Causality.INPUT
+              and v.variability is F.Variability.CONTINUOUS]
+    p_names = [v.name for v in pvars] + [v.name for v in discrete] + [v.name for v in inputs]
+    p_syms = [ca.SX.sym(n) for n in p_names]
+    symbols: dict[str, ca.SX] = {"time": t}
+    symbols.update(zip(p_names, p_syms))
+    symbols.update(zip(names, syms))
+    ctx = SymbolContext(symbols, {f.name: f for f in model.functions})
+
+    residuals: list[ca.SX] = []
+    rows: list[Row] = []
+    for i, eq in enumerate(system.equations):
+        residuals.append(to_sx(eq.residual, ctx, eq.span))
+        rows.append(Row(eq.text, eq.origin, eq.span, 0))
+    # differentiated equations, appended by Pantelides in order (their source comes first)
+    has_der = [j for j in range(g.n_vars) if g.var_to_der[j] is not None]
+    v_all = ca.vertcat(*[syms[j] for j in has_der]) if has_der else ca.SX(0, 1)
+    dv_all = ca.vertcat(*[syms[g.var_to_der[j]] for j in has_der]) if has_der else ca.SX(0, 1)
+    for i in range(g.n_eqs):
+        k = g.eq_to_diff[i] if i < len(g.eq_to_diff) else None
+        if k is None:
+            continue
+        while len(residuals) <= k:
+            residuals.append(None)
+            rows.append(None)
+        r = residuals[i]
+        d = ca.jtimes(r, v_all, dv_all) + ca.jacobian(r, t)
+        residuals[k] = ca.simplify(d)
+        src = rows[i]
+        rows[k] = Row(src.text, src.origin, src.span, src.differentiated + 1)
+    if any(r is None for r in residuals):
+        raise CompileError("C601", "index reduction left an equation without a definition", None)
+
+    states = list(sel.states)
+    state_ders = [g.var_to_der[j] for j in states]
+    taken = set(states) | set(state_ders)
+    z_idx = [j for j in range(g.n_vars) if j not in taken]
+    if len(residuals) != len(state_ders) + len(z_idx):
+        raise CompileError(
+            "C601", f"after index reduction there are {len(residuals)} equations for "
+                    f"{len(state_ders) + len(z_idx)} unknowns", None)
+    x_sym = ca.vertcat(*[syms[j] for j in states]) if states else ca.SX(0, 1)
+    xd_sym = ca.vertcat(*[syms[j] for j in state_ders]) if states else ca.SX(0, 1)
+    z_sym = ca.vertcat(*[syms[j] for j in z_idx]) if z_idx else ca.SX(0, 1)
+    c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
+
+    p_values = []
+    for n in p_names:
+        p_values.append(float(params.get(n, 0.0)))
+    start = _start_values(model, params, ctx)
+    inits = _initial_conditions(model, ctx, names)
+    fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
+        v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
+    outputs = _outputs(original, aliases, symbols)
+    units = {v.name: _unit(v) for v in original.variables if _unit(v)}
+    descriptions = {v.name: v.description for v in original.variables if v.description}
+    return DaeSystem(
+        name=model.name, t=t, x=tuple(names[j] for j in states), x_sym=x_sym, xd_sym=xd_sym,
+        z=tuple(names[j] for j in z_idx), z_sym=z_sym, p=tuple(p_names),
+        p_sym=ca.vertcat(*p_syms) if p_syms else ca.SX(0, 1), p_values=tuple(p_values),
+        residual=ca.vertcat(*residuals) if residuals else ca.SX(0, 1), rows=tuple(rows),
+        relations=tuple(ctx.relations), c_sym=c_sym, initial_unknowns=tuple(fixed_false),
+        initial_conditions=tuple(inits), start=start, outputs=tuple(outputs),
+        when_equations=system.when_equations, experiment=model.experiment, units=units,
+        descriptions=descriptions,
+    )
+
+
+def _unit(v: F.FlatVar) -> str:
+    u = v.attribute("unit")
+    return u.value if isinstance(u, F.Lit) and isinstance(u.value, str) else ""
+
+
+def _num(e: F.Expr, ctx: SymbolContext, params: dict[str, float]) -> float | None:
+    try:
+        sx = to_sx(e, SymbolContext(ctx.symbols, ctx.functions, events=False))
+        f = ca.Function("f", [ca.vertcat(*[ctx.symbols[n] for n in params])], [sx])
+        return float(f(ca.DM([params[n] for n in params])))
+    except Exception:  # noqa: BLE001 - a start value that depends on unknowns is only a guess
+        return None
+
+
+def _start_values(model: F.FlatModel, params: dict[str, float], ctx) -> dict[str, float]:
+    out = {}
+    usable = {n: v for n, v in params.items() if n in ctx.symbols}
+    for v in model.variables:
+        s = v.attribute("start")
+        if s is not None:
+            x = _num(s, ctx, usable)
+            if x is not None:
+                out[v.name] = x
+    return out
+
+
+def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[InitialCondition]:
+    from ..flat.printer import expr as show
+    from ..structure.incidence import _if_residuals, _residual
+
+    out = []
+    for eq in model.initial_equations:
+        match eq:
+            case F.FlatEquation(lhs=l, rhs=r):
+                out.append(InitialCondition(to_sx(_residual(l, r), ctx, eq.span),
+                                            f"{show(l)} = {show(r)}", eq.span, "initial equation"))
+            case F.FlatIfEquation():
+                for res, text in _if_residuals(eq):
+                    out.append(InitialCondition(to_sx(res, ctx, eq.span), text, eq.span,
+                                                "initial equation"))
+            case _:
+                continue
+    known = set(names)
+    for v in model.variables:
+        if v.variability is not F.Variability.CONTINUOUS or v.name not in known:
+            continue
+        fixed = v.attribute("fixed")
+        start = v.attribute("start")
+        if isinstance(fixed, F.Lit) and fixed.value is True:
+            value = to_sx(start, ctx, v.span) if start is not None else ca.SX(0.0)
+            out.append(InitialCondition(ctx.symbols[v.name] - value,
+                                        f"{v.name} = {show(start) if start else '0'} (fixed start)",
+                                        v.span, "fixed start"))
+    return out
+
+
+def _outputs(original: F.FlatModel, aliases: dict, symbols: dict[str, ca.SX]):
+    out = []
+    for v in original.variables:
+        if v.type is F.BaseType.STRING:
+            continue
+        if v.name in symbols:
+            out.append((v.name, symbols[v.name]))
+        elif v.name in aliases:
+            a = aliases[v.name]
+            if a.target is None:
+                out.append((v.name, ca.SX(a.constant)))
+            else:
+                out.append((v.name, a.sign * symbols[a.target]))
+    return out

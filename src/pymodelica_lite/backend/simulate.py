@@ -1,0 +1,523 @@
+"""Initialization and integration of a `DaeSystem` with CasADi (R7xx).
+
+Consumes a `DaeSystem`; produces a `SimResult`. One compile builds the CasADi functions
+(residual, event indicators, outputs, the initialization rootfinder); integrators are made
+on demand per output-window length and cached. Parameters are inputs of every function,
+so changing a parameter does not rebuild anything.
+
+The integration runs window by window over the output grid with IDAS on the
+semi-explicit form `x' = xd, 0 = F(...)`, in scaled time `t = t0 + tau*h` so that one
+integrator serves any window. Events are driven here, not by CasADi's event support
+(notes/casadi-3.8.md lists the cases where it fails): relations are held constant during
+a window; after each window the indicators are checked at every output point; at a sign
+change the crossing is located by an Illinois-type secant search on re-integrations over
+the last interval, the state is taken at the left limit, conditions are updated, when-
+clauses applied (reinit, discrete assignments), the event iteration repeated until no
+condition changes, the algebraic variables re-solved, and the run continues.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+import warnings
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from ..diagnostics import Note, PmlError
+from .dae import DaeSystem
+from .results import SimResult, SimStats
+from .symbolic import relation_value
+
+
+class SimulationError(PmlError):
+    """A failure while initializing or integrating (R7xx).
+
+    R703 initial system not square     R706 integrator failure
+    R704 initialization did not converge  R707 event iteration did not converge
+    R705 re-initialization after an event failed  R708 assert failed / terminate
+    """
+
+    phase = "simulate"
+
+    def __init__(self, code, message, span=None, *, hint=None, notes=(), time=None,
+                 variables=()):
+        super().__init__(code, message, span, hint=hint, notes=notes)
+        self.time = time
+        self.variables = tuple(variables)
+
+
+@dataclass(frozen=True, slots=True)
+class SimOptions:
+    start_time: float = 0.0
+    stop_time: float = 1.0
+    intervals: int = 500
+    tolerance: float = 1e-6
+    max_steps: int = 100000
+
+
+class CompiledModel:
+    """A model ready to simulate many times (picklable: CasADi functions pickle)."""
+
+    def __init__(self, dae: DaeSystem, parameters: dict[str, float]) -> None:
+        self.dae = dae
+        self.parameters = dict(parameters)
+        d = dae
+        self.nx = d.x_sym.shape[0]
+        self.nz = d.z_sym.shape[0]
+        self.nc = d.c_sym.shape[0]
+        args = [d.x_sym, d.xd_sym, d.z_sym, d.p_sym, d.c_sym, d.t]
+        names = ["x", "xd", "z", "p", "c", "t"]
+        self.f_res = ca.Function("residual", args, [d.residual], names, ["r"])
+        ind = ca.vertcat(*[r.indicator for r in d.relations]) if d.relations else ca.SX(0, 1)
+        self.f_ind = ca.Function("indicators", args, [ind], names, ["g"])
+        outs = ca.vertcat(*[e for _, e in d.outputs]) if d.outputs else ca.SX(0, 1)
+        self.output_names = [n for n, _ in d.outputs]
+        self.f_out = ca.Function("outputs", args, [outs], names, ["y"])
+        self._build_algebraic_solver()
+        self._build_initialization()
+        self._integrators: dict[tuple, ca.Function] = {}
+        self._whens = _compile_whens(d)
+
+    # ------------------------------------------------------------------ solvers
+    def _build_algebraic_solver(self) -> None:
+        """Solve F(x, xd, z) = 0 for (xd, z) with x known (after events)."""
+        d = self.dae
+        w = ca.vertcat(d.xd_sym, d.z_sym)
+        par = ca.vertcat(d.x_sym, d.p_sym, d.c_sym, d.t)
+        self._alg_solver = None
+        if w.shape[0]:
+            self._alg_solver = ca.rootfinder("alg", "newton", {"x": w, "p": par,
+                                                               "g": d.residual},
+                                             {"abstol": 1e-10, "max_iter": 50,
+                                              "error_on_fail": False})
+
+    def _build_initialization(self) -> None:
+        d = self.dae
+        pu_idx = [d.p.index(n) for n in d.initial_unknowns]
+        pu = ca.vertcat(*[d.p_sym[i] for i in pu_idx]) if pu_idx else ca.SX(0, 1)
+        conds = [ic.residual for ic in d.initial_conditions]
+        self._ic_texts = [ic for ic in d.initial_conditions]
+        self._pu_idx = pu_idx
+        w = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym, pu)
+        n_unknown = w.shape[0]
+        n_eq = d.residual.shape[0] + len(conds)
+        self._init_extra = []
+        if n_eq < n_unknown:
+            # too few conditions: states without one start from their start values (as
+            # other tools do), with a warning naming them
+            mentioned = set()
+            for ic in d.initial_conditions:
+                for s in ca.symvar(ic.residual):
+                    mentioned.add(s.name())
+            for i, name in enumerate(d.x):
+                if n_eq >= n_unknown:
+                    break
+                if name not in mentioned:
+                    value = d.start.get(name, 0.0)
+                    conds.append(d.x_sym[i] - value)
+                    self._init_extra.append(f"{name} = {value} (start value)")
+                    n_eq += 1
+        self.init_ok = n_eq == n_unknown
+        self._init_counts = (n_eq, n_unknown)
+        g = ca.vertcat(d.residual, *conds) if conds else d.residual
+        par = ca.vertcat(d.p_sym, d.c_sym, d.t)
+        self._init_w = w
+        self._init_fn = ca.Function("init_residual", [w, par], [g])
+        self._init_solver = None
+        if self.init_ok and n_unknown:
+            self._init_solver = ca.rootfinder("init", "newton", {"x": w, "p": par, "g": g},
+                                              {"abstol": 1e-10, "max_iter": 100,
+                                               "error_on_fail": False})
+
+    def _integrator(self, m: int, tol: float, max_steps: int) -> ca.Function:
+        key = (m, tol, max_steps)
+        f = self._integrators.get(key)
+        if f is not None:
+            return f
+        d = self.dae
+        tau = ca.SX.sym("tau")
+        t0 = ca.SX.sym("t0")
+        h = ca.SX.sym("h")
+        x = d.x_sym
+        extra_state = self.nx == 0
+        if extra_state:
+            x = ca.SX.sym("_clock")
+        z = ca.vertcat(d.xd_sym, d.z_sym)
+        alg = ca.substitute(d.residual, d.t, t0 + tau * h)
+        ode = h * d.xd_sym if not extra_state else h
+        dae = {"x": x, "z": z, "p": ca.vertcat(d.p_sym, d.c_sym, t0, h), "t": tau,
+               "ode": ode, "alg": alg}
+        grid = [k / m for k in range(1, m + 1)]
+        opts = {"reltol": tol, "abstol": tol * 1e-2, "max_num_steps": max_steps,
+                "calc_ic": True, "linear_solver": "csparse"}
+        f = ca.integrator(f"idas{m}", "idas", dae, 0.0, grid, opts)
+        self._integrators[key] = f
+        return f
+
+    # ------------------------------------------------------------------ simulation
+    def simulate(self, options: SimOptions, parameters: dict[str, float] | None = None,
+                 progress=None) -> SimResult:
+        t_start = _time.perf_counter()
+        d = self.dae
+        pvals = np.array(d.p_values, dtype=float)
+        if parameters:
+            pvals = self._apply_overrides(parameters)
+        run = _Run(self, options, pvals, progress)
+        run.initialize()
+        run.integrate()
+        values = np.array(run.outputs).T if run.outputs else np.zeros((len(self.output_names), 0))
+        params = {n: float(v) for n, v in zip(d.p, run.p)}
+        stats = run.stats
+        stats.wall_time = _time.perf_counter() - t_start
+        return SimResult(d.name, np.array(run.times), self.output_names, values, units=d.units,
+                         descriptions=d.descriptions, parameters=params, stats=stats)
+
+    def _apply_overrides(self, overrides: dict[str, float]) -> np.ndarray:
+        from .parameters import evaluate_parameters
+
+        values = evaluate_parameters(self.flat, {**self.overrides, **overrides})
+        return np.array([values.get(n, v) for n, v in zip(self.dae.p, self.dae.p_values)])
+
+    flat = None
+    overrides: dict[str, float] = {}
+
+
+class _Run:
+    """The state of one simulation run."""
+
+    def __init__(self, model: CompiledModel, o: SimOptions, p: np.ndarray, progress) -> None:
+        self.m = model
+        self.o = o
+        self.p = p
+        self.progress = progress
+        self.times: list[float] = []
+        self.outputs: list[np.ndarray] = []
+        self.stats = SimStats(solver="idas")
+        n = max(o.intervals, 1)
+        self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
+
+    # ------------------------------------------------------------------ initialization
+    def initialize(self) -> None:
+        m, d = self.m, self.m.dae
+        if not m.init_ok:
+            n_eq, n_unk = m._init_counts
+            what = "more" if n_eq > n_unk else "fewer"
+            notes = [Note(f"{ic.kind}: {ic.text}", ic.span) for ic in d.initial_conditions]
+            raise SimulationError(
+                "R703", f"the initial system has {n_eq} equations for {n_unk} unknowns "
+                        f"({what} initial conditions than states)", None,
+                hint="remove 'fixed = true' or initial equations for variables that are not "
+                     "independent" if n_eq > n_unk else
+                     "add initial equations or 'fixed = true' start values", notes=notes[:12],
+                time=self.o.start_time)
+        if m._init_extra:
+            warnings.warn("initial values taken from start values: " + ", ".join(m._init_extra),
+                          stacklevel=4)
+        t0 = self.o.start_time
+        guess = []
+        for name in d.x:
+            guess.append(d.start.get(name, 0.0))
+        guess += [0.0] * len(d.x)
+        for name in d.z:
+            guess.append(d.start.get(name, 0.0))
+        for i in m._pu_idx:
+            guess.append(self.p[i])
+        w = np.array(guess, dtype=float)
+        c = self._conditions_from(w, t0, None)
+        for _ in range(20):
+            w = self._solve_init(w, c, t0)
+            c_new = self._conditions_from(w, t0, c)
+            if np.array_equal(c_new, c):
+                break
+            c = c_new
+        else:
+            raise SimulationError("R707", "the event iteration at initialization did not "
+                                          "converge", None, time=t0)
+        nx, nz = m.nx, m.nz
+        self.x = w[:nx]
+        self.xd = w[nx:2 * nx]
+        self.z = w[2 * nx:2 * nx + nz]
+        for k, i in enumerate(m._pu_idx):
+            self.p[i] = w[2 * nx + nz + k]
+        self.c = c
+        self.t = t0
+        self._record()
+
+    def _conditions_from(self, w, t, c_old) -> np.ndarray:
+        m = self.m
+        if m.nc == 0:
+            return np.zeros(0)
+        nx, nz = m.nx, m.nz
+        c = c_old if c_old is not None else np.zeros(m.nc)
+        g = np.array(m.f_ind(w[:nx], w[nx:2 * nx], w[2 * nx:2 * nx + nz], self.p, c, t)).ravel()
+        return np.array([relation_value(r.op, gi) for r, gi in zip(m.dae.relations, g)])
+
+    def _solve_init(self, w, c, t) -> np.ndarray:
+        m = self.m
+        par = np.concatenate([self.p, c, [t]])
+        if m._init_solver is None:
+            return w
+        sol = np.array(m._init_solver(w, par)).ravel()
+        res = np.array(m._init_fn(sol, par)).ravel()
+        if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6:
+            sol = self._init_fallback(w, par)
+            res = np.array(m._init_fn(sol, par)).ravel()
+        if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6:
+            worst = int(np.argmax(np.abs(np.nan_to_num(res, nan=np.inf))))
+            rows = list(m.dae.rows) + [None] * (len(res) - len(m.dae.rows))
+            where = m.dae.rows[worst] if worst < len(m.dae.rows) else None
+            ics = m._ic_texts
+            text = where.text if where else (ics[worst - len(m.dae.rows)].text
+                                             if worst - len(m.dae.rows) < len(ics) else "")
+            raise SimulationError(
+                "R704", f"initialization failed: the equation '{text}' cannot be satisfied "
+                        f"(residual {res[worst]:.3g})", where.span if where else None,
+                hint="check start values, 'fixed = true' settings and initial equations for "
+                     "conflicts", time=t, variables=[text])
+        del rows
+        return sol
+
+    def _init_fallback(self, w, par) -> np.ndarray:
+        m = self.m
+        x = ca.SX.sym("w", w.shape[0])
+        pp = ca.DM(par)
+        g = m._init_fn(x, pp)
+        try:
+            solver = ca.nlpsol("init_nlp", "ipopt", {"x": x, "f": 0, "g": g},
+                               {"ipopt.print_level": 0, "print_time": False,
+                                "ipopt.sb": "yes"})
+            sol = solver(x0=w, lbg=0, ubg=0)
+            return np.array(sol["x"]).ravel()
+        except Exception:  # noqa: BLE001 - the caller reports the failure with names
+            return w
+
+    # ------------------------------------------------------------------ output
+    def _record(self) -> None:
+        m = self.m
+        y = np.array(m.f_out(self.x, self.xd, self.z, self.p, self.c, self.t)).ravel()
+        self.times.append(self.t)
+        self.outputs.append(y)
+
+    # ------------------------------------------------------------------ integration
+    def integrate(self) -> None:
+        grid = self.grid
+        k = 0  # index of the last grid point reached
+        while k < len(grid) - 1:
+            t_a = self.t
+            remaining = grid[k + 1:]
+            n = len(remaining)
+            h = remaining[-1] - t_a
+            if abs(t_a - grid[k]) > 1e-14 * max(1.0, abs(t_a)):
+                # after an event inside an interval: finish that interval first
+                n, h = 1, grid[k + 1] - t_a
+            xs, zs = self._window(t_a, h, n)
+            event_at = self._first_event(xs, zs, t_a, h, n)
+            upto = n if event_at is None else event_at
+            for i in range(upto):
+                self.t = t_a + h * (i + 1) / n
+                self.x = xs[:, i]
+                self.xd, self.z = zs[:self.m.nx, i], zs[self.m.nx:, i]
+                self._record()
+                k += 1
+            if self.progress is not None:
+                self.progress(self.t)
+            if event_at is not None:
+                left_t = t_a + h * event_at / n if event_at else t_a
+                right_t = t_a + h * (event_at + 1) / n
+                self._handle_event(left_t, right_t)
+                if abs(self.t - grid[k + 1] if k + 1 < len(grid) else 0) < 1e-14:
+                    k += 1
+
+    def _window(self, t0, h, n):
+        m = self.m
+        f = m._integrator(n, self.o.tolerance, self.o.max_steps)
+        z0 = np.concatenate([self.xd, self.z])
+        x0 = self.x if m.nx else np.zeros(1)
+        par = np.concatenate([self.p, self.c, [t0, h]])
+        try:
+            out = f(x0=x0, z0=z0, p=par)
+        except RuntimeError as e:
+            self._integration_failed(t0, h, str(e))
+        self.stats.integrator_calls += 1
+        st = f.stats()
+        self.stats.steps += int(st.get("nsteps", 0) or 0)
+        xs = np.array(out["xf"]).reshape(-1, n) if m.nx else np.zeros((0, n))
+        zs = np.array(out["zf"]).reshape(-1, n)
+        return xs, zs
+
+    def _integration_failed(self, t0, h, message):
+        import re
+
+        m = self.m
+        detail = message.splitlines()[-1] if message else ""
+        t_fail = t0
+        mt = re.search(r"t = ([0-9.eE+-]+)", message)
+        if mt:
+            try:
+                t_fail = t0 + float(mt.group(1)) * h
+            except ValueError:
+                pass
+        names = list(m.dae.x[:8])
+        raise SimulationError(
+            "R706", f"the integrator failed near t = {t_fail:.6g}: {detail}", None,
+            hint="the model may be singular or stiff there (check the equations of "
+                 + ", ".join(names) + "); try a smaller tolerance or output interval",
+            time=t_fail, variables=names)
+
+    def _first_event(self, xs, zs, t0, h, n):
+        m = self.m
+        if m.nc == 0:
+            return None
+        nx = m.nx
+        for i in range(n):
+            t = t0 + h * (i + 1) / n
+            g = np.array(m.f_ind(xs[:, i], zs[:nx, i], zs[nx:, i], self.p, self.c, t)).ravel()
+            now = np.array([relation_value(r.op, gi) for r, gi in zip(m.dae.relations, g)])
+            if not np.array_equal(now, self.c):
+                return i
+        return None
+
+    def _state_at(self, t_a, x, xd, z, t):
+        """Integrate from (t_a, state) to t with the current conditions."""
+        if t <= t_a:
+            return x, xd, z
+        m = self.m
+        f = m._integrator(1, self.o.tolerance, self.o.max_steps)
+        par = np.concatenate([self.p, self.c, [t_a, t - t_a]])
+        out = f(x0=x if m.nx else np.zeros(1), z0=np.concatenate([xd, z]), p=par)
+        self.stats.integrator_calls += 1
+        zf = np.array(out["zf"]).ravel()
+        xf = np.array(out["xf"]).ravel() if m.nx else np.zeros(0)
+        return xf, zf[:m.nx], zf[m.nx:]
+
+    def _handle_event(self, t_a, t_b) -> None:
+        """Locate the first crossing in (t_a, t_b], then apply the event."""
+        m = self.m
+        x_a, xd_a, z_a = self.x, self.xd, self.z
+
+        def indicator_values(t):
+            x, xd, z = self._state_at(t_a, x_a, xd_a, z_a, t)
+            g = np.array(m.f_ind(x, xd, z, self.p, self.c, t)).ravel()
+            return g, (x, xd, z)
+
+        g_a = np.array(m.f_ind(x_a, xd_a, z_a, self.p, self.c, t_a)).ravel()
+        g_b, _ = indicator_values(t_b)
+        flipped = [i for i, r in enumerate(m.dae.relations)
+                   if relation_value(r.op, g_b[i]) != self.c[i]]
+        # locate each flipped indicator's crossing; the earliest one is the event
+        best_t = t_b
+        for i in flipped:
+            t_i = _locate(lambda t, i=i: indicator_values(t)[0][i], t_a, t_b, g_a[i], g_b[i],
+                          self.o.tolerance)
+            best_t = min(best_t, t_i)
+        x, xd, z = self._state_at(t_a, x_a, xd_a, z_a, best_t)
+        self.t, self.x, self.xd, self.z = best_t, x, xd, z
+        self._record()  # left limit
+        self._apply_event()
+        self._record()  # right limit
+        self.stats.events += 1
+        self.stats.event_times.append(best_t)
+
+    def _apply_event(self) -> None:
+        m = self.m
+        for _ in range(50):
+            c_new = self._conditions_at_state()
+            changed = not np.array_equal(c_new, self.c)
+            c_old, self.c = self.c, c_new
+            fired = self._apply_whens(c_old)
+            if fired or changed:
+                self._resolve_algebraics()
+            if not changed and not fired:
+                return
+            if not fired and np.array_equal(self._conditions_at_state(), self.c):
+                return
+        raise SimulationError("R707", f"the event iteration at t = {self.t:.6g} did not converge",
+                              None, time=self.t)
+
+    def _conditions_at_state(self) -> np.ndarray:
+        m = self.m
+        g = np.array(m.f_ind(self.x, self.xd, self.z, self.p, self.c, self.t)).ravel()
+        # at the crossing itself g may be exactly zero or a hair on the old side: take the
+        # direction the indicator is moving in
+        dg = np.array(m.f_ind(self.x + 1e-8 * np.abs(self.xd) * 0, self.xd, self.z, self.p,
+                              self.c, self.t)).ravel()
+        del dg
+        return np.array([relation_value(r.op, gi) for r, gi in zip(m.dae.relations, g)])
+
+    def _apply_whens(self, c_old) -> bool:
+        m = self.m
+        fired = False
+        for clause in m._whens:
+            before = float(clause.condition(self.x, self.xd, self.z, self.p, c_old, self.t))
+            after = float(clause.condition(self.x, self.xd, self.z, self.p, self.c, self.t))
+            if after and not before:
+                fired = True
+                new_x = self.x.copy()
+                new_p = self.p.copy()
+                for kind, index, fn in clause.actions:
+                    value = float(fn(self.x, self.xd, self.z, self.p, self.c, self.t))
+                    if kind == "reinit":
+                        new_x[index] = value
+                    else:
+                        new_p[index] = value
+                self.x, self.p = new_x, new_p
+        return fired
+
+    def _resolve_algebraics(self) -> None:
+        m = self.m
+        if m._alg_solver is None:
+            return
+        w0 = np.concatenate([self.xd, self.z])
+        par = np.concatenate([self.x, self.p, self.c, [self.t]])
+        w = np.array(m._alg_solver(w0, par)).ravel()
+        r = np.array(m.f_res(self.x, w[:m.nx], w[m.nx:], self.p, self.c, self.t)).ravel()
+        if not np.all(np.isfinite(r)) or np.max(np.abs(r), initial=0.0) > 1e-6:
+            worst = int(np.argmax(np.abs(np.nan_to_num(r, nan=np.inf))))
+            row = m.dae.rows[worst]
+            raise SimulationError(
+                "R705", f"after the event at t = {self.t:.6g} the equation '{row.text}' has no "
+                        f"solution", row.span, time=self.t, variables=[row.text])
+        self.xd, self.z = w[:m.nx], w[m.nx:]
+
+
+def _locate(g, a, b, ga, gb, tol) -> float:
+    """The crossing of g in (a, b]: Illinois variant of regula falsi, to ~1e-12 in time."""
+    fa, fb = ga, gb
+    if fa == 0:
+        return a
+    if fb == 0 or math.copysign(1, fa) == math.copysign(1, fb):
+        return b
+    side = 0
+    for _ in range(100):
+        if abs(b - a) <= 1e-12 * max(1.0, abs(b)):
+            break
+        c = b - fb * (b - a) / (fb - fa)
+        if not (a < c < b):
+            c = 0.5 * (a + b)
+        fc = g(c)
+        if fc == 0:
+            return c
+        if math.copysign(1, fc) == math.copysign(1, fb):
+            b, fb = c, fc
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            a, fa = c, fc
+            if side == 1:
+                fb *= 0.5
+            side = 1
+    return b
+
+
+@dataclass(frozen=True, slots=True)
+class _WhenClause:
+    condition: ca.Function
+    actions: tuple  # (kind, index, ca.Function)
+
+
+def _compile_whens(d: DaeSystem) -> list[_WhenClause]:
+    return list(getattr(d, "_whens", ()) or [])

@@ -1,0 +1,194 @@
+"""Flat IR expressions -> CasADi SX (C6xx).
+
+Consumes `flat.ir` expressions and a symbol table (flat name -> SX); produces SX
+expressions, built with `SX.binary`/`SX.unary` (about 10x cheaper than Python operator
+overloading, see notes/casadi-3.8.md) and memoized per node, so equal subexpressions are
+built once. Relations outside `noEvent` are replaced by event-condition symbols (a
+relation is constant between events, spec 8.5); `SymbolContext.relations` collects them
+with their zero-crossing functions. Calls of Modelica functions are inlined by symbolic
+execution of their algorithm (`functions`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import casadi as ca
+
+from ..diagnostics import PmlError, Span
+from ..flat import ir as F
+
+
+class CompileError(PmlError):
+    """Errors while building the CasADi model (C6xx).
+
+    C601 unsupported operator or function   C603 unknown variable
+    C602 unsupported function body          C604 type error
+    """
+
+    phase = "compile"
+
+
+_BIN = {"+": ca.OP_ADD, "-": ca.OP_SUB, "*": ca.OP_MUL, "/": ca.OP_DIV, "^": ca.OP_POW,
+        "<": ca.OP_LT, "<=": ca.OP_LE, "==": ca.OP_EQ, "<>": ca.OP_NE, "and": ca.OP_AND,
+        "or": ca.OP_OR}
+_UN = {"sin": ca.OP_SIN, "cos": ca.OP_COS, "tan": ca.OP_TAN, "asin": ca.OP_ASIN,
+       "acos": ca.OP_ACOS, "atan": ca.OP_ATAN, "sinh": ca.OP_SINH, "cosh": ca.OP_COSH,
+       "tanh": ca.OP_TANH, "exp": ca.OP_EXP, "log": ca.OP_LOG, "sqrt": ca.OP_SQRT,
+       "abs": ca.OP_FABS, "floor": ca.OP_FLOOR, "ceil": ca.OP_CEIL}
+_RELATIONS = {"<", "<=", ">", ">="}
+
+
+def _bin(op, a, b):
+    return ca.SX.binary(op, a, b)
+
+
+def _un(op, a):
+    return ca.SX.unary(op, a)
+
+
+@dataclass(slots=True, eq=False)
+class Relation:
+    """A relation `lhs op rhs` that switches at events: its condition symbol and the
+    zero-crossing function `lhs - rhs` (the relation changes where it crosses zero)."""
+
+    symbol: ca.SX
+    op: str
+    indicator: ca.SX
+    text: str
+
+
+@dataclass(slots=True, eq=False)
+class SymbolContext:
+    """What expressions are built against."""
+
+    symbols: dict[str, ca.SX]  # flat variable name (and 'time') -> SX
+    functions: dict[str, F.FlatFunction] = field(default_factory=dict)
+    events: bool = True  # replace relations by condition symbols
+    relations: list[Relation] = field(default_factory=list)
+    pre: Callable[[str], ca.SX] | None = None  # pre(x) of a discrete variable
+    initial: ca.SX | None = None  # the value of initial(): 1 during initialization
+    _memo: dict = field(default_factory=dict)
+    _rel_memo: dict = field(default_factory=dict)
+
+
+def to_sx(e: F.Expr, ctx: SymbolContext, span: Span | None = None, *, no_event: bool = False):
+    key = (e, no_event)
+    hit = ctx._memo.get(key)
+    if hit is not None:
+        return hit
+    value = _build(e, ctx, span, no_event)
+    ctx._memo[key] = value
+    return value
+
+
+def _build(e: F.Expr, ctx: SymbolContext, span, no_event: bool):
+    match e:
+        case F.Lit(value=v):
+            if isinstance(v, str):
+                raise CompileError("C604", "a String cannot be part of a numeric equation", span)
+            return ca.SX(float(v))
+        case F.EnumLit(index=i):
+            return ca.SX(float(i))
+        case F.Var(name=n):
+            sym = ctx.symbols.get(n)
+            if sym is None:
+                raise CompileError("C603", f"unknown variable '{n}' in the compiled model", span)
+            return sym
+        case F.Unary(op=op, operand=a):
+            x = to_sx(a, ctx, span, no_event=no_event)
+            return _un(ca.OP_NOT, x) if op == "not" else _un(ca.OP_NEG, x)
+        case F.Binary(op=op, left=a, right=b):
+            if op in _RELATIONS and ctx.events and not no_event:
+                return _relation(e, ctx, span)
+            x = to_sx(a, ctx, span, no_event=no_event)
+            y = to_sx(b, ctx, span, no_event=no_event)
+            if op == ">":
+                return _bin(ca.OP_LT, y, x)
+            if op == ">=":
+                return _bin(ca.OP_LE, y, x)
+            if op == "^" and isinstance(b, F.Lit) and isinstance(b.value, int):
+                return _bin(ca.OP_CONSTPOW, x, y)
+            return _bin(_BIN[op], x, y)
+        case F.IfExp(condition=c, then=t, else_=f):
+            return ca.if_else(to_sx(c, ctx, span, no_event=no_event),
+                              to_sx(t, ctx, span, no_event=no_event),
+                              to_sx(f, ctx, span, no_event=no_event))
+        case F.Call():
+            return _call(e, ctx, span, no_event)
+    raise CompileError("C601", f"cannot compile {e!r}", span)
+
+
+def _relation(e: F.Binary, ctx: SymbolContext, span):
+    hit = ctx._rel_memo.get(e)
+    if hit is not None:
+        return hit
+    from ..flat.printer import expr as show
+
+    a = to_sx(e.left, ctx, span, no_event=True)
+    b = to_sx(e.right, ctx, span, no_event=True)
+    sym = ca.SX.sym(f"rel{len(ctx.relations)}")
+    ctx.relations.append(Relation(sym, e.op, _bin(ca.OP_SUB, a, b), show(e)))
+    ctx._rel_memo[e] = sym
+    return sym
+
+
+def relation_value(op: str, g: float) -> float:
+    """The value of a relation given its indicator g = lhs - rhs."""
+    return float({"<": g < 0, "<=": g <= 0, ">": g > 0, ">=": g >= 0}[op])
+
+
+def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
+    f, args = e.func, e.args
+    if f in ("noEvent", "smooth"):
+        return to_sx(args[-1], ctx, span, no_event=True)
+    if f == "homotopy":
+        return to_sx(args[0], ctx, span, no_event=no_event)
+    if f == "der":
+        name = args[0].name if isinstance(args[0], F.Var) else None
+        sym = ctx.symbols.get(f"der({name})")
+        if sym is None:
+            raise CompileError("C603", f"der({name}) is not a variable of the compiled model",
+                               span)
+        return sym
+    if f == "pre":
+        name = args[0].name if isinstance(args[0], F.Var) else None
+        if ctx.pre is not None and name is not None:
+            return ctx.pre(name)
+        return to_sx(args[0], ctx, span, no_event=no_event)
+    if f == "initial":
+        return ctx.initial if ctx.initial is not None else ca.SX(0.0)
+    if f == "terminal":
+        return ca.SX(0.0)
+    xs = [to_sx(a, ctx, span, no_event=no_event) for a in args]
+    if f in _UN:
+        return _un(_UN[f], xs[0])
+    match f:
+        case "sign":
+            return _un(ca.OP_SIGN, xs[0])
+        case "min":
+            return _bin(ca.OP_FMIN, xs[0], xs[1])
+        case "max":
+            return _bin(ca.OP_FMAX, xs[0], xs[1])
+        case "atan2":
+            return _bin(ca.OP_ATAN2, xs[0], xs[1])
+        case "log10":
+            return _bin(ca.OP_DIV, _un(ca.OP_LOG, xs[0]), ca.SX(2.302585092994046))
+        case "integer":
+            return _un(ca.OP_FLOOR, xs[0])
+        case "mod":
+            return xs[0] - ca.floor(xs[0] / xs[1]) * xs[1]
+        case "rem":
+            return _bin(ca.OP_FMOD, xs[0], xs[1])
+        case "div":
+            q = xs[0] / xs[1]
+            return ca.sign(q) * ca.floor(ca.fabs(q))
+        case "semiLinear":
+            return ca.if_else(xs[0] >= 0, xs[1] * xs[0], xs[2] * xs[0])
+    fn = ctx.functions.get(f)
+    if fn is not None:
+        from .functions import inline_call
+
+        return inline_call(fn, xs, ctx, span, e.index)
+    raise CompileError("C601", f"the function '{f}' cannot be simulated yet", span)

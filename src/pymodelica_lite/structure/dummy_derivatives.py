@@ -1,0 +1,177 @@
+"""Static state selection by dummy derivatives, honouring `stateSelect`.
+
+Consumes the `IndexReduction` and `Matching` of `pantelides.reduce_index` and produces a
+`StateSelection`: the dummy derivatives (derivative variables that become algebraic
+unknowns) and the states (variables whose derivative stays a derivative). The reduced
+system — all equations, original and differentiated, in the unknowns
+`StateSelection.unknowns(n_vars)` — is then structurally index 1.
+
+Algorithm: S. E. Mattsson & G. Söderlind (1993), "Index reduction in differential-algebraic
+equations using dummy derivatives", SIAM J. Sci. Comput. 14(3), 677–692, section 3, on the
+structure only (static selection). Level 1 is the set of highest-level equations, with the
+highest-derivative variables as candidates. At each level the equations that are derivatives
+of others (H_i) get |H_i| dummies: a set of candidates that can be matched to H_i (a
+structurally nonsingular square submatrix M_i of dH_i/dz_i). The next level's equations are
+the ones H_i was differentiated from, and its candidates the selected dummies with one
+derivative less — which keeps the choice consistent (a dummy's derivative is a dummy too).
+
+Priorities: a candidate d is a dummy at the cost of its undifferentiated variable p (with
+derivative d) as a state, so candidates are tried in increasing priority of p, then of the
+highest priority further down p's chain, then preferring a p that is itself a derivative
+(keep declared variables as states), then by index. Trying candidates greedily in this order
+and keeping each one that still extends the matching (augmenting path) is optimal for this
+order, because the matchable subsets of a level form a transversal matroid (Edmonds &
+Fulkerson 1965) — the same greedy as ModelingToolkit.jl's `dummy_derivative_graph!`. A
+variable with `always` is never made a dummy nor loses its state to one; a variable with
+`never` that would stay a state is an error; both raise `StateSelectionError`.
+
+Each level's matching runs from the variables with an explicit stack; equations visited by
+a failed search are dead for the rest of the level (they form a Hall-violating set no later
+path can enter), so a level costs about one pass over its edges.
+"""
+
+from __future__ import annotations
+
+from ..diagnostics import InternalError
+from .errors import SelectionFailure, StateSelectionError
+from .graph import IncidenceGraph, IndexReduction, Matching, StateSelect, StateSelection
+
+__all__ = ["select_states"]
+
+_ALWAYS = int(StateSelect.ALWAYS)
+_NEVER = int(StateSelect.NEVER)
+
+
+def select_states(reduction: IndexReduction, matching: Matching) -> StateSelection:
+    """Dummy derivatives and states of the reduced graph (Mattsson & Söderlind 1993).
+
+    `matching` is the one `reduce_index` returned; it must match every highest-level
+    equation to a highest-derivative variable (the certificate that each level has enough
+    candidates). Raises `StateSelectionError` when `stateSelect = always` or `never` cannot
+    be honoured by a static selection.
+    """
+    g = reduction.graph
+    _check_certificate(g, matching)
+    pred = g.der_to_var()
+    diff_to_eq = g.diff_to_eq()
+    var_eqs = g.var_eqs()
+    level_eqs = [i for i in range(g.n_eqs) if g.eq_to_diff[i] is None] if g.eq_to_diff else []
+    candidates = [j for j in range(g.n_vars) if g.var_to_der[j] is None]
+    dummies: list[int] = []
+    while True:
+        h = [i for i in level_eqs if diff_to_eq[i] is not None]  # H_i
+        if not h:
+            break
+        chosen = _choose(g, h, candidates, pred, var_eqs)
+        dummies.extend(chosen)
+        level_eqs = [diff_to_eq[i] for i in h]
+        candidates = [pred[d] for d in chosen]
+    return _finish(g, dummies)
+
+
+# ---------------------------------------------------------------------------------------
+
+
+def _check_certificate(g: IncidenceGraph, matching: Matching) -> None:
+    if len(matching.var_of_eq) != g.n_eqs:
+        raise InternalError("select_states: matching and graph differ in size")
+    for i in range(g.n_eqs):
+        top = not g.eq_to_diff or g.eq_to_diff[i] is None
+        j = matching.var_of_eq[i]
+        if top and (j is None or g.var_to_der[j] is not None):
+            raise InternalError(f"select_states: highest-level equation {i} is not matched "
+                                "to a highest derivative (not a reduce_index result?)")
+
+
+def _key(g: IncidenceGraph, pred: list[int | None], d: int) -> tuple[int, int, int, int]:
+    """Order of trial as a dummy (smallest first): see the module docstring."""
+    p = pred[d]
+    chain_max, order, k = g.priority(p), 0, pred[p]
+    while k is not None:
+        chain_max = max(chain_max, g.priority(k))
+        order += 1
+        k = pred[k]
+    return (g.priority(p), chain_max, -order, d)
+
+
+def _choose(g, h, candidates, pred, var_eqs) -> list[int]:
+    """|h| dummies among `candidates`, matched to the equations `h` (MS93 step 3)."""
+    in_level = dict.fromkeys(h, True)
+    allowed, blocked = [], []
+    for d in candidates:
+        if pred[d] is None:
+            continue  # not a derivative: cannot be a dummy derivative
+        if g.priority(pred[d]) == _ALWAYS or g.priority(d) == _ALWAYS:
+            blocked.append(d)
+        else:
+            allowed.append(d)
+    allowed.sort(key=lambda d: _key(g, pred, d))
+    adj = {d: [i for i in var_eqs[d] if i in in_level] for d in allowed}
+    eq_mate: dict[int, int] = {}
+    dead: set[int] = set()
+    chosen: list[int] = []
+    for d in allowed:
+        if _augment_from_var(d, adj, eq_mate, dead):
+            chosen.append(d)
+            if len(chosen) == len(h):
+                return sorted(chosen)
+    short = tuple(i for i in h if i not in eq_mate)
+    if not blocked:
+        raise InternalError(f"select_states: equations {short} lack candidates "
+                            "(the reduction is not structurally consistent)")
+    raise StateSelectionError(short, tuple(sorted({_always_var(g, pred, d) for d in blocked})),
+                              SelectionFailure.ALWAYS_CONFLICT)
+
+
+def _always_var(g: IncidenceGraph, pred: list[int | None], d: int) -> int:
+    return pred[d] if g.priority(pred[d]) == _ALWAYS else d
+
+
+def _augment_from_var(root, adj, eq_mate, dead) -> bool:
+    """Augmenting path from variable `root` to a free equation of the level (explicit
+    stack; look-ahead for a free equation first). A failed search kills what it visited."""
+    seen: set[int] = set()
+    vars_, path, ptr = [root], [], [-1]  # path[t]: the equation linking vars_[t] onwards
+    while vars_:
+        es = adj[vars_[-1]]
+        if ptr[-1] < 0:
+            ptr[-1] = 0
+            free = next((i for i in es if i not in eq_mate and i not in dead), None)
+            if free is not None:
+                path.append(free)
+                for v, e in zip(vars_, path):
+                    eq_mate[e] = v
+                return True
+        p = ptr[-1]
+        while p < len(es) and (es[p] in seen or es[p] in dead):
+            p += 1
+        if p == len(es):
+            vars_.pop()
+            ptr.pop()
+            if path:
+                path.pop()
+            continue
+        e = es[p]
+        ptr[-1] = p + 1
+        seen.add(e)
+        path.append(e)
+        vars_.append(eq_mate[e])
+        ptr.append(-1)
+    dead.update(seen)
+    return False
+
+
+def _finish(g: IncidenceGraph, dummies: list[int]) -> StateSelection:
+    """States: variables with a derivative that is not a dummy, not dummies themselves."""
+    is_dummy = [False] * g.n_vars
+    for d in dummies:
+        is_dummy[d] = True
+    states = tuple(
+        j for j, k in enumerate(g.var_to_der)
+        if k is not None and not is_dummy[k] and not is_dummy[j]
+    )
+    if g.state_priority:
+        never = tuple(j for j in states if g.priority(j) == _NEVER)
+        if never:
+            raise StateSelectionError((), never, SelectionFailure.NEVER_IS_STATE)
+    return StateSelection(states=states, dummies=tuple(sorted(dummies)))

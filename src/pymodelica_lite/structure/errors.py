@@ -1,0 +1,57 @@
+"""Failures of the structure passes, on indices (S5xx once named).
+
+Raised by `pantelides.reduce_index` and `dummy_derivatives.select_states`. They carry sorted
+equation and variable *indices* only: the passes know no names and no spans. The caller that
+holds the name tables (`structure.incidence` / the driver) turns each one into a `PmlError`
+with the suggested `code`, the user's variable and equation names and their source spans —
+these exceptions are deliberately not `PmlError`s, so that one cannot reach the user with
+generated indices alone.
+"""
+
+from __future__ import annotations
+
+import enum
+
+__all__ = ["StructuralError", "StructurallySingular", "StateSelectionError", "SelectionFailure"]
+
+
+class StructuralError(Exception):
+    """Base of the index-level structure errors: the equations and variables involved."""
+
+    code = "S500"
+
+    def __init__(self, eqs: tuple[int, ...], vars: tuple[int, ...], message: str) -> None:
+        self.eqs = tuple(sorted(eqs))
+        self.vars = tuple(sorted(vars))
+        super().__init__(f"{message} (equations {list(self.eqs)}, variables {list(self.vars)})")
+
+
+class StructurallySingular(StructuralError):
+    """S502: no assignment of equations to variables exists even when every variable and its
+    derivatives count as one unknown, so no number of differentiations can make the system
+    solvable (Pantelides 1988, section 5): `eqs` outnumber the variables `vars` they contain."""
+
+    code = "S502"
+
+    def __init__(self, eqs: tuple[int, ...], vars: tuple[int, ...], message: str = "") -> None:
+        super().__init__(eqs, vars, message or "structurally singular system")
+
+
+class SelectionFailure(enum.Enum):
+    """Why the static dummy-derivative selection could not honour `stateSelect`."""
+
+    ALWAYS_CONFLICT = "variables with stateSelect=always leave too few dummy derivatives"
+    NEVER_IS_STATE = "variables with stateSelect=never must be states"
+
+
+class StateSelectionError(StructuralError):
+    """S503: the static state selection cannot honour `stateSelect` (Mattsson & Söderlind
+    1993 with priorities): `vars` are the variables whose attribute cannot be met, `eqs` the
+    differentiated equations that are short of dummy derivatives (empty for NEVER_IS_STATE)."""
+
+    code = "S503"
+
+    def __init__(self, eqs: tuple[int, ...], vars: tuple[int, ...],
+                 reason: SelectionFailure) -> None:
+        self.reason = reason
+        super().__init__(eqs, vars, reason.value)

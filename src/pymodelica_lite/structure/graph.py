@@ -1,0 +1,140 @@
+"""Integer graph IR of structural analysis: equations and variables as indices.
+
+Consumed and produced by the structure passes (`matching`, `pantelides`,
+`dummy_derivatives`, `blt`); built from a flat model by `structure.incidence` and turned
+back into symbolic equations by `structure.reassemble`. Names live in side tables, never in
+the algorithms (ModelingToolkit.jl keeps the same split: `pantelides!` works on the graph,
+`pantelides_reassemble` rebuilds the equations).
+
+Variables are the unknowns *and* their derivatives: variable `j` whose derivative appears
+has `var_to_der[j] = k`, the index of the variable `der(j)` (and `der_to_var[k] = j`).
+Equation `i` that was differentiated has `eq_to_diff[i] = l`, the index of `d/dt` of it.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+
+class StateSelect(enum.IntEnum):
+    """Modelica's `stateSelect` attribute (spec 4.9.3) as the integer priority stored in
+    `IncidenceGraph.state_priority`: higher means "rather a state"."""
+
+    NEVER = 0
+    AVOID = 1
+    DEFAULT = 2
+    PREFER = 3
+    ALWAYS = 4
+
+
+@dataclass(frozen=True, slots=True)
+class IncidenceGraph:
+    """Which variables occur in which equations, and the derivative links."""
+
+    eq_vars: tuple[tuple[int, ...], ...]  # for each equation, the variables it contains
+    n_vars: int
+    var_to_der: tuple[int | None, ...]  # len n_vars
+    eq_to_diff: tuple[int | None, ...] = ()  # len n_eqs (empty: nothing differentiated)
+    # priorities for state selection (Modelica StateSelect: 0 never, 1 avoid, 2 default,
+    # 3 prefer, 4 always), one per variable; empty means all default
+    state_priority: tuple[int, ...] = ()
+
+    @property
+    def n_eqs(self) -> int:
+        return len(self.eq_vars)
+
+    def der_to_var(self) -> list[int | None]:
+        out: list[int | None] = [None] * self.n_vars
+        for j, k in enumerate(self.var_to_der):
+            if k is not None:
+                out[k] = j
+        return out
+
+    def var_eqs(self) -> list[list[int]]:
+        out: list[list[int]] = [[] for _ in range(self.n_vars)]
+        for i, vs in enumerate(self.eq_vars):
+            for j in vs:
+                out[j].append(i)
+        return out
+
+    def diff_to_eq(self) -> list[int | None]:
+        """For each equation, the equation it is the derivative of (or None)."""
+        out: list[int | None] = [None] * self.n_eqs
+        for i, l in enumerate(self.eq_to_diff):
+            if l is not None:
+                out[l] = i
+        return out
+
+    def priority(self, j: int) -> int:
+        """The state priority of variable j (`StateSelect.DEFAULT` when none is stored)."""
+        return self.state_priority[j] if self.state_priority else int(StateSelect.DEFAULT)
+
+
+@dataclass(frozen=True, slots=True)
+class Matching:
+    """A (partial) matching: `eq_of_var[j]` is the equation that solves variable j (or
+    None); `var_of_eq[i]` the variable equation i solves (or None)."""
+
+    var_of_eq: tuple[int | None, ...]
+    eq_of_var: tuple[int | None, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Subsystem:
+    """A set of equations and variables (sorted indices), e.g. the over- or under-determined
+    part of a Dulmage-Mendelsohn decomposition (`matching.diagnose`)."""
+
+    eqs: tuple[int, ...] = ()
+    vars: tuple[int, ...] = ()
+
+    def __bool__(self) -> bool:
+        return bool(self.eqs or self.vars)
+
+
+@dataclass(frozen=True, slots=True)
+class Block:
+    """One strongly connected block of the BLT form, in evaluation order: equations and
+    the variables they solve together (a single pair for an explicit assignment).
+    `eqs` is sorted and `vars[k]` is the variable matched to `eqs[k]`."""
+
+    eqs: tuple[int, ...]
+    vars: tuple[int, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class IndexReduction:
+    """The result of Pantelides: the augmented graph (new derivative variables and
+    differentiated equations appended) and how many times each equation was differentiated."""
+
+    graph: IncidenceGraph
+    n_original_eqs: int
+    n_original_vars: int
+    differentiated: tuple[int, ...] = field(default=())  # equations that got a derivative
+
+    def times_differentiated(self) -> tuple[int, ...]:
+        """For each original equation, how many times it was differentiated."""
+        nxt = self.graph.eq_to_diff
+        out = []
+        for i in range(self.n_original_eqs):
+            n, k = 0, i
+            while nxt and nxt[k] is not None:
+                k = nxt[k]
+                n += 1
+            out.append(n)
+        return tuple(out)
+
+
+@dataclass(frozen=True, slots=True)
+class StateSelection:
+    """Dummy-derivative state selection on the reduced graph: which variables are states
+    (integrated), which derivatives are dummies (treated as algebraic unknowns)."""
+
+    states: tuple[int, ...]  # variables j whose der(j) stays a derivative
+    dummies: tuple[int, ...]  # derivative variables turned into algebraic unknowns
+
+    def unknowns(self, n_vars: int) -> tuple[int, ...]:
+        """The unknowns of the index-1 system: every variable that is not a state (the
+        dummies, the algebraic variables and the derivatives of the states)."""
+        states = set(self.states)
+        return tuple(j for j in range(n_vars) if j not in states)

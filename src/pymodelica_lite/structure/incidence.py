@@ -1,0 +1,165 @@
+"""Build the continuous-time system and its incidence graph from a flat model.
+
+Consumes an alias-eliminated `FlatModel`; produces a `ContinuousSystem`: the scalar
+residual equations of the continuous part (a dynamic if-equation becomes one residual
+per equation of its branches, `if c then r1 else r2`), the continuous unknowns, and the
+`IncidenceGraph` whose variables are the unknowns followed by the derivatives that occur
+(`der(x)`). Discrete variables, when-equations and assertions are kept aside for the
+event handling; parameters, constants, top-level inputs and `time` are known.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import Span
+from ..flat import ir as F
+from .alias import StructureError
+from .graph import IncidenceGraph
+
+
+@dataclass(frozen=True, slots=True)
+class ScalarEquation:
+    """`residual = 0`, with where it came from."""
+
+    residual: F.Expr
+    origin: F.EquationOrigin
+    span: Span | None
+    text: str  # the equation as the user wrote it (for messages)
+
+
+@dataclass(frozen=True, slots=True)
+class ContinuousSystem:
+    model: F.FlatModel
+    unknowns: tuple[str, ...]  # graph variables 0..n-1
+    derivatives: tuple[str, ...]  # graph variables n.. : the names x of der(x), in order
+    equations: tuple[ScalarEquation, ...]
+    graph: IncidenceGraph
+    when_equations: tuple[F.FlatWhenEquation, ...]
+    assertions: tuple[F.FlatCallEquation, ...]
+    discrete: tuple[str, ...]  # discrete-time unknowns (changed only at events)
+
+    def var_name(self, j: int) -> str:
+        n = len(self.unknowns)
+        return self.unknowns[j] if j < n else f"der({self.derivatives[j - n]})"
+
+
+_PRIORITY = {"never": 0, "avoid": 1, "default": 2, "prefer": 3, "always": 4}
+
+
+def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -> ContinuousSystem:
+    """The continuous system of `model` (see the module docstring)."""
+    from ..flat.printer import expr as show
+
+    unknowns = [v.name for v in model.variables
+                if v.variability is F.Variability.CONTINUOUS and v.causality is not F.Causality.INPUT]
+    discrete = [v.name for v in model.variables
+                if v.variability is F.Variability.DISCRETE and v.causality is not F.Causality.INPUT]
+    index = {n: i for i, n in enumerate(unknowns)}
+    equations: list[ScalarEquation] = []
+    whens: list[F.FlatWhenEquation] = []
+    asserts: list[F.FlatCallEquation] = []
+
+    def add(eq):
+        match eq:
+            case F.FlatEquation(lhs=l, rhs=r):
+                equations.append(ScalarEquation(_residual(l, r), eq.origin, eq.span,
+                                                f"{show(l)} = {show(r)}"))
+            case F.FlatIfEquation():
+                for res, text in _if_residuals(eq):
+                    equations.append(ScalarEquation(res, eq.origin, eq.span, text))
+            case F.FlatWhenEquation():
+                whens.append(eq)
+            case F.FlatCallEquation():
+                asserts.append(eq)
+
+    for eq in model.equations:
+        add(eq)
+    if model.algorithms:
+        raise StructureError("S509", "algorithm sections in models are not yet supported by the "
+                                     "simulator", model.algorithms[0].span,
+                             hint="write the algorithm as equations")
+    derivs: list[str] = []
+    der_index: dict[str, int] = {}
+    eq_vars: list[tuple[int, ...]] = []
+    for se in equations:
+        vs: set[int] = set()
+        for name, is_der in _occurrences(se.residual):
+            if name not in index:
+                continue
+            if is_der:
+                if name not in der_index:
+                    der_index[name] = len(unknowns) + len(derivs)
+                    derivs.append(name)
+                vs.add(der_index[name])
+            else:
+                vs.add(index[name])
+        eq_vars.append(tuple(sorted(vs)))
+    n_vars = len(unknowns) + len(derivs)
+    var_to_der: list[int | None] = [None] * n_vars
+    for name, k in der_index.items():
+        var_to_der[index[name]] = k
+    prio = priorities or {}
+    state_priority = tuple([prio.get(n, 2) for n in unknowns] + [2] * len(derivs))
+    graph = IncidenceGraph(tuple(eq_vars), n_vars, tuple(var_to_der), (), state_priority)
+    return ContinuousSystem(model, tuple(unknowns), tuple(derivs), tuple(equations), graph,
+                            tuple(whens), tuple(asserts), tuple(discrete))
+
+
+def _residual(lhs: F.Expr, rhs: F.Expr) -> F.Expr:
+    if isinstance(rhs, F.Lit) and rhs.value == 0:
+        return lhs
+    if isinstance(lhs, F.Lit) and lhs.value == 0:
+        return F.Unary("-", rhs)
+    return F.Binary("-", lhs, rhs)
+
+
+def _if_residuals(eq: F.FlatIfEquation) -> list[tuple[F.Expr, str]]:
+    branches = [(c, [e for e in body if isinstance(e, F.FlatEquation)]) for c, body in eq.branches]
+    else_eqs = [e for e in eq.else_body if isinstance(e, F.FlatEquation)]
+    n = len(else_eqs)
+    out = []
+    for k in range(n):
+        res = _residual(else_eqs[k].lhs, else_eqs[k].rhs)
+        for c, eqs in reversed(branches):
+            res = F.IfExp(c, _residual(eqs[k].lhs, eqs[k].rhs), res)
+        out.append((res, f"equation {k + 1} of an if-equation"))
+    return out
+
+
+def _occurrences(e: F.Expr):
+    """(name, is_derivative) for every variable in `e` (pre(x) is not an occurrence)."""
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        match x:
+            case F.Var(name=n):
+                yield n, False
+            case F.Call(func="der", args=(F.Var(name=n),)):
+                yield n, True
+            case F.Call(func="pre"):
+                continue
+            case F.Call(args=args):
+                stack.extend(args)
+            case F.Unary(operand=a):
+                stack.append(a)
+            case F.Binary(left=a, right=b):
+                stack.extend((a, b))
+            case F.IfExp(condition=c, then=t, else_=f):
+                stack.extend((c, t, f))
+            case F.ArrayLit(elements=els):
+                stack.extend(els)
+
+
+def state_priorities(model: F.FlatModel, values: dict[str, object]) -> dict[str, int]:
+    """StateSelect of each variable as an integer priority (parameters evaluated)."""
+    out = {}
+    for v in model.variables:
+        ss = v.attribute("stateSelect")
+        if ss is None:
+            continue
+        if isinstance(ss, F.Var):
+            ss = values.get(ss.name)
+        if isinstance(ss, F.EnumLit):
+            out[v.name] = _PRIORITY.get(ss.name, 2)
+    return out

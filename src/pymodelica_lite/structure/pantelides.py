@@ -1,0 +1,249 @@
+"""Index reduction on the incidence graph: which equations to differentiate (Pantelides).
+
+Consumes an `IncidenceGraph` and produces an `IndexReduction` — the same graph with the
+differentiated equations and the new derivative variables appended (`eq_to_diff`,
+`var_to_der` extended) — plus the final `Matching` of the highest-level equations
+(`eq_to_diff[i] is None`) to the highest-derivative variables (`var_to_der[j] is None`).
+Only the structure changes; `structure.reassemble` builds the differentiated equations.
+
+Algorithm: C. C. Pantelides (1988), "The consistent initialization of differential-algebraic
+systems", SIAM J. Sci. Stat. Comput. 9(2), 213–231, section 4 (the same loop as
+ModelingToolkit.jl's `pantelides!`). For each equation, look for an augmenting path over the
+highest-derivative variables only, colouring what the search visits. On failure the coloured
+equations are a subset with fewer highest derivatives than equations: differentiate each of
+them (the new equation contains the old one's variables and their derivatives), append the
+derivative of every coloured variable, move the assignment up one derivative
+(`assign(der v) = der(assign(v))`), and retry from the derivative of the equation.
+
+The algorithm terminates exactly when the system is structurally solvable with every variable
+and its derivatives lumped into one unknown (Pantelides 1988, section 5; Pryce 2001, "A simple
+structural analysis method for DAEs", BIT 41, section 5). That is checked first, with one
+matching on the lumped graph, so a singular system fails at once with its over-determined
+part; a bound on the differentiations (n equations × the highest derivative order, Pryce's
+bound on the offsets) backs the check up. Everything is iterative, with colour stamps instead
+of cleared arrays, so 1e4–1e5 equations take milliseconds to a second.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..diagnostics import InternalError
+from .errors import StructurallySingular
+from .graph import IncidenceGraph, IndexReduction, Matching, StateSelect
+from .matching import diagnose, match
+
+__all__ = ["reduce_index"]
+
+
+def reduce_index(graph: IncidenceGraph) -> tuple[IndexReduction, Matching]:
+    """Pantelides' algorithm: the graph augmented with differentiated equations and new
+    derivative variables, and the matching of the highest-level equations to the
+    highest-derivative variables.
+
+    Raises `StructurallySingular(eqs, vars)` — original equation indices and base variable
+    indices (the undifferentiated variables) of the over-determined part — when no number of
+    differentiations can make the system solvable.
+    """
+    st = _State.load(graph)
+    _check_solvable(graph, st)
+    bound = max(1, graph.n_eqs) * max(1, max(st.var_order, default=0))
+    for k in range(graph.n_eqs):
+        if st.eq_to_diff[k] is not None:
+            continue  # the input already holds this equation's derivative
+        i = k
+        while not _augment(st, i):
+            if st.eq_level[i] >= bound:
+                raise StructurallySingular(
+                    tuple(sorted({st.eq_origin[e] for e in st.col_eqs})),
+                    tuple(sorted({st.var_base[v] for v in st.col_vars})),
+                    f"no consistent assignment after {bound} differentiations",
+                )
+            _differentiate(st)
+            i = st.eq_to_diff[i]
+    return st.result(graph)
+
+
+# ---------------------------------------------------------------------------------------
+
+
+@dataclass(slots=True)
+class _State:
+    """The mutable working copy of the graph and assignment (local to one call)."""
+
+    eq_vars: list[list[int]]
+    var_to_der: list[int | None]
+    eq_to_diff: list[int | None]
+    priority: list[int] | None
+    var_of_eq: list[int | None]
+    eq_of_var: list[int | None]
+    eq_level: list[int]  # differentiations since the original equation
+    eq_origin: list[int]  # the original equation it derives from
+    var_base: list[int]  # the undifferentiated variable it derives from
+    var_order: list[int]  # derivative order relative to var_base
+    vcolor: list[int]  # colour stamp of each variable (visited in attempt `stamp`)
+    stamp: int = 0
+    col_eqs: list[int] | None = None
+    col_vars: list[int] | None = None
+
+    @staticmethod
+    def load(graph: IncidenceGraph) -> _State:
+        n, m = graph.n_eqs, graph.n_vars
+        if len(graph.var_to_der) != m or graph.eq_to_diff and len(graph.eq_to_diff) != n:
+            raise InternalError("var_to_der / eq_to_diff do not match the graph's size")
+        eq_to_diff = list(graph.eq_to_diff) if graph.eq_to_diff else [None] * n
+        var_base, var_order = _chains(list(graph.var_to_der), m)
+        eq_origin, eq_level = _chains(eq_to_diff, n)
+        return _State(
+            eq_vars=[sorted(set(vs)) for vs in graph.eq_vars],
+            var_to_der=list(graph.var_to_der),
+            eq_to_diff=eq_to_diff,
+            priority=list(graph.state_priority) if graph.state_priority else None,
+            var_of_eq=[None] * n,
+            eq_of_var=[None] * m,
+            eq_level=eq_level,
+            eq_origin=eq_origin,
+            var_base=var_base,
+            var_order=var_order,
+            vcolor=[0] * m,
+        )
+
+    def result(self, graph: IncidenceGraph) -> tuple[IndexReduction, Matching]:
+        """Freeze; the matching keeps only the highest level (lower assignments are the
+        stale ones the algorithm moved up)."""
+        var_of_eq = tuple(
+            j if self.eq_to_diff[i] is None else None for i, j in enumerate(self.var_of_eq)
+        )
+        eq_of_var = tuple(
+            i if self.var_to_der[j] is None else None for j, i in enumerate(self.eq_of_var)
+        )
+        reduced = IncidenceGraph(
+            eq_vars=tuple(tuple(vs) for vs in self.eq_vars),
+            n_vars=len(self.var_to_der),
+            var_to_der=tuple(self.var_to_der),
+            eq_to_diff=tuple(self.eq_to_diff),
+            state_priority=tuple(self.priority) if self.priority is not None else (),
+        )
+        red = IndexReduction(
+            graph=reduced,
+            n_original_eqs=graph.n_eqs,
+            n_original_vars=graph.n_vars,
+            differentiated=tuple(i for i, l in enumerate(self.eq_to_diff) if l is not None),
+        )
+        return red, Matching(var_of_eq=var_of_eq, eq_of_var=eq_of_var)
+
+
+def _chains(to_next: list[int | None], n: int) -> tuple[list[int], list[int]]:
+    """For links i → to_next[i] (derivatives), each node's root and its depth below it."""
+    has_prev = [False] * n
+    for k in to_next:
+        if k is not None:
+            has_prev[k] = True
+    root, depth = list(range(n)), [0] * n
+    seen = 0
+    for r in range(n):
+        if has_prev[r]:
+            continue
+        k, d = r, 0
+        while k is not None:
+            root[k], depth[k] = r, d
+            seen += 1
+            k, d = to_next[k], d + 1
+            if d > n:
+                raise InternalError("cyclic derivative links")
+    if seen != n:
+        raise InternalError("cyclic derivative links")
+    return root, depth
+
+
+def _check_solvable(graph: IncidenceGraph, st: _State) -> None:
+    """Raise `StructurallySingular` unless the top equations can be matched when each
+    variable and all its derivatives count as one unknown (Pantelides 1988, section 5)."""
+    tops = [i for i in range(graph.n_eqs) if st.eq_to_diff[i] is None]
+    lumped = IncidenceGraph(
+        eq_vars=tuple(tuple({st.var_base[j] for j in st.eq_vars[i]}) for i in tops),
+        n_vars=graph.n_vars,
+        var_to_der=(None,) * graph.n_vars,
+    )
+    m = match(lumped)
+    if all(j is not None for j in m.var_of_eq):
+        return
+    over, _ = diagnose(lumped, m)
+    raise StructurallySingular(
+        tuple(sorted({st.eq_origin[tops[t]] for t in over.eqs})), over.vars,
+        "more equations than unknowns in this part, counting each variable with its "
+        "derivatives once",
+    )
+
+
+def _augment(st: _State, root: int) -> bool:
+    """Pantelides' AUGMENTPATH from equation `root` over the highest-derivative variables,
+    with an explicit stack: first any free variable of the equation, else depth-first
+    through the uncoloured assigned ones. Records the coloured sets for `_differentiate`."""
+    st.stamp += 1
+    stamp, vcolor = st.stamp, st.vcolor
+    var_to_der, eq_of_var, eq_vars = st.var_to_der, st.eq_of_var, st.eq_vars
+    st.col_eqs, st.col_vars = [root], []
+    eqs, path, ptr = [root], [], [-1]  # ptr -1: the free-variable look-ahead is still due
+    while eqs:
+        vs = eq_vars[eqs[-1]]
+        if ptr[-1] < 0:
+            ptr[-1] = 0
+            for j in vs:
+                if var_to_der[j] is None and eq_of_var[j] is None:
+                    path.append(j)
+                    for e, v in zip(eqs, path):
+                        st.var_of_eq[e] = v
+                        eq_of_var[v] = e
+                    return True
+        p = ptr[-1]
+        while p < len(vs) and (var_to_der[vs[p]] is not None or vcolor[vs[p]] == stamp):
+            p += 1
+        if p == len(vs):
+            eqs.pop()
+            ptr.pop()
+            if path:
+                path.pop()
+            continue
+        j = vs[p]
+        ptr[-1] = p + 1
+        vcolor[j] = stamp
+        st.col_vars.append(j)
+        k = eq_of_var[j]  # assigned: the look-ahead found no free variable here
+        st.col_eqs.append(k)
+        path.append(j)
+        eqs.append(k)
+        ptr.append(-1)
+    return False
+
+
+def _differentiate(st: _State) -> None:
+    """Pantelides 1988, algorithm step 3(b): derivatives of the coloured variables, then of
+    the coloured equations (old variables plus their derivatives), then the assignment moved
+    up one level. New indices follow sorted order, for determinism."""
+    for j in sorted(st.col_vars):
+        new = len(st.var_to_der)
+        st.var_to_der[j] = new
+        st.var_to_der.append(None)
+        st.eq_of_var.append(None)
+        st.vcolor.append(0)
+        st.var_base.append(st.var_base[j])
+        st.var_order.append(st.var_order[j] + 1)
+        if st.priority is not None:
+            st.priority.append(int(StateSelect.DEFAULT))  # der(v) declares no stateSelect
+    for e in sorted(st.col_eqs):
+        vs = st.eq_vars[e]
+        ders = [st.var_to_der[v] for v in vs]
+        if None in ders:
+            raise InternalError(f"coloured equation {e} has a variable without derivative")
+        new = len(st.eq_vars)
+        st.eq_vars.append(sorted(set(vs).union(ders)))
+        st.eq_to_diff[e] = new
+        st.eq_to_diff.append(None)
+        st.var_of_eq.append(None)
+        st.eq_level.append(st.eq_level[e] + 1)
+        st.eq_origin.append(st.eq_origin[e])
+    for j in st.col_vars:
+        dj, de = st.var_to_der[j], st.eq_to_diff[st.eq_of_var[j]]
+        st.eq_of_var[dj] = de
+        st.var_of_eq[de] = dj
