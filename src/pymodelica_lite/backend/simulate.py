@@ -97,13 +97,17 @@ class CompiledModel:
     def _build_initialization(self) -> None:
         d = self.dae
         pu_idx = [d.p.index(n) for n in d.initial_unknowns]
-        pu = ca.vertcat(*[d.p_sym[i] for i in pu_idx]) if pu_idx else ca.SX(0, 1)
-        conds = [ic.residual for ic in d.initial_conditions]
+        # fixed = false parameters are unknowns here: fresh symbols stand in for them
+        pu = ca.vertcat(*[ca.SX.sym(d.p[i]) for i in pu_idx]) if pu_idx else ca.SX(0, 1)
+        old = ca.vertcat(*[d.p_sym[i] for i in pu_idx]) if pu_idx else ca.SX(0, 1)
+        residual = ca.substitute(d.residual, old, pu) if pu_idx else d.residual
+        conds = [ca.substitute(ic.residual, old, pu) if pu_idx else ic.residual
+                 for ic in d.initial_conditions]
         self._ic_texts = [ic for ic in d.initial_conditions]
         self._pu_idx = pu_idx
         w = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym, pu)
         n_unknown = w.shape[0]
-        n_eq = d.residual.shape[0] + len(conds)
+        n_eq = residual.shape[0] + len(conds)
         self._init_extra = []
         if n_eq < n_unknown:
             # too few conditions: states without one start from their start values (as
@@ -122,7 +126,7 @@ class CompiledModel:
                     n_eq += 1
         self.init_ok = n_eq == n_unknown
         self._init_counts = (n_eq, n_unknown)
-        g = ca.vertcat(d.residual, *conds) if conds else d.residual
+        g = ca.vertcat(residual, *conds) if conds else residual
         par = ca.vertcat(d.p_sym, d.c_sym, d.t)
         self._init_w = w
         self._init_fn = ca.Function("init_residual", [w, par], [g])
@@ -267,7 +271,6 @@ class _Run:
             res = np.array(m._init_fn(sol, par)).ravel()
         if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6:
             worst = int(np.argmax(np.abs(np.nan_to_num(res, nan=np.inf))))
-            rows = list(m.dae.rows) + [None] * (len(res) - len(m.dae.rows))
             where = m.dae.rows[worst] if worst < len(m.dae.rows) else None
             ics = m._ic_texts
             text = where.text if where else (ics[worst - len(m.dae.rows)].text
@@ -277,7 +280,6 @@ class _Run:
                         f"(residual {res[worst]:.3g})", where.span if where else None,
                 hint="check start values, 'fixed = true' settings and initial equations for "
                      "conflicts", time=t, variables=[text])
-        del rows
         return sol
 
     def _init_fallback(self, w, par) -> np.ndarray:

@@ -16,9 +16,10 @@ the ones H_i was differentiated from, and its candidates the selected dummies wi
 derivative less — which keeps the choice consistent (a dummy's derivative is a dummy too).
 
 Priorities: a candidate d is a dummy at the cost of its undifferentiated variable p (with
-derivative d) as a state, so candidates are tried in increasing priority of p, then of the
-highest priority further down p's chain, then preferring a p that is itself a derivative
-(keep declared variables as states), then by index. Trying candidates greedily in this order
+derivative d) as a state, so candidates are tried in increasing priority of p, then preferring a
+p that is itself a derivative (created by Pantelides: keep the declared variables as states),
+then in increasing highest priority further down p's chain (a look-ahead: such a dummy makes
+a preferred variable a candidate one level down), then by index. Trying candidates greedily in this order
 and keeping each one that still extends the matching (augmenting path) is optimal for this
 order, because the matchable subsets of a level form a transversal matroid (Edmonds &
 Fulkerson 1965) — the same greedy as ModelingToolkit.jl's `dummy_derivative_graph!`. A
@@ -91,7 +92,7 @@ def _key(g: IncidenceGraph, pred: list[int | None], d: int) -> tuple[int, int, i
         chain_max = max(chain_max, g.priority(k))
         order += 1
         k = pred[k]
-    return (g.priority(p), chain_max, -order, d)
+    return (g.priority(p), -order, chain_max, d)
 
 
 def _choose(g, h, candidates, pred, var_eqs) -> list[int]:

@@ -1,0 +1,1 @@
+"""Back end: the DAE as CasADi expressions, compilation, integration, results (C6xx, R7xx)."""

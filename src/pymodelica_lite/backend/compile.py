@@ -1,0 +1,150 @@
+"""The compile driver: FlatModel -> CompiledModel, as a list of phases.
+
+alias elimination -> continuous system and incidence -> matching / balance diagnosis ->
+Pantelides index reduction -> dummy-derivative state selection -> symbolic reassembly
+(CasADi) -> CasADi functions. Each phase is a pure function of the previous result;
+`CompileTrace` keeps them all for `pml dump --stage=...` and the notebook.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from ..diagnostics import Note
+from ..flat import ir as F
+from ..structure.alias import AliasResult, StructureError, eliminate_aliases
+from ..structure.errors import StateSelectionError, StructuralError
+from ..structure.graph import IndexReduction, Matching, StateSelection
+from ..structure.incidence import ContinuousSystem, build_system, state_priorities
+from .dae import DaeSystem
+from .parameters import evaluate_parameters
+from .reassemble import reassemble
+from .simulate import CompiledModel
+
+
+@dataclass(slots=True)
+class CompileTrace:
+    """Every intermediate result of one compile, and the time each phase took."""
+
+    flat: F.FlatModel
+    aliases: AliasResult | None = None
+    system: ContinuousSystem | None = None
+    matching: Matching | None = None
+    reduction: IndexReduction | None = None
+    selection: StateSelection | None = None
+    dae: DaeSystem | None = None
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
+                 trace: CompileTrace | None = None) -> CompiledModel:
+    """Compile a flat model for simulation (parameters stay inputs of the functions)."""
+    from ..structure.dummy_derivatives import select_states
+    from ..structure.pantelides import reduce_index
+
+    tr = trace if trace is not None else CompileTrace(flat)
+    t = time.perf_counter()
+
+    def lap(name):
+        nonlocal t
+        now = time.perf_counter()
+        tr.timings[name] = now - t
+        t = now
+
+    values = evaluate_parameters(flat, parameters)
+    lap("parameters")
+    tr.aliases = eliminate_aliases(flat)
+    lap("alias elimination")
+    model = tr.aliases.model
+    tr.system = build_system(model, state_priorities(model, _enum_values(flat, values)))
+    lap("incidence")
+    try:
+        tr.reduction, tr.matching = reduce_index(tr.system.graph)
+        lap("index reduction")
+        tr.selection = select_states(tr.reduction, tr.matching)
+        lap("state selection")
+    except StateSelectionError as e:
+        raise _named(e, tr.system, "S505", "the states cannot be selected") from None
+    except StructuralError as e:
+        _check_structure(tr.system)  # names the over- and under-determined parts
+        raise _named(e, tr.system, "S504", "index reduction failed") from None
+    tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
+    lap("reassembly")
+    compiled = CompiledModel(tr.dae, values)
+    compiled.flat = flat
+    compiled.overrides = dict(parameters or {})
+    lap("casadi functions")
+    compiled.trace = tr
+    return compiled
+
+
+def _enum_values(flat: F.FlatModel, values: dict[str, float]) -> dict[str, object]:
+    """Parameter values with enumerations as literals (for stateSelect parameters)."""
+    from ..frontend.builtins import BUILTIN_ENUMS
+
+    out: dict[str, object] = {}
+    for v in flat.variables:
+        if v.type is F.BaseType.ENUMERATION and v.name in values and v.enum_type in BUILTIN_ENUMS:
+            lits = BUILTIN_ENUMS[v.enum_type].literals
+            i = int(values[v.name])
+            if 1 <= i <= len(lits):
+                out[v.name] = F.EnumLit(v.enum_type, lits[i - 1], i)
+    return out
+
+
+def _check_structure(system: ContinuousSystem) -> None:
+    """A structurally singular system is reported with the user's names (S501)."""
+    from ..structure.matching import diagnose, match
+
+    g = system.graph
+    # a variable and its derivative are one unknown for this check: merge them
+    base = list(range(g.n_vars))
+    for j, k in enumerate(g.var_to_der):
+        if k is not None:
+            base[k] = base[j]
+    for k in range(g.n_vars):
+        while base[base[k]] != base[k]:
+            base[k] = base[base[k]]
+    from ..structure.graph import IncidenceGraph
+
+    merged = IncidenceGraph(tuple(tuple(sorted({base[j] for j in vs})) for vs in g.eq_vars),
+                            g.n_vars, tuple([None] * g.n_vars))
+    allowed = sorted(set(base))
+    g = merged
+    m = match(g, allowed_vars=allowed)
+    unmatched_eqs = [i for i, v in enumerate(m.var_of_eq) if v is None]
+    unmatched_vars = [j for j in allowed if m.eq_of_var[j] is None]
+    if not unmatched_eqs and not unmatched_vars:
+        return
+    over, under = diagnose(g, m, allowed_vars=allowed)
+    notes = []
+    for i in (over.eqs or unmatched_eqs)[:8]:
+        eq = system.equations[i]
+        notes.append(Note(f"over-determined: {eq.text}", eq.span))
+    for j in (under.vars or unmatched_vars)[:8]:
+        notes.append(Note(f"under-determined: nothing determines '{system.var_name(j)}'", None))
+    if unmatched_eqs and not unmatched_vars:
+        msg = "too many equations: the model is structurally singular"
+    elif unmatched_vars and not unmatched_eqs:
+        msg = "too few equations: the model is structurally singular"
+    else:
+        msg = "the model is structurally singular: some equations determine the same " \
+              "variables while others are determined by none"
+    raise StructureError(
+        "S501", msg, system.equations[unmatched_eqs[0]].span if unmatched_eqs else None,
+        hint="the equations named 'over-determined' constrain variables that other equations "
+             "already determine; the 'under-determined' variables need an equation",
+        notes=notes)
+
+
+def _named(e: StructuralError, system: ContinuousSystem, code: str, what: str) -> StructureError:
+    notes = []
+    for i in e.eqs[:8]:
+        if i < len(system.equations):
+            eq = system.equations[i]
+            notes.append(Note(f"equation: {eq.text}", eq.span))
+    for j in e.vars[:8]:
+        if j < system.graph.n_vars:
+            notes.append(Note(f"variable: {system.var_name(j)}", None))
+    return StructureError(code, f"{what}: {e.args[0].split(' (equations')[0]}", None, notes=notes)

@@ -1,0 +1,102 @@
+"""Block lower triangular (BLT) order of a matched system.
+
+Consumes an `IncidenceGraph` and a `Matching` that pairs every equation with one unknown
+(e.g. `match(graph, allowed_vars=selection.unknowns(n))` after state selection) and produces
+the `Block`s in evaluation order: each block after every block it uses a variable of.
+
+The dependency graph has an edge k → i when equation i contains an unknown that equation k
+solves; its strongly connected components are the blocks (algebraic loops), and a
+topological order of the condensation is the evaluation order (Duff & Reid 1978, "An
+implementation of Tarjan's algorithm for the block triangularization of a matrix"; Tarjan
+1972). networkx's `strongly_connected_components` is iterative, so 1e5 equations are fine.
+Ties between independent blocks go to the one with the smallest equation, so the order is a
+function of the input alone.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Collection
+
+import networkx as nx
+
+from ..diagnostics import InternalError
+from .graph import Block, IncidenceGraph, Matching
+
+__all__ = ["sort_blt"]
+
+
+def sort_blt(
+    graph: IncidenceGraph,
+    matching: Matching,
+    *,
+    unknowns: Collection[int] | None = None,
+) -> tuple[Block, ...]:
+    """The BLT blocks of `graph` under `matching`, in evaluation order.
+
+    `unknowns` are the variables solved for (default: all); the others are known (states,
+    parameters, inputs) and create no dependency. The matching must pair every equation with
+    a distinct unknown and leave no unknown unpaired — check the balance with
+    `matching.diagnose` first; anything else is a caller bug (`InternalError`).
+    """
+    solved_by = _check_perfect(graph, matching, unknowns)
+    dep = nx.DiGraph()
+    dep.add_nodes_from(range(graph.n_eqs))
+    dep.add_edges_from(
+        (k, i)
+        for i, vs in enumerate(graph.eq_vars)
+        for k in sorted({solved_by[j] for j in vs if solved_by[j] is not None})
+        if k != i
+    )
+    comps = [sorted(c) for c in nx.strongly_connected_components(dep)]
+    comps.sort(key=lambda c: c[0])
+    return tuple(
+        Block(eqs=tuple(c), vars=tuple(matching.var_of_eq[i] for i in c))
+        for c in _topological(dep, comps)
+    )
+
+
+def _check_perfect(graph, matching, unknowns) -> list[int | None]:
+    """For each variable, the equation solving it (None for known variables)."""
+    if len(matching.var_of_eq) != graph.n_eqs or len(matching.eq_of_var) != graph.n_vars:
+        raise InternalError("sort_blt: matching and graph differ in size")
+    is_unknown = [unknowns is None] * graph.n_vars
+    for j in () if unknowns is None else unknowns:
+        is_unknown[j] = True
+    solved_by: list[int | None] = [None] * graph.n_vars
+    for i, j in enumerate(matching.var_of_eq):
+        if j is None or not is_unknown[j] or matching.eq_of_var[j] != i:
+            raise InternalError(f"sort_blt: equation {i} is not matched to an unknown")
+        solved_by[j] = i
+    missing = [j for j in range(graph.n_vars) if is_unknown[j] and solved_by[j] is None]
+    if missing:
+        raise InternalError(f"sort_blt: unknowns {missing[:10]} are solved by no equation")
+    return solved_by
+
+
+def _topological(dep: nx.DiGraph, comps: list[list[int]]) -> list[list[int]]:
+    """Kahn's algorithm on the condensation, smallest leading equation first."""
+    comp_of = [0] * dep.number_of_nodes()
+    for c, eqs in enumerate(comps):
+        for i in eqs:
+            comp_of[i] = c
+    succ: list[set[int]] = [set() for _ in comps]
+    for k, i in dep.edges:
+        a, b = comp_of[k], comp_of[i]
+        if a != b:
+            succ[a].add(b)
+    indeg = [0] * len(comps)
+    for s in succ:
+        for b in s:
+            indeg[b] += 1
+    ready = [c for c in range(len(comps)) if indeg[c] == 0]  # comps sorted: c orders by eq
+    heapq.heapify(ready)
+    order = []
+    while ready:
+        c = heapq.heappop(ready)
+        order.append(comps[c])
+        for b in succ[c]:
+            indeg[b] -= 1
+            if indeg[b] == 0:
+                heapq.heappush(ready, b)
+    return order
