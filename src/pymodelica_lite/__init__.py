@@ -12,8 +12,11 @@ try:
 except PackageNotFoundError:  # running from a source checkout without installation
     __version__ = "0.1.0+src"
 
-from .api import CheckReport, Library, LibraryClass, check, library, parse, parse_file  # noqa: E402
+from .api import (  # noqa: E402
+    CheckReport, Library, LibraryClass, Model, check, compile, flatten, library, parse,
+    parse_file, simulate,
+)
 from .diagnostics import PmlError  # noqa: E402
 
 __all__ = ["__version__", "PmlError", "parse", "parse_file", "library", "check", "CheckReport",
-           "Library", "LibraryClass"]
+           "Library", "LibraryClass", "flatten", "compile", "simulate", "Model"]

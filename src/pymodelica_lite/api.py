@@ -17,7 +17,7 @@ from .syntax import ast as A
 from .syntax.parser import parse
 
 __all__ = ["parse", "parse_file", "library", "check", "CheckReport", "Library", "LibraryClass",
-           "flatten", "find_model"]
+           "flatten", "find_model", "compile", "simulate", "Model"]
 
 
 def library(path: Iterable[str | os.PathLike] = (), *, cache: bool = True) -> Library:
@@ -194,3 +194,84 @@ def _all_classes(lib: Library) -> list[str]:
         if root is not None:
             visit(root)
     return out
+
+
+class Model:
+    """A compiled model: simulate it as often as you like, with other parameters
+    (`parameters={...}`) and settings; picklable, so sweeps can use processes."""
+
+    def __init__(self, name: str, flat, compiled, *, lib_path=(), file=None, source=None):
+        self.name = name
+        self.flat = flat
+        self.compiled = compiled
+        self._lib_path = tuple(str(p) for p in lib_path)
+        self._file = str(file) if file is not None else None
+        self._source = source
+
+    @property
+    def experiment(self):
+        return self.flat.experiment
+
+    @property
+    def parameters(self) -> dict[str, float]:
+        """The parameter values the model was compiled with (by flat name)."""
+        return dict(self.compiled.parameters)
+
+    @property
+    def states(self) -> tuple[str, ...]:
+        return self.compiled.dae.x
+
+    def simulate(self, *, start_time: float | None = None, stop_time: float | None = None,
+                 tolerance: float | None = None, intervals: int | None = None,
+                 interval: float | None = None, parameters: dict[str, float] | None = None,
+                 progress=None):
+        """Run the model; command-line style precedence: arguments > the model's
+        `experiment` annotation > defaults (0 to 1 s, 500 intervals, tolerance 1e-6)."""
+        from .backend.simulate import SimOptions
+
+        e = self.flat.experiment
+        t0 = start_time if start_time is not None else (e.start_time or 0.0)
+        t1 = stop_time if stop_time is not None else (e.stop_time if e.stop_time is not None
+                                                     else 1.0)
+        tol = tolerance if tolerance is not None else (e.tolerance or 1e-6)
+        if intervals is None:
+            step = interval if interval is not None else e.interval
+            intervals = max(1, int(round((t1 - t0) / step))) if step else 500
+        options = SimOptions(start_time=t0, stop_time=t1, intervals=intervals, tolerance=tol)
+        return self.compiled.simulate(options, parameters, progress)
+
+
+def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 - the API verb
+            file: str | os.PathLike | None = None, source: str | None = None,
+            parameters: dict[str, float] | None = None, cache: bool = True) -> Model:
+    """Flatten and compile a model for simulation. `name` is a full class name or a unique
+    suffix; the class may come from the library path, from `file`, or from `source` (the
+    text of a .nmo file)."""
+    from .backend.compile import compile_flat
+    from .flat.balance import check_balance
+    from .frontend.flatten import flatten as _flatten
+
+    lib = library(path, cache=cache)
+    if file is not None:
+        lib.add_file(Path(file))
+    if source is not None:
+        lib.add_source(source, "<source>")
+    full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
+    flat = _flatten(lib, full)
+    check_balance(flat)
+    compiled = compile_flat(flat, parameters)
+    return Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)
+
+
+def _source_model(name: str, lib: Library) -> str:
+    found = lib.lookup(tuple(name.split(".")))
+    if found is not None:
+        return name
+    return find_model(name, lib)
+
+
+def simulate(name: str, path: Iterable[str | os.PathLike] = (), **kwargs):
+    """Compile and simulate in one call (see `compile` and `Model.simulate`)."""
+    compile_keys = {"file", "source", "cache"}
+    model = compile(name, path, **{k: v for k, v in kwargs.items() if k in compile_keys})
+    return model.simulate(**{k: v for k, v in kwargs.items() if k not in compile_keys})

@@ -58,7 +58,112 @@ def _parser() -> argparse.ArgumentParser:
     flat.add_argument("--no-balance-check", action="store_true",
                       help="print the flat model even if it is not balanced")
     _add_path_option(flat)
+
+    sim = sub.add_parser("simulate", help="simulate a model and write or plot its results",
+                         description="Compile and simulate a model. Settings: command line > "
+                                     "the model's experiment annotation > defaults.")
+    sim.add_argument("model", metavar="MODEL", help="full name or unique suffix of the model")
+    sim.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
+    sim.add_argument("--start-time", type=float, metavar="T")
+    sim.add_argument("--stop-time", type=float, metavar="T")
+    sim.add_argument("--tolerance", type=float, metavar="TOL")
+    grid = sim.add_mutually_exclusive_group()
+    grid.add_argument("--interval", type=float, metavar="DT", help="output interval")
+    grid.add_argument("--intervals", type=int, metavar="N", help="number of output intervals")
+    sim.add_argument("--override", action="append", default=[], metavar="P=V[,P=V...]",
+                     help="parameter values for this run")
+    sim.add_argument("-o", "--output", metavar="FILE", help="write results (.csv or .mat)")
+    sim.add_argument("--vars", metavar="REGEX", help="variables to show and write")
+    sim.add_argument("--plot", metavar="FILE.png", help="plot the selected variables")
+    _add_path_option(sim)
     return ap
+
+
+def _overrides(items: list[str]) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for item in items:
+        for part in item.split(","):
+            if not part.strip():
+                continue
+            name, sep, value = part.partition("=")
+            if not sep:
+                raise _UsageError(f"--override expects NAME=VALUE, got '{part}'")
+            v = value.strip()
+            try:
+                out[name.strip()] = {"true": 1.0, "false": 0.0}.get(v.lower(), None) \
+                    if v.lower() in ("true", "false") else float(v)
+            except ValueError:
+                raise _UsageError(f"--override: '{v}' is not a number (in '{part}')") from None
+    return out
+
+
+class _UsageError(Exception):
+    pass
+
+
+def _progress_printer(t0: float, t1: float):
+    import time as _t
+
+    if not sys.stderr.isatty():
+        return None, lambda: None
+    start = _t.perf_counter()
+    shown = [False]
+
+    def show(t: float) -> None:
+        if _t.perf_counter() - start < 1.0 and not shown[0]:
+            return
+        shown[0] = True
+        frac = 0.0 if t1 == t0 else min(max((t - t0) / (t1 - t0), 0.0), 1.0)
+        bar = "#" * int(30 * frac)
+        sys.stderr.write(f"\r[{bar:<30}] {100 * frac:5.1f}%  t = {t:.4g}")
+        sys.stderr.flush()
+
+    def done() -> None:
+        if shown[0]:
+            sys.stderr.write("\n")
+
+    return show, done
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    try:
+        overrides = _overrides(args.override)
+    except _UsageError as e:
+        print(f"pml simulate: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    model = api.compile(args.model, args.path, file=args.file, cache=not args.no_cache)
+    e = model.experiment
+    t0 = args.start_time if args.start_time is not None else (e.start_time or 0.0)
+    t1 = args.stop_time if args.stop_time is not None else (e.stop_time or 1.0)
+    show, done = _progress_printer(t0, t1)
+    try:
+        res = model.simulate(start_time=args.start_time, stop_time=args.stop_time,
+                             tolerance=args.tolerance, interval=args.interval,
+                             intervals=args.intervals, parameters=overrides or None,
+                             progress=show)
+    finally:
+        done()
+    names = res.select(args.vars)
+    if args.output:
+        out = args.output
+        if out.endswith(".mat"):
+            res.to_mat(out, names)
+        else:
+            res.to_csv(out, names)
+    if args.plot:
+        res.plot(*names[:12], path=args.plot)
+    shown = names if args.vars else model.states
+    st = res.stats
+    print(f"{model.name}: simulated {res.time[0]:g} .. {res.time[-1]:g} s in "
+          f"{st.wall_time:.3g} s ({st.steps} steps, {st.events} events)")
+    for n in list(shown)[:30]:
+        unit = res.units.get(n)
+        print(f"  {n} = {res.final(n):.6g}" + (f" {unit}" if unit else ""))
+    if len(shown) > 30:
+        print(f"  ... and {len(shown) - 30} more")
+    if args.output:
+        print(f"results written to {args.output}")
+    return EXIT_OK
 
 
 def _cmd_flatten(args: argparse.Namespace) -> int:
@@ -97,7 +202,8 @@ def _cmd_parse(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-_COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten}
+_COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
+             "simulate": _cmd_simulate}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

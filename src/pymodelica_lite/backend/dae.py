@@ -59,6 +59,9 @@ class DaeSystem:
     # every result variable: name -> expression in (x, xd, z, p, c, t)
     outputs: tuple[tuple[str, ca.SX], ...] = ()
     when_equations: tuple[F.FlatWhenEquation, ...] = ()
+    # compiled when-clauses: (condition SX, ((kind, index, value SX), ...)) where kind is
+    # "reinit" (index into x) or "assign" (index into p: a discrete variable)
+    whens: tuple[tuple[ca.SX, tuple[tuple[str, int, ca.SX], ...]], ...] = ()
     experiment: F.Experiment = F.Experiment()
     units: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)

@@ -79,6 +79,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     x_sym = ca.vertcat(*[syms[j] for j in states]) if states else ca.SX(0, 1)
     xd_sym = ca.vertcat(*[syms[j] for j in state_ders]) if states else ca.SX(0, 1)
     z_sym = ca.vertcat(*[syms[j] for j in z_idx]) if z_idx else ca.SX(0, 1)
+    whens = _compile_whens(system.when_equations, ctx, [names[j] for j in states], p_names)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
     p_values = []
@@ -98,7 +99,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         residual=ca.vertcat(*residuals) if residuals else ca.SX(0, 1), rows=tuple(rows),
         relations=tuple(ctx.relations), c_sym=c_sym, initial_unknowns=tuple(fixed_false),
         initial_conditions=tuple(inits), start=start, outputs=tuple(outputs),
-        when_equations=system.when_equations, experiment=model.experiment, units=units,
+        when_equations=system.when_equations, whens=tuple(whens),
+        experiment=model.experiment, units=units,
         descriptions=descriptions,
     )
 
@@ -172,4 +174,33 @@ def _outputs(original: F.FlatModel, aliases: dict, symbols: dict[str, ca.SX]):
                 out.append((v.name, ca.SX(a.constant)))
             else:
                 out.append((v.name, a.sign * symbols[a.target]))
+    return out
+
+
+def _compile_whens(whens, ctx: SymbolContext, state_names: list[str], p_names: list[str]):
+    """Each branch of each when-equation as (condition, actions)."""
+    out = []
+    for w in whens:
+        for cond, body in w.branches:
+            c = to_sx(cond, ctx, w.span)
+            actions = []
+            for eq in body:
+                match eq:
+                    case F.FlatCallEquation(call=F.Call(func="reinit", args=(F.Var(name=n), e))):
+                        if n not in state_names:
+                            raise CompileError(
+                                "C605", f"reinit({n}, ...): '{n}' is not a state of the "
+                                        f"simulated model", eq.span,
+                                hint="reinit applies to variables that appear differentiated "
+                                     "and were selected as states")
+                        actions.append(("reinit", state_names.index(n), to_sx(e, ctx, eq.span)))
+                    case F.FlatEquation(lhs=F.Var(name=n), rhs=e) if n in p_names:
+                        actions.append(("assign", p_names.index(n), to_sx(e, ctx, eq.span)))
+                    case F.FlatCallEquation():
+                        continue  # assert/terminate inside when: checked elsewhere
+                    case _:
+                        raise CompileError(
+                            "C605", "inside a when-equation only 'discrete = expression' and "
+                                    "reinit(...) can be simulated yet", eq.span)
+            out.append((c, tuple(actions)))
     return out

@@ -75,7 +75,11 @@ class SimResult:
 
     # ------------------------------------------------------------------ export
     def to_pandas(self):
-        import pandas as pd
+        try:
+            import pandas as pd
+        except ImportError:
+            raise ImportError("SimResult.to_pandas needs pandas: pip install "
+                              "'pymodelica_lite[pandas]'") from None
 
         return pd.DataFrame({"time": self.time, **{n: self.values[i]
                                                    for i, n in enumerate(self.names)}})

@@ -73,6 +73,7 @@ class CompiledModel:
         self.f_res = ca.Function("residual", args, [d.residual], names, ["r"])
         ind = ca.vertcat(*[r.indicator for r in d.relations]) if d.relations else ca.SX(0, 1)
         self.f_ind = ca.Function("indicators", args, [ind], names, ["g"])
+        self.f_dind = self._indicator_rates(ind, args, names) if d.relations else None
         outs = ca.vertcat(*[e for _, e in d.outputs]) if d.outputs else ca.SX(0, 1)
         self.output_names = [n for n, _ in d.outputs]
         self.f_out = ca.Function("outputs", args, [outs], names, ["y"])
@@ -80,6 +81,19 @@ class CompiledModel:
         self._build_initialization()
         self._integrators: dict[tuple, ca.Function] = {}
         self._whens = _compile_whens(d)
+
+    def _indicator_rates(self, ind, args, names) -> ca.Function:
+        """dg/dt of the indicators along the solution: the algebraic unknowns' rates come
+        from the implicit function theorem, (dF/dw) w' = -(dF/dx x' + dF/dt)."""
+        d = self.dae
+        w = ca.vertcat(d.xd_sym, d.z_sym)
+        jw = ca.jacobian(d.residual, w)
+        rhs = ca.mtimes(ca.jacobian(d.residual, d.x_sym), d.xd_sym) + ca.jacobian(d.residual, d.t)
+        wdot = -ca.solve(jw, rhs) if w.shape[0] else ca.SX(0, 1)
+        dg = ca.mtimes(ca.jacobian(ind, d.x_sym), d.xd_sym) + ca.jacobian(ind, d.t)
+        if w.shape[0]:
+            dg = dg + ca.mtimes(ca.jacobian(ind, w), wdot)
+        return ca.Function("indicator_rates", args, [dg], names, ["dg"])
 
     # ------------------------------------------------------------------ solvers
     def _build_algebraic_solver(self) -> None:
@@ -187,6 +201,25 @@ class CompiledModel:
 
     flat = None
     overrides: dict[str, float] = {}
+    trace = None
+
+    # CasADi symbols pickle only inside a CasADi pickling context; wrap the whole state so
+    # that a compiled model pickles like any Python object (process pools for sweeps)
+    def __getstate__(self):
+        import pickle
+
+        state = dict(self.__dict__)
+        state.pop("trace", None)  # the compile trace is for inspection only
+        state["_integrators"] = {}  # rebuilt on demand
+        with ca.global_pickle_context():
+            blob = pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL)
+        return {"casadi_state": blob}
+
+    def __setstate__(self, state):
+        import pickle
+
+        with ca.global_unpickle_context():
+            self.__dict__.update(pickle.loads(state["casadi_state"]))
 
 
 class _Run:
@@ -440,14 +473,19 @@ class _Run:
                               None, time=self.t)
 
     def _conditions_at_state(self) -> np.ndarray:
+        """The relations just after the current instant: an indicator that is zero up to
+        the root-finding accuracy takes the side it is moving to (else a bouncing ball
+        would see a second event right after the first, when h leaves zero again)."""
         m = self.m
-        g = np.array(m.f_ind(self.x, self.xd, self.z, self.p, self.c, self.t)).ravel()
-        # at the crossing itself g may be exactly zero or a hair on the old side: take the
-        # direction the indicator is moving in
-        dg = np.array(m.f_ind(self.x + 1e-8 * np.abs(self.xd) * 0, self.xd, self.z, self.p,
-                              self.c, self.t)).ravel()
-        del dg
-        return np.array([relation_value(r.op, gi) for r, gi in zip(m.dae.relations, g)])
+        args = (self.x, self.xd, self.z, self.p, self.c, self.t)
+        g = np.array(m.f_ind(*args)).ravel()
+        dg = np.array(m.f_dind(*args)).ravel()
+        out = []
+        for r, gi, di in zip(m.dae.relations, g, dg):
+            if abs(gi) <= 1e-9 * (1.0 + abs(di)) and di != 0.0 and np.isfinite(di):
+                gi = di
+            out.append(relation_value(r.op, gi))
+        return np.array(out)
 
     def _apply_whens(self, c_old) -> bool:
         m = self.m
@@ -522,4 +560,11 @@ class _WhenClause:
 
 
 def _compile_whens(d: DaeSystem) -> list[_WhenClause]:
-    return list(getattr(d, "_whens", ()) or [])
+    args = [d.x_sym, d.xd_sym, d.z_sym, d.p_sym, d.c_sym, d.t]
+    out = []
+    for k, (cond, actions) in enumerate(d.whens):
+        cf = ca.Function(f"when{k}", args, [cond])
+        acts = tuple((kind, index, ca.Function(f"when{k}_{i}", args, [value]))
+                     for i, (kind, index, value) in enumerate(actions))
+        out.append(_WhenClause(cf, acts))
+    return out

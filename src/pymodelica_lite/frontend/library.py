@@ -112,6 +112,20 @@ class Library:
         self._files: dict[Path, A.StoredDefinition] = {}
         self._classes: dict[tuple[str, ...], LibraryClass | None] = {}
 
+    def add_source(self, text: str, filename: str = "<source>") -> list[LibraryClass]:
+        """Like `add_file`, for source text that is not in a file."""
+        from ..syntax.parser import parse
+
+        sd = parse(text, filename)
+        prefix = sd.within.parts if sd.within is not None else ()
+        out = []
+        for cd in sd.classes:
+            full = (*prefix, cd.name)
+            lc = LibraryClass(full, cd, Path(filename), None)
+            self._classes[full] = lc
+            out.append(lc)
+        return out
+
     def add_file(self, file: Path) -> list[LibraryClass]:
         """Make the classes of one file loadable by their full names (its `within` plus
         their names), in front of the search path, wherever the file lies: so that a

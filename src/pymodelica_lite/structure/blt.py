@@ -40,14 +40,15 @@ def sort_blt(
     `matching.diagnose` first; anything else is a caller bug (`InternalError`).
     """
     solved_by = _check_perfect(graph, matching, unknowns)
+    edges = []
+    for i, vs in enumerate(graph.eq_vars):
+        for j in vs:
+            k = solved_by[j]
+            if k is not None and k != i:
+                edges.append((k, i))
     dep = nx.DiGraph()
     dep.add_nodes_from(range(graph.n_eqs))
-    dep.add_edges_from(
-        (k, i)
-        for i, vs in enumerate(graph.eq_vars)
-        for k in sorted({solved_by[j] for j in vs if solved_by[j] is not None})
-        if k != i
-    )
+    dep.add_edges_from(edges)  # (the result does not depend on the edge order)
     comps = [sorted(c) for c in nx.strongly_connected_components(dep)]
     comps.sort(key=lambda c: c[0])
     return tuple(
@@ -80,14 +81,12 @@ def _topological(dep: nx.DiGraph, comps: list[list[int]]) -> list[list[int]]:
     for c, eqs in enumerate(comps):
         for i in eqs:
             comp_of[i] = c
-    succ: list[set[int]] = [set() for _ in comps]
+    succ: list[list[int]] = [[] for _ in comps]  # repeated edges count in indeg alike
+    indeg = [0] * len(comps)
     for k, i in dep.edges:
         a, b = comp_of[k], comp_of[i]
         if a != b:
-            succ[a].add(b)
-    indeg = [0] * len(comps)
-    for s in succ:
-        for b in s:
+            succ[a].append(b)
             indeg[b] += 1
     ready = [c for c in range(len(comps)) if indeg[c] == 0]  # comps sorted: c orders by eq
     heapq.heapify(ready)

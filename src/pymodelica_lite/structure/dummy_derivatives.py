@@ -110,9 +110,10 @@ def _choose(g, h, candidates, pred, var_eqs) -> list[int]:
     adj = {d: [i for i in var_eqs[d] if i in in_level] for d in allowed}
     eq_mate: dict[int, int] = {}
     dead: set[int] = set()
+    look = dict.fromkeys(allowed, 0)
     chosen: list[int] = []
     for d in allowed:
-        if _augment_from_var(d, adj, eq_mate, dead):
+        if _augment_from_var(d, adj, eq_mate, dead, look):
             chosen.append(d)
             if len(chosen) == len(h):
                 return sorted(chosen)
@@ -128,18 +129,24 @@ def _always_var(g: IncidenceGraph, pred: list[int | None], d: int) -> int:
     return pred[d] if g.priority(pred[d]) == _ALWAYS else d
 
 
-def _augment_from_var(root, adj, eq_mate, dead) -> bool:
+def _augment_from_var(root, adj, eq_mate, dead, look) -> bool:
     """Augmenting path from variable `root` to a free equation of the level (explicit
-    stack; look-ahead for a free equation first). A failed search kills what it visited."""
+    stack; look-ahead for a free equation first). A failed search kills what it visited.
+    `look[v]` skips v's equations already matched: within a level a matched equation stays
+    matched, so the look-ahead costs one pass over each adjacency per level."""
     seen: set[int] = set()
     vars_, path, ptr = [root], [], [-1]  # path[t]: the equation linking vars_[t] onwards
     while vars_:
-        es = adj[vars_[-1]]
+        v = vars_[-1]
+        es = adj[v]
         if ptr[-1] < 0:
             ptr[-1] = 0
-            free = next((i for i in es if i not in eq_mate and i not in dead), None)
-            if free is not None:
-                path.append(free)
+            q = look[v]
+            while q < len(es) and es[q] in eq_mate:  # (dead equations are all matched)
+                q += 1
+            look[v] = q
+            if q < len(es):
+                path.append(es[q])
                 for v, e in zip(vars_, path):
                     eq_mate[e] = v
                 return True

@@ -82,6 +82,7 @@ class _State:
     var_base: list[int]  # the undifferentiated variable it derives from
     var_order: list[int]  # derivative order relative to var_base
     vcolor: list[int]  # colour stamp of each variable (visited in attempt `stamp`)
+    look: list[int]  # per equation: its variables before this index have no free highest
     stamp: int = 0
     col_eqs: list[int] | None = None
     col_vars: list[int] | None = None
@@ -106,6 +107,7 @@ class _State:
             var_base=var_base,
             var_order=var_order,
             vcolor=[0] * m,
+            look=[0] * n,
         )
 
     def result(self, graph: IncidenceGraph) -> tuple[IndexReduction, Matching]:
@@ -189,13 +191,12 @@ def _augment(st: _State, root: int) -> bool:
         vs = eq_vars[eqs[-1]]
         if ptr[-1] < 0:
             ptr[-1] = 0
-            for j in vs:
-                if var_to_der[j] is None and eq_of_var[j] is None:
-                    path.append(j)
-                    for e, v in zip(eqs, path):
-                        st.var_of_eq[e] = v
-                        eq_of_var[v] = e
-                    return True
+            if _free_highest(st, eqs[-1]):
+                path.append(vs[st.look[eqs[-1]]])
+                for e, v in zip(eqs, path):
+                    st.var_of_eq[e] = v
+                    eq_of_var[v] = e
+                return True
         p = ptr[-1]
         while p < len(vs) and (var_to_der[vs[p]] is not None or vcolor[vs[p]] == stamp):
             p += 1
@@ -215,6 +216,17 @@ def _augment(st: _State, root: int) -> bool:
         eqs.append(k)
         ptr.append(-1)
     return False
+
+
+def _free_highest(st: _State, i: int) -> bool:
+    """Whether equation i has an unassigned highest-derivative variable (left at
+    `st.look[i]`). The pointer only moves forward: a variable that is assigned or has a
+    derivative stays so, so each equation's list is scanned once in the whole run."""
+    vs, q = st.eq_vars[i], st.look[i]
+    while q < len(vs) and (st.var_to_der[vs[q]] is not None or st.eq_of_var[vs[q]] is not None):
+        q += 1
+    st.look[i] = q
+    return q < len(vs)
 
 
 def _differentiate(st: _State) -> None:
@@ -241,6 +253,7 @@ def _differentiate(st: _State) -> None:
         st.eq_to_diff[e] = new
         st.eq_to_diff.append(None)
         st.var_of_eq.append(None)
+        st.look.append(0)
         st.eq_level.append(st.eq_level[e] + 1)
         st.eq_origin.append(st.eq_origin[e])
     for j in st.col_vars:
