@@ -137,7 +137,14 @@ def check_balance(model: F.FlatModel) -> BalanceReport:
 
     notes += [Note(f"this equation mentions no unknown: {expr(e.lhs)} = {expr(e.rhs)}", e.span)
               for e in no_unknown[:10]]
-    if unused and n_eq < len(unk):
+    if model.unbound_inputs and n_eq < len(unk):
+        name, owner, span = model.unbound_inputs[0]
+        short = name[len(owner) + 1:] if owner and name.startswith(owner + ".") else name
+        hint = (f"give the input '{name}' a value: a binding such as "
+                f"'{owner.rsplit('.', 1)[-1]}({short} = ...)', or a connection")
+        notes = [Note(f"'{n}' is an input of the component '{o}' with neither a binding nor a "
+                      f"connection", sp) for n, o, sp in model.unbound_inputs[:10]] + notes
+    elif unused and n_eq < len(unk):
         hint = "add equations for " + ", ".join(f"'{v.name}'" for v in unused[:10]) + \
                (" (or declare them parameters with a value)" if unused else "")
     elif n_eq > len(unk):

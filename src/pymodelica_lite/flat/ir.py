@@ -329,6 +329,9 @@ class FlatModel:
     functions: tuple[FlatFunction, ...] = ()
     experiment: Experiment = Experiment()
     span: Span = field(compare=False, hash=False, repr=False, default=None)
+    # inputs of components that have no binding (variable name, span of the component):
+    # the balance check names them when equations are missing (spec 4.8)
+    unbound_inputs: tuple[tuple[str, str, Span], ...] = field(compare=False, default=())
 
     def variable(self, name: str) -> FlatVar | None:
         for v in self.variables:

@@ -15,8 +15,8 @@ from .lower import FlattenError, lookup_function, lower
 from .scope import ClassRef, ComponentElement, Env, resolve_type
 from .values import ArrayVal, InstRef, RecordVal, Value, array_map, from_rows, shape_of
 
-_ELEMENTWISE = SMOOTH_MATH | {"abs", "sign", "floor", "ceil", "integer", "der", "pre",
-                              "noEvent", "edge", "change"}
+_ELEMENTWISE = (SMOOTH_MATH - {"atan2"}) | {"abs", "sign", "floor", "ceil", "integer", "der",
+                                            "pre", "noEvent", "edge", "change"}
 _BINARY_ELEMENTWISE = {"mod", "rem", "div", "atan2"}
 _PASSTHROUGH = {"initial", "terminal", "sample", "delay", "homotopy", "semiLinear", "String",
                 "cardinality"}

@@ -160,6 +160,14 @@ def _expand(st: ConnectStatement, g: GlobalEnv):
         if not _is_connector_value(v, g):
             raise FlattenError("F407", f"'{cref.dotted}' is not a connector", cref.span,
                                hint="connect takes two connectors (or elements of connectors)")
+    sha, shb = _shape(va), _shape(vb)
+    if sha != shb:
+        raise FlattenError(
+            "F407", f"'{st.a.dotted}' and '{st.b.dotted}' cannot be connected: "
+                    f"'{st.a.dotted}' has size {_shape_text(sha)} and '{st.b.dotted}' has size "
+                    f"{_shape_text(shb)}", st.span,
+            hint="arrays of connectors are connected element by element and must have the "
+                 "same sizes")
     pa, pb = _primitives(va, "", g), _primitives(vb, "", g)
     ka, kb = {p.rel: p for p in pa}, {p.rel: p for p in pb}
     if set(ka) != set(kb):
@@ -192,14 +200,32 @@ def _rel(r: str) -> str:
     return repr(r.lstrip(".")) if r else "a value"
 
 
+def _shape(v) -> tuple[int, ...]:
+    return v.shape if isinstance(v, ArrayVal) else ()
+
+
+def _shape_text(shape) -> str:
+    return "[" + ", ".join(map(str, shape)) + "]" if shape else "scalar"
+
+
+def _connector_or_inside(comp) -> bool:
+    c = comp
+    while c is not None:
+        if c.is_connector:
+            return True
+        c = c.owner.owner
+    return False
+
+
 def _is_connector_value(v, g: GlobalEnv) -> bool:
+    """A connector, or an element of one (a component of a model is not)."""
     if isinstance(v, ArrayVal):
         return all(_is_connector_value(x, g) for x in v.items)
     if isinstance(v, InstRef):
-        return True
+        return _connector_or_inside(v.comp)
     if isinstance(v, F.Var):
         entry = g.leaves.get(v.name)
-        return entry is not None
+        return entry is not None and _connector_or_inside(entry[0])
     return False
 
 

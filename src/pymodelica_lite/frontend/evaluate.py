@@ -191,12 +191,12 @@ def parameter_value(comp: InstComponent, idx: tuple[int, ...], span: Span | None
     """The value of a parameter or constant element: its binding, a record binding of the
     enclosing component, or (for a parameter without binding) its start value."""
     mod = comp.mod
+    outer = _enclosing_record_value(comp)  # a whole-record value wins over field bindings
+    if outer is not None:
+        return element_of(outer, idx, span, comp.path)
     b = mod.binding
     if b is not None:
         return element_of(binding_value(b), idx, span, comp.path)
-    outer = _enclosing_record_value(comp)
-    if outer is not None:
-        return element_of(outer, idx, span, comp.path)
     start = mod.sub("start")
     if start is not None and start.binding is not None:
         return element_of(binding_value(start.binding), idx, span, comp.path)

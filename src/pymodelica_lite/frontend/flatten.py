@@ -19,7 +19,8 @@ from ..syntax import ast as A
 from .builtins import BuiltinType, EnumerationType
 from .connections import ConnectStatement, connection_equations
 from .evaluate import (
-    binding_value, element_of, evaluation_context, fold, iterator_values,
+    _enclosing_record_value, binding_value, element_of, evaluation_context, fold,
+    iterator_values,
 )
 from .instance import ClassInstance, InstComponent
 from .library import Library
@@ -69,6 +70,7 @@ class _Flattener:
         self.connects: list[ConnectStatement] = []
         self.flow_vars: list[str] = []
         self.checked_connectors: set[str] = set()
+        self.unbound_inputs: list[InstComponent] = []
 
     # ------------------------------------------------------------------ model
     def model(self, ref: ClassRef) -> F.FlatModel:
@@ -92,11 +94,13 @@ class _Flattener:
         from .functions import flat_functions
 
         functions = flat_functions(self.g)
+        self.model_span = cd.span
         return F.FlatModel(
             name=ref.full_name, variables=tuple(self.variables), equations=tuple(self.equations),
             initial_equations=tuple(self.initial_equations), algorithms=tuple(self.algorithms),
             initial_algorithms=tuple(self.initial_algorithms), functions=functions,
             experiment=_experiment(top), span=cd.span,
+            unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
         )
 
     # ------------------------------------------------------------------ components
@@ -112,6 +116,8 @@ class _Flattener:
             if comp.is_builtin:
                 self._variables(comp, p)
                 continue
+            if not comp.dims:
+                _check_no_each(comp.element.mod, comp)
             for idx in comp.indices():
                 sub = comp.instance(idx)
                 if sub.definition.partial:
@@ -182,10 +188,34 @@ class _Flattener:
                     "I303", f"'{name}' is not an attribute of {comp.type.base.full_name} "
                             f"(in the modification of '{comp.path}')", sub.span or comp.span,
                     hint="the attributes are: " + ", ".join(attrs_allowed))
-        binding = binding_value(mod.binding) if mod.binding is not None else None
+        dims = comp.dims
+        for name, sub in mod.subs:
+            if sub.each and sub.binding is not None and dims:
+                v = binding_value(sub.binding)
+                if isinstance(v, ArrayVal):
+                    from .printer_util import show_ast
+
+                    raise InstantiationError(
+                        "I304", f"'each {name}' gives every element of '{comp.name}' the whole "
+                                f"array {show_ast(sub.binding.expr)}, but the '{name}' of one "
+                                f"element is a scalar", sub.span,
+                        hint="remove 'each' to give the i-th element the i-th value, or give "
+                             "a scalar value")
+        if not dims:
+            _check_no_each(mod, comp)
+        binding = None
+        if var in (F.Variability.PARAMETER, F.Variability.CONSTANT):
+            # a field of a record parameter bound as a whole, `Rec r = Rec(...)`: the
+            # record's value overrides the field's own binding (spec 7.2.3)
+            binding = _enclosing_record_value(comp)
+        if binding is None and mod.binding is not None:
+            binding = binding_value(mod.binding)
         attr_values = [(n, binding_value(s.binding)) for n, s in mod.subs if s.binding is not None]
         desc = comp.element.decl.description.text if comp.element.decl.description else ""
-        dims = comp.dims
+        if binding is None and not p.top_level and comp.causality is A.Causality.INPUT \
+                and not comp.is_connector and not _inside_connector(comp) \
+                and var in (F.Variability.CONTINUOUS, F.Variability.DISCRETE):
+            self.unbound_inputs.append(comp)
         if binding is not None and shape_of(binding)[:len(dims)] != dims and not (
                 not dims and not shape_of(binding)):
             raise FlattenError(
@@ -293,13 +323,13 @@ class _Flattener:
                                                                     in_when=in_when)]
             return [x for e in eq.else_body for x in self._equation(e, env, origin,
                                                                     in_when=in_when)]
+        if any(_has_connect(body) for _, body in eq.branches) or _has_connect(eq.else_body):
+            raise FlattenError("F407", "connect inside an if-equation needs a parameter "
+                                       "condition", eq.span)
         branches = []
         counts = []
         for (cond, body), c in zip(eq.branches, conds):
             eqs = [x for e in body for x in self._equation(e, env, origin, in_when=in_when)]
-            if any(isinstance(e, ConnectStatement) for e in eqs):
-                raise FlattenError("F407", "connect inside an if-equation needs a parameter "
-                                           "condition", eq.span)
             branches.append((c, tuple(eqs)))
             counts.append(_count(eqs))
         else_eqs = [x for e in eq.else_body for x in self._equation(e, env, origin,
@@ -370,6 +400,44 @@ def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
         elif comp.prefix.connector is A.Connector.NONE and comp.causality is A.Causality.NONE:
             potentials += [el.name] * n
     return flows, potentials
+
+
+def _unbound(comp: InstComponent) -> tuple[str, str, Span]:
+    owner = comp.owner.owner
+    return (comp.path, owner.path if owner is not None else "",
+            owner.span if owner is not None else comp.span)
+
+
+def _inside_connector(comp: InstComponent) -> bool:
+    """True if `comp` is an element of a connector (at any depth)."""
+    owner = comp.owner.owner
+    while owner is not None:
+        if owner.is_connector:
+            return True
+        owner = owner.owner.owner
+    return False
+
+
+def _check_no_each(mod, comp: InstComponent) -> None:
+    for name, sub in mod.subs:
+        if sub.each:
+            raise InstantiationError(
+                "I304", f"'each' is used in the modification of '{comp.name}', which is not an "
+                        f"array", sub.span or comp.span, hint="remove 'each'")
+
+
+def _has_connect(body) -> bool:
+    for e in body:
+        match e:
+            case A.ConnectEquation():
+                return True
+            case A.ForEquation(body=b):
+                if _has_connect(b):
+                    return True
+            case A.IfEquation(branches=bs, else_body=eb):
+                if any(_has_connect(x) for _, x in bs) or _has_connect(eb):
+                    return True
+    return False
 
 
 def _shape(dims) -> str:

@@ -66,6 +66,10 @@ class ClassInstance:
         self.sections: list[Section] = []
         self.annotations: list[tuple[A.Annotation, Env]] = []
         self._components: dict[str, InstComponent] = {}
+        # the element names each (base) class definition introduced, by id(ClassDef): code
+        # inherited from a base looks its names up among those only (spec 5.6.1.4)
+        self._visible: dict[int, set[str]] = {}
+        self._expanding: list[A.ClassDef] = []
         self.env = Env(self, self.definition, rtype.base.env)
 
     # ------------------------------------------------------------------ construction
@@ -90,6 +94,14 @@ class ClassInstance:
             raise InstantiationError("I315", "'model extends' classes are outside the subset",
                                      cd.name_span)
         env = self.env if cd is self.definition else Env(self, cd, parent_env)
+        self._expanding.append(cd)
+        self._visible.setdefault(id(cd), set())
+        try:
+            self._expand_body(cd, spec, env, mod, chain)
+        finally:
+            self._expanding.pop()
+
+    def _expand_body(self, cd, spec, env, mod, chain) -> None:
         elements = [(el, s.visibility) for s in spec.sections if isinstance(s, A.ElementSection)
                     for el in s.elements]
         # local classes first (base-class names may refer to them, spec 7.1.4), then the
@@ -97,7 +109,7 @@ class ClassInstance:
         # the instance, as in other tools, and a local `redeclare` finds what it replaces
         for el, vis in elements:
             if isinstance(el, A.ClassDef):
-                self._add_class(el, env, mod, vis)
+                self._add_class(el, env, mod, vis, chain[-1])
         if cd is self.definition:
             self._add_library_children(env, mod)
         for el, _ in elements:
@@ -141,10 +153,11 @@ class ClassInstance:
                 el = ClassElement(name, load, env, f"{self.full_name}.{name}")
                 self._put(name, el, None)
 
-    def _add_class(self, cd: A.ClassDef, env: Env, mod: Mod, vis: A.Visibility) -> None:
+    def _add_class(self, cd: A.ClassDef, env: Env, mod: Mod, vis: A.Visibility,
+                   owner: str) -> None:
         name = cd.name
         el = ClassElement(
-            name, (lambda cd=cd: cd), env, f"{env.instance.full_name}.{name}",
+            name, (lambda cd=cd: cd), env, f"{owner}.{name}",
             replaceable=cd.prefixes.replaceable, final=cd.prefixes.final,
             constraining=cd.constraining, constraining_env=env,
             protected=vis is A.Visibility.PROTECTED, _definition=cd,
@@ -183,7 +196,9 @@ class ClassInstance:
         existing = self._elements.get(name)
         if existing is not None and not getattr(el, "redeclared", False):
             if _same_declaration(existing, el):
-                return  # the same element inherited twice (spec 7.1.3)
+                for d in self._expanding:  # the same element inherited twice (spec 7.1.3)
+                    self._visible[id(d)].add(name)
+                return
             raise InstantiationError(
                 "I313", f"'{name}' is declared twice in '{self.full_name}' with different "
                         f"declarations", span,
@@ -193,10 +208,16 @@ class ClassInstance:
         if existing is None:
             self._order.append(name)
         self._elements[name] = el
+        for d in self._expanding:
+            self._visible[id(d)].add(name)
 
     # ------------------------------------------------------------------ redeclaration
     def _redeclare_component(self, el: ComponentElement, outer: Mod, own: Mod) -> ComponentElement:
         red = outer.redeclare
+        if el.clause.type_prefix.variability is A.Variability.CONSTANT:
+            raise InstantiationError("I315", f"'{el.name}' is a constant and cannot be "
+                                             f"redeclared", red.span,
+                                     notes=[Note("declared here", _name_span(el.decl))])
         if not el.prefixes.replaceable:
             raise InstantiationError(
                 "I310", f"'{el.name}' is not replaceable and cannot be redeclared", red.span,
@@ -239,11 +260,22 @@ class ClassInstance:
         if not isinstance(red.element, A.ClassDef):
             raise InstantiationError("I315", f"'{el.name}' is a class; redeclare it with a "
                                              f"class definition", red.span)
+        # what the replaced declaration passes on (7.3.2): its constraining clause's
+        # modifiers, or without constrainedby, the modifiers of its own short class
+        carried = el.inner_mod
+        if el.constraining is not None:
+            if el.constraining.modification is not None:
+                carried = merge(from_class_modification(el.constraining.modification,
+                                                        el.constraining_env), carried)
+        elif isinstance(el.definition.specifier, A.ShortClassSpecifier):
+            carried = merge(from_class_modification(el.definition.specifier.modification,
+                                                    el.env), carried)
         new = ClassElement(
-            el.name, (lambda cd=red.element: cd), red.env, el.full_name, mod=el.mod,
+            el.name, (lambda cd=red.element: cd), red.env, el.full_name, mod=EMPTY,
             replaceable=red.replaceable, constraining=red.constraining or el.constraining,
             constraining_env=red.env if red.constraining else el.constraining_env,
             protected=el.protected, redeclared=True, _definition=red.element,
+            inner_mod=carried,
         )
         _check_class_plug_compatible(new, el, self.global_env, red.span)
         return new
@@ -278,6 +310,16 @@ class ClassInstance:
     def element(self, name: str) -> ClassElement | ComponentElement | None:
         return self._elements.get(name)
 
+    def visible_element(self, name: str, code: A.ClassDef):
+        """The element `name` as seen from the code of `code` (this class or one of its
+        bases): a base class's code sees only what the base itself has."""
+        if code is self.definition:
+            return self._elements.get(name)
+        names = self._visible.get(id(code))
+        if names is not None and name not in names:
+            return None
+        return self._elements.get(name)
+
     def element_names(self) -> list[str]:
         return list(self._order)
 
@@ -307,10 +349,18 @@ class ClassInstance:
 
     def _check_modified_names(self, mod: Mod, span: Span | None) -> None:
         for name, sub in mod.subs:
-            if name not in self._elements:
+            el = self._elements.get(name)
+            if el is None:
                 raise InstantiationError(
                     "I303", f"'{name}' is not an element of '{self.full_name}'",
                     sub.span or span, hint=self._element_hint(name))
+            if el.protected and self.owner is not None and not sub.is_empty:
+                raise InstantiationError(
+                    "I307", f"'{name}' is protected in '{self.full_name}' and cannot be "
+                            f"modified from a component modifier", sub.span or span,
+                    hint="protected elements can only be modified in an extends clause",
+                    notes=[Note("declared protected here", _name_span(el.decl)
+                                if isinstance(el, ComponentElement) else _element_span(el))])
 
     def _element_hint(self, name: str) -> str | None:
         import difflib
@@ -339,6 +389,12 @@ def _same_declaration(a, b) -> bool:
     if isinstance(a, ClassElement) and isinstance(b, ClassElement):
         return a.definition is b.definition or a.definition == b.definition
     return False
+
+
+def _name_span(decl: A.ComponentDecl) -> Span:
+    """Just the declared name (for notes that point at a declaration)."""
+    sp = decl.span
+    return Span(sp.file, sp.line, sp.col, sp.line, sp.col + len(decl.name))
 
 
 def _element_span(el) -> Span | None:

@@ -263,15 +263,17 @@ def range_value(start, step, stop, span: Span | None) -> ArrayVal:
 
 
 def _comprehension(body: A.Expr, iterators: tuple[A.ForIndex, ...], env: Env, span) -> Value:
+    """`{e for i in I, j in J}` is `{{e for i in I} for j in J}`: the last iterator is the
+    outer dimension (spec 10.4.2.1 as written; OpenModelica and Dymola agree)."""
     from .evaluate import iterator_values
 
-    it = iterators[0]
+    it = iterators[-1]
     values = iterator_values(it, env)
     rows = []
     for v in values:
         inner = env.with_iterator(it.name, v)
         if len(iterators) > 1:
-            rows.append(_comprehension(body, iterators[1:], inner, span))
+            rows.append(_comprehension(body, iterators[:-1], inner, span))
         else:
             rows.append(lower(body, inner))
     return _stack(rows, span)
@@ -287,12 +289,13 @@ def lower_ref(cref: A.ComponentRef, env: Env) -> Value:
     if cref.is_global:
         return _class_path(resolve_global((first,), env.global_env, cref.span), parts, 1, cref,
                            env)
-    found = lookup_first(first, env)
+    found = lookup_first(first, env, span=parts[0].span)
     if found is None:
         if first == "time" and len(parts) == 1:
             return F.TIME
         raise LookupError_("L210", f"unknown name '{first}'", parts[0].span,
-                           hint=_did_you_mean(first, visible_names(env)))
+                           hint=_did_you_mean(first, [n for n in dict.fromkeys(visible_names(env))
+                                                      if n != first]))
     if found.is_iterator:
         return _subscript_value(found.iterator, parts[0], env)
     if found.component is not None:

@@ -176,6 +176,9 @@ def merge(outer: Mod | None, inner: Mod | None, name: str = "") -> Mod:
         return outer
     if inner.final and (outer.binding is not None or outer.redeclare is not None):
         _final_error(name, outer, inner)
+    if outer.redeclare is not None and inner.redeclare is not None \
+            and not _keeps_replaceable(inner.redeclare):
+        _no_longer_replaceable(name, outer.redeclare, inner.redeclare)
     subs: list[tuple[str, Mod]] = []
     for n, im in inner.subs:
         om = outer.sub(n)
@@ -197,6 +200,28 @@ def merge(outer: Mod | None, inner: Mod | None, name: str = "") -> Mod:
         span=outer.span if outer.binding is not None or outer.redeclare else inner.span,
         is_break=outer.is_break if outer.binding is not None else inner.is_break,
     )
+
+
+def _keeps_replaceable(red: Redeclaration) -> bool:
+    el = red.element
+    return red.replaceable or el.prefixes.replaceable
+
+
+def _no_longer_replaceable(name: str, outer: Redeclaration, inner: Redeclaration) -> None:
+    el = inner.element
+    where = getattr(inner.env, "instance", None)
+    owner = where.full_name if where is not None else "the enclosing class"
+    if isinstance(el, A.ComponentClause):
+        decl_span = el.components[0].span
+        again = f"redeclare replaceable {el.type_name} {el.components[0].name}"
+    else:
+        decl_span = el.name_span
+        again = f"redeclare replaceable {el.restriction.value} {el.name} = ..."
+    raise InstantiationError(
+        "I310", f"'{name}' is not replaceable and cannot be redeclared", outer.span,
+        hint=f"the redeclaration in '{owner}' is not replaceable; write '{again}' there to "
+             f"allow further redeclarations",
+        notes=[Note("redeclared without 'replaceable' here", decl_span)])
 
 
 def _final_error(name: str, outer: Mod, inner: Mod) -> None:

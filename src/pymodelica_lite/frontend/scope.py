@@ -64,6 +64,9 @@ class ClassRef:
     env: Env | GlobalEnv
     full_name: str
     mod: Mod = EMPTY
+    # modifications a redeclaration inherits from the declaration it replaces (spec 7.3.2):
+    # applied below the class's own modifications
+    inner_mod: Mod = EMPTY
 
     @property
     def is_builtin(self) -> bool:
@@ -97,6 +100,7 @@ class ClassElement:
     protected: bool = False
     redeclared: bool = False
     _definition: A.ClassDef | None = None
+    inner_mod: Mod = EMPTY
 
     @property
     def definition(self) -> A.ClassDef:
@@ -105,7 +109,7 @@ class ClassElement:
         return self._definition
 
     def ref(self) -> ClassRef:
-        return ClassRef(self.definition, self.env, self.full_name, self.mod)
+        return ClassRef(self.definition, self.env, self.full_name, self.mod, self.inner_mod)
 
 
 @dataclass(slots=True)
@@ -249,7 +253,8 @@ class Found:
     is_iterator: bool = False
 
 
-def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False) -> Found | None:
+def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False,
+                 span: Span | None = None) -> Found | None:
     """Resolve the first part of a name (spec 5.3.1). `skip_instance` looks only at the
     code's own local classes (for the names in extends clauses, spec 7.1.4)."""
     while isinstance(env, Env):
@@ -260,12 +265,12 @@ def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False
             if local is not None:
                 return Found(cls=local)
         else:
-            el = env.instance.element(name)
+            el = env.instance.visible_element(name, env.code)
             if isinstance(el, ComponentElement):
                 return Found(component=el, instance=env.instance)
             if isinstance(el, ClassElement):
                 return Found(cls=el.ref())
-        imported = _lookup_import(name, env)
+        imported = _lookup_import(name, env, span)
         if imported is not None:
             return imported
         if env.code.encapsulated:
@@ -288,7 +293,7 @@ def _local_class(env: Env, name: str) -> ClassRef | None:
     return None
 
 
-def _lookup_import(name: str, env: Env) -> Found | None:
+def _lookup_import(name: str, env: Env, span: Span | None = None) -> Found | None:
     g = env.global_env
     imports = [e for e in _long_elements(env.code) if isinstance(e, A.ImportClause)]
     # qualified and renaming imports first, then unqualified ones (spec 13.2.1)
@@ -299,16 +304,24 @@ def _lookup_import(name: str, env: Env) -> Found | None:
             return _import_target(imp.name.parts, g, imp.name.span)
         if imp.kind is A.ImportKind.MULTIPLE and name in imp.names:
             return _import_target((*imp.name.parts, name), g, imp.span)
+    hits: list[tuple[A.ImportClause, ClassRef, Found]] = []
     for imp in imports:
         if imp.kind is A.ImportKind.UNQUALIFIED:
             pkg = resolve_global(imp.name.parts, g, imp.name.span)
             inst = g.package_instance(pkg)
             el = inst.element(name)
             if isinstance(el, ClassElement):
-                return Found(cls=el.ref())
-            if isinstance(el, ComponentElement):
-                return Found(component=el, instance=inst)
-    return None
+                hits.append((imp, pkg, Found(cls=el.ref())))
+            elif isinstance(el, ComponentElement):
+                hits.append((imp, pkg, Found(component=el, instance=inst)))
+    if len(hits) > 1:
+        (i1, p1, _), (i2, p2, _) = hits[0], hits[1]
+        raise LookupError_(
+            "L210", f"'{name}' is ambiguous: it is found through two unqualified imports", span,
+            hint=f"import it by name (import {p1.full_name}.{name}) or write the full name",
+            notes=[Note(f"found in '{p1.full_name}' through this import", i1.name.span),
+                   Note(f"and in '{p2.full_name}' through this import", i2.name.span)])
+    return hits[0][2] if hits else None
 
 
 def _import_target(parts: tuple[str, ...], g: GlobalEnv, span: Span) -> Found:
@@ -347,7 +360,14 @@ def member_class(ref: ClassRef, name: str, g: GlobalEnv, span: Span | None,
     raise _unknown(name, inst.element_names(), span, f"in '{ref.full_name}'")
 
 
+def _defining_class(el: ClassElement) -> str:
+    """The full name of the class whose definition declares the class element `el`."""
+    full = el.full_name
+    return full.rsplit(".", 1)[0] if "." in full else ""
+
+
 def _unknown(name: str, candidates: list[str], span: Span | None, where: str) -> LookupError_:
+    candidates = list(dict.fromkeys(c for c in candidates if c != name))
     close = difflib.get_close_matches(name, candidates, n=3, cutoff=0.6)
     hint = ("did you mean " + " or ".join(f"'{c}'" for c in close) + "?") if close else None
     return LookupError_("L210", f"unknown name '{name}' {where}", span, hint=hint)
@@ -381,7 +401,7 @@ def lookup_class(name: A.Name, env: Env | GlobalEnv) -> ClassRef:
     g = env.global_env if isinstance(env, Env) else env
     if name.is_global:
         return resolve_global(name.parts, g, name.span)
-    first = lookup_first(name.parts[0], env)
+    first = lookup_first(name.parts[0], env, span=name.span)
     if first is None:
         raise _unknown(name.parts[0], visible_names(env), name.span, "here")
     if first.cls is None:
@@ -398,9 +418,22 @@ def lookup_extends_base(name: A.Name, env: Env) -> ClassRef:
     g = env.global_env
     if name.is_global:
         return resolve_global(name.parts, g, name.span)
-    first = lookup_first(name.parts[0], env, skip_instance=True)
+    first = lookup_first(name.parts[0], env, skip_instance=True, span=name.span)
     if first is None or first.cls is None:
         if first is None:
+            inherited = env.instance.element(name.parts[0])
+            if isinstance(inherited, ClassElement):
+                owner = inherited.env.instance.full_name if isinstance(inherited.env, Env) \
+                    else ""
+                base = owner.rsplit(".", 1)[-1] if owner else ""
+                src = _defining_class(inherited)
+                raise LookupError_(
+                    "L210", f"unknown name '{name.parts[0]}' here", name.span,
+                    hint=f"'{name.parts[0]}' is inherited from '{src}', and the name in an "
+                         f"extends clause is looked up without inherited elements (spec "
+                         f"7.1.1); write 'extends {src.rsplit('.', 1)[-1]}.{name}'" if src
+                    else f"'{name.parts[0]}' is inherited; extends names are looked up without "
+                         f"inherited elements (spec 7.1.1)")
             raise _unknown(name.parts[0], visible_names(env), name.span, "here")
         raise LookupError_("L213", f"'{name}' is not a class", name.span)
     ref = first.cls
@@ -459,6 +492,7 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
             causality = spec.causality
         cur = lookup_class(spec.type_name, cur.env)
         mod = merge(mod, cur.mod)
+    mod = merge(mod, ref.inner_mod)
     return ResolvedType(base=cur, named=named, mod=mod, dims=tuple(dims), causality=causality)
 
 

@@ -7,7 +7,7 @@ system — all equations, original and differentiated, in the unknowns
 `StateSelection.unknowns(n_vars)` — is then structurally index 1.
 
 Algorithm: S. E. Mattsson & G. Söderlind (1993), "Index reduction in differential-algebraic
-equations using dummy derivatives", SIAM J. Sci. Comput. 14(3), 677–692, section 3, on the
+equations using dummy derivatives", SIAM J. Sci. Comput. 14(3), 677–692, on the
 structure only (static selection). Level 1 is the set of highest-level equations, with the
 highest-derivative variables as candidates. At each level the equations that are derivatives
 of others (H_i) get |H_i| dummies: a set of candidates that can be matched to H_i (a
@@ -15,16 +15,19 @@ structurally nonsingular square submatrix M_i of dH_i/dz_i). The next level's eq
 the ones H_i was differentiated from, and its candidates the selected dummies with one
 derivative less — which keeps the choice consistent (a dummy's derivative is a dummy too).
 
-Priorities: a candidate d is a dummy at the cost of its undifferentiated variable p (with
-derivative d) as a state, so candidates are tried in increasing priority of p, then preferring a
-p that is itself a derivative (created by Pantelides: keep the declared variables as states),
-then in increasing highest priority further down p's chain (a look-ahead: such a dummy makes
-a preferred variable a candidate one level down), then by index. Trying candidates greedily in this order
-and keeping each one that still extends the matching (augmenting path) is optimal for this
-order, because the matchable subsets of a level form a transversal matroid (Edmonds &
-Fulkerson 1965) — the same greedy as ModelingToolkit.jl's `dummy_derivative_graph!`. A
-variable with `always` is never made a dummy nor loses its state to one; a variable with
-`never` that would stay a state is an error; both raise `StateSelectionError`.
+Priorities: making d a dummy costs the variable p with der(p) = d its place as a state, so
+candidates are tried in increasing priority of p; then preferring a p that is itself a
+derivative (so that declared variables rather than der(x) stay states); then in increasing
+highest priority further down p's chain (a look-ahead: such a dummy makes a preferred
+variable a candidate one level down); then by index. Trying candidates greedily in this
+order and keeping each one that still extends the level's matching (augmenting path) is
+optimal for this order, because the matchable subsets of a level form a transversal matroid
+(Edmonds & Fulkerson 1965) — the same greedy as ModelingToolkit.jl's `dummy_derivative_graph!`.
+A variable with `always` never becomes a dummy nor loses its state to one; when that leaves a
+level short of dummies, or a variable with `never` stays a state, `StateSelectionError` is
+raised. (A variable with `always` that never appears differentiated stays algebraic: there is
+nothing to select. Whether the static choice stays valid along the trajectory is a numeric
+question for the back end.)
 
 Each level's matching runs from the variables with an explicit stack; equations visited by
 a failed search are dead for the rest of the level (they form a Hall-violating set no later
@@ -96,7 +99,8 @@ def _key(g: IncidenceGraph, pred: list[int | None], d: int) -> tuple[int, int, i
 
 
 def _choose(g, h, candidates, pred, var_eqs) -> list[int]:
-    """|h| dummies among `candidates`, matched to the equations `h` (MS93 step 3)."""
+    """|h| dummies among `candidates` that can be matched to the equations `h` (the
+    structurally nonsingular M_i of Mattsson & Söderlind 1993)."""
     in_level = dict.fromkeys(h, True)
     allowed, blocked = [], []
     for d in candidates:
@@ -118,6 +122,7 @@ def _choose(g, h, candidates, pred, var_eqs) -> list[int]:
             if len(chosen) == len(h):
                 return sorted(chosen)
     short = tuple(i for i in h if i not in eq_mate)
+    blocked = [d for d in blocked if any(i in in_level for i in var_eqs[d])]
     if not blocked:
         raise InternalError(f"select_states: equations {short} lack candidates "
                             "(the reduction is not structurally consistent)")

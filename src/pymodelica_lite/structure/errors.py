@@ -1,4 +1,6 @@
-"""Failures of the structure passes, on indices (S5xx once named).
+"""Failures of the structure passes, on indices (S5xx once named; codes as in
+`structure.alias.StructureError`: S501 structurally singular, S504 index reduction failed,
+S505 state selection impossible).
 
 Raised by `pantelides.reduce_index` and `dummy_derivatives.select_states`. They carry sorted
 equation and variable *indices* only: the passes know no names and no spans. The caller that
@@ -18,7 +20,7 @@ __all__ = ["StructuralError", "StructurallySingular", "StateSelectionError", "Se
 class StructuralError(Exception):
     """Base of the index-level structure errors: the equations and variables involved."""
 
-    code = "S500"
+    code = "S504"
 
     def __init__(self, eqs: tuple[int, ...], vars: tuple[int, ...], message: str) -> None:
         self.eqs = tuple(sorted(eqs))
@@ -27,11 +29,11 @@ class StructuralError(Exception):
 
 
 class StructurallySingular(StructuralError):
-    """S502: no assignment of equations to variables exists even when every variable and its
+    """S501: no assignment of equations to variables exists even when every variable and its
     derivatives count as one unknown, so no number of differentiations can make the system
-    solvable (Pantelides 1988, section 5): `eqs` outnumber the variables `vars` they contain."""
+    solvable (Pantelides 1988; Pryce 2001): `eqs` outnumber the variables `vars` they contain."""
 
-    code = "S502"
+    code = "S501"
 
     def __init__(self, eqs: tuple[int, ...], vars: tuple[int, ...], message: str = "") -> None:
         super().__init__(eqs, vars, message or "structurally singular system")
@@ -45,11 +47,11 @@ class SelectionFailure(enum.Enum):
 
 
 class StateSelectionError(StructuralError):
-    """S503: the static state selection cannot honour `stateSelect` (Mattsson & Söderlind
+    """S505: the static state selection cannot honour `stateSelect` (Mattsson & Söderlind
     1993 with priorities): `vars` are the variables whose attribute cannot be met, `eqs` the
     differentiated equations that are short of dummy derivatives (empty for NEVER_IS_STATE)."""
 
-    code = "S503"
+    code = "S505"
 
     def __init__(self, eqs: tuple[int, ...], vars: tuple[int, ...],
                  reason: SelectionFailure) -> None:

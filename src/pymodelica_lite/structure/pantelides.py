@@ -4,10 +4,10 @@ Consumes an `IncidenceGraph` and produces an `IndexReduction` — the same graph
 differentiated equations and the new derivative variables appended (`eq_to_diff`,
 `var_to_der` extended) — plus the final `Matching` of the highest-level equations
 (`eq_to_diff[i] is None`) to the highest-derivative variables (`var_to_der[j] is None`).
-Only the structure changes; `structure.reassemble` builds the differentiated equations.
+Only the structure changes; the symbolic rebuild (`reassemble`) differentiates the equations.
 
 Algorithm: C. C. Pantelides (1988), "The consistent initialization of differential-algebraic
-systems", SIAM J. Sci. Stat. Comput. 9(2), 213–231, section 4 (the same loop as
+systems", SIAM J. Sci. Stat. Comput. 9(2), 213–231 (the same loop as
 ModelingToolkit.jl's `pantelides!`). For each equation, look for an augmenting path over the
 highest-derivative variables only, colouring what the search visits. On failure the coloured
 equations are a subset with fewer highest derivatives than equations: differentiate each of
@@ -16,12 +16,13 @@ derivative of every coloured variable, move the assignment up one derivative
 (`assign(der v) = der(assign(v))`), and retry from the derivative of the equation.
 
 The algorithm terminates exactly when the system is structurally solvable with every variable
-and its derivatives lumped into one unknown (Pantelides 1988, section 5; Pryce 2001, "A simple
-structural analysis method for DAEs", BIT 41, section 5). That is checked first, with one
+and its derivatives lumped into one unknown (Pantelides 1988; Pryce 2001, "A simple
+structural analysis method for DAEs", BIT 41(2), 364–394). That is checked first, with one
 matching on the lumped graph, so a singular system fails at once with its over-determined
-part; a bound on the differentiations (n equations × the highest derivative order, Pryce's
-bound on the offsets) backs the check up. Everything is iterative, with colour stamps instead
-of cleared arrays, so 1e4–1e5 equations take milliseconds to a second.
+part; a bound on the differentiations (n equations × the highest derivative order, which
+bounds the differentiations of a solvable system) backs the check up. Everything is
+iterative, with colour stamps instead of cleared arrays and look-ahead pointers that only move
+forward, so 1e4 equations take tens of milliseconds and 1e5 well under a second.
 """
 
 from __future__ import annotations
@@ -160,7 +161,7 @@ def _chains(to_next: list[int | None], n: int) -> tuple[list[int], list[int]]:
 
 def _check_solvable(graph: IncidenceGraph, st: _State) -> None:
     """Raise `StructurallySingular` unless the top equations can be matched when each
-    variable and all its derivatives count as one unknown (Pantelides 1988, section 5)."""
+    variable and all its derivatives count as one unknown (Pantelides 1988; Pryce 2001)."""
     tops = [i for i in range(graph.n_eqs) if st.eq_to_diff[i] is None]
     lumped = IncidenceGraph(
         eq_vars=tuple(tuple({st.var_base[j] for j in st.eq_vars[i]}) for i in tops),
@@ -230,7 +231,7 @@ def _free_highest(st: _State, i: int) -> bool:
 
 
 def _differentiate(st: _State) -> None:
-    """Pantelides 1988, algorithm step 3(b): derivatives of the coloured variables, then of
+    """Pantelides 1988, the differentiation step: derivatives of the coloured variables, then of
     the coloured equations (old variables plus their derivatives), then the assignment moved
     up one level. New indices follow sorted order, for determinism."""
     for j in sorted(st.col_vars):

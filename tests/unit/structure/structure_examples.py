@@ -110,7 +110,7 @@ def chain(n: int) -> IncidenceGraph:
 
 def ode_chain(n: int) -> IncidenceGraph:
     """x_k' = x_{k-1} - x_k: n states (variables 0..n-1, derivatives n..2n-1), index 0."""
-    eqs = tuple((n + k, k) if k == 0 else (n + k, k - 1, k) for k in range(n))
+    eqs = tuple((k, n + k) if k == 0 else (k - 1, k, n + k) for k in range(n))
     return IncidenceGraph(eq_vars=eqs, n_vars=2 * n,
                           var_to_der=tuple(range(n, 2 * n)) + (None,) * n)
 

@@ -14,6 +14,7 @@ from pymodelica_lite.structure import (
     StateSelect,
     StateSelection,
     StateSelectionError,
+    Subsystem,
 )
 from pymodelica_lite.structure.blt import sort_blt
 from pymodelica_lite.structure.dummy_derivatives import select_states
@@ -38,7 +39,7 @@ def _index1_blocks(red, sel) -> tuple[Block, ...]:
     unknowns = sel.unknowns(g.n_vars)
     assert len(unknowns) == g.n_eqs
     m = match(g, allowed_vars=unknowns)
-    assert diagnose(g, m, allowed_vars=unknowns) == diagnose(g, m, allowed_vars=unknowns)[::-1]
+    assert diagnose(g, m, allowed_vars=unknowns) == (Subsystem(), Subsystem())
     assert all(j is not None for j in m.var_of_eq)
     return sort_blt(g, m, unknowns=unknowns)
 
@@ -80,9 +81,13 @@ def test_pendulum_prefer_x_and_u_keeps_x_and_u():
     [
         ({"y": P, "v": P}, {"y", "v"}),
         ({"x": StateSelect.ALWAYS}, {"x", "v"}),
-        ({"x": StateSelect.AVOID, "y": StateSelect.AVOID}, {"u", "v"}),
+        ({"y": StateSelect.AVOID}, {"x", "v"}),
+        ({"x": StateSelect.PREFER}, {"x", "v"}),
         ({"v": StateSelect.NEVER}, {"y", "u"}),
-        ({"u": StateSelect.NEVER, "v": StateSelect.NEVER}, {"x", "y"}),
+        # one position must stay a state (one equation, x x' + y y' = 0, for one dummy
+        # among der(x), der(y)); with u, v excluded the velocity state is der(y) itself
+        ({"x": StateSelect.AVOID, "y": StateSelect.AVOID}, {"y", "v"}),
+        ({"u": StateSelect.NEVER, "v": StateSelect.NEVER}, {"y", "der(y)"}),
     ],
 )
 def test_pendulum_honours_state_select(select, states):
@@ -99,7 +104,7 @@ def test_pendulum_with_two_always_positions_cannot_be_selected():
     assert err.value.reason is SelectionFailure.ALWAYS_CONFLICT
     assert err.value.vars == (0, 1)  # x and y
     assert err.value.eqs == (5,)  # d/dt (x^2 + y^2 = L^2) is short of a dummy
-    assert err.value.code == "S503"
+    assert err.value.code == "S505"
 
 
 def test_pendulum_with_two_never_positions_cannot_be_selected():

@@ -111,11 +111,12 @@ def test_diagnose_variable_in_no_equation_is_under_determined():
 
 
 def test_diagnose_both_parts_at_once():
-    # vars a=0, b=1, c=2, d=3: {e0: a, e1: a} over-determined; {e2: b c d} under-determined
+    # vars a=0, b=1, c=2, d=3: {e0: a, e1: a} over-determined; e2: b + c + d = 0 with
+    # e3: d = 1 leaves b and c to one equation (d is well determined by e3)
     g = _graph([[0], [0], [1, 2, 3], [3]], 4)
     over, under = diagnose(g, match(g))
     assert over == Subsystem(eqs=(0, 1), vars=(0,))
-    assert under == Subsystem(eqs=(2, 3), vars=(1, 2, 3))
+    assert under == Subsystem(eqs=(2,), vars=(1, 2))
 
 
 def test_diagnose_respects_allowed_vars():

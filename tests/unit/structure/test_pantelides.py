@@ -103,7 +103,7 @@ def test_two_equations_in_one_variable_are_structurally_singular():
     with pytest.raises(StructurallySingular) as err:
         reduce_index(_graph([[0], [0]], 1))
     assert (err.value.eqs, err.value.vars) == ((0, 1), (0,))
-    assert err.value.code == "S502"
+    assert err.value.code == "S501"
 
 
 def test_a_variable_and_its_derivative_count_as_one_unknown():
@@ -116,15 +116,24 @@ def test_a_variable_and_its_derivative_count_as_one_unknown():
 
 
 def test_singular_part_inside_a_larger_system():
-    # the pendulum plus a second constraint on x alone: {x^2 + y^2 = L^2, x = 1,
-    # der(x) = u, der(u) = lam*x, ...} -- reported in original equations and base variables
+    # the pendulum plus w = 1, der(w) = 2: only {w = 1, der(w) = 2} and w are reported
+    b = ex.pendulum()
+    w = b.var("w")
+    dw = b.der(w)
+    b.eq("w = 1", w)
+    b.eq("der(w) = 2", dw)
+    with pytest.raises(StructurallySingular) as err:
+        reduce_index(b.graph())
+    assert (err.value.eqs, err.value.vars) == ((5, 6), (w,))  # base variable, not der(w)
+
+
+def test_whole_system_over_determined():
     b = ex.pendulum()
     b.eq("x = 1", b.index["x"])
     b.eq("y = 0", b.index["y"])
     with pytest.raises(StructurallySingular) as err:
         reduce_index(b.graph())
-    assert set(err.value.vars) <= set(range(5))  # base variables only, never derivatives
-    assert len(err.value.eqs) > len(err.value.vars)
+    assert (err.value.eqs, err.value.vars) == (tuple(range(7)), tuple(range(5)))
 
 
 def test_an_equation_without_variables_is_singular():
