@@ -81,6 +81,7 @@ class ClassInstance:
         if not isinstance(base.definition, A.ClassDef):
             raise InstantiationError("I305", f"'{ref.full_name}' is a predefined type, not a "
                                              f"class with elements", span)
+        _check_final_class(ref, mod)
         inst = cls(ref, rtype, merge(mod, rtype.mod), path, owner, global_env)
         inst._expand(base.definition, base.env, inst.mod, chain=(base.full_name,))
         inst._check_modified_names(inst.mod, span)
@@ -184,6 +185,9 @@ class ClassInstance:
             name, clause, decl, env, EMPTY, protected=vis is A.Visibility.PROTECTED,
             constraining=clause.constraining, constraining_env=env,
         )
+        if clause.prefixes.replaceable and clause.constraining is not None and \
+                (outer is None or outer.redeclare is None):
+            self._check_default_compatible(el)
         if outer is not None and outer.redeclare is not None:
             el = self._redeclare_component(el, outer, own)
         else:
@@ -280,6 +284,21 @@ class ClassInstance:
         _check_class_plug_compatible(new, el, self.global_env, red.span)
         return new
 
+    def _check_default_compatible(self, el: ComponentElement) -> None:
+        """The declared (default) type must satisfy its own constrainedby (spec 7.3.2)."""
+        try:
+            cons = lookup_class(el.constraining.name, el.env)
+            own = lookup_class(el.clause.type_name, el.env)
+        except Exception:  # noqa: BLE001 - unknown names are reported when instantiating
+            return
+        problems = _interface_problems(own, cons, self.global_env)
+        if problems:
+            raise InstantiationError(
+                "I311", f"the default class '{resolve_type(own).base.full_name}' of the "
+                        f"replaceable component '{el.name}' is not compatible with its "
+                        f"constraining class '{resolve_type(cons).base.full_name}'",
+                _name_span(el.decl), hint="; ".join(problems))
+
     def _local_component_redeclare(self, el: ComponentElement) -> ComponentElement:
         """`redeclare Foo x;` as an element of a derived class replaces the inherited x."""
         old = self._elements.get(el.name)
@@ -371,6 +390,18 @@ class ClassInstance:
         return None
 
 
+def _check_final_class(ref: ClassRef, mod: Mod) -> None:
+    """Every element of a final class is final (spec 7.2.6)."""
+    cd = ref.definition
+    if isinstance(cd, A.ClassDef) and cd.prefixes.final:
+        for name, sub in mod.subs:
+            if not sub.is_empty:
+                raise InstantiationError(
+                    "I301", f"'{name}' is final and cannot be modified", sub.span,
+                    hint="every element of a final class is final",
+                    notes=[Note(f"'{ref.full_name}' is declared final here", cd.name_span)])
+
+
 def _strip_redeclare(mod: Mod) -> Mod:
     from dataclasses import replace
 
@@ -429,7 +460,8 @@ def _interface(ref: ClassRef, g: GlobalEnv, depth: int = 0) -> dict[str, tuple]:
                 trt = resolve_type(tref)
                 base = trt.base.definition
                 kind = base.base.value if isinstance(base, BuiltinType) else (
-                    "enumeration" if isinstance(base, EnumerationType) else "class")
+                    "enumeration" if isinstance(base, EnumerationType) else
+                    "class " + trt.base.full_name)
             except Exception:  # noqa: BLE001 - an unresolvable type is reported elsewhere
                 kind = "?"
             out[el.name] = ("component", kind, *_component_signature(el))
@@ -439,7 +471,26 @@ def _interface(ref: ClassRef, g: GlobalEnv, depth: int = 0) -> dict[str, tuple]:
 def _describe(sig: tuple) -> str:
     _, kind, var, caus, conn = sig
     words = [w.value for w in (conn, var, caus) if w.value]
-    return " ".join([*words, kind])
+    return " ".join([*words, kind.removeprefix("class ")])
+
+
+def _compatible(have: tuple, want: tuple) -> bool:
+    # two class-typed components are compared by their prefixes here, not recursively
+    if have[1].startswith("class ") and want[1].startswith("class "):
+        return have[2:] == want[2:]
+    return have == want
+
+
+def _interface_problems(new_ref: ClassRef, cons_ref: ClassRef, g: GlobalEnv) -> list[str]:
+    want = _interface(cons_ref, g)
+    have = _interface(new_ref, g)
+    problems = []
+    for name, sig in want.items():
+        if name not in have:
+            problems.append(f"'{name}' ({_describe(sig)}) is missing")
+        elif not _compatible(have[name], sig):
+            problems.append(f"'{name}' is {_describe(have[name])} but must be {_describe(sig)}")
+    return problems
 
 
 def _check_plug_compatible(new: ComponentElement, old: ComponentElement, g: GlobalEnv) -> None:
@@ -475,18 +526,13 @@ def _compare_interfaces(new_ref: ClassRef, cons_ref: ClassRef, g: GlobalEnv, spa
                 "I311", f"the redeclared {what} of type '{new_ref.full_name}' is not "
                         f"compatible with '{cons_ref.full_name}'", span)
         return
-    want = _interface(cons_ref, g)
-    have = _interface(new_ref, g)
-    problems = []
-    for name, sig in want.items():
-        if name not in have:
-            problems.append(f"'{name}' ({_describe(sig)}) is missing")
-        elif have[name] != sig:
-            problems.append(f"'{name}' is {_describe(have[name])} but must be {_describe(sig)}")
+    problems = _interface_problems(new_ref, cons_ref, g)
     if problems:
+        new_name = resolve_type(new_ref).base.full_name
+        cons_name = resolve_type(cons_ref).base.full_name
         raise InstantiationError(
-            "I311", f"'{new_ref.full_name}' cannot replace the {what}: it is not "
-                    f"plug-compatible with '{cons_ref.full_name}'", span,
+            "I311", f"'{new_name}' cannot replace the {what}: it is not "
+                    f"plug-compatible with '{cons_name}'", span,
             hint="; ".join(problems),
             notes=[Note("the constraint comes from this declaration", decl_span)]
             if decl_span else [],
@@ -613,6 +659,26 @@ class InstComponent:
         return self._outer_target
 
 
+def _check_inner_type(inner: InstComponent, outer: InstComponent) -> None:
+    """The inner must be a subtype of the outer declaration (spec 5.4)."""
+    ib, ob = inner.type.base, outer.type.base
+    if ib.is_builtin or ob.is_builtin:
+        ok = ib.full_name == ob.full_name
+        problems = []
+    else:
+        problems = _interface_problems(inner.type.named, outer.type.named,
+                                       inner.owner.global_env)
+        ok = not problems
+    if not ok:
+        raise InstantiationError(
+            "I314", f"the inner component '{inner.path}' ({ib.full_name}) is not a subtype of "
+                    f"the outer component '{outer.path}' ({ob.full_name})",
+            _name_span(inner.element.decl),
+            hint="; ".join(problems) if problems else
+            "declare the inner with a type compatible with the outer one",
+            notes=[Note("the outer declaration", _name_span(outer.element.decl))])
+
+
 def _subscript_text(index: tuple[int, ...]) -> str:
     return "[" + ",".join(str(i) for i in index) + "]"
 
@@ -624,7 +690,9 @@ def _find_inner(comp: InstComponent) -> InstComponent:
         inst = inst.owner.owner
         el = inst.element(comp.name)
         if isinstance(el, ComponentElement) and el.prefixes.inner:
-            return inst.component(comp.name)
+            inner = inst.component(comp.name)
+            _check_inner_type(inner, comp)
+            return inner
     raise InstantiationError(
         "I314", f"the outer component '{comp.path}' has no matching inner declaration",
         comp.span,

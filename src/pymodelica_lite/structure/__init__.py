@@ -20,6 +20,7 @@ caller names. Iterative throughout (no recursion), so 1e5-equation graphs are fi
 from .errors import SelectionFailure, StateSelectionError, StructuralError, StructurallySingular
 from .graph import (
     Block,
+    DummyLevel,
     IncidenceGraph,
     IndexReduction,
     Matching,
@@ -30,6 +31,7 @@ from .graph import (
 
 __all__ = [
     "Block",
+    "DummyLevel",
     "IncidenceGraph",
     "IndexReduction",
     "Matching",

@@ -2,7 +2,8 @@
 
 Consumes the `IndexReduction` and `Matching` of `pantelides.reduce_index` and produces a
 `StateSelection`: the dummy derivatives (derivative variables that become algebraic
-unknowns) and the states (variables whose derivative stays a derivative). The reduced
+unknowns), the states (variables whose derivative stays a derivative) and, per level, the
+equations, candidates and choice (`DummyLevel`, for dumps and run-time pivoting). The reduced
 system — all equations, original and differentiated, in the unknowns
 `StateSelection.unknowns(n_vars)` — is then structurally index 1.
 
@@ -38,7 +39,14 @@ from __future__ import annotations
 
 from ..diagnostics import InternalError
 from .errors import SelectionFailure, StateSelectionError
-from .graph import IncidenceGraph, IndexReduction, Matching, StateSelect, StateSelection
+from .graph import (
+    DummyLevel,
+    IncidenceGraph,
+    IndexReduction,
+    Matching,
+    StateSelect,
+    StateSelection,
+)
 
 __all__ = ["select_states"]
 
@@ -61,16 +69,15 @@ def select_states(reduction: IndexReduction, matching: Matching) -> StateSelecti
     var_eqs = g.var_eqs()
     level_eqs = [i for i in range(g.n_eqs) if g.eq_to_diff[i] is None] if g.eq_to_diff else []
     candidates = [j for j in range(g.n_vars) if g.var_to_der[j] is None]
-    dummies: list[int] = []
+    levels: list[DummyLevel] = []
     while True:
         h = [i for i in level_eqs if diff_to_eq[i] is not None]  # H_i
         if not h:
             break
-        chosen = _choose(g, h, candidates, pred, var_eqs)
-        dummies.extend(chosen)
+        levels.append(_choose(g, h, candidates, pred, var_eqs))
         level_eqs = [diff_to_eq[i] for i in h]
-        candidates = [pred[d] for d in chosen]
-    return _finish(g, dummies)
+        candidates = [pred[d] for d in levels[-1].dummies]
+    return _finish(g, levels)
 
 
 # ---------------------------------------------------------------------------------------
@@ -98,7 +105,7 @@ def _key(g: IncidenceGraph, pred: list[int | None], d: int) -> tuple[int, int, i
     return (g.priority(p), -order, chain_max, d)
 
 
-def _choose(g, h, candidates, pred, var_eqs) -> list[int]:
+def _choose(g, h, candidates, pred, var_eqs) -> DummyLevel:
     """|h| dummies among `candidates` that can be matched to the equations `h` (the
     structurally nonsingular M_i of Mattsson & Söderlind 1993)."""
     in_level = dict.fromkeys(h, True)
@@ -110,8 +117,9 @@ def _choose(g, h, candidates, pred, var_eqs) -> list[int]:
             blocked.append(d)
         else:
             allowed.append(d)
-    allowed.sort(key=lambda d: _key(g, pred, d))
     adj = {d: [i for i in var_eqs[d] if i in in_level] for d in allowed}
+    allowed = [d for d in allowed if adj[d]]
+    allowed.sort(key=lambda d: _key(g, pred, d))
     eq_mate: dict[int, int] = {}
     dead: set[int] = set()
     look = dict.fromkeys(allowed, 0)
@@ -120,7 +128,8 @@ def _choose(g, h, candidates, pred, var_eqs) -> list[int]:
         if _augment_from_var(d, adj, eq_mate, dead, look):
             chosen.append(d)
             if len(chosen) == len(h):
-                return sorted(chosen)
+                return DummyLevel(eqs=tuple(sorted(h)), candidates=tuple(sorted(allowed)),
+                                  dummies=tuple(sorted(chosen)))
     short = tuple(i for i in h if i not in eq_mate)
     blocked = [d for d in blocked if any(i in in_level for i in var_eqs[d])]
     if not blocked:
@@ -174,8 +183,9 @@ def _augment_from_var(root, adj, eq_mate, dead, look) -> bool:
     return False
 
 
-def _finish(g: IncidenceGraph, dummies: list[int]) -> StateSelection:
+def _finish(g: IncidenceGraph, levels: list[DummyLevel]) -> StateSelection:
     """States: variables with a derivative that is not a dummy, not dummies themselves."""
+    dummies = [d for level in levels for d in level.dummies]
     is_dummy = [False] * g.n_vars
     for d in dummies:
         is_dummy[d] = True
@@ -187,4 +197,4 @@ def _finish(g: IncidenceGraph, dummies: list[int]) -> StateSelection:
         never = tuple(j for j in states if g.priority(j) == _NEVER)
         if never:
             raise StateSelectionError((), never, SelectionFailure.NEVER_IS_STATE)
-    return StateSelection(states=states, dummies=tuple(sorted(dummies)))
+    return StateSelection(states=states, dummies=tuple(sorted(dummies)), levels=tuple(levels))

@@ -126,12 +126,26 @@ class IndexReduction:
 
 
 @dataclass(frozen=True, slots=True)
+class DummyLevel:
+    """One level of the dummy-derivative selection (Mattsson & Söderlind 1993): the
+    differentiated equations H_i of the level, the candidate derivatives occurring in them,
+    and the |H_i| chosen as dummies. Another structurally valid choice of the level is any
+    |H_i| candidates that can be matched to `eqs` — what a dynamic (run-time) selection
+    would pivot among."""
+
+    eqs: tuple[int, ...]
+    candidates: tuple[int, ...]
+    dummies: tuple[int, ...]
+
+
+@dataclass(frozen=True, slots=True)
 class StateSelection:
     """Dummy-derivative state selection on the reduced graph: which variables are states
     (integrated), which derivatives are dummies (treated as algebraic unknowns)."""
 
     states: tuple[int, ...]  # variables j whose der(j) stays a derivative
     dummies: tuple[int, ...]  # derivative variables turned into algebraic unknowns
+    levels: tuple[DummyLevel, ...] = ()  # highest differentiation level first
 
     def unknowns(self, n_vars: int) -> tuple[int, ...]:
         """The unknowns of the index-1 system: every variable that is not a state (the

@@ -9,6 +9,7 @@ import structure_examples as ex
 from pymodelica_lite.diagnostics import InternalError
 from pymodelica_lite.structure import (
     Block,
+    DummyLevel,
     Matching,
     SelectionFailure,
     StateSelect,
@@ -46,7 +47,7 @@ def _index1_blocks(red, sel) -> tuple[Block, ...]:
 
 def test_index_zero_system_keeps_every_state():
     red, m = reduce_index(ex.ode_chain(4))
-    assert select_states(red, m) == StateSelection(states=(0, 1, 2, 3), dummies=())
+    assert select_states(red, m) == StateSelection(states=(0, 1, 2, 3), dummies=(), levels=())
 
 
 def test_pendulum_default_keeps_two_states():
@@ -65,6 +66,17 @@ def test_pendulum_default_keeps_two_states():
         Block(eqs=(5,), vars=(dx,)),  # its derivative gives der(x)
         Block(eqs=(0,), vars=(u,)),  # der(x) = u gives u
         Block(eqs=(2, 3, 6, 7, 8), vars=(lam, dv, du, 10, 9)),  # the linear loop in lam
+    )
+
+
+def test_pendulum_levels_record_equations_candidates_and_choice():
+    red, sel = _select(ex.pendulum())
+    dx, dy, du, dv, ddx, ddy = 5, 6, 7, 8, 9, 10
+    assert sel.levels == (
+        # d/dt (der(x) = u), d/dt (der(y) = v), d²/dt² constraint: three of four candidates
+        DummyLevel(eqs=(6, 7, 8), candidates=(du, dv, ddx, ddy), dummies=(du, ddx, ddy)),
+        # d/dt constraint: one of der(x), der(y) (those one derivative below the dummies)
+        DummyLevel(eqs=(5,), candidates=(dx, dy), dummies=(dx,)),
     )
 
 
