@@ -136,13 +136,19 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     t0 = args.start_time if args.start_time is not None else (e.start_time or 0.0)
     t1 = args.stop_time if args.stop_time is not None else (e.stop_time or 1.0)
     show, done = _progress_printer(t0, t1)
-    try:
-        res = model.simulate(start_time=args.start_time, stop_time=args.stop_time,
-                             tolerance=args.tolerance, interval=args.interval,
-                             intervals=args.intervals, parameters=overrides or None,
-                             progress=show)
-    finally:
-        done()
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            res = model.simulate(start_time=args.start_time, stop_time=args.stop_time,
+                                 tolerance=args.tolerance, interval=args.interval,
+                                 intervals=args.intervals, parameters=overrides or None,
+                                 progress=show)
+        finally:
+            done()
+            for w in caught:
+                print(f"warning: {w.message}", file=sys.stderr)
     names = res.select(args.vars)
     if args.output:
         out = args.output

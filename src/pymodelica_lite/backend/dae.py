@@ -18,6 +18,8 @@ from ..diagnostics import Span
 from ..flat import ir as F
 from .symbolic import Relation
 
+INITIAL_FLAG = "$initial"  # the parameter that holds the value of initial()
+
 
 @dataclass(frozen=True, slots=True)
 class Row:
@@ -62,6 +64,8 @@ class DaeSystem:
     # compiled when-clauses: (condition SX, ((kind, index, value SX), ...)) where kind is
     # "reinit" (index into x) or "assign" (index into p: a discrete variable)
     whens: tuple[tuple[ca.SX, tuple[tuple[str, int, ca.SX], ...]], ...] = ()
+    # assert(condition, message, level) equations: level 1 warning, 2 error
+    asserts: tuple[tuple[ca.SX, str, int, Span | None], ...] = ()
     experiment: F.Experiment = F.Experiment()
     units: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)

@@ -15,7 +15,7 @@ import casadi as ca
 from ..flat import ir as F
 from ..structure.graph import IndexReduction, StateSelection
 from ..structure.incidence import ContinuousSystem
-from .dae import DaeSystem, InitialCondition, Row
+from .dae import INITIAL_FLAG, DaeSystem, InitialCondition, Row
 from .symbolic import CompileError, SymbolContext, to_sx
 
 
@@ -38,11 +38,12 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     inputs = [v for v in model.variables if v.causality is F.Causality.INPUT
               and v.variability is F.Variability.CONTINUOUS]
     p_names = [v.name for v in pvars] + [v.name for v in discrete] + [v.name for v in inputs]
+    p_names.append(INITIAL_FLAG)  # the value of initial(): 1 only at initialization
     p_syms = [ca.SX.sym(n) for n in p_names]
     symbols: dict[str, ca.SX] = {"time": t}
     symbols.update(zip(p_names, p_syms))
     symbols.update(zip(names, syms))
-    ctx = SymbolContext(symbols, {f.name: f for f in model.functions})
+    ctx = SymbolContext(symbols, {f.name: f for f in model.functions}, initial=p_syms[-1])
 
     residuals: list[ca.SX] = []
     rows: list[Row] = []
@@ -80,12 +81,16 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     xd_sym = ca.vertcat(*[syms[j] for j in state_ders]) if states else ca.SX(0, 1)
     z_sym = ca.vertcat(*[syms[j] for j in z_idx]) if z_idx else ca.SX(0, 1)
     whens = _compile_whens(system.when_equations, ctx, [names[j] for j in states], p_names)
+    asserts = _compile_asserts(system.assertions, ctx)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
+    start = _start_values(model, params, ctx)
     p_values = []
     for n in p_names:
         p_values.append(float(params.get(n, 0.0)))
-    start = _start_values(model, params, ctx)
+    for i, n in enumerate(p_names):  # discrete variables start from their start values
+        if n in start and n not in params:
+            p_values[i] = start[n]
     inits = _initial_conditions(model, ctx, names)
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
@@ -99,7 +104,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         residual=ca.vertcat(*residuals) if residuals else ca.SX(0, 1), rows=tuple(rows),
         relations=tuple(ctx.relations), c_sym=c_sym, initial_unknowns=tuple(fixed_false),
         initial_conditions=tuple(inits), start=start, outputs=tuple(outputs),
-        when_equations=system.when_equations, whens=tuple(whens),
+        when_equations=system.when_equations, whens=tuple(whens), asserts=tuple(asserts),
         experiment=model.experiment, units=units,
         descriptions=descriptions,
     )
@@ -196,11 +201,33 @@ def _compile_whens(whens, ctx: SymbolContext, state_names: list[str], p_names: l
                         actions.append(("reinit", state_names.index(n), to_sx(e, ctx, eq.span)))
                     case F.FlatEquation(lhs=F.Var(name=n), rhs=e) if n in p_names:
                         actions.append(("assign", p_names.index(n), to_sx(e, ctx, eq.span)))
+                    case F.FlatCallEquation(call=F.Call(func="terminate", args=args)):
+                        actions.append(("terminate", -1, _message(args[0])))
                     case F.FlatCallEquation():
-                        continue  # assert/terminate inside when: checked elsewhere
+                        continue  # assert inside when: not checked yet
                     case _:
                         raise CompileError(
                             "C605", "inside a when-equation only 'discrete = expression' and "
                                     "reinit(...) can be simulated yet", eq.span)
             out.append((c, tuple(actions)))
+    return out
+
+
+def _message(e: F.Expr) -> str:
+    from ..flat.printer import expr as show
+
+    return e.value if isinstance(e, F.Lit) and isinstance(e.value, str) else show(e)
+
+
+def _compile_asserts(asserts, ctx: SymbolContext):
+    """assert(condition, message, level) equations: (condition, message, level, span)."""
+    out = []
+    for eq in asserts:
+        call = eq.call
+        if call.func != "assert":
+            continue
+        cond, msg, level = call.args
+        c = to_sx(cond, ctx, eq.span, no_event=True)
+        lv = level.index if isinstance(level, F.EnumLit) else 2
+        out.append((c, _message(msg), lv, eq.span))
     return out

@@ -27,7 +27,7 @@ import casadi as ca
 import numpy as np
 
 from ..diagnostics import Note, PmlError
-from .dae import DaeSystem
+from .dae import INITIAL_FLAG, DaeSystem
 from .results import SimResult, SimStats
 from .symbolic import relation_value
 
@@ -81,6 +81,9 @@ class CompiledModel:
         self._build_initialization()
         self._integrators: dict[tuple, ca.Function] = {}
         self._whens = _compile_whens(d)
+        self._asserts = [(ca.Function(f"assert{k}", args, [c]), msg, level, span)
+                         for k, (c, msg, level, span) in enumerate(d.asserts)]
+        self._initial_index = d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None
 
     def _indicator_rates(self, ind, args, names) -> ca.Function:
         """dg/dt of the indicators along the solution: the algebraic unknowns' rates come
@@ -233,6 +236,8 @@ class _Run:
         self.times: list[float] = []
         self.outputs: list[np.ndarray] = []
         self.stats = SimStats(solver="idas")
+        self.warned: set[int] = set()
+        self.terminated: str | None = None
         n = max(o.intervals, 1)
         self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
 
@@ -281,7 +286,31 @@ class _Run:
             self.p[i] = w[2 * nx + nz + k]
         self.c = c
         self.t = t0
+        self._initial_whens()
         self._record()
+
+    def _initial_whens(self) -> None:
+        """`when initial()` clauses act once, at initialization (their condition is true
+        with initial() = 1 and false with initial() = 0)."""
+        m = self.m
+        if m._initial_index is None or not m._whens:
+            return
+        p0 = self.p.copy()
+        p1 = self.p.copy()
+        p1[m._initial_index] = 1.0
+        args0 = (self.x, self.xd, self.z, p0, self.c, self.t)
+        args1 = (self.x, self.xd, self.z, p1, self.c, self.t)
+        new_p = self.p.copy()
+        fired = False
+        for clause in m._whens:
+            if float(clause.condition(*args1)) and not float(clause.condition(*args0)):
+                fired = True
+                for kind, index, fn in clause.actions:
+                    if kind == "assign":
+                        new_p[index] = float(fn(*args1))
+        if fired:
+            self.p = new_p
+            self._resolve_algebraics()
 
     def _conditions_from(self, w, t, c_old) -> np.ndarray:
         m = self.m
@@ -332,9 +361,19 @@ class _Run:
     # ------------------------------------------------------------------ output
     def _record(self) -> None:
         m = self.m
-        y = np.array(m.f_out(self.x, self.xd, self.z, self.p, self.c, self.t)).ravel()
+        args = (self.x, self.xd, self.z, self.p, self.c, self.t)
+        y = np.array(m.f_out(*args)).ravel()
         self.times.append(self.t)
         self.outputs.append(y)
+        for k, (fn, msg, level, span) in enumerate(m._asserts):
+            if float(fn(*args)) == 0.0:
+                if level == 2:
+                    raise SimulationError("R708", f"assertion failed at t = {self.t:.6g}: {msg}",
+                                          span, time=self.t)
+                if k not in self.warned:
+                    self.warned.add(k)
+                    warnings.warn(f"assertion (warning level) at t = {self.t:.6g}: {msg}",
+                                  stacklevel=3)
 
     # ------------------------------------------------------------------ integration
     def integrate(self) -> None:
@@ -363,6 +402,10 @@ class _Run:
                 left_t = t_a + h * event_at / n if event_at else t_a
                 right_t = t_a + h * (event_at + 1) / n
                 self._handle_event(left_t, right_t)
+                if self.terminated is not None:
+                    warnings.warn(f"terminate at t = {self.t:.6g}: {self.terminated}",
+                                  stacklevel=3)
+                    return
                 if abs(self.t - grid[k + 1] if k + 1 < len(grid) else 0) < 1e-14:
                     k += 1
 
@@ -498,6 +541,9 @@ class _Run:
                 new_x = self.x.copy()
                 new_p = self.p.copy()
                 for kind, index, fn in clause.actions:
+                    if kind == "terminate":
+                        self.terminated = fn
+                        continue
                     value = float(fn(self.x, self.xd, self.z, self.p, self.c, self.t))
                     if kind == "reinit":
                         new_x[index] = value
@@ -564,7 +610,8 @@ def _compile_whens(d: DaeSystem) -> list[_WhenClause]:
     out = []
     for k, (cond, actions) in enumerate(d.whens):
         cf = ca.Function(f"when{k}", args, [cond])
-        acts = tuple((kind, index, ca.Function(f"when{k}_{i}", args, [value]))
+        acts = tuple((kind, index, value if kind == "terminate" else
+                      ca.Function(f"when{k}_{i}", args, [value]))
                      for i, (kind, index, value) in enumerate(actions))
         out.append(_WhenClause(cf, acts))
     return out
