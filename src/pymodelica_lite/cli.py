@@ -59,6 +59,15 @@ def _parser() -> argparse.ArgumentParser:
                       help="print the flat model even if it is not balanced")
     _add_path_option(flat)
 
+    dump = sub.add_parser("dump", help="print an intermediate form of a model",
+                          description="Print the flat model, the structural analysis "
+                                      "(aliases, incidence, index reduction, states) or the DAE "
+                                      "handed to CasADi.")
+    dump.add_argument("model", metavar="MODEL")
+    dump.add_argument("--stage", choices=("flat", "structure", "dae"), default="flat")
+    dump.add_argument("--file", "-f", metavar="FILE")
+    _add_path_option(dump)
+
     sim = sub.add_parser("simulate", help="simulate a model and write or plot its results",
                          description="Compile and simulate a model. Settings: command line > "
                                      "the model's experiment annotation > defaults.")
@@ -181,6 +190,21 @@ def _cmd_flatten(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_dump(args: argparse.Namespace) -> int:
+    if args.stage == "flat":
+        from .flat.printer import print_flat
+
+        sys.stdout.write(print_flat(api.flatten(args.model, args.path, file=args.file,
+                                                cache=not args.no_cache, check=False)))
+        return EXIT_OK
+    from .backend.dump import dump_dae, dump_structure
+
+    model = api.compile(args.model, args.path, file=args.file, cache=not args.no_cache)
+    tr = model.compiled.trace
+    sys.stdout.write(dump_structure(tr) if args.stage == "structure" else dump_dae(tr))
+    return EXIT_OK
+
+
 def _cmd_check(args: argparse.Namespace) -> int:
     report = api.check(args.target, args.path, cache=not args.no_cache)
     if not args.quiet:
@@ -209,7 +233,7 @@ def _cmd_parse(args: argparse.Namespace) -> int:
 
 
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
-             "simulate": _cmd_simulate}
+             "simulate": _cmd_simulate, "dump": _cmd_dump}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
