@@ -71,7 +71,21 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
         raise _named(e, tr.system, "S504", "index reduction failed") from None
     tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
     lap("reassembly")
-    compiled = CompiledModel(tr.dae, values)
+    selector = None
+    if any(len(lv.candidates) > len(lv.dummies) for lv in tr.selection.levels):
+        from .dynamic_states import StateSelector
+
+        d = tr.dae
+        selector = StateSelector(tr.reduction.graph, tr.selection, d.residual,
+                                 [d.graph_syms[i] for i in range(d.graph_syms.shape[0])],
+                                 d.p_sym, d.c_sym, d.t)
+    system, reduction, aliases = tr.system, tr.reduction, tr.aliases.aliases
+
+    def build_variant(selection):
+        return reassemble(system, reduction, selection, aliases, flat, values)
+
+    compiled = CompiledModel(tr.dae, values, selector=selector, builder=build_variant,
+                             dummies=tuple(tr.selection.dummies))
     compiled.flat = flat
     compiled.overrides = dict(parameters or {})
     lap("casadi functions")

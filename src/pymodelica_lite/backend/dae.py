@@ -44,6 +44,7 @@ class DaeSystem:
     name: str
     t: ca.SX
     x: tuple[str, ...]
+    xd: tuple[str, ...]  # der(x) names, as graph variables
     x_sym: ca.SX
     xd_sym: ca.SX
     z: tuple[str, ...]
@@ -66,6 +67,10 @@ class DaeSystem:
     whens: tuple[tuple[ca.SX, tuple[tuple[str, int, ca.SX], ...]], ...] = ()
     # assert(condition, message, level) equations: level 1 warning, 2 error
     asserts: tuple[tuple[ca.SX, str, int, Span | None], ...] = ()
+    # every variable of the reduced graph, in graph order (names and symbols), for the
+    # numeric state selection
+    graph_names: tuple[str, ...] = ()
+    graph_syms: ca.SX | None = None
     experiment: F.Experiment = F.Experiment()
     units: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)

@@ -98,7 +98,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     units = {v.name: _unit(v) for v in original.variables if _unit(v)}
     descriptions = {v.name: v.description for v in original.variables if v.description}
     return DaeSystem(
-        name=model.name, t=t, x=tuple(names[j] for j in states), x_sym=x_sym, xd_sym=xd_sym,
+        name=model.name, t=t, x=tuple(names[j] for j in states),
+        xd=tuple(names[j] for j in state_ders), x_sym=x_sym, xd_sym=xd_sym,
         z=tuple(names[j] for j in z_idx), z_sym=z_sym, p=tuple(p_names),
         p_sym=ca.vertcat(*p_syms) if p_syms else ca.SX(0, 1), p_values=tuple(p_values),
         residual=ca.vertcat(*residuals) if residuals else ca.SX(0, 1), rows=tuple(rows),
@@ -106,7 +107,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         initial_conditions=tuple(inits), start=start, outputs=tuple(outputs),
         when_equations=system.when_equations, whens=tuple(whens), asserts=tuple(asserts),
         experiment=model.experiment, units=units,
-        descriptions=descriptions,
+        descriptions=descriptions, graph_names=tuple(names), graph_syms=ca.vertcat(*syms),
     )
 
 

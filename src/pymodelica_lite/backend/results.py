@@ -26,6 +26,7 @@ class SimStats:
     wall_time: float = 0.0
     integrator_calls: int = 0
     solver: str = ""
+    state_switches: list[tuple[float, tuple[str, ...]]] = field(default_factory=list)
 
 
 class SimResult:

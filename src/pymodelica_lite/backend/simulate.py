@@ -58,12 +58,11 @@ class SimOptions:
     max_steps: int = 100000
 
 
-class CompiledModel:
-    """A model ready to simulate many times (picklable: CasADi functions pickle)."""
+class _Variant:
+    """The CasADi functions of one DAE, i.e. of one choice of states."""
 
-    def __init__(self, dae: DaeSystem, parameters: dict[str, float]) -> None:
+    def __init__(self, dae: DaeSystem) -> None:
         self.dae = dae
-        self.parameters = dict(parameters)
         d = dae
         self.nx = d.x_sym.shape[0]
         self.nz = d.z_sym.shape[0]
@@ -172,11 +171,40 @@ class CompiledModel:
         dae = {"x": x, "z": z, "p": ca.vertcat(d.p_sym, d.c_sym, t0, h), "t": tau,
                "ode": ode, "alg": alg}
         grid = [k / m for k in range(1, m + 1)]
-        opts = {"reltol": tol, "abstol": tol * 1e-2, "max_num_steps": max_steps,
-                "calc_ic": True, "linear_solver": "csparse"}
+        opts = {"reltol": tol, "abstol": tol * 1e-1, "max_num_steps": max_steps,
+                "calc_ic": False, "linear_solver": "csparse"}  # we start consistent
         f = ca.integrator(f"idas{m}", "idas", dae, 0.0, grid, opts)
         self._integrators[key] = f
         return f
+
+class CompiledModel:
+    """A model ready to simulate many times (picklable: CasADi functions pickle). It holds
+    one `_Variant` per state selection used so far; the default one comes from the
+    structural selection, others are built when the numeric selection asks for them."""
+
+    def __init__(self, dae: DaeSystem, parameters: dict[str, float], *, selector=None,
+                 builder=None, dummies: tuple[int, ...] = ()) -> None:
+        self.parameters = dict(parameters)
+        self.default = _Variant(dae)
+        self.default_dummies = tuple(dummies)
+        self.variants: dict[tuple[int, ...], _Variant] = {self.default_dummies: self.default}
+        self.selector = selector
+        self._builder = builder  # rebuilds the DAE for another selection (not pickled)
+
+    @property
+    def dae(self) -> DaeSystem:
+        return self.default.dae
+
+    @property
+    def output_names(self) -> list[str]:
+        return self.default.output_names
+
+    def variant(self, dummies: tuple[int, ...]) -> _Variant | None:
+        v = self.variants.get(dummies)
+        if v is None and self._builder is not None and self.selector is not None:
+            v = _Variant(self._builder(self.selector.selection(dummies)))
+            self.variants[dummies] = v
+        return v
 
     # ------------------------------------------------------------------ simulation
     def simulate(self, options: SimOptions, parameters: dict[str, float] | None = None,
@@ -213,7 +241,9 @@ class CompiledModel:
 
         state = dict(self.__dict__)
         state.pop("trace", None)  # the compile trace is for inspection only
-        state["_integrators"] = {}  # rebuilt on demand
+        state["_builder"] = None  # a closure; after unpickling the known variants remain
+        for v in state["variants"].values():
+            v._integrators = {}  # rebuilt on demand
         with ca.global_pickle_context():
             blob = pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL)
         return {"casadi_state": blob}
@@ -229,7 +259,9 @@ class _Run:
     """The state of one simulation run."""
 
     def __init__(self, model: CompiledModel, o: SimOptions, p: np.ndarray, progress) -> None:
-        self.m = model
+        self.cm = model
+        self.m = model.default
+        self.dummies = model.default_dummies
         self.o = o
         self.p = p
         self.progress = progress
@@ -238,6 +270,7 @@ class _Run:
         self.stats = SimStats(solver="idas")
         self.warned: set[int] = set()
         self.terminated: str | None = None
+        self._short_window = 0
         n = max(o.intervals, 1)
         self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
 
@@ -287,7 +320,43 @@ class _Run:
         self.c = c
         self.t = t0
         self._initial_whens()
+        self._select_states(initial=True)
         self._record()
+
+    # ------------------------------------------------------------------ state selection
+    _SWITCH_BELOW = 0.25  # switch when the current choice's pivot quality falls below this
+
+    def _graph_values(self) -> np.ndarray:
+        d = self.m.dae
+        vals = dict(zip(d.x, self.x))
+        vals.update(zip(d.xd, self.xd))
+        vals.update(zip(d.z, self.z))
+        return np.array([vals[n] for n in d.graph_names])
+
+    def _select_states(self, *, initial: bool = False, force: bool = False) -> bool:
+        """Switch to the best-conditioned choice of states if the current one is poor
+        (Mattsson & Söderlind's dummy derivatives chosen numerically); True if switched."""
+        sel = self.cm.selector
+        if sel is None:
+            return False
+        vals = self._graph_values()
+        current = sel.quality_of(self.dummies, vals, self.p, self.c, self.t)
+        if not force and not initial and current >= self._SWITCH_BELOW:
+            return False
+        best, quality = sel.choose(vals, self.p, self.c, self.t)
+        if best == self.dummies or quality <= 1.5 * current:
+            return False
+        v = self.cm.variant(best)
+        if v is None:
+            return False
+        by_name = dict(zip(self.m.dae.graph_names, vals))
+        d = v.dae
+        self.m, self.dummies = v, best
+        self.x = np.array([by_name[n] for n in d.x])
+        self.xd = np.array([by_name[n] for n in d.xd])
+        self.z = np.array([by_name[n] for n in d.z])
+        self.stats.state_switches.append((self.t, d.x))
+        return True
 
     def _initial_whens(self) -> None:
         """`when initial()` clauses act once, at initialization (their condition is true
@@ -383,19 +452,42 @@ class _Run:
             t_a = self.t
             remaining = grid[k + 1:]
             n = len(remaining)
-            h = remaining[-1] - t_a
+            if self._short_window:
+                n = min(n, self._short_window)  # after a failure: shorter windows
+            h = remaining[n - 1] - t_a
             if abs(t_a - grid[k]) > 1e-14 * max(1.0, abs(t_a)):
                 # after an event inside an interval: finish that interval first
                 n, h = 1, grid[k + 1] - t_a
-            xs, zs = self._window(t_a, h, n)
+            try:
+                xs, zs = self._window(t_a, h, n)
+            except SimulationError:
+                if self.cm.selector is None:
+                    raise
+                # the current states may have become singular inside the window: advance
+                # in shorter windows, switching states where the choice degrades
+                if n > 1:
+                    self._short_window = max(1, n // 8)
+                    continue
+                if self._select_states(force=True):
+                    continue
+                raise
             event_at = self._first_event(xs, zs, t_a, h, n)
             upto = n if event_at is None else event_at
+            switched = False
             for i in range(upto):
                 self.t = t_a + h * (i + 1) / n
                 self.x = xs[:, i]
                 self.xd, self.z = zs[:self.m.nx, i], zs[self.m.nx:, i]
                 self._record()
                 k += 1
+                if self.cm.selector is not None and self._select_states():
+                    switched = True
+                    break
+            if switched:
+                event_at = None  # the window is restarted from the switch point
+                if self.progress is not None:
+                    self.progress(self.t)
+                continue
             if self.progress is not None:
                 self.progress(self.t)
             if event_at is not None:
