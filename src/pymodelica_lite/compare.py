@@ -73,13 +73,15 @@ def compare_signal(t_ref, y_ref, t, y, *, name: str = "", tol: float = TOLERANCE
         return SignalComparison(name, True, 0, 0, 0.0, None)
     lo = np.searchsorted(t_ref, tt - X, side="left")
     hi = np.searchsorted(t_ref, tt + X, side="right")
-    hi = np.maximum(hi, lo + 1)
-    lo = np.minimum(lo, len(t_ref) - 1)
-    hi = np.minimum(hi, len(t_ref))
-    mx = _range_query(_range_table(y_ref, np.maximum), lo, hi, np.maximum)
-    mn = _range_query(_range_table(y_ref, np.minimum), lo, hi, np.minimum)
+    empty = hi <= lo  # no reference point within +-X: only the interpolated value counts
+    lo_q = np.minimum(lo, len(t_ref) - 1)
+    hi_q = np.minimum(np.maximum(hi, lo_q + 1), len(t_ref))
+    mx = _range_query(_range_table(y_ref, np.maximum), lo_q, hi_q, np.maximum)
+    mn = _range_query(_range_table(y_ref, np.minimum), lo_q, hi_q, np.minimum)
     # the reference interpolated at the result's times belongs to the set too
     interp = np.interp(tt, t_ref, y_ref)
+    mx = np.where(empty, interp, mx)
+    mn = np.where(empty, interp, mn)
     upper = np.maximum(mx, interp) + Y
     lower = np.minimum(mn, interp) - Y
     excess = np.maximum(yy - upper, lower - yy)

@@ -231,11 +231,6 @@ def test_agrees_with_brute_force_rule(seed):
     assert c.passed == bool(expected.all())
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: compare_signal widens the tube beyond the rule when no reference point lies "
-    "within +-X of a result time (a reference coarser than 2X): it then takes the next "
-    "reference point after t + X into the min/max (hi = max(hi, lo + 1)), so a ramp "
-    "reference (0, 0), (1, 1) accepts y = 0.9 at t = 0.5 (rule: 0.5 +- 2e-3)"))
 def test_coarse_reference_does_not_widen_the_tube():
     t_ref, y_ref = np.array([0.0, 1.0]), np.array([0.0, 1.0])
     assert compare_signal(t_ref, y_ref, [0.5], [0.5]).passed

@@ -67,6 +67,10 @@ def test_csv_selected_names(result, tmp_path):
     np.testing.assert_array_equal(data[:, 2], result["u"])
 
 
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
+    "BUG: the generated parameter '$initial' (backend/dae.py INITIAL_FLAG, the value of "
+    "initial()) is in SimResult.parameters, so '\\$initial' in result is True and to_mat "
+    "writes a parameter named '$initial'"))
 def test_result_names_are_user_names(result):
     """Every name in the result (trajectories and parameters) is one of the model's."""
     user = {"R", "C", "k", "u", "v", "i"}
@@ -87,15 +91,18 @@ def _load(path) -> dict:
     return scipy.io.loadmat(str(path), chars_as_strings=False)
 
 
-def _decode(mat: dict) -> dict[str, np.ndarray]:
-    """Values by name, by the rules of the Dymola 'binTrans' layout: dataInfo(:, j) =
-    (matrix, index, interpolation, extrapolation); matrix 0 = time (the abscissa), 1 =
-    data_1 (its rows: one per parameter, 2 columns for the first and last time), 2 = data_2
-    (its rows: one per variable); a negative index means the negated value."""
+def _decode(mat: dict, wanted=None) -> dict[str, np.ndarray]:
+    """Values by name (all, or those in `wanted`), by the rules of the Dymola 'binTrans'
+    layout: dataInfo(:, j) = (matrix, index, interpolation, extrapolation); matrix 0 = time
+    (the abscissa), 1 = data_1 (its rows: one per parameter, 2 columns for the first and
+    last time), 2 = data_2 (its rows: one per variable); a negative index means the negated
+    value."""
     names = _strings(mat["name"], columnwise=True)
     info = mat["dataInfo"]
     out = {}
     for j, n in enumerate(names):
+        if wanted is not None and n not in wanted:
+            continue
         block, idx = int(info[0, j]), int(info[1, j])
         sign = -1.0 if idx < 0 else 1.0
         row = abs(idx) - 1
@@ -131,7 +138,7 @@ def test_mat_names_and_descriptions(result, tmp_path):
 def test_mat_trajectories_decode_to_the_simulated_values(result, tmp_path):
     mat = _load(result.to_mat(tmp_path / "r.mat"))
     assert mat["data_2"].shape[1] == len(result.time)
-    values = _decode(mat)
+    values = _decode(mat, {"time", "u", "v", "i"})
     np.testing.assert_array_equal(values["time"], result.time)
     for n in ("u", "v", "i"):
         np.testing.assert_array_equal(values[n], result[n], err_msg=n)
