@@ -238,12 +238,30 @@ class Model:
             step = interval if interval is not None else e.interval
             intervals = max(1, int(round((t1 - t0) / step))) if step else 500
         options = SimOptions(start_time=t0, stop_time=t1, intervals=intervals, tolerance=tol)
+        structural = {k: v for k, v in (parameters or {}).items()
+                      if k in self.flat.structural_parameters}
+        if structural:
+            # a parameter that shapes the model (a size, a condition): flatten again
+            other = {k: v for k, v in parameters.items() if k not in structural}
+            model = self._recompiled({**self._modifiers, **structural})
+            return model.compiled.simulate(options, other or None, progress)
         return self.compiled.simulate(options, parameters, progress)
+
+    _modifiers: dict = {}
+
+    def _recompiled(self, modifiers: dict) -> Model:
+        key = tuple(sorted(modifiers.items()))
+        cache = self.__dict__.setdefault("_variants", {})
+        if key not in cache:
+            cache[key] = compile(self.name, self._lib_path, file=self._file, source=self._source,
+                                 modifiers=modifiers)
+        return cache[key]
 
 
 def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 - the API verb
             file: str | os.PathLike | None = None, source: str | None = None,
-            parameters: dict[str, float] | None = None, cache: bool = True) -> Model:
+            parameters: dict[str, float] | None = None, cache: bool = True,
+            modifiers: dict[str, float] | None = None) -> Model:
     """Flatten and compile a model for simulation. `name` is a full class name or a unique
     suffix; the class may come from the library path, from `file`, or from `source` (the
     text of a .nmo file)."""
@@ -257,10 +275,12 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     if source is not None:
         lib.add_source(source, "<source>")
     full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
-    flat = _flatten(lib, full)
+    flat = _flatten(lib, full, modifiers)
     check_balance(flat)
     compiled = compile_flat(flat, parameters)
-    return Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)
+    model = Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)
+    model._modifiers = dict(modifiers or {})
+    return model
 
 
 def _source_model(name: str, lib: Library) -> str:

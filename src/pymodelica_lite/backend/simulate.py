@@ -289,8 +289,10 @@ class _Run:
                      "add initial equations or 'fixed = true' start values", notes=notes[:12],
                 time=self.o.start_time)
         if m._init_extra:
-            warnings.warn("initial values taken from start values: " + ", ".join(m._init_extra),
-                          stacklevel=4)
+            shown = ", ".join(m._init_extra[:6])
+            more = f" and {len(m._init_extra) - 6} more" if len(m._init_extra) > 6 else ""
+            warnings.warn(f"states without initial condition start from their start values: "
+                          f"{shown}{more}", stacklevel=4)
         t0 = self.o.start_time
         guess = []
         for name in d.x:

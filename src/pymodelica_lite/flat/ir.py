@@ -332,6 +332,9 @@ class FlatModel:
     # inputs of components that have no binding (variable name, span of the component):
     # the balance check names them when equations are missing (spec 4.8)
     unbound_inputs: tuple[tuple[str, str, Span], ...] = field(compare=False, default=())
+    # parameters evaluated while flattening (array sizes, ranges, conditions): a new value
+    # for one of them needs a new flattening
+    structural_parameters: tuple[str, ...] = ()
 
     def variable(self, name: str) -> FlatVar | None:
         for v in self.variables:

@@ -98,6 +98,7 @@ def _fold_var(name: str, span: Span | None, what: str):
     if entry is None:
         raise _cannot(what, f"'{name}' is unknown", span)
     comp, idx = entry
+    g.structural.add(name)  # a value needed to build the model (size, range, condition)
     var = comp.prefix.variability
     if var not in (A.Variability.PARAMETER, A.Variability.CONSTANT):
         raise _cannot(

@@ -51,12 +51,41 @@ class _Prefix:
     stream: bool = False
 
 
-def flatten(library: Library, class_name: str) -> F.FlatModel:
-    """Instantiate and flatten the class `class_name` (a full name) of `library`."""
+def flatten(library: Library, class_name: str,
+            modifiers: dict[str, float | int | bool] | None = None) -> F.FlatModel:
+    """Instantiate and flatten the class `class_name` (a full name) of `library`;
+    `modifiers` give new values to parameters (`{"n": 3, "mass.m": 2.0}`), as a modifier
+    of the top class would."""
     g = GlobalEnv(library)
     with evaluation_context(g):
         ref = resolve_global(tuple(class_name.split(".")), g, None)
-        return _Flattener(g).model(ref)
+        return _Flattener(g).model(ref, _top_modification(modifiers or {}))
+
+
+def _top_modification(values: dict[str, float | int | bool]):
+    """The Mod of `Model(a.b = value, ...)` for values given outside any source file."""
+    from .modifiers import Binding, Mod
+
+    mod = EMPTY
+    for name, value in sorted(values.items()):
+        text = repr(value)
+        span = Span("<parameters>", 1, 1, 1, len(name) + len(text) + 2)
+        if isinstance(value, bool):
+            lit = A.BoolLit(value=value, span=span)
+        elif isinstance(value, int):
+            lit = A.IntegerLit(value=value, span=span)
+        else:
+            lit = A.RealLit(text=repr(float(value)), span=span)
+        leaf = Mod(binding=Binding(lit, None, span), span=span)
+        for part in reversed(name.split(".")[1:]):
+            leaf = Mod(subs=((part, leaf),), span=span)
+        first = name.split(".")[0]
+        subs = dict(mod.subs)
+        from .modifiers import merge
+
+        subs[first] = merge(leaf, subs.get(first), first) if first in subs else leaf
+        mod = Mod(subs=tuple(subs.items()), span=span)
+    return mod
 
 
 class _Flattener:
@@ -73,7 +102,7 @@ class _Flattener:
         self.unbound_inputs: list[InstComponent] = []
 
     # ------------------------------------------------------------------ model
-    def model(self, ref: ClassRef) -> F.FlatModel:
+    def model(self, ref: ClassRef, mod=EMPTY) -> F.FlatModel:
         rt = resolve_type(ref)
         cd = rt.base.definition
         if not isinstance(cd, A.ClassDef):
@@ -88,7 +117,7 @@ class _Flattener:
                 "I309", f"'{ref.full_name}' is partial and cannot be instantiated", cd.name_span,
                 hint="partial classes are meant to be extended; instantiate a class that "
                      "extends it")
-        top = ClassInstance.create(ref, EMPTY, path="", owner=None, global_env=self.g)
+        top = ClassInstance.create(ref, mod, path="", owner=None, global_env=self.g)
         self.instance(top, _Prefix())
         self.equations.extend(connection_equations(self.connects, self.flow_vars, self.g))
         from .functions import flat_functions
@@ -101,6 +130,7 @@ class _Flattener:
             initial_algorithms=tuple(self.initial_algorithms), functions=functions,
             experiment=_experiment(top), span=cd.span,
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
+            structural_parameters=tuple(sorted(self.g.structural)),
         )
 
     # ------------------------------------------------------------------ components

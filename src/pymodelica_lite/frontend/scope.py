@@ -181,6 +181,8 @@ class GlobalEnv:
         self.function_refs: dict[str, ClassRef] = {}
         # names being evaluated (cycle detection)
         self.evaluating: set[str] = set()
+        # parameters whose values shaped the model (changing them needs a new flattening)
+        self.structural: set[str] = set()
         # lowered bindings by (id(expr), id(env)), holding both objects to keep ids unique
         self.lowered: dict[tuple[int, int], tuple[object, object, object]] = {}
 

@@ -69,8 +69,8 @@ def test_csv_selected_names(result, tmp_path):
 
 @pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "BUG: the generated parameter '$initial' (backend/dae.py INITIAL_FLAG, the value of "
-    "initial()) is in SimResult.parameters, so '\\$initial' in result is True and to_mat "
-    "writes a parameter named '$initial'"))
+    "initial()) is in SimResult.parameters: result['$initial'] works and to_mat writes a "
+    "parameter named '$initial' into the file"))
 def test_result_names_are_user_names(result):
     """Every name in the result (trajectories and parameters) is one of the model's."""
     user = {"R", "C", "k", "u", "v", "i"}
@@ -147,26 +147,25 @@ def test_mat_trajectories_decode_to_the_simulated_values(result, tmp_path):
 @pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "BUG: to_mat writes data_1 as a 2 x (1 + n_parameters) matrix; the binTrans layout is "
     "(1 + n_parameters) x 2 (one row per parameter: OpenModelica's reader rejects any other "
-    "shape, 'data_1 matrix does not have 2 rows', and DyMat reads data_1[row]); here "
-    "data_1.shape == (2, 4), so parameters decode to [t0, t1]-mixed rows, not R, C, k"))
+    "shape, 'data_1 matrix does not have 2 rows', and DyMat reads data_1[row]); loadmat "
+    "gives data_1.shape == (2, 1 + n_parameters), so R, C and k cannot be decoded"))
 def test_mat_parameters_decode_to_their_values(result, tmp_path):
     mat = _load(result.to_mat(tmp_path / "r.mat"))
-    params = {n: v for n, v in result.parameters.items()}
-    assert mat["data_1"].shape == (len(mat["data_1"]), 2)
+    params = {"R": 2.0, "C": 0.5, "k": 3.0}  # as written in SOURCE
+    assert mat["data_1"].shape[1] == 2
     np.testing.assert_array_equal(mat["data_1"][0], [result.time[0], result.time[-1]])
     info = mat["dataInfo"]
     names = _strings(mat["name"], columnwise=True)
-    values = _decode(mat)
     for n, v in params.items():
-        j = names.index(n)
-        assert info[0, j] == 1, n
-        np.testing.assert_array_equal(values[n], [v, v], err_msg=n)
+        (j,) = [j for j, m in enumerate(names) if m == n and info[0, j] == 1]  # in data_1
+        row = abs(int(info[1, j])) - 1
+        np.testing.assert_array_equal(mat["data_1"][row], [v, v], err_msg=n)
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "BUG: to_mat writes every parameter twice: once as a trajectory in data_2 (the result's "
     "names include the parameters) and once in data_1; 'name' holds "
-    "time, R, C, k, u, v, i, C, R, k"))
+    "time, R, C, k, u, v, i, ..., C, R, k"))
 def test_mat_names_are_unique(result, tmp_path):
     names = _strings(_load(result.to_mat(tmp_path / "r.mat"))["name"], columnwise=True)
     assert len(names) == len(set(names)), names
