@@ -8,7 +8,10 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from conftest import compile_model
+from pymodelica_lite import cli
+from pymodelica_lite.compare import read_csv
+
+from e2e_models import compile_model, model_file
 
 
 def test_rc_discharge_matches_exponential():
@@ -74,3 +77,21 @@ def test_damped_chain_matches_eigen_solution():
     # the link forces follow from the same states
     np.testing.assert_allclose(r["f1"], -40*z[0] - 0.8*z[3], atol=1e-4)
     assert set(m.states) == {"s1", "s2", "s3", "v1", "v2", "v3"}
+
+
+def test_rc_discharge_through_the_cli(tmp_path, capsys):
+    """`pml simulate` with the model's experiment annotation (StopTime = 2, Interval =
+    0.01), then with --stop-time overriding it; the CSV it writes holds the exponential."""
+    out = tmp_path / "rc.csv"
+    assert cli.main(["simulate", "RCDischarge", "--file", str(model_file("RCDischarge")),
+                     "-o", str(out), "--no-cache"]) == 0
+    assert "RCDischarge" in capsys.readouterr().out
+    header, data = read_csv(out)
+    assert header[0] == "time" and {"v", "i"} <= set(header)
+    t, v = data[:, 0], data[:, header.index("v")]
+    assert len(t) == 201 and t[-1] == pytest.approx(2.0)
+    np.testing.assert_allclose(v, 5.0*np.exp(-t/0.5), rtol=1e-6, atol=1e-9)
+    assert cli.main(["simulate", "RCDischarge", "--file", str(model_file("RCDischarge")),
+                     "-o", str(out), "--stop-time", "1", "--no-cache"]) == 0
+    header, data = read_csv(out)
+    assert data[-1, 0] == pytest.approx(1.0) and len(data) == 101

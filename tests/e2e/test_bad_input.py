@@ -13,7 +13,7 @@ import pymodelica_lite as pml
 from pymodelica_lite import cli
 from pymodelica_lite.backend.simulate import SimulationError
 
-from conftest import model_file
+from e2e_models import model_file
 
 
 def _error(name: str, **simulate) -> pml.PmlError:

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import compile_model
+from e2e_models import compile_model
 
 # ---------------------------------------------------------------- bouncing ball
 

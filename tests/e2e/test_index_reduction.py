@@ -10,9 +10,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-import pymodelica_lite as pml
-
-from conftest import compile_model
+from e2e_models import compile_model
 
 L, MASS, G = 1.5, 2.0, 9.81
 
@@ -38,21 +36,15 @@ def _check_pendulum(r) -> None:
     th = _angle_solution(r.time)
     np.testing.assert_allclose(x, L*np.sin(th), atol=1e-5)
     np.testing.assert_allclose(y, -L*np.cos(th), atol=1e-5)
-    # the rod force from the radial balance: lambda*L^2 = m*(v^2 + g*L*cos(theta)) ... in
-    # Cartesian form: lambda = m*(vx^2 + vy^2 - g*y)/L^2
+    # the rod force: x*x'' + y*y'' = -(vx^2 + vy^2) on the constraint, so the equations of
+    # motion give lambda*L^2 = m*(vx^2 + vy^2 - g*y)
     np.testing.assert_allclose(r["lambda"], MASS*(vx**2 + vy**2 - G*y)/L**2, rtol=1e-5,
                                atol=1e-5)
 
 
-@pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=pml.PmlError, reason=(
-    "BUG: with no stateSelect, state selection picks (y, vy) for the pendulum started at "
-    "x = 1 < L; x = +-sqrt(L^2 - y^2) is singular at the bottom (x = 0), so IDAS fails there "
-    "(IDA_LSETUP_FAIL, 'Nonzero 0 is infinite', t ~ 0.64 s) with SimulationError R706 "
-    "'near t = 0'. (x, vx) is a static choice valid for the whole run (|x| <= 1 < L); "
-    "dummy-derivative pivoting on the initial Jacobian (|dg/dy| = 2.24 > |dg/dx| = 2) would "
-    "pick it"))
 def test_cartesian_pendulum_constraint_and_energy():
+    """No stateSelect: (y, vy) as states would be singular at the bottom of the swing
+    (x = 0); whatever pml selects, the run must stay on the constraint."""
     m = compile_model("CartesianPendulum")
     r = m.simulate(stop_time=10, tolerance=1e-8, intervals=1000)
     _check_pendulum(r)
@@ -63,6 +55,24 @@ def test_cartesian_pendulum_with_prefer_constraint_and_energy():
     assert set(m.states) == {"x", "vx"}  # stateSelect = prefer honoured, 2 states of 4
     r = m.simulate(stop_time=10, tolerance=1e-8, intervals=1000)
     _check_pendulum(r)
+
+
+def test_looping_pendulum_stays_on_the_constraint():
+    """Started at the bottom (x = 0) with vx = 8 m/s > sqrt(4*g*L), the mass loops: x = 0
+    and y = 0 both occur, so no static pair of states serves the run. pml must either
+    switch states or stop with a clear error, never drift; here it has to follow
+    theta'' = -(g/L)*sin(theta), theta(0) = 0, theta'(0) = 8/L."""
+    m = compile_model("LoopingPendulum")
+    r = m.simulate(stop_time=5, tolerance=1e-8, intervals=500)
+    x, y, vx, vy = r["x"], r["y"], r["vx"], r["vy"]
+    assert np.max(np.abs(x**2 + y**2 - 1.0)) < 1e-6
+    energy = 0.5*(vx**2 + vy**2) + G*y
+    assert np.max(np.abs(energy - (0.5*64 - G))) < 1e-5*G
+    sol = solve_ivp(lambda _, z: [z[1], -G*np.sin(z[0])], (0, 5), [0.0, 8.0], t_eval=r.time,
+                    rtol=1e-12, atol=1e-12, method="DOP853")
+    np.testing.assert_allclose(x, np.sin(sol.y[0]), atol=1e-4)
+    np.testing.assert_allclose(y, -np.cos(sol.y[0]), atol=1e-4)
+    assert np.ptp(np.unwrap(np.arctan2(x, -y))) > 4*np.pi  # it really loops, twice or more
 
 
 def _gear_solution(t: np.ndarray):

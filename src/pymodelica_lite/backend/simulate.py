@@ -79,6 +79,13 @@ class _Variant:
         self._build_algebraic_solver()
         self._build_initialization()
         self._integrators: dict[tuple, ca.Function] = {}
+        from .explicit import explicit_solution
+
+        self.explicit_w = explicit_solution(d) if self.nx else None
+        self.solver = "cvodes" if self.explicit_w is not None else "idas"
+        if self.explicit_w is not None:
+            self.f_w = ca.Function("algebraics", [d.x_sym, d.p_sym, d.c_sym, d.t],
+                                   [self.explicit_w])
         self._whens = _compile_whens(d)
         self._asserts = [(ca.Function(f"assert{k}", args, [c]), msg, level, span)
                          for k, (c, msg, level, span) in enumerate(d.asserts)]
@@ -165,15 +172,23 @@ class _Variant:
         extra_state = self.nx == 0
         if extra_state:
             x = ca.SX.sym("_clock")
-        z = ca.vertcat(d.xd_sym, d.z_sym)
-        alg = ca.substitute(d.residual, d.t, t0 + tau * h)
-        ode = h * d.xd_sym if not extra_state else h
-        dae = {"x": x, "z": z, "p": ca.vertcat(d.p_sym, d.c_sym, t0, h), "t": tau,
-               "ode": ode, "alg": alg}
         grid = [k / m for k in range(1, m + 1)]
+        par = ca.vertcat(d.p_sym, d.c_sym, t0, h)
         opts = {"reltol": tol, "abstol": tol * 1e-1, "max_num_steps": max_steps,
-                "calc_ic": False, "linear_solver": "csparse"}  # we start consistent
-        f = ca.integrator(f"idas{m}", "idas", dae, 0.0, grid, opts)
+                "linear_solver": "csparse"}
+        if self.explicit_w is not None and not extra_state:
+            # an ODE after block solution: CVODES on x' = xd(x)
+            xd_expr = self.explicit_w[:self.nx]
+            ode = h * ca.substitute(xd_expr, d.t, t0 + tau * h)
+            dae = {"x": x, "p": par, "t": tau, "ode": ode}
+            f = ca.integrator(f"cvodes{m}", "cvodes", dae, 0.0, grid, opts)
+        else:
+            z = ca.vertcat(d.xd_sym, d.z_sym)
+            alg = ca.substitute(d.residual, d.t, t0 + tau * h)
+            ode = h * d.xd_sym if not extra_state else h
+            dae = {"x": x, "z": z, "p": par, "t": tau, "ode": ode, "alg": alg}
+            opts["calc_ic"] = False  # every start is consistent (initialization, events)
+            f = ca.integrator(f"idas{m}", "idas", dae, 0.0, grid, opts)
         self._integrators[key] = f
         return f
 
@@ -510,14 +525,21 @@ class _Run:
         x0 = self.x if m.nx else np.zeros(1)
         par = np.concatenate([self.p, self.c, [t0, h]])
         try:
-            out = f(x0=x0, z0=z0, p=par)
+            out = f(x0=x0, p=par) if m.explicit_w is not None else f(x0=x0, z0=z0, p=par)
         except RuntimeError as e:
             self._integration_failed(t0, h, str(e))
         self.stats.integrator_calls += 1
+        self.stats.solver = m.solver
         st = f.stats()
         self.stats.steps += int(st.get("nsteps", 0) or 0)
         xs = np.array(out["xf"]).reshape(-1, n) if m.nx else np.zeros((0, n))
-        zs = np.array(out["zf"]).reshape(-1, n)
+        if m.explicit_w is not None:
+            ts = t0 + h * np.arange(1, n + 1) / n
+            fmap = m.f_w.map(n)
+            zs = np.array(fmap(xs, np.tile(self.p, (n, 1)).T, np.tile(self.c, (n, 1)).T,
+                               ts.reshape(1, -1)))
+        else:
+            zs = np.array(out["zf"]).reshape(-1, n)
         return xs, zs
 
     def _integration_failed(self, t0, h, message):
@@ -559,10 +581,16 @@ class _Run:
         m = self.m
         f = m._integrator(1, self.o.tolerance, self.o.max_steps)
         par = np.concatenate([self.p, self.c, [t_a, t - t_a]])
-        out = f(x0=x if m.nx else np.zeros(1), z0=np.concatenate([xd, z]), p=par)
+        x0 = x if m.nx else np.zeros(1)
+        if m.explicit_w is not None:
+            out = f(x0=x0, p=par)
+            xf = np.array(out["xf"]).ravel()
+            zf = np.array(m.f_w(xf, self.p, self.c, t)).ravel()
+        else:
+            out = f(x0=x0, z0=np.concatenate([xd, z]), p=par)
+            zf = np.array(out["zf"]).ravel()
+            xf = np.array(out["xf"]).ravel() if m.nx else np.zeros(0)
         self.stats.integrator_calls += 1
-        zf = np.array(out["zf"]).ravel()
-        xf = np.array(out["xf"]).ravel() if m.nx else np.zeros(0)
         return xf, zf[:m.nx], zf[m.nx:]
 
     def _handle_event(self, t_a, t_b) -> None:

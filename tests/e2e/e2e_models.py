@@ -1,11 +1,10 @@
-"""Shared helpers of the end-to-end tests: the test models live in `models/` (one class per
-`.nmo` file, the file named like the class); each is compiled once per session."""
+"""The end-to-end test models: `models/` holds one class per `.nmo` file, the file named
+like the class; `compile_model` compiles each once per test session (compiled models are
+reusable for many runs, which these tests rely on)."""
 
 from __future__ import annotations
 
 from pathlib import Path
-
-import pytest
 
 import pymodelica_lite as pml
 
@@ -20,14 +19,7 @@ def model_file(name: str) -> Path:
 
 
 def compile_model(name: str) -> pml.Model:
-    """The compiled test model `name` (compiled on first use; compiled models are reusable
-    for many runs, which is part of what these tests rely on)."""
+    """The compiled test model `name` (compiled on first use)."""
     if name not in _compiled:
         _compiled[name] = pml.compile(name, file=model_file(name))
     return _compiled[name]
-
-
-@pytest.fixture
-def model():
-    """`model("RCDischarge")` -> the compiled model."""
-    return compile_model

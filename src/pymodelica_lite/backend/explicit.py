@@ -1,0 +1,73 @@
+"""Explicit form of a DAE: solve `0 = F(x, w)` for `w = (xd, z)` by BLT when every block
+is one equation affine in its variable (the reduced system is then an ODE, integrated
+with CVODES instead of IDAS, as issue 4 asks).
+
+Consumes a `DaeSystem`; produces SX expressions of `w` in terms of `(x, p, c, t)`, or None
+when a block is an algebraic loop or nonlinear in its variable. Uses the structure
+passes (`match`, `sort_blt`) on the sparsity of dF/dw, and CasADi's `substitute_inplace`
+to resolve the chain of definitions without quadratic substitution.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from ..structure.blt import sort_blt
+from ..structure.graph import IncidenceGraph
+from ..structure.matching import match
+from .dae import DaeSystem
+
+
+_MAX_LINEAR_BLOCK = 12  # larger linear loops stay with IDAS (a dense symbolic solve grows fast)
+
+
+def explicit_solution(d: DaeSystem) -> ca.SX | None:
+    w = ca.vertcat(d.xd_sym, d.z_sym)
+    n = w.shape[0]
+    F = d.residual
+    if n == 0 or F.shape[0] != n:
+        return None
+    jac = ca.jacobian(F, w)
+    sp = jac.sparsity()
+    rows: list[list[int]] = [[] for _ in range(n)]
+    colind, row = sp.colind(), sp.row()
+    for j in range(n):
+        for k in range(colind[j], colind[j + 1]):
+            rows[row[k]].append(j)
+    graph = IncidenceGraph(tuple(tuple(sorted(r)) for r in rows), n, tuple([None] * n))
+    m = match(graph)
+    if any(v is None for v in m.var_of_eq):
+        return None
+    blocks = sort_blt(graph, m)
+    if any(len(b.eqs) > _MAX_LINEAR_BLOCK for b in blocks):
+        return None
+    order: list[int] = []
+    defs: list[ca.SX] = []
+    for b in blocks:
+        if len(b.eqs) == 1:
+            i, j = b.eqs[0], b.vars[0]
+            a = jac[i, j]
+            if ca.depends_on(a, w[j]):
+                return None  # nonlinear in its own variable: needs a Newton solve
+            r0 = ca.substitute(F[i], w[j], ca.SX(0))
+            order.append(j)
+            defs.append(-r0 / a)
+            continue
+        # a small linear algebraic loop: solve it symbolically (Dymola's "linear systems")
+        eqs, vs = list(b.eqs), list(b.vars)
+        wb = ca.vertcat(*[w[j] for j in vs])
+        fb = ca.vertcat(*[F[i] for i in eqs])
+        jb = ca.jacobian(fb, wb)
+        if ca.depends_on(jb, wb):
+            return None  # a nonlinear loop: IDAS solves it with Newton iterations
+        r0 = ca.substitute(fb, wb, ca.DM.zeros(len(vs)))
+        sol = -ca.solve(jb, r0)
+        for k, j in enumerate(vs):
+            order.append(j)
+            defs.append(sol[k])
+    v = [w[j] for j in order]
+    vdef, _ = ca.substitute_inplace(v, defs, [], False)
+    out: list[ca.SX | None] = [None] * n
+    for j, e in zip(order, vdef):
+        out[j] = e
+    return ca.vertcat(*out)
