@@ -5,7 +5,10 @@ traceback or an 'internal error'."""
 
 from __future__ import annotations
 
+import os
 import re
+import sys
+import tempfile
 
 import pytest
 
@@ -15,32 +18,59 @@ from pymodelica_lite.backend.simulate import SimulationError
 
 from e2e_models import model_file
 
+_errors: dict[tuple, pml.PmlError] = {}
+_cli_runs: dict[tuple[str, ...], tuple[int, str]] = {}
+
 
 def _error(name: str, **simulate) -> pml.PmlError:
-    with pytest.raises(pml.PmlError) as info:
-        pml.compile(name, file=model_file(name)).simulate(**simulate)
-    return info.value
+    """The error of compiling and simulating `name` (each run is made once per session)."""
+    key = (name, *sorted(simulate.items()))
+    if key not in _errors:
+        with pytest.raises(pml.PmlError) as info:
+            pml.compile(name, file=model_file(name)).simulate(**simulate)
+        _errors[key] = info.value
+    return _errors[key]
 
 
-def _cli(name: str, capfd, *extra: str) -> str:
-    """Run `pml simulate` in-process; returns everything it printed (fd level, so that
-    output of the C++ solvers is included too)."""
-    rc = cli.main(["simulate", name, "--file", str(model_file(name)), "--no-cache", *extra])
-    out, err = capfd.readouterr()
-    text = out + err
-    assert rc == 1, text
-    assert "Traceback" not in text and "internal error" not in text.lower(), text
+def _cli(name: str, *extra: str) -> str:
+    """`pml simulate` run in-process (once per argument list); returns everything it
+    printed, captured at the file-descriptor level so that the output of the C++ solvers
+    is included too. It must end with exit code 1, no traceback, no 'internal error'."""
+    args = ("simulate", name, "--file", str(model_file(name)), "--no-cache", *extra)
+    if args not in _cli_runs:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        saved_fds, saved_files = (os.dup(1), os.dup(2)), (sys.stdout, sys.stderr)
+        with tempfile.TemporaryFile() as f:
+            text = open(os.dup(f.fileno()), "w", encoding="utf-8")  # same file offset as f
+            os.dup2(f.fileno(), 1)
+            os.dup2(f.fileno(), 2)
+            sys.stdout = sys.stderr = text
+            try:
+                rc = cli.main(list(args))
+            finally:
+                text.flush()
+                sys.stdout, sys.stderr = saved_files
+                for fd, saved in zip((1, 2), saved_fds):
+                    os.dup2(saved, fd)
+                    os.close(saved)
+                text.close()
+            f.seek(0)
+            _cli_runs[args] = rc, f.read().decode("utf-8", "replace")
+    rc, text = _cli_runs[args]
+    assert rc == 1, text[-3000:]
+    assert "Traceback" not in text and "internal error" not in text.lower(), text[-3000:]
     return text
 
 
 # ---------------------------------------------------------------- unbalanced
 
 
-def test_unbalanced_model_is_a_user_error(capfd):
+def test_unbalanced_model_is_a_user_error():
     e = _error("Unbalanced")
     msg = e.render()
     assert "not balanced" in msg and "2 equations and 3 unknowns" in msg
-    text = _cli("Unbalanced", capfd)
+    text = _cli("Unbalanced")
     assert "not balanced" in text and "Unbalanced.nmo" in text
 
 
@@ -55,47 +85,48 @@ def test_unbalanced_model_names_the_undetermined_variable():
 # ---------------------------------------------------------------- structurally singular
 
 
-def test_structurally_singular_names_both_parts(capfd):
+def test_structurally_singular_names_both_parts():
     e = _error("StructurallySingular")
     msg = e.render()
     assert "structurally singular" in msg
     assert "temperature" in msg  # nothing determines it
     assert "pressure" in msg  # determined twice
     assert "StructurallySingular.nmo:5" in msg or "StructurallySingular.nmo:6" in msg
-    text = _cli("StructurallySingular", capfd)
+    text = _cli("StructurallySingular")
     assert "temperature" in text and "pressure" in text
 
 
 # ---------------------------------------------------------------- initial system
 
 
-def test_overdetermined_initial_system_names_variable_and_equations(capfd):
+def test_overdetermined_initial_system_names_variable_and_equations():
     e = _error("OverdeterminedInit")
     msg = e.render()
     assert "initial" in msg
     assert "speed" in msg
     # both sources of the conflict, with their lines: the fixed start and the initial equation
     assert "OverdeterminedInit.nmo:2:" in msg and "OverdeterminedInit.nmo:6:" in msg
-    text = _cli("OverdeterminedInit", capfd)
+    text = _cli("OverdeterminedInit")
     assert "speed" in text
 
 
 # ---------------------------------------------------------------- solver failure
 
 
-def test_finite_escape_is_a_simulation_error_naming_the_variable(capfd):
+@pytest.mark.slow
+def test_finite_escape_is_a_simulation_error_naming_the_variable():
     e = _error("FiniteEscape", stop_time=2)
     assert isinstance(e, SimulationError)
     assert "blowup" in e.variables
     assert "blowup" in e.render()
-    text = _cli("FiniteEscape", capfd, "--stop-time", "2")
+    text = _cli("FiniteEscape", "--stop-time", "2")
     assert "blowup" in text
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
     "BUG: blowup = 1/(1 - t) escapes at t = 1, but SimulationError.time is 0.0 and the "
     "message says 'the integrator failed near t = 0' (the start of the integration window, "
-    "here the whole run; IDAS's own 'At t = 0.499999' is in scaled window time)"))
+    "here the whole run; the solvers' own 'At t = 0.4999...' is in scaled window time)"))
 def test_finite_escape_reports_the_failure_time():
     e = _error("FiniteEscape", stop_time=2)
     assert 0.99 <= e.time <= 1.0 + 1e-9
@@ -111,13 +142,14 @@ def test_finite_escape_reports_the_step_size():
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: the R706 message is the bare CasADi text '.../casadi/interfaces/sundials/"
-    "idas_interface.cpp:620: IDASolve returned \"IDA_REP_RES_ERR\". Consult IDAS "
-    "documentation.', and ~50 lines 'CasADi - ... WARNING(\"idas500:daeF failed: Inf "
-    "detected ...\")' plus 'At t = 0.499999, repeated recoverable residual errors.' are "
-    "printed on stdout/stderr before it"))
-def test_finite_escape_message_is_in_user_terms(capfd):
-    text = _cli("FiniteEscape", capfd, "--stop-time", "2")
+    "BUG: the R706 message is the bare CasADi text ('.../casadi/interfaces/sundials/"
+    "cvodes_interface.cpp:403: CVode returned \"CV_TOO_MUCH_WORK\". Consult CVODES "
+    "documentation.'; with IDAS: idas_interface.cpp, IDA_REP_RES_ERR), and the solvers "
+    "print thousands of lines before it ('CasADi - ... WARNING(\"...: Inf detected ...\")', "
+    "'Internal t = 0.499988 and h = 2.1e-17 ...', in scaled window time)"))
+@pytest.mark.slow
+def test_finite_escape_message_is_in_user_terms():
+    text = _cli("FiniteEscape", "--stop-time", "2")
     assert ".cpp" not in text
-    assert "IDAS documentation" not in text
+    assert "documentation." not in text
     assert "CasADi - " not in text

@@ -45,6 +45,7 @@ def _reference(name: str):
     return signals, header, data
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(DYMOLA_STATES))
 def test_msl_example_passes_tube_test(name):
     signals, header, data = _reference(name)

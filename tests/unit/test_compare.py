@@ -231,7 +231,22 @@ def test_agrees_with_brute_force_rule(seed):
     assert c.passed == bool(expected.all())
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_agrees_with_brute_force_rule_on_a_coarse_reference(seed):
+    """Reference points further apart than the tube's time width 2X: where no reference
+    point lies within +-X, only the interpolated reference counts."""
+    rng = np.random.default_rng(100 + seed)
+    t_ref = np.sort(np.r_[0.0, rng.uniform(0, 2, 40), 2.0])
+    y_ref = np.cos(2*t_ref)
+    t = np.sort(rng.uniform(0, 2, 400))
+    y = np.interp(t, t_ref, y_ref) + rng.normal(0, 4e-3, len(t))
+    expected = _tube_brute_force(t_ref, y_ref, t, y)
+    c = compare_signal(t_ref, y_ref, t, y)
+    assert 0 < c.errors == int(np.sum(~expected)) < len(t)
+
+
 def test_coarse_reference_does_not_widen_the_tube():
+    """A ramp given by its two end points: at t = 0.5 the tube is 0.5 +- 2e-3."""
     t_ref, y_ref = np.array([0.0, 1.0]), np.array([0.0, 1.0])
     assert compare_signal(t_ref, y_ref, [0.5], [0.5]).passed
     assert not _tube_brute_force(t_ref, y_ref, [0.5], [0.9]).any()

@@ -44,7 +44,17 @@ class StateSelector:
         derivative it is stops being a state)."""
         j = self.der_to_var[d]
         pr = self.graph.priority(j) if j is not None and self.graph.state_priority else 2
-        return _WEIGHT.get(int(pr), 1.0)
+        w = _WEIGHT.get(int(pr), 1.0)
+        if j is not None and self.der_to_var[j] is not None:
+            # d is the derivative of a derivative variable: making it the dummy keeps the
+            # original variables as states (x, vx rather than x, der(x))
+            w *= 10.0
+        return w
+
+    def valid(self, dummies: tuple[int, ...]) -> bool:
+        """States must be variables of the model, not derivatives of them: the integrator
+        form x' = xd cannot have der(x) both as a state and as x's derivative."""
+        return all(self.der_to_var[j] is None for j in self.selection(dummies).states)
 
     def choose(self, values: np.ndarray, p, c, t) -> tuple[tuple[int, ...], float]:
         """The best dummies at this point and the worst pivot ratio of that choice."""

@@ -188,6 +188,11 @@ class _Variant:
             ode = h * d.xd_sym if not extra_state else h
             dae = {"x": x, "z": z, "p": par, "t": tau, "ode": ode, "alg": alg}
             opts["calc_ic"] = False  # every start is consistent (initialization, events)
+            # after index reduction, the algebraic unknowns (dummy derivatives, multipliers)
+            # follow the states; leaving them out of the error test keeps IDAS from failing
+            # on them (as other DAE codes do); without index reduction they stay in it
+            if any(row.differentiated for row in d.rows) and not extra_state:
+                opts["suppress_algebraic"] = True
             f = ca.integrator(f"idas{m}", "idas", dae, 0.0, grid, opts)
         self._integrators[key] = f
         return f
@@ -341,7 +346,7 @@ class _Run:
         self._record()
 
     # ------------------------------------------------------------------ state selection
-    _SWITCH_BELOW = 0.25  # switch when the current choice's pivot quality falls below this
+    _SWITCH_BELOW = 0.5  # consider switching when the current choice's pivot quality is below
 
     def _graph_values(self) -> np.ndarray:
         d = self.m.dae
@@ -361,8 +366,10 @@ class _Run:
         if not force and not initial and current >= self._SWITCH_BELOW:
             return False
         best, quality = sel.choose(vals, self.p, self.c, self.t)
-        if best == self.dummies or quality <= 1.5 * current:
+        if best == self.dummies or not sel.valid(best):
             return False
+        if not force and quality <= 1.5 * current:
+            return False  # hysteresis: switch only for a clearly better choice
         v = self.cm.variant(best)
         if v is None:
             return False
@@ -582,6 +589,12 @@ class _Run:
         f = m._integrator(1, self.o.tolerance, self.o.max_steps)
         par = np.concatenate([self.p, self.c, [t_a, t - t_a]])
         x0 = x if m.nx else np.zeros(1)
+        try:
+            return self._state_at_call(f, m, x0, xd, z, par, t)
+        except RuntimeError as e:
+            self._integration_failed(t_a, t - t_a, str(e))
+
+    def _state_at_call(self, f, m, x0, xd, z, par, t):
         if m.explicit_w is not None:
             out = f(x0=x0, p=par)
             xf = np.array(out["xf"]).ravel()
