@@ -83,7 +83,7 @@ def _check_models(lib: Library, names: list[str]) -> tuple[str, ...]:
     diagnostics = []
     for name in names:
         try:
-            check_balance(_flatten(lib, name))
+            check_balance(_flatten(lib, name), _diagnose_balance)
         except PmlError as e:
             diagnostics.extend(e.diagnostics)
     if diagnostics:
@@ -161,7 +161,7 @@ def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
     full = find_model(name, lib, file=file)
     model = _flatten(lib, full)
     if check:
-        check_balance(model)
+        check_balance(model, _diagnose_balance)
     return model
 
 
@@ -276,7 +276,7 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
         lib.add_source(source, "<source>")
     full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
     flat = _flatten(lib, full, modifiers)
-    check_balance(flat)
+    check_balance(flat, _diagnose_balance)
     compiled = compile_flat(flat, parameters)
     model = Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)
     model._modifiers = dict(modifiers or {})
@@ -295,3 +295,42 @@ def simulate(name: str, path: Iterable[str | os.PathLike] = (), **kwargs):
     compile_keys = {"file", "source", "cache"}
     model = compile(name, path, **{k: v for k, v in kwargs.items() if k in compile_keys})
     return model.simulate(**{k: v for k, v in kwargs.items() if k not in compile_keys})
+
+
+def _diagnose_balance(model):
+    """Notes naming the under- or over-determined variables of an unbalanced model, from
+    a maximum matching of its equations to its unknowns (Dulmage-Mendelsohn)."""
+    from .diagnostics import Note
+    from .structure.graph import IncidenceGraph
+    from .structure.incidence import build_system
+    from .structure.matching import diagnose, match
+
+    try:
+        system = build_system(model)
+    except Exception:  # noqa: BLE001 - the balance message stands without the details
+        return [], None
+    g = system.graph
+    base = list(range(g.n_vars))  # a variable and its derivative are one unknown here
+    for j, k in enumerate(g.var_to_der):
+        if k is not None:
+            base[k] = j
+    merged = IncidenceGraph(tuple(tuple(sorted({base[j] for j in vs})) for vs in g.eq_vars),
+                            g.n_vars, tuple([None] * g.n_vars))
+    allowed = sorted(set(base))
+    m = match(merged, allowed_vars=allowed)
+    over, under = diagnose(merged, m, allowed_vars=allowed)
+    notes = []
+    if under.vars:
+        names = [system.var_name(j) for j in under.vars]
+        notes.append(Note("these unknowns are not all determined (the equations that mention "
+                          "them are too few): " + ", ".join(names[:10]), None))
+        for i in under.eqs[:6]:
+            notes.append(Note(f"equation: {system.equations[i].text}",
+                              system.equations[i].span))
+        return notes, "add an equation for one of " + ", ".join(f"'{n}'" for n in names[:5])
+    if over.eqs:
+        for i in over.eqs[:8]:
+            notes.append(Note(f"over-determined: {system.equations[i].text}",
+                              system.equations[i].span))
+        return notes, "these equations determine the same unknowns; remove one of them"
+    return [], None

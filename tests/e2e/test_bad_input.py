@@ -123,33 +123,23 @@ def test_finite_escape_is_a_simulation_error_naming_the_variable():
     assert "blowup" in text
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: blowup = 1/(1 - t) escapes at t = 1, but SimulationError.time is 0.0 and the "
-    "message says 'the integrator failed near t = 0' (the start of the integration window, "
-    "here the whole run; the solvers' own 'At t = 0.4999...' is in scaled window time)"))
 def test_finite_escape_reports_the_failure_time():
+    """blowup = 1/(1 - t): the solver must give up just before t = 1, and say so."""
     e = _error("FiniteEscape", stop_time=2)
     assert 0.99 <= e.time <= 1.0 + 1e-9
     times = [float(x) for x in re.findall(r"t = ([0-9.eE+-]+)", e.render())]
     assert times and all(abs(t - 1.0) < 0.01 for t in times)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: the R706 message gives no step size (the issue asks for time, step size and "
-    "variables)"))
 def test_finite_escape_reports_the_step_size():
+    """The issue asks for the time, the step size and the variables involved."""
     assert "step" in _error("FiniteEscape", stop_time=2).render().lower()
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: the R706 message is the bare CasADi text ('.../casadi/interfaces/sundials/"
-    "cvodes_interface.cpp:403: CVode returned \"CV_TOO_MUCH_WORK\". Consult CVODES "
-    "documentation.'; with IDAS: idas_interface.cpp, IDA_REP_RES_ERR), and the solvers "
-    "print thousands of lines before it ('CasADi - ... WARNING(\"...: Inf detected ...\")', "
-    "'Internal t = 0.499988 and h = 2.1e-17 ...', in scaled window time)"))
 @pytest.mark.slow
 def test_finite_escape_message_is_in_user_terms():
+    """No bare CasADi/SUNDIALS text (source paths, 'Consult ... documentation')."""
     text = _cli("FiniteEscape", "--stop-time", "2")
     assert ".cpp" not in text
     assert "documentation." not in text
-    assert "CasADi - " not in text
+    assert "CasADi - " not in text  # no solver warnings flooding the output either

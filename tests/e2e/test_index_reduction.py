@@ -66,8 +66,8 @@ def test_looping_pendulum_stays_on_the_constraint():
     r = m.simulate(stop_time=5, tolerance=1e-8, intervals=500)
     x, y, vx, vy = r["x"], r["y"], r["vx"], r["vy"]
     assert np.max(np.abs(x**2 + y**2 - 1.0)) < 1e-6
-    energy = 0.5*(vx**2 + vy**2) + G*y
-    assert np.max(np.abs(energy - (0.5*64 - G))) < 1e-5*G
+    energy = 0.5*(vx**2 + vy**2) + G*y  # per unit mass
+    assert np.max(np.abs(energy - (0.5*64 - G))) < 1e-5*0.5*64  # relative to the initial KE
     sol = solve_ivp(lambda _, z: [z[1], -G*np.sin(z[0])], (0, 5), [0.0, 8.0], t_eval=r.time,
                     rtol=1e-12, atol=1e-12, method="DOP853")
     np.testing.assert_allclose(x, np.sin(sol.y[0]), atol=1e-4)

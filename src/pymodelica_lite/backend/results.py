@@ -96,8 +96,9 @@ class SimResult:
     def to_mat(self, path: str | os.PathLike, names: Iterable[str] | None = None) -> Path:
         """Dymola/OpenModelica result layout, MAT v4: Aclass, name, description,
         dataInfo, data_1 (parameters: first and last time), data_2 (trajectories)."""
-        names = list(names) if names is not None else self.names
         params = sorted(self.parameters)
+        names = [n for n in (list(names) if names is not None else self.names)
+                 if n not in self.parameters]  # parameters go to data_1 only
         all_names = ["time", *names, *params]
         desc = ["Time in [s]"] + [self.descriptions.get(n, "") for n in names] + \
                [self.descriptions.get(n, "") for n in params]
@@ -109,8 +110,8 @@ class SimResult:
         for k in range(len(params)):
             info[:, n2 + k] = (1, k + 2, 0, -1)
         t0, t1 = (self.time[0], self.time[-1]) if len(self.time) else (0.0, 0.0)
-        data_1 = np.array([[t0, t1]] + [[self.parameters[p]] * 2 for p in params]).T \
-            if True else None
+        # one row per variable, two columns (first and last time), as in data_2
+        data_1 = np.array([[t0, t1]] + [[self.parameters[p]] * 2 for p in params])
         data_2 = np.vstack([self.time] + [self[n] for n in names])
         out = bytearray()
         out += _mat_text("Aclass", ["Atrajectory", "1.1", "", "binTrans"])
@@ -137,10 +138,18 @@ class SimResult:
         ax.legend()
         ax.set_title(self.model)
         if path is not None:
-            tmp = Path(path).with_name(f".{Path(path).name}.tmp{Path(path).suffix}")
-            fig.savefig(tmp, dpi=120, bbox_inches="tight")
-            os.replace(tmp, path)
-            plt.close(fig)
+            target = Path(path)
+            fd, tmp = tempfile.mkstemp(dir=target.parent or ".", prefix=f".{target.name}.",
+                                       suffix=target.suffix)
+            os.close(fd)
+            try:
+                fig.savefig(tmp, dpi=120, bbox_inches="tight")
+                os.replace(tmp, target)
+            except BaseException:
+                Path(tmp).unlink(missing_ok=True)
+                raise
+            finally:
+                plt.close(fig)
         return fig
 
 

@@ -175,7 +175,9 @@ class _Variant:
         grid = [k / m for k in range(1, m + 1)]
         par = ca.vertcat(d.p_sym, d.c_sym, t0, h)
         opts = {"reltol": tol, "abstol": tol * 1e-1, "max_num_steps": max_steps,
-                "linear_solver": "csparse"}
+                "linear_solver": "csparse",
+                # failures are reported by pml with names and times, not by SUNDIALS' prints
+                "disable_internal_warnings": True, "show_eval_warnings": False}
         if self.explicit_w is not None and not extra_state:
             # an ODE after block solution: CVODES on x' = xd(x)
             xd_expr = self.explicit_w[:self.nx]
@@ -238,7 +240,7 @@ class CompiledModel:
         run.initialize()
         run.integrate()
         values = np.array(run.outputs).T if run.outputs else np.zeros((len(self.output_names), 0))
-        params = {n: float(v) for n, v in zip(d.p, run.p)}
+        params = {n: float(v) for n, v in zip(d.p, run.p) if not n.startswith("$")}
         stats = run.stats
         stats.wall_time = _time.perf_counter() - t_start
         return SimResult(d.name, np.array(run.times), self.output_names, values, units=d.units,
@@ -484,17 +486,16 @@ class _Run:
                 n, h = 1, grid[k + 1] - t_a
             try:
                 xs, zs = self._window(t_a, h, n)
-            except SimulationError:
-                if self.cm.selector is None:
-                    raise
-                # the current states may have become singular inside the window: advance
-                # in shorter windows, switching states where the choice degrades
+            except SimulationError as err:
+                # the current states may have become singular inside the window, or the
+                # solution fails somewhere in it: advance in shorter windows (switching
+                # states where the choice degrades) down to one output interval
                 if n > 1:
                     self._short_window = max(1, n // 8)
                     continue
-                if self._select_states(force=True):
+                if self.cm.selector is not None and self._select_states(force=True):
                     continue
-                raise
+                self._locate_failure(t_a, h, err)
             event_at = self._first_event(xs, zs, t_a, h, n)
             upto = n if event_at is None else event_at
             switched = False
@@ -549,6 +550,36 @@ class _Run:
             zs = np.array(out["zf"]).reshape(-1, n)
         return xs, zs
 
+    def _locate_failure(self, t_a: float, h: float, err: SimulationError) -> None:
+        """Narrow the failure down inside one output interval (bisection on how far the
+        integration gets), then raise with that time and the state values there."""
+        good, bad = t_a, t_a + h
+        x, xd, z = self.x, self.xd, self.z
+        for _ in range(30):
+            mid = 0.5 * (good + bad)
+            try:
+                x1, xd1, z1 = self._state_at(good, x, xd, z, mid)
+            except SimulationError:
+                bad = mid
+                continue
+            if not (np.all(np.isfinite(x1)) and np.all(np.isfinite(z1))):
+                bad = mid
+                continue
+            good, x, xd, z = mid, x1, xd1, z1
+            if bad - good <= 1e-9 * max(1.0, abs(bad)):
+                break
+        d = self.m.dae
+        order = np.argsort(-np.abs(x)) if len(x) else []
+        shown = [f"{d.x[i]} = {x[i]:.4g}" for i in list(order)[:6]]
+        step = max(bad - good, 0.0)
+        raise SimulationError(
+            "R706", f"the integration failed at t = {good:.6g}: {err.message.split(': ', 1)[-1]} "
+                    f"(the step size fell below {step:.2g} s)", None,
+            hint="the solution may grow without bound or the equations become singular "
+                 "there; the states are " + ", ".join(shown) if shown else
+                 "the equations may become singular there",
+            time=good, variables=[d.x[i] for i in list(order)[:6]])
+
     def _integration_failed(self, t0, h, message):
         import re
 
@@ -563,7 +594,8 @@ class _Run:
                 pass
         names = list(m.dae.x[:8])
         raise SimulationError(
-            "R706", f"the integrator failed near t = {t_fail:.6g}: {detail}", None,
+            "R706", f"the integrator failed near t = {t_fail:.6g}: {_solver_words(detail)}",
+            None,
             hint="the model may be singular or stiff there (check the equations of "
                  + ", ".join(names) + "); try a smaller tolerance or output interval",
             time=t_fail, variables=names)
@@ -702,6 +734,30 @@ class _Run:
                 "R705", f"after the event at t = {self.t:.6g} the equation '{row.text}' has no "
                         f"solution", row.span, time=self.t, variables=[row.text])
         self.xd, self.z = w[:m.nx], w[m.nx:]
+
+
+_SOLVER_FLAGS = [
+    ("TOO_MUCH_WORK", "too many steps: the solution changes very fast there"),
+    ("ERR_FAIL", "the error test failed repeatedly: the solution changes very fast or is not "
+                 "smooth there"),
+    ("ERR_FAILURE", "the error test failed repeatedly: the solution changes very fast or is "
+                    "not smooth there"),
+    ("RHSFUNC", "the equations could not be evaluated: a value became infinite or not a number"),
+    ("RES_ERR", "the equations could not be evaluated: a value became infinite or not a number"),
+    ("LSETUP", "the Jacobian became singular"),
+    ("LSOLVE", "the Jacobian became singular"),
+    ("CONV_FAIL", "the corrector iteration did not converge"),
+    ("CONV_FAILURE", "the corrector iteration did not converge"),
+    ("LINESEARCH", "the consistent initial values could not be found"),
+]
+
+
+def _solver_words(message: str) -> str:
+    """A SUNDIALS failure in words (the message itself names C++ files)."""
+    for flag, words in _SOLVER_FLAGS:
+        if flag in message:
+            return words
+    return "the solver stopped"
 
 
 def _locate(g, a, b, ga, gb, tol) -> float:

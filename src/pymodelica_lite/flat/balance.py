@@ -104,8 +104,10 @@ def unknowns(model: F.FlatModel) -> list[F.FlatVar]:
             and v.causality is not F.Causality.INPUT]
 
 
-def check_balance(model: F.FlatModel) -> BalanceReport:
-    """Raise `BalanceError` unless the model has as many equations as unknowns."""
+def check_balance(model: F.FlatModel, diagnose=None) -> BalanceReport:
+    """Raise `BalanceError` unless the model has as many equations as unknowns.
+    `diagnose(model)`, when given, returns extra notes naming the over- or under-determined
+    variables (a structural analysis the caller runs; this module stays before it)."""
     unk = unknowns(model)
     n_eq = count_equations(model.equations)
     used: set[str] = set()
@@ -152,4 +154,8 @@ def check_balance(model: F.FlatModel) -> BalanceReport:
                 "but is a parameter")
     else:
         hint = "every unknown needs exactly one equation"
+    if diagnose is not None and not unused and not model.unbound_inputs:
+        extra, extra_hint = diagnose(model)
+        notes = notes + extra
+        hint = extra_hint or hint
     raise BalanceError("F410", msg, model.span, hint=hint, notes=notes)

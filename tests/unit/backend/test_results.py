@@ -67,10 +67,6 @@ def test_csv_selected_names(result, tmp_path):
     np.testing.assert_array_equal(data[:, 2], result["u"])
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: the generated parameter '$initial' (backend/dae.py INITIAL_FLAG, the value of "
-    "initial()) is in SimResult.parameters: result['$initial'] works and to_mat writes a "
-    "parameter named '$initial' into the file"))
 def test_result_names_are_user_names(result):
     """Every name in the result (trajectories and parameters) is one of the model's."""
     user = {"R", "C", "k", "u", "v", "i"}
@@ -144,11 +140,6 @@ def test_mat_trajectories_decode_to_the_simulated_values(result, tmp_path):
         np.testing.assert_array_equal(values[n], result[n], err_msg=n)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: to_mat writes data_1 as a 2 x (1 + n_parameters) matrix; the binTrans layout is "
-    "(1 + n_parameters) x 2 (one row per parameter: OpenModelica's reader rejects any other "
-    "shape, 'data_1 matrix does not have 2 rows', and DyMat reads data_1[row]); loadmat "
-    "gives data_1.shape == (2, 1 + n_parameters), so R, C and k cannot be decoded"))
 def test_mat_parameters_decode_to_their_values(result, tmp_path):
     mat = _load(result.to_mat(tmp_path / "r.mat"))
     params = {"R": 2.0, "C": 0.5, "k": 3.0}  # as written in SOURCE
@@ -162,10 +153,6 @@ def test_mat_parameters_decode_to_their_values(result, tmp_path):
         np.testing.assert_array_equal(mat["data_1"][row], [v, v], err_msg=n)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: to_mat writes every parameter twice: once as a trajectory in data_2 (the result's "
-    "names include the parameters) and once in data_1; 'name' holds "
-    "time, R, C, k, u, v, i, ..., C, R, k"))
 def test_mat_names_are_unique(result, tmp_path):
     names = _strings(_load(result.to_mat(tmp_path / "r.mat"))["name"], columnwise=True)
     assert len(names) == len(set(names)), names
@@ -258,9 +245,6 @@ def test_successful_write_replaces_old_file(result, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv"]
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: plot(path=...) saves to the fixed name '.<name>.tmp<suffix>' and does not remove it "
-    "when the rename fails: a '.p.png.tmp.png' file is left beside the target"))
 def test_failed_plot_write_leaves_no_temporary_file(result, tmp_path, monkeypatch):
     pytest.importorskip("matplotlib")
     target = tmp_path / "p.png"
