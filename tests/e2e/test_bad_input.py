@@ -74,12 +74,11 @@ def test_unbalanced_model_is_a_user_error():
     assert "not balanced" in text and "Unbalanced.nmo" in text
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: F410 'the model 'Unbalanced' is not balanced: it has 2 equations and 3 unknowns' "
-    "names no variable; 'outflow' (with der(level), the under-determined part of "
-    "der(level) = inflow - outflow) is never mentioned"))
 def test_unbalanced_model_names_the_undetermined_variable():
-    assert "outflow" in _error("Unbalanced").render()
+    """der(level) = inflow - outflow is the only equation for der(level) and outflow."""
+    msg = _error("Unbalanced").render()
+    assert "outflow" in msg
+    assert "Unbalanced.nmo:6" in msg  # the equation that mentions it, with its line
 
 
 # ---------------------------------------------------------------- structurally singular
