@@ -11,6 +11,7 @@ equation it was differentiated from.
 from __future__ import annotations
 
 import casadi as ca
+import numpy as np
 
 from ..flat import ir as F
 from ..structure.graph import IndexReduction, StateSelection
@@ -126,15 +127,34 @@ def _num(e: F.Expr, ctx: SymbolContext, params: dict[str, float]) -> float | Non
 
 
 def _start_values(model: F.FlatModel, params: dict[str, float], ctx) -> dict[str, float]:
-    out = {}
-    usable = {n: v for n, v in params.items() if n in ctx.symbols}
+    """Start values as numbers, evaluated all at once (one CasADi function for all of
+    them; a start value that depends on unknowns is skipped: it is only a guess)."""
+    usable = [n for n in params if n in ctx.symbols]
+    psyms = [ctx.symbols[n] for n in usable]
+    pset = {id(s) for s in psyms}
+    nctx = SymbolContext(ctx.symbols, ctx.functions, events=False)
+    names, exprs = [], []
     for v in model.variables:
         s = v.attribute("start")
-        if s is not None:
-            x = _num(s, ctx, usable)
-            if x is not None:
-                out[v.name] = x
-    return out
+        if s is None:
+            continue
+        if isinstance(s, F.Lit) and isinstance(s.value, (int, float)):
+            names.append(v.name)
+            exprs.append(ca.SX(float(s.value)))
+            continue
+        try:
+            sx = to_sx(s, nctx)
+        except Exception:  # noqa: BLE001 - an odd start value is only a guess
+            continue
+        if all(id(x) in pset for x in ca.symvar(sx)) or not ca.symvar(sx):
+            names.append(v.name)
+            exprs.append(sx)
+    if not exprs:
+        return {}
+    f = ca.Function("starts", [ca.vertcat(*psyms) if psyms else ca.SX(0, 1)],
+                    [ca.vertcat(*exprs)])
+    values = np.array(f(ca.DM([params[n] for n in usable]))).ravel()
+    return {n: float(x) for n, x in zip(names, values) if np.isfinite(x)}
 
 
 def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[InitialCondition]:
