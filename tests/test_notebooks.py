@@ -20,7 +20,8 @@ ipykernel_spec = pytest.importorskip("ipykernel.kernelspec")
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 ALL = sorted(NOTEBOOKS.glob("*.ipynb"))
 
-pytestmark = pytest.mark.slow  # a kernel start and a simulation: several seconds each
+# executing a notebook (a kernel start and a simulation) takes 3-4 s on an idle machine of
+# this project's kind and more when it is loaded: those tests are marked slow
 
 
 @pytest.fixture(scope="module")
@@ -73,6 +74,7 @@ def test_saved_without_outputs(path):
             f"{path.name}: clear the outputs before saving (a cell has stored output)"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", ALL, ids=[p.name for p in ALL])
 def test_notebook_runs(path, executed):
     nb = executed(path)
@@ -86,6 +88,7 @@ def test_notebook_runs(path, executed):
     assert "image/png" in kinds, f"{path.name}: the last cell shows no plot"
 
 
+@pytest.mark.slow
 def test_pipeline_notebook_values(executed):
     """The pipeline notebook's last cell: a plot, and the index-3 pendulum keeps its rod
     length (|x²+y²-L²| < 1e-6 over 10 s at tolerance 1e-8) and its energy."""

@@ -100,11 +100,6 @@ def _text_outside_excerpts(msg: str) -> str:
     return "\n".join(ln for ln in msg.splitlines() if not re.match(r"^\s*\d*\s*\|", ln))
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=(
-    "BUG: S501 names only '2*pressure = 6' (line 6), printed after substitution as "
-    "'over-determined: 2 * 3.0 = 6'; the over-determined part is both equations "
-    "'pressure = 3' (line 5) and '2*pressure = 6' (line 6) for the one variable 'pressure', "
-    "which the diagnostic text never names (it appears only in the source excerpt)"))
 def test_structurally_singular_names_the_overdetermined_part():
     msg = _error("StructurallySingular").render()
     assert "pressure" in _text_outside_excerpts(msg)

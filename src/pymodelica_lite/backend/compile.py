@@ -67,7 +67,9 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
     except StateSelectionError as e:
         raise _named(e, tr.system, "S505", "the states cannot be selected") from None
     except StructuralError as e:
-        _check_structure(tr.system)  # names the over- and under-determined parts
+        # name the over- and under-determined parts in the user's equations, as written
+        # (before alias elimination rewrote them)
+        _check_structure(build_system(flat, state_priorities(flat, _enum_values(flat, values))))
         raise _named(e, tr.system, "S504", "index reduction failed") from None
     tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
     lap("reassembly")
@@ -133,6 +135,9 @@ def _check_structure(system: ContinuousSystem) -> None:
         return
     over, under = diagnose(g, m, allowed_vars=allowed)
     notes = []
+    if over.vars:
+        names = ", ".join(f"'{system.var_name(j)}'" for j in over.vars[:8])
+        notes.append(Note(f"over-determined: the equations below all determine {names}", None))
     for i in (over.eqs or unmatched_eqs)[:8]:
         eq = system.equations[i]
         notes.append(Note(f"over-determined: {eq.text}", eq.span))
