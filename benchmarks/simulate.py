@@ -41,7 +41,9 @@ The runs interleave (pml, baseline, pymoca, rumoca, pml, baseline, ...) because 
 is shared. The results are checked against each other: max |difference| of the first,
 middle and last state (position, or capacitor voltage) over the whole output grid, pml and
 each tool against the CVODES baseline. A tool that fails prints why; a measurement slower than
---slow seconds is not repeated (the table marks it `(1)`), and an external tool whose
+--slow seconds is not repeated (the table marks it `(1)`); an external call that gives no
+answer within --budget seconds is stopped (the worker is killed and restarted) and that tool
+is not tried on that model at larger N; and an external tool whose
 projected time for one call at the next size exceeds --budget seconds (linear extrapolation
 of its slowest compile or simulate call) is skipped there, with a message. --skip-large skips N >= 10000.
 
@@ -645,7 +647,7 @@ def run_model(spec: ModelSpec, n: int, args, tmp: Path, worker: Worker | None,
             reply = worker.call({"op": "compile", "tool": tool, "file": str(file),
                                  "folder": str(folder), "model": spec.name, "tol": args.tol,
                                  "grid": grid, "abstol_factor": ABSTOL_FACTOR},
-                                timeout=args.budget * 2)
+                                timeout=args.budget)
             if not reply.get("ok"):
                 row.ext_error[tool] = "compile: " + reply.get("error", "?")
                 live_tools.remove(tool)
@@ -682,6 +684,9 @@ def run_model(spec: ModelSpec, n: int, args, tmp: Path, worker: Worker | None,
             reply = _ext_sim(worker, tool, spec, probes, args)
             if reply.get("ok"):
                 ext_results[tool] = reply
+                if reply["seconds"] > args.slow:  # too slow to repeat: this is the one run
+                    row.ext_sim.setdefault(tool, []).append(reply["seconds"])
+                    sim_live[tool] = False
             else:
                 row.ext_error[tool] = "simulate: " + reply.get("error", "?")
                 sim_live[tool] = False
@@ -735,7 +740,7 @@ def _remember_ext(row: Row, spec: ModelSpec, n: int, ext_skip: dict) -> None:
 def _ext_sim(worker, tool, spec, probes, args) -> dict:
     return worker.call({"op": "simulate", "tool": tool, "probes": probes, "tol": args.tol,
                         "stop": STOP_TIME, "intervals": INTERVALS,
-                        "abstol_factor": ABSTOL_FACTOR}, timeout=args.budget * 2)
+                        "abstol_factor": ABSTOL_FACTOR}, timeout=args.budget)
 
 
 def _external_sims(row, worker, tools, spec, n, probes, args, base) -> None:
@@ -758,6 +763,7 @@ def _external_sims(row, worker, tools, spec, n, probes, args, base) -> None:
 def _skipped(tool: str, spec: ModelSpec, n: int, ext_skip: dict) -> bool:
     hist = ext_skip.get((tool, spec.key), [])
     if ("failed", tool, spec.key) in ext_skip:
+        print(f"  skip {tool} on {spec.key} N={n}: it failed or timed out at a smaller N")
         return True
     if not hist:
         return False
@@ -1052,8 +1058,8 @@ def main() -> int:
                       + (f"\n    ! {row.error}" if row.error else ""), flush=True)
                 for t, e in row.ext_error.items():
                     print(f"    ! {t}: {e}")
-                    if e.startswith("compile:"):
-                        ext_skip[("failed", t, spec.key)] = True
+                    if e.startswith("compile:") or "no answer within" in e:
+                        ext_skip[("failed", t, spec.key)] = True  # not tried at larger N
         if worker is not None:
             worker.stop()
         print_tables(rows, args, ext_tools)

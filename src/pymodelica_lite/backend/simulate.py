@@ -533,7 +533,8 @@ class _Run:
         x0 = self.x if m.nx else np.zeros(1)
         par = np.concatenate([self.p, self.c, [t0, h]])
         try:
-            out = f(x0=x0, p=par) if m.explicit_w is not None else f(x0=x0, z0=z0, p=par)
+            with _quiet():
+                out = f(x0=x0, p=par) if m.explicit_w is not None else f(x0=x0, z0=z0, p=par)
         except RuntimeError as e:
             self._integration_failed(t0, h, str(e))
         self.stats.integrator_calls += 1
@@ -622,7 +623,8 @@ class _Run:
         par = np.concatenate([self.p, self.c, [t_a, t - t_a]])
         x0 = x if m.nx else np.zeros(1)
         try:
-            return self._state_at_call(f, m, x0, xd, z, par, t)
+            with _quiet():
+                return self._state_at_call(f, m, x0, xd, z, par, t)
         except RuntimeError as e:
             self._integration_failed(t_a, t - t_a, str(e))
 
@@ -758,6 +760,36 @@ def _solver_words(message: str) -> str:
         if flag in message:
             return words
     return "the solver stopped"
+
+
+class _quiet:  # noqa: N801 - a context manager used like a function
+    """Silence what SUNDIALS prints on the C level (its messages name scaled window time
+    and internal step data; pml reports failures itself, in the model's terms)."""
+
+    def __enter__(self):
+        import os
+        import sys
+
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            self.saved = (os.dup(1), os.dup(2))
+            self.null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(self.null, 1)
+            os.dup2(self.null, 2)
+        except (OSError, ValueError, AttributeError):  # no real file descriptors (embedded)
+            self.saved = None
+        return self
+
+    def __exit__(self, *exc):
+        import os
+
+        if self.saved is not None:
+            os.dup2(self.saved[0], 1)
+            os.dup2(self.saved[1], 2)
+            for fd in (*self.saved, self.null):
+                os.close(fd)
+        return False
 
 
 def _locate(g, a, b, ga, gb, tol) -> float:
