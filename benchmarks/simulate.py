@@ -427,6 +427,8 @@ def _worker_op(req: dict, state: dict) -> dict:
         return _rumoca_compile(req, state)
     if op == "simulate":
         gc.collect()
+        if tool not in state:
+            raise RuntimeError("the model is not compiled in this worker (it was restarted)")
         if tool == "pymoca":
             return _pymoca_simulate(req, state)
         return _rumoca_simulate(req, state)

@@ -555,6 +555,7 @@ class InstComponent:
     _enabled: bool | None = None
     _instances: dict[tuple[int, ...], ClassInstance] = field(default_factory=dict)
     _outer_target: InstComponent | None = None
+    _builtin: bool | None = None
 
     @property
     def name(self) -> str:
@@ -586,7 +587,11 @@ class InstComponent:
 
     @property
     def is_builtin(self) -> bool:
-        return isinstance(self.type.base.definition, (BuiltinType, EnumerationType))
+        b = self._builtin
+        if b is None:
+            b = self._builtin = isinstance(self.type.base.definition,
+                                           (BuiltinType, EnumerationType))
+        return b
 
     @property
     def prefix(self) -> A.TypePrefix:

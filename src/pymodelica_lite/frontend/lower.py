@@ -405,6 +405,10 @@ def navigate(comp: InstComponent, parts, i: int, cref: A.ComponentRef, env: Env)
             hint="a disabled conditional component may only appear in connect equations")
     part = parts[i]
     dims = comp.dims
+    if not dims and not part.subscripts:  # the common case: a scalar without subscripts
+        if i + 1 < len(parts):
+            return _member(comp, (), parts, i, cref, env)
+        return leaf(comp, (), cref.span)
     if len(part.subscripts) > len(dims):
         raise FlattenError("F403", f"'{comp.name}' has {len(dims)} dimension(s) but "
                                    f"{len(part.subscripts)} subscript(s)", part.span)
@@ -414,21 +418,26 @@ def navigate(comp: InstComponent, parts, i: int, cref: A.ComponentRef, env: Env)
 
     def element(idx: tuple[int, ...]) -> Value:
         if i + 1 < len(parts):
-            if comp.is_builtin:
-                raise LookupError_("L211", f"'{comp.name}' has a predefined type and no "
-                                           f"member '{parts[i + 1].name}'", parts[i + 1].span)
-            inst = comp.instance(idx)
-            nxt = parts[i + 1].name
-            el = inst.element(nxt)
-            if not isinstance(el, ComponentElement):
-                raise LookupError_(
-                    "L211", f"'{nxt}' is not a component of '{comp.path}' "
-                            f"(of type {inst.full_name})", parts[i + 1].span,
-                    hint=_did_you_mean(nxt, [e.name for e in inst.component_elements()]))
-            return navigate(inst.component(nxt), parts, i + 1, cref, env)
+            return _member(comp, idx, parts, i, cref, env)
         return leaf(comp, idx, cref.span)
 
     return _gather(element, selections)
+
+
+def _member(comp: InstComponent, idx, parts, i: int, cref, env: Env) -> Value:
+    """`parts[i + 1:]` inside element `idx` of the structured component `comp`."""
+    if comp.is_builtin:
+        raise LookupError_("L211", f"'{comp.name}' has a predefined type and no "
+                                   f"member '{parts[i + 1].name}'", parts[i + 1].span)
+    inst = comp.instance(idx)
+    nxt = parts[i + 1].name
+    el = inst.element(nxt)
+    if not isinstance(el, ComponentElement):
+        raise LookupError_(
+            "L211", f"'{nxt}' is not a component of '{comp.path}' "
+                    f"(of type {inst.full_name})", parts[i + 1].span,
+            hint=_did_you_mean(nxt, [e.name for e in inst.component_elements()]))
+    return navigate(inst.component(nxt), parts, i + 1, cref, env)
 
 
 def leaf(comp: InstComponent, idx: tuple[int, ...], span: Span | None) -> Value:
