@@ -1014,7 +1014,7 @@ def main() -> int:
 
     import pymodelica_lite as pml
 
-    print(f"pml {getattr(pml, '__version__', '?')}, casadi {ca.__version__}, python "
+    print(f"pml {getattr(pml, '__version__', '?')} ({_git_describe()}), casadi {ca.__version__}, python "
           f"{sys.version.split()[0]}, {os.cpu_count()} cpus, load {os.getloadavg()[0]:.2f}")
     print(f"settings: stop {STOP_TIME} s, {INTERVALS} intervals, tolerance {args.tol:g} "
           f"(abstol {args.tol * ABSTOL_FACTOR:g}), runs {args.runs}, sizes {sizes}")
@@ -1080,6 +1080,19 @@ def main() -> int:
                                               default=str))
         print(f"\nraw measurements: {args.json}")
     return 0
+
+
+def _git_describe() -> str:
+    """The commit measured (read-only git calls), '+dirty' with uncommitted changes in src/."""
+    repo = Path(__file__).resolve().parents[1]
+    try:
+        head = subprocess.run(["git", "-C", str(repo), "rev-parse", "--short", "HEAD"],
+                              capture_output=True, text=True, timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(repo), "status", "--porcelain", "--", "src"],
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "commit unknown"
+    return (head or "commit unknown") + ("+dirty" if dirty else "")
 
 
 def shared_ground_probe(tmp: Path, n: int = 1000) -> None:

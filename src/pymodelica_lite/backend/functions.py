@@ -44,6 +44,10 @@ def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
                 _if(list(branches), else_body, local, ctx, fn, span)
             case F.FlatCallStatement(call=F.Call(func="assert" | "terminate")):
                 continue
+            case F.FlatForStatement(index=i, range=F.Call(func=":", args=bounds), body=body):
+                _loop(i, bounds, body, local, ctx, fn, span)
+            case F.FlatWhileStatement(condition=cond, body=body):
+                _while(cond, body, local, ctx, fn, span)
             case _:
                 raise CompileError("C602", f"'{fn.name}': {type(st).__name__} in a function "
                                            f"body cannot be simulated yet", span)
@@ -63,3 +67,46 @@ def _if(branches, else_body, local, ctx, fn, span) -> None:
         a = then_local.get(k, local.get(k))
         b = else_local.get(k, local.get(k))
         local[k] = a if a is b else ca.if_else(c, a, b)
+
+
+def _loop(index: str, bounds, body, local: dict, ctx: SymbolContext, fn, span) -> None:
+    """A loop kept by flattening: unrolled here, where the call's arguments fix its range
+    (the range must be constant once the arguments are substituted)."""
+    vals = []
+    for b in bounds:
+        v = to_sx(b, _local_ctx(local, ctx), span)
+        if not v.is_constant():
+            raise CompileError("C602", f"'{fn.name}': the range of 'for {index}' depends on "
+                                       f"values known only during simulation", span)
+        vals.append(float(v))
+    start, stop = vals[0], vals[-1]
+    step = vals[1] if len(vals) == 3 else 1.0
+    if step == 0:
+        raise CompileError("C602", f"'{fn.name}': the step of 'for {index}' is zero", span)
+    k = start
+    n = 0
+    while (k <= stop + 1e-12) if step > 0 else (k >= stop - 1e-12):
+        local[index] = ca.SX(k)
+        _run(body, local, ctx, fn, span)
+        k += step
+        n += 1
+        if n > 100000:
+            raise CompileError("C602", f"'{fn.name}': 'for {index}' runs too long to unroll",
+                               span)
+    local.pop(index, None)
+
+
+def _while(cond, body, local: dict, ctx: SymbolContext, fn, span) -> None:
+    """A while-loop whose condition is constant at every iteration (it depends only on
+    constants and the loop's own counters) is executed here; others need run-time control
+    flow (C602)."""
+    for _ in range(100000):
+        c = to_sx(cond, _local_ctx(local, ctx), span)
+        if not c.is_constant():
+            raise CompileError("C602", f"'{fn.name}': a while-loop whose condition depends on "
+                                       f"values known only during simulation cannot be "
+                                       f"simulated yet", span)
+        if float(c) == 0.0:
+            return
+        _run(body, local, ctx, fn, span)
+    raise CompileError("C602", f"'{fn.name}': a while-loop did not end", span)

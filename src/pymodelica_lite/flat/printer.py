@@ -69,6 +69,9 @@ def expr(e: F.Expr, prec: int = 0) -> str:
         case F.IfExp(condition=c, then=t, else_=f):
             s = f"if {expr(c)} then {expr(t)} else {expr(f)}"
             return f"({s})" if prec > 0 else s
+        case F.Call(func=":", args=args):
+            s = ":".join(expr(a, 5) for a in args)
+            return f"({s})" if prec > 0 else s
         case F.Call(func=f, args=args, index=i):
             s = f"{f}({', '.join(expr(a) for a in args)})"
             return s if i == 1 else f"{s}[{i}]"

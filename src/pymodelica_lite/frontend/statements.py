@@ -11,6 +11,7 @@ from ..flat import ir as F
 from ..syntax import ast as A
 from .evaluate import iterator_values
 from .lower import FlattenError, lower
+from .modifiers import InstantiationError
 from .scope import Env
 from .values import ArrayVal, InstRef, RecordVal
 
@@ -85,7 +86,13 @@ def _statement(st, env: Env) -> list[F.Statement]:
 def _for(indices, body, env: Env) -> list[F.Statement]:
     it = indices[0]
     out: list[F.Statement] = []
-    for v in iterator_values(it, env):
+    try:
+        values = iterator_values(it, env)
+    except InstantiationError as e:
+        if e.code != "I306" or not isinstance(it.range, A.Range) or len(indices) > 1:
+            raise
+        return [_kept_loop(it, body, env)]
+    for v in values:
         inner = env.with_iterator(it.name, v)
         if len(indices) > 1:
             out.extend(_for(indices[1:], body, inner))
@@ -96,6 +103,17 @@ def _for(indices, body, env: Env) -> list[F.Statement]:
                                                "subset", st.span)
                 out.extend(_statement(st, inner))
     return out
+
+
+def _kept_loop(it: A.ForIndex, body, env: Env) -> F.FlatForStatement:
+    """A for-loop whose range is known only at run time (it depends on a function input):
+    kept as a loop, `range` as the call ':'(start, [step,] stop)."""
+    r = it.range
+    parts = [lower(r.start, env)] + ([lower(r.step, env)] if r.step is not None else []) + \
+        [lower(r.stop, env)]
+    inner = env.with_iterator(it.name, F.Var(it.name))
+    stmts = lower_statements(body, inner)
+    return F.FlatForStatement(it.name, F.Call(":", tuple(parts)), stmts, it.span)
 
 
 def lower_assert_like(call: A.Call, env: Env) -> F.Call:
