@@ -13,11 +13,14 @@ from . import arrays
 from .builtins import BUILTIN_FUNCTIONS, SMOOTH_MATH
 from .lower import FlattenError, lookup_function, lower
 from .scope import ClassRef, ComponentElement, Env, resolve_type
-from .values import ArrayVal, InstRef, RecordVal, Value, array_map, from_rows, shape_of
+from .values import (
+    ArrayVal, InstRef, RecordVal, UnknownArray, Value, array_map, from_rows, shape_of,
+)
 
 _ELEMENTWISE = (SMOOTH_MATH - {"atan2"}) | {"abs", "sign", "floor", "ceil", "integer", "der",
                                             "pre", "noEvent", "edge", "change"}
 _BINARY_ELEMENTWISE = {"mod", "rem", "div", "atan2"}
+_WHOLE_ARRAY = {"size", "sum", "product", "min", "max", "ndims"}
 _PASSTHROUGH = {"initial", "terminal", "sample", "delay", "homotopy", "semiLinear", "String",
                 "cardinality"}
 
@@ -68,6 +71,14 @@ def _builtin(name: str, call: A.Call, env: Env) -> Value:
         raise FlattenError("F404", f"{name}() takes no named arguments", call.named[0].span)
     _check_arity(name, call)
     span = call.span
+    if name in _WHOLE_ARRAY and call.args:
+        first = lower(call.args[0], env)
+        if isinstance(first, UnknownArray):
+            # an array of a function whose size is known only at the call: keep the call
+            rest = tuple(lower(a, env) for a in call.args[1:])
+            if name in ("min", "max") and rest:
+                raise FlattenError("F409", f"{name}(a, b) with an array of unknown size", span)
+            return F.Call(name, (F.Var(first.name), *rest))
     if name in ("reinit", "assert", "terminate"):
         raise FlattenError("F404", f"{name}(...) is an equation or statement, not an expression",
                            span)
@@ -182,6 +193,8 @@ def _fold_call(name: str, args: tuple[F.Expr, ...]) -> F.Expr:
 
 
 def _as_arg(v: Value) -> F.Expr:
+    if isinstance(v, UnknownArray):
+        return F.Var(v.name)
     if isinstance(v, ArrayVal):
         return F.ArrayLit(tuple(_as_arg(x) for x in v.items))
     if isinstance(v, (InstRef, RecordVal)):

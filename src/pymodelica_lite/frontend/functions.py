@@ -15,7 +15,7 @@ from .evaluate import evaluate_scalar
 from .lower import FlattenError
 from .scope import ClassRef, GlobalEnv, lookup_class, resolve_type
 from .statements import lower_statements
-from .values import ArrayVal, index_tuples
+from .values import ArrayVal, UnknownArray, index_tuples
 
 
 def flat_functions(g: GlobalEnv) -> tuple[F.FlatFunction, ...]:
@@ -61,6 +61,8 @@ def _function(ref: ClassRef, g: GlobalEnv) -> F.FlatFunction:
         if dims and None not in dims:
             value = ArrayVal(dims, tuple(F.Var(el.name + "[" + ",".join(map(str, i)) + "]")
                                          for i in index_tuples(dims)))
+        elif dims:
+            value = UnknownArray(el.name, len(dims))
         else:
             value = F.Var(el.name)
         local_env = local_env.with_iterator(el.name, value)

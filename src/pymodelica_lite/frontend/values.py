@@ -77,7 +77,16 @@ class RecordVal:
         raise KeyError(name)
 
 
-Value = Any  # F.Expr | ArrayVal | InstRef | RecordVal
+@dataclass(frozen=True, slots=True)
+class UnknownArray:
+    """A function's array variable whose size is known only when it is called
+    (`input Real v[:]`): usable whole, in size(), sum(), product(), min(), max()."""
+
+    name: str
+    ndims: int
+
+
+Value = Any  # F.Expr | ArrayVal | InstRef | RecordVal | UnknownArray
 
 
 def shape_of(v: Value) -> tuple[int, ...]:
