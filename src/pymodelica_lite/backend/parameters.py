@@ -110,21 +110,4 @@ def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None =
 
 
 def _names(e: F.Expr) -> set[str]:
-    out: set[str] = set()
-    stack = [e]
-    while stack:
-        x = stack.pop()
-        match x:
-            case F.Var(name=n):
-                out.add(n)
-            case F.Unary(operand=a):
-                stack.append(a)
-            case F.Binary(left=a, right=b):
-                stack.extend((a, b))
-            case F.IfExp(condition=c, then=t, else_=f):
-                stack.extend((c, t, f))
-            case F.Call(args=args):
-                stack.extend(args)
-            case F.ArrayLit(elements=els):
-                stack.extend(els)
-    return out
+    return F.variable_names(e)

@@ -28,22 +28,7 @@ class BalanceReport:
 
 
 def _vars_of(e, out: set[str]) -> None:
-    stack = [e]
-    while stack:
-        x = stack.pop()
-        match x:
-            case F.Var(name=n):
-                out.add(n)
-            case F.Unary(operand=a):
-                stack.append(a)
-            case F.Binary(left=a, right=b):
-                stack.extend((a, b))
-            case F.IfExp(condition=c, then=t, else_=f):
-                stack.extend((c, t, f))
-            case F.Call(args=args):
-                stack.extend(args)
-            case F.ArrayLit(elements=els):
-                stack.extend(els)
+    out |= F.variable_names(e)
 
 
 def _equation_vars(eq, out: set[str]) -> None:

@@ -341,3 +341,36 @@ class FlatModel:
             if v.name == name:
                 return v
         return None
+
+
+# ---------------------------------------------------------------------------------------
+# Walking expressions
+
+
+def subexpressions(e: Expr):
+    """The direct operands of an expression node."""
+    match e:
+        case Unary(operand=a):
+            return (a,)
+        case Binary(left=a, right=b):
+            return (a, b)
+        case IfExp(condition=c, then=t, else_=f):
+            return (c, t, f)
+        case Call(args=args):
+            return args
+        case ArrayLit(elements=els):
+            return els
+    return ()
+
+
+def variable_names(e: Expr) -> set[str]:
+    """The names of every `Var` in `e` (iteratively: expressions can be deep)."""
+    out: set[str] = set()
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, Var):
+            out.add(x.name)
+        else:
+            stack.extend(subexpressions(x))
+    return out

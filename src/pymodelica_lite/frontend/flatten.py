@@ -493,27 +493,10 @@ def _count(eqs) -> int:
     return n
 
 
-def _var_names(e: F.Expr) -> list[str]:
-    out: list[str] = []
-    stack = [e]
-    while stack:
-        x = stack.pop()
-        match x:
-            case F.Var(name=n):
-                out.append(n)
-            case F.Unary(operand=a):
-                stack.append(a)
-            case F.Binary(left=a, right=b):
-                stack.extend((a, b))
-            case F.IfExp(condition=c, then=t, else_=f):
-                stack.extend((c, t, f))
-            case F.Call(args=args):
-                stack.extend(args)
-            case F.ArrayLit(elements=els):
-                stack.extend(els)
-            case ArrayVal(items=items):
-                stack.extend(items)
-    return out
+def _var_names(e) -> list[str]:
+    if isinstance(e, ArrayVal):
+        return [n for x in e.items for n in _var_names(x)]
+    return sorted(F.variable_names(e))
 
 
 def _has_dynamic_call(e) -> bool:
