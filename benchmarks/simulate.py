@@ -4,6 +4,7 @@
     python benchmarks/simulate.py [--runs 5] [--sizes 10,100,1000,10000] [--skip-large]
                                   [--models chain_comp,chain_eq,rc_comp,rc_eq]
                                   [--slow 60] [--budget 300] [--ext-python PATH | --no-external]
+                                  [--tools pymoca,rumoca] [--shared-ground-probe]
                                   [--profile] [--json out.json]
 
 Models (generated .nmo text, N substituted into `parameter Integer N`):
@@ -620,6 +621,9 @@ def run_model(spec: ModelSpec, n: int, args, tmp: Path, worker: Worker | None,
     probes = [spec.probe.format(k=k) for k in probe_indices(n)]
     tools = [t for t in ext_tools if worker is not None and not _skipped(t, spec, n, ext_skip)]
     runs = args.runs
+    compile_req = {"op": "compile", "file": str(file), "folder": str(folder),
+                   "model": spec.name, "tol": args.tol, "grid": grid,
+                   "abstol_factor": ABSTOL_FACTOR}
 
     # ---------------------------------------------------------------- compile (A B A B)
     model = base = None
@@ -646,10 +650,7 @@ def run_model(spec: ModelSpec, n: int, args, tmp: Path, worker: Worker | None,
             base, sec = timed(Baseline, spec.physics, n, args.tol, grid)
             row.base_compile.append(sec)
         for tool in list(live_tools):
-            reply = worker.call({"op": "compile", "tool": tool, "file": str(file),
-                                 "folder": str(folder), "model": spec.name, "tol": args.tol,
-                                 "grid": grid, "abstol_factor": ABSTOL_FACTOR},
-                                timeout=args.budget)
+            reply = worker.call({**compile_req, "tool": tool}, timeout=args.budget)
             if not reply.get("ok"):
                 row.ext_error[tool] = "compile: " + reply.get("error", "?")
                 live_tools.remove(tool)
@@ -683,7 +684,7 @@ def run_model(spec: ModelSpec, n: int, args, tmp: Path, worker: Worker | None,
     ext_results = {}
     if sim_tools:
         for tool in sim_tools:  # warm-up, and their trajectories
-            reply = _ext_sim(worker, tool, spec, probes, args)
+            reply = _ext_sim(worker, tool, spec, probes, args, compile_req)
             if reply.get("ok"):
                 ext_results[tool] = reply
                 if reply["seconds"] > args.slow:  # too slow to repeat: this is the one run
@@ -706,7 +707,7 @@ def run_model(spec: ModelSpec, n: int, args, tmp: Path, worker: Worker | None,
                 last[which] = xs
         for tool in sim_tools:
             if sim_live[tool]:
-                reply = _ext_sim(worker, tool, spec, probes, args)
+                reply = _ext_sim(worker, tool, spec, probes, args, compile_req)
                 if not reply.get("ok"):
                     row.ext_error[tool] = "simulate: " + reply.get("error", "?")
                     sim_live[tool] = False
@@ -739,10 +740,16 @@ def _remember_ext(row: Row, spec: ModelSpec, n: int, ext_skip: dict) -> None:
         ext_skip.setdefault((tool, spec.key), []).append((n, worst))
 
 
-def _ext_sim(worker, tool, spec, probes, args) -> dict:
-    return worker.call({"op": "simulate", "tool": tool, "probes": probes, "tol": args.tol,
-                        "stop": STOP_TIME, "intervals": INTERVALS,
-                        "abstol_factor": ABSTOL_FACTOR}, timeout=args.budget)
+def _ext_sim(worker, tool, spec, probes, args, compile_req=None) -> dict:
+    req = {"op": "simulate", "tool": tool, "probes": probes, "tol": args.tol, "stop": STOP_TIME,
+           "intervals": INTERVALS, "abstol_factor": ABSTOL_FACTOR}
+    reply = worker.call(req, timeout=args.budget)
+    if compile_req and "not compiled in this worker" in reply.get("error", ""):
+        # another tool's timeout restarted the worker: compile again (untimed), then retry
+        again = worker.call({**compile_req, "tool": tool}, timeout=args.budget)
+        if again.get("ok"):
+            reply = worker.call(req, timeout=args.budget)
+    return reply
 
 
 def _external_sims(row, worker, tools, spec, n, probes, args, base) -> None:
@@ -815,10 +822,12 @@ def print_tables(rows: list[Row], args, ext_tools) -> None:
           "integrators.")
     print("sim: pml = model.simulate (integrator already built; sim1 = first run with the "
           "build); base idas/cvodes = one integrator call.")
-    print("ratio = pml / baseline with the same integrator as pml (solver column).\n")
+    print("ratio = pml / baseline with the same integrator as pml (solver column). |diff| = max "
+          "|pml - cvodes baseline| over the output grid of the first, middle and last state; "
+          "idas = the same for the idas baseline; scale = max |state|.\n")
     hdr = (f"{'model':<11}{'N':>6} | {'pml comp':>9}{'base':>8}{'ratio':>8} | {'pml sim':>9}"
            f"{'sim1':>8}{'b idas':>8}{'b cvodes':>9}{'solver':>8}{'ratio':>8}{'vs best':>8}"
-           f" | {'nx':>6}{'nz':>7}{'steps':>7}{'b st':>6} | {'|diff|':>8}{'scale':>7}")
+           f" | {'nx':>6}{'nz':>7}{'steps':>7}{'b st':>6} | {'|diff|':>8}{'idas':>8}{'scale':>7}")
     print(hdr)
     print("-" * len(hdr))
     for r in rows:
@@ -833,7 +842,9 @@ def print_tables(rows: list[Row], args, ext_tools) -> None:
               f"{fmt_s(bi):>8}{fmt_s(bcv):>9}{r.pml_solver or '-':>8}{fmt_r(ps, same):>8}"
               f"{fmt_r(ps, best):>8} | {r.pml_nx:>6}{r.pml_nz:>7}{r.pml_steps:>7}"
               f"{r.base_steps.get(r.pml_solver, r.base_steps.get('cvodes', 0)):>6} | "
-              f"{(f'{d:.1e}' if d is not None else '-'):>8}{r.scale:>7.3g}")
+              f"{(f'{d:.1e}' if d is not None else '-'):>8}"
+              f"{(f'{di:.1e}' if (di := r.diff.get('idas')) is not None else '-'):>8}"
+              f"{r.scale:>7.3g}")
         if r.error:
             print(f"{'':17}! {r.error}")
     # phases
@@ -989,6 +1000,8 @@ def main() -> int:
                     help="skip an external tool where its projected compile exceeds this (s)")
     ap.add_argument("--ext-python", help="an interpreter with pymoca and/or rumoca")
     ap.add_argument("--no-external", action="store_true")
+    ap.add_argument("--tools", default=",".join(WORKER_TOOLS),
+                    help="which external tools to run (default: pymoca,rumoca)")
     ap.add_argument("--profile", action="store_true",
                     help="profile the compile (slowest phase named) and one simulate at N = 1000")
     ap.add_argument("--profile-size", type=int, default=1000)
@@ -1029,8 +1042,11 @@ def main() -> int:
         worker = Worker(py)
         reply = worker.call({"op": "probe"}, timeout=120)
         tools = reply.get("tools", {}) if reply.get("ok") else {}
+        wanted = [t.strip() for t in args.tools.split(",") if t.strip()]
         for t in WORKER_TOOLS:
-            if tools.get(t):
+            if t not in wanted:
+                print(f"external tool: {t} not selected (--tools)")
+            elif tools.get(t):
                 ext_tools.append(t)
                 print(f"external tool: {t} {tools[t]} ({py})")
             else:
