@@ -159,10 +159,35 @@ def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
     if file is not None:
         lib.add_file(Path(file))
     full = find_model(name, lib, file=file)
-    model = _flatten(lib, full)
-    if check:
-        check_balance(model, _diagnose_balance)
+    with _compiling():
+        model = _flatten(lib, full)
+        if check:
+            check_balance(model, _diagnose_balance)
     return model
+
+
+class _compiling:  # noqa: N801 - a context manager used like a function
+    """While compiling: the cyclic garbage collector paused (the compiler's data has no
+    cycles to collect, and the collector's scans were 30-40% of a large compile,
+    benchmarks/simulate.py), and room for deep recursion in expression walkers."""
+
+    def __enter__(self):
+        import gc
+        import sys
+
+        self.gc = gc.isenabled()
+        gc.disable()
+        self.limit = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(self.limit, 8000))
+
+    def __exit__(self, *exc):
+        import gc
+        import sys
+
+        sys.setrecursionlimit(self.limit)
+        if self.gc:
+            gc.enable()
+        return False
 
 
 def _all_classes(lib: Library) -> list[str]:
@@ -275,9 +300,10 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     if source is not None:
         lib.add_source(source, "<source>")
     full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
-    flat = _flatten(lib, full, modifiers)
-    check_balance(flat, _diagnose_balance)
-    compiled = compile_flat(flat, parameters)
+    with _compiling():
+        flat = _flatten(lib, full, modifiers)
+        check_balance(flat, _diagnose_balance)
+        compiled = compile_flat(flat, parameters)
     model = Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)
     model._modifiers = dict(modifiers or {})
     return model

@@ -82,6 +82,7 @@ class _Variant:
         from .explicit import explicit_solution
 
         self.explicit_w = explicit_solution(d) if self.nx else None
+        self._w_maps: dict[int, ca.Function] = {}
         self.solver = "cvodes" if self.explicit_w is not None else "idas"
         if self.explicit_w is not None:
             self.f_w = ca.Function("algebraics", [d.x_sym, d.p_sym, d.c_sym, d.t],
@@ -239,7 +240,7 @@ class CompiledModel:
         run = _Run(self, options, pvals, progress)
         run.initialize()
         run.integrate()
-        values = np.array(run.outputs).T if run.outputs else np.zeros((len(self.output_names), 0))
+        values = run.output_matrix()
         params = {n: float(v) for n, v in zip(d.p, run.p) if not n.startswith("$")}
         stats = run.stats
         stats.wall_time = _time.perf_counter() - t_start
@@ -266,6 +267,7 @@ class CompiledModel:
         state["_builder"] = None  # a closure; after unpickling the known variants remain
         for v in state["variants"].values():
             v._integrators = {}  # rebuilt on demand
+            v._w_maps = {}
         with ca.global_pickle_context():
             blob = pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL)
         return {"casadi_state": blob}
@@ -288,13 +290,35 @@ class _Run:
         self.p = p
         self.progress = progress
         self.times: list[float] = []
-        self.outputs: list[np.ndarray] = []
         self.stats = SimStats(solver="idas")
         self.warned: set[int] = set()
         self.terminated: str | None = None
         self._short_window = 0
+        self.points: list[tuple] = []
         n = max(o.intervals, 1)
         self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
+
+    def output_matrix(self) -> np.ndarray:
+        """(outputs x points) for every recorded point."""
+        cols = []
+        i = 0
+        pts = self.points
+        while i < len(pts):
+            j = i
+            while j < len(pts) and pts[j][0] is pts[i][0]:
+                j += 1
+            v = pts[i][0]
+            block = pts[i:j]
+            n = len(block)
+            stack = [np.column_stack([b[k] for b in block]) if len(block[0][k]) else
+                     np.zeros((0, n)) for k in range(1, 6)]
+            ts = np.array([[b[6] for b in block]])
+            out = v.f_out.map(n)(*stack, ts)
+            cols.append(np.array(out).reshape(-1, n))
+            i = j
+        if not cols:
+            return np.zeros((len(self.m.output_names), 0))
+        return np.hstack(cols)
 
     # ------------------------------------------------------------------ initialization
     def initialize(self) -> None:
@@ -455,11 +479,14 @@ class _Run:
 
     # ------------------------------------------------------------------ output
     def _record(self) -> None:
+        """Keep the point; the outputs of all points are evaluated at the end in one
+        mapped call per state selection (evaluating tens of thousands of outputs point by
+        point cost more than the integration)."""
         m = self.m
         args = (self.x, self.xd, self.z, self.p, self.c, self.t)
-        y = np.array(m.f_out(*args)).ravel()
         self.times.append(self.t)
-        self.outputs.append(y)
+        self.points.append((m, self.x.copy(), self.xd.copy(), self.z.copy(), self.p.copy(),
+                            self.c.copy(), float(self.t)))
         for k, (fn, msg, level, span) in enumerate(m._asserts):
             if float(fn(*args)) == 0.0:
                 if level == 2:
@@ -544,7 +571,9 @@ class _Run:
         xs = np.array(out["xf"]).reshape(-1, n) if m.nx else np.zeros((0, n))
         if m.explicit_w is not None:
             ts = t0 + h * np.arange(1, n + 1) / n
-            fmap = m.f_w.map(n)
+            fmap = m._w_maps.get(n)
+            if fmap is None:
+                fmap = m._w_maps[n] = m.f_w.map(n)
             zs = np.array(fmap(xs, np.tile(self.p, (n, 1)).T, np.tile(self.c, (n, 1)).T,
                                ts.reshape(1, -1)))
         else:

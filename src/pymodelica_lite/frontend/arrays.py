@@ -35,12 +35,19 @@ _BINARY = None
 
 
 def _sum(items: list[F.Expr]) -> F.Expr:
+    """A sum as a balanced tree (depth log n), folding literals."""
     if not items:
         return F.Lit(0)
-    acc = items[0]
-    for x in items[1:]:
-        acc = _b("+", acc, x)
-    return acc
+    if len(items) <= _LINEAR:
+        acc = items[0]
+        for x in items[1:]:
+            acc = _b("+", acc, x)
+        return acc
+    mid = len(items) // 2
+    return _b("+", _sum(items[:mid]), _sum(items[mid:]))
+
+
+_LINEAR = 32  # up to this many terms a sum reads left to right, as written
 
 
 def multiply(a: Value, b: Value, span: Span | None) -> Value:
@@ -182,18 +189,25 @@ def skew(x: Value, span: Span | None) -> ArrayVal:
                              unary("-", a[1]), a[0], z))
 
 
+def _product(items: list[F.Expr]) -> F.Expr:
+    if not items:
+        return F.Lit(1)
+    if len(items) <= _LINEAR:
+        acc = items[0]
+        for x in items[1:]:
+            acc = _b("*", acc, x)
+        return acc
+    mid = len(items) // 2
+    return _b("*", _product(items[:mid]), _product(items[mid:]))
+
+
 def reduce(op: str, v: Value, span: Span | None) -> F.Expr:
     """sum, product, min, max over all elements."""
     items = list(v.items) if isinstance(v, ArrayVal) else [v]
     if op == "sum":
         return _sum(items)
     if op == "product":
-        if not items:
-            return F.Lit(1)
-        acc = items[0]
-        for x in items[1:]:
-            acc = _b("*", acc, x)
-        return acc
+        return _product(items)
     if not items:
         raise _err("F404", f"{op} of an empty array", span)
     acc = items[0]

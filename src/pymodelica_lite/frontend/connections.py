@@ -75,16 +75,26 @@ def connection_equations(connects: list[ConnectStatement], flow_vars: list[str],
     return out
 
 
+def balanced_sum(terms: list[F.Expr]) -> F.Expr:
+    """a + b + c + ... as a balanced tree: a connection set or a sum over a large array
+    must not make an expression as deep as it is long (every walker of it would recurse)."""
+    if len(terms) <= 32:  # small sets read left to right, as other tools print them
+        acc = terms[0]
+        for t in terms[1:]:
+            acc = F.Binary("-", acc, t.operand) if isinstance(t, F.Unary) and t.op == "-" \
+                else F.Binary("+", acc, t)
+        return acc
+    mid = len(terms) // 2
+    left, right = balanced_sum(terms[:mid]), balanced_sum(terms[mid:])
+    if isinstance(right, F.Unary) and right.op == "-":
+        return F.Binary("-", left, right.operand)
+    return F.Binary("+", left, right)
+
+
 def _flow_sum(members, spans) -> F.FlatEquation:
-    terms = []
-    for var, side in members:
-        terms.append((F.Var(var), side))
-    expr: F.Expr | None = None
-    for v, side in terms:
-        if expr is None:
-            expr = v if side == INSIDE else F.Unary("-", v)
-        else:
-            expr = F.Binary("+" if side == INSIDE else "-", expr, v)
+    terms = [F.Var(var) if side == INSIDE else F.Unary("-", F.Var(var))
+             for var, side in members]
+    expr = balanced_sum(terms)
     if len(members) == 1:
         var = members[0][0]
         span = spans.get(members[0])

@@ -230,24 +230,14 @@ def _differentiated_names(model: F.FlatModel) -> set[str]:
     out: set[str] = set()
 
     def visit(e):
-        match e:
-            case F.Call(func="der", args=(F.Var(name=n),)):
-                out.add(n)
-            case F.Call(args=args):
-                for a in args:
-                    visit(a)
-            case F.Unary(operand=a):
-                visit(a)
-            case F.Binary(left=a, right=b):
-                visit(a)
-                visit(b)
-            case F.IfExp(condition=c, then=t, else_=f):
-                visit(c)
-                visit(t)
-                visit(f)
-            case F.ArrayLit(elements=els):
-                for x in els:
-                    visit(x)
+        stack = [e]
+        while stack:
+            x = stack.pop()
+            if isinstance(x, F.Call) and x.func == "der" and len(x.args) == 1 \
+                    and isinstance(x.args[0], F.Var):
+                out.add(x.args[0].name)
+            else:
+                stack.extend(F.subexpressions(x))
 
     def eqs(items):
         for eq in items:
