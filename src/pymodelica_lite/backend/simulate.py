@@ -83,6 +83,7 @@ class _Variant:
 
         self.explicit_w = explicit_solution(d) if self.nx else None
         self._w_maps: dict[int, ca.Function] = {}
+        self._out_maps: dict[int, ca.Function] = {}
         self.solver = "cvodes" if self.explicit_w is not None else "idas"
         if self.explicit_w is not None:
             self.f_w = ca.Function("algebraics", [d.x_sym, d.p_sym, d.c_sym, d.t],
@@ -268,6 +269,7 @@ class CompiledModel:
         for v in state["variants"].values():
             v._integrators = {}  # rebuilt on demand
             v._w_maps = {}
+            v._out_maps = {}
         with ca.global_pickle_context():
             blob = pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL)
         return {"casadi_state": blob}
@@ -313,8 +315,10 @@ class _Run:
             stack = [np.column_stack([b[k] for b in block]) if len(block[0][k]) else
                      np.zeros((0, n)) for k in range(1, 6)]
             ts = np.array([[b[6] for b in block]])
-            out = v.f_out.map(n)(*stack, ts)
-            cols.append(np.array(out).reshape(-1, n))
+            fmap = v._out_maps.get(n)
+            if fmap is None:
+                fmap = v._out_maps[n] = v.f_out.map(n)
+            cols.append(_evaluate_into_numpy(fmap, [*stack, ts], len(v.output_names), n))
             i = j
         if not cols:
             return np.zeros((len(self.m.output_names), 0))
@@ -568,16 +572,17 @@ class _Run:
         self.stats.solver = m.solver
         st = f.stats()
         self.stats.steps += int(st.get("nsteps", 0) or 0)
-        xs = np.array(out["xf"]).reshape(-1, n) if m.nx else np.zeros((0, n))
+        xs = out["xf"].full().reshape(-1, n) if m.nx else np.zeros((0, n))
         if m.explicit_w is not None:
             ts = t0 + h * np.arange(1, n + 1) / n
             fmap = m._w_maps.get(n)
             if fmap is None:
                 fmap = m._w_maps[n] = m.f_w.map(n)
-            zs = np.array(fmap(xs, np.tile(self.p, (n, 1)).T, np.tile(self.c, (n, 1)).T,
-                               ts.reshape(1, -1)))
+            zs = _evaluate_into_numpy(fmap, [xs, np.tile(self.p, (n, 1)).T,
+                                             np.tile(self.c, (n, 1)).T, ts.reshape(1, -1)],
+                                      m.nx + m.nz, n)
         else:
-            zs = np.array(out["zf"]).reshape(-1, n)
+            zs = out["zf"].full().reshape(-1, n)
         return xs, zs
 
     def _locate_failure(self, t_a: float, h: float, err: SimulationError) -> None:
@@ -789,6 +794,21 @@ def _solver_words(message: str) -> str:
         if flag in message:
             return words
     return "the solver stopped"
+
+
+def _evaluate_into_numpy(f: ca.Function, args: list[np.ndarray], rows: int,
+                         cols: int) -> np.ndarray:
+    """Evaluate `f` with its result written straight into a numpy array (CasADi's
+    function buffers): converting a large DM result to numpy cost more than evaluating."""
+    flat_args = [np.ascontiguousarray(np.asarray(a, dtype=float).ravel(order="F"))
+                 for a in args]
+    out = np.zeros(rows * cols)
+    buf, trigger = f.buffer()
+    for i, a in enumerate(flat_args):
+        buf.set_arg(i, memoryview(a))
+    buf.set_res(0, memoryview(out))
+    trigger()
+    return out.reshape(cols, rows).T
 
 
 class _quiet:  # noqa: N801 - a context manager used like a function
