@@ -34,20 +34,25 @@ def _binary():
 _BINARY = None
 
 
-def _sum(items: list[F.Expr]) -> F.Expr:
-    """A sum as a balanced tree (depth log n), folding literals."""
+def _tree(op: str, items: list[F.Expr], empty: int) -> F.Expr:
+    """items joined by op ('+' or '*'): left to right up to a few dozen terms (as
+    written), else as a balanced tree (depth log n, so that no walker recurses deeply)."""
     if not items:
-        return F.Lit(0)
+        return F.Lit(empty)
     if len(items) <= _LINEAR:
         acc = items[0]
         for x in items[1:]:
-            acc = _b("+", acc, x)
+            acc = _b(op, acc, x)
         return acc
     mid = len(items) // 2
-    return _b("+", _sum(items[:mid]), _sum(items[mid:]))
+    return _b(op, _tree(op, items[:mid], empty), _tree(op, items[mid:], empty))
 
 
-_LINEAR = 32  # up to this many terms a sum reads left to right, as written
+def _sum(items: list[F.Expr]) -> F.Expr:
+    return _tree("+", items, 0)
+
+
+_LINEAR = 32
 
 
 def multiply(a: Value, b: Value, span: Span | None) -> Value:
@@ -190,15 +195,7 @@ def skew(x: Value, span: Span | None) -> ArrayVal:
 
 
 def _product(items: list[F.Expr]) -> F.Expr:
-    if not items:
-        return F.Lit(1)
-    if len(items) <= _LINEAR:
-        acc = items[0]
-        for x in items[1:]:
-            acc = _b("*", acc, x)
-        return acc
-    mid = len(items) // 2
-    return _b("*", _product(items[:mid]), _product(items[mid:]))
+    return _tree("*", items, 1)
 
 
 def reduce(op: str, v: Value, span: Span | None) -> F.Expr:
