@@ -563,16 +563,30 @@ class _Run:
         z0 = np.concatenate([self.xd, self.z])
         x0 = self.x if m.nx else np.zeros(1)
         par = np.concatenate([self.p, self.c, [t0, h]])
+        # through a CasADi function buffer: the results land in numpy arrays directly
+        # (converting the DM results cost as much as the integration itself)
+        buf, trigger = f.buffer()
+        x0 = np.ascontiguousarray(x0, dtype=float)
+        par = np.ascontiguousarray(par, dtype=float)
+        z0 = np.ascontiguousarray(z0, dtype=float)
+        xf = np.zeros(len(x0) * n)
+        buf.set_arg(f.index_in("x0"), memoryview(x0))
+        buf.set_arg(f.index_in("p"), memoryview(par))
+        buf.set_res(f.index_out("xf"), memoryview(xf))
+        zf = None
+        if m.explicit_w is None:
+            zf = np.zeros(len(z0) * n)
+            buf.set_arg(f.index_in("z0"), memoryview(z0))
+            buf.set_res(f.index_out("zf"), memoryview(zf))
         try:
             with _quiet():
-                out = f(x0=x0, p=par) if m.explicit_w is not None else f(x0=x0, z0=z0, p=par)
+                trigger()
         except RuntimeError as e:
             self._integration_failed(t0, h, str(e))
         self.stats.integrator_calls += 1
         self.stats.solver = m.solver
-        st = f.stats()
-        self.stats.steps += int(st.get("nsteps", 0) or 0)
-        xs = out["xf"].full().reshape(-1, n) if m.nx else np.zeros((0, n))
+        self.stats.steps += int(buf.stats().get("nsteps", 0) or 0)
+        xs = xf.reshape(n, -1).T if m.nx else np.zeros((0, n))
         if m.explicit_w is not None:
             ts = t0 + h * np.arange(1, n + 1) / n
             fmap = m._w_maps.get(n)
@@ -582,7 +596,7 @@ class _Run:
                                              np.tile(self.c, (n, 1)).T, ts.reshape(1, -1)],
                                       m.nx + m.nz, n)
         else:
-            zs = out["zf"].full().reshape(-1, n)
+            zs = zf.reshape(n, -1).T
         return xs, zs
 
     def _locate_failure(self, t_a: float, h: float, err: SimulationError) -> None:
