@@ -117,15 +117,6 @@ def _unit(v: F.FlatVar) -> str:
     return u.value if isinstance(u, F.Lit) and isinstance(u.value, str) else ""
 
 
-def _num(e: F.Expr, ctx: SymbolContext, params: dict[str, float]) -> float | None:
-    try:
-        sx = to_sx(e, SymbolContext(ctx.symbols, ctx.functions, events=False))
-        f = ca.Function("f", [ca.vertcat(*[ctx.symbols[n] for n in params])], [sx])
-        return float(f(ca.DM([params[n] for n in params])))
-    except Exception:  # noqa: BLE001 - a start value that depends on unknowns is only a guess
-        return None
-
-
 def _start_values(model: F.FlatModel, params: dict[str, float], ctx) -> dict[str, float]:
     """Start values as numbers, evaluated all at once (one CasADi function for all of
     them; a start value that depends on unknowns is skipped: it is only a guess)."""

@@ -498,12 +498,6 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
     return ResolvedType(base=cur, named=named, mod=mod, dims=tuple(dims), causality=causality)
 
 
-def iter_env_chain(env: Env | GlobalEnv) -> Iterator[Env]:
-    while isinstance(env, Env):
-        yield env
-        env = env.parent
-
-
 __all__ = [
     "LookupError_", "ClassRef", "ClassElement", "ComponentElement", "Element", "Env",
     "GlobalEnv", "Found", "lookup_first", "lookup_class", "lookup_extends_base",

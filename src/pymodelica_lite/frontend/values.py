@@ -119,10 +119,6 @@ def index_tuples(shape: tuple[int, ...]) -> list[tuple[int, ...]]:
     return list(itertools.product(*(range(1, n + 1) for n in shape)))
 
 
-def literal(value) -> F.Lit:
-    return F.Lit(value)
-
-
 def as_python(v: Value):
     """The Python value of a fully literal value (nested lists for arrays), else None."""
     if isinstance(v, F.Lit):
