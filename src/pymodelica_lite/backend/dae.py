@@ -71,6 +71,8 @@ class DaeSystem:
     # numeric state selection
     graph_names: tuple[str, ...] = ()
     graph_syms: ca.SX | None = None
+    # for each output: (variable name or None, sign, constant): sign * variable or constant
+    output_sources: tuple[tuple[str | None, float, float], ...] = ()
     experiment: F.Experiment = F.Experiment()
     units: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)

@@ -95,7 +95,9 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     inits = _initial_conditions(model, ctx, names)
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
-    outputs = _outputs(original, aliases, symbols)
+    outputs3 = _outputs(original, aliases, symbols)
+    outputs = [(n, e) for n, e, _ in outputs3]
+    output_sources = tuple(src for _, _, src in outputs3)
     units = {v.name: _unit(v) for v in original.variables if _unit(v)}
     descriptions = {v.name: v.description for v in original.variables if v.description}
     return DaeSystem(
@@ -109,6 +111,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         when_equations=system.when_equations, whens=tuple(whens), asserts=tuple(asserts),
         experiment=model.experiment, units=units,
         descriptions=descriptions, graph_names=tuple(names), graph_syms=ca.vertcat(*syms),
+        output_sources=output_sources,
     )
 
 
@@ -179,18 +182,21 @@ def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[I
 
 
 def _outputs(original: F.FlatModel, aliases: dict, symbols: dict[str, ca.SX]):
+    """(name, expression, source) of every result variable; `source` is (variable name,
+    sign, constant): the value is sign * variable, or the constant when the name is None
+    (so results can be filled in by indexing instead of evaluating)."""
     out = []
     for v in original.variables:
         if v.type is F.BaseType.STRING:
             continue
         if v.name in symbols:
-            out.append((v.name, symbols[v.name]))
+            out.append((v.name, symbols[v.name], (v.name, 1.0, 0.0)))
         elif v.name in aliases:
             a = aliases[v.name]
             if a.target is None:
-                out.append((v.name, ca.SX(a.constant)))
+                out.append((v.name, ca.SX(a.constant), (None, 0.0, a.constant)))
             else:
-                out.append((v.name, a.sign * symbols[a.target]))
+                out.append((v.name, a.sign * symbols[a.target], (a.target, a.sign, 0.0)))
     return out
 
 

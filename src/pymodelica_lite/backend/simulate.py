@@ -76,6 +76,7 @@ class _Variant:
         outs = ca.vertcat(*[e for _, e in d.outputs]) if d.outputs else ca.SX(0, 1)
         self.output_names = [n for n, _ in d.outputs]
         self.f_out = ca.Function("outputs", args, [outs], names, ["y"])
+        self._out_index = self._output_index()
         self._build_algebraic_solver()
         self._build_initialization()
         self._integrators: dict[tuple, ca.Function] = {}
@@ -92,6 +93,30 @@ class _Variant:
         self._asserts = [(ca.Function(f"assert{k}", args, [c]), msg, level, span)
                          for k, (c, msg, level, span) in enumerate(d.asserts)]
         self._initial_index = d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None
+
+    def _output_index(self):
+        """Positions of the outputs in the concatenation (x, xd, z, p, c, t), with signs
+        and constants, when every output is a variable, an alias or a constant."""
+        d = self.dae
+        if len(d.output_sources) != len(d.outputs):
+            return None
+        pos: dict[str, int] = {}
+        for k, n in enumerate((*d.x, *d.xd, *d.z, *d.p)):
+            pos.setdefault(n, k)
+        pos.setdefault("time", len(d.x) + len(d.xd) + len(d.z) + len(d.p) + len(d.relations))
+        idx, coef, const = [], [], []
+        for name, sign, c in d.output_sources:
+            if name is None:
+                idx.append(0)
+                coef.append(0.0)
+                const.append(c)
+            elif name in pos:
+                idx.append(pos[name])
+                coef.append(sign)
+                const.append(0.0)
+            else:
+                return None
+        return np.array(idx, dtype=int), np.array(coef), np.array(const)
 
     def _indicator_rates(self, ind, args, names) -> ca.Function:
         """dg/dt of the indicators along the solution: the algebraic unknowns' rates come
@@ -302,6 +327,14 @@ class _Run:
 
     def output_matrix(self) -> np.ndarray:
         """(outputs x points) for every recorded point."""
+        if self.points and all(p[0]._out_index is not None for p in self.points):
+            # every output is a variable, a signed alias or a constant: index, don't evaluate
+            out = np.empty((len(self.points[0][0].output_names), len(self.points)))
+            for k, (v, *vals) in enumerate(self.points):
+                idx, coef, const = v._out_index
+                vec = np.concatenate([np.atleast_1d(np.asarray(a, dtype=float)) for a in vals])
+                out[:, k] = coef * vec[idx] + const
+            return out
         cols = []
         i = 0
         pts = self.points
