@@ -107,6 +107,21 @@ def variable(v: F.FlatVar) -> str:
     return text + ";"
 
 
+def _branches(first: str, other: str, branches, else_body, item, indent: str) -> list[str]:
+    """if/elseif/else or when/elsewhen blocks of equations or statements."""
+    out = []
+    for i, (c, body) in enumerate(branches):
+        out.append(f"{indent}{first if i == 0 else other} {expr(c)} then")
+        for x in body:
+            out.extend(item(x, indent + "  "))
+    if else_body:
+        out.append(f"{indent}else")
+        for x in else_body:
+            out.extend(item(x, indent + "  "))
+    out.append(f"{indent}end {first};")
+    return out
+
+
 def equation(eq: F.AnyEquation, indent: str) -> list[str]:
     match eq:
         case F.FlatEquation(lhs=l, rhs=r, origin=o):
@@ -115,25 +130,9 @@ def equation(eq: F.AnyEquation, indent: str) -> list[str]:
         case F.FlatCallEquation(call=c):
             return [f"{indent}{expr(c)};"]
         case F.FlatIfEquation(branches=branches, else_body=else_body):
-            out = []
-            for i, (c, body) in enumerate(branches):
-                out.append(f"{indent}{'if' if i == 0 else 'elseif'} {expr(c)} then")
-                for e in body:
-                    out.extend(equation(e, indent + "  "))
-            if else_body:
-                out.append(f"{indent}else")
-                for e in else_body:
-                    out.extend(equation(e, indent + "  "))
-            out.append(f"{indent}end if;")
-            return out
+            return _branches("if", "elseif", branches, else_body, equation, indent)
         case F.FlatWhenEquation(branches=branches):
-            out = []
-            for i, (c, body) in enumerate(branches):
-                out.append(f"{indent}{'when' if i == 0 else 'elsewhen'} {expr(c)} then")
-                for e in body:
-                    out.extend(equation(e, indent + "  "))
-            out.append(f"{indent}end when;")
-            return out
+            return _branches("when", "elsewhen", branches, (), equation, indent)
     raise TypeError(f"not a flat equation: {eq!r}")
 
 
@@ -147,17 +146,7 @@ def statement(st: F.Statement, indent: str) -> list[str]:
         case F.FlatCallStatement(call=c):
             return [f"{indent}{expr(c)};"]
         case F.FlatIfStatement(branches=branches, else_body=else_body):
-            out = []
-            for i, (c, body) in enumerate(branches):
-                out.append(f"{indent}{'if' if i == 0 else 'elseif'} {expr(c)} then")
-                for s in body:
-                    out.extend(statement(s, indent + "  "))
-            if else_body:
-                out.append(f"{indent}else")
-                for s in else_body:
-                    out.extend(statement(s, indent + "  "))
-            out.append(f"{indent}end if;")
-            return out
+            return _branches("if", "elseif", branches, else_body, statement, indent)
         case F.FlatForStatement(index=i, range=r, body=body):
             out = [f"{indent}for {i} in {expr(r)} loop"]
             for s in body:
@@ -169,12 +158,7 @@ def statement(st: F.Statement, indent: str) -> list[str]:
                 out.extend(statement(s, indent + "  "))
             return [*out, f"{indent}end while;"]
         case F.FlatWhenStatement(branches=branches):
-            out = []
-            for i, (c, body) in enumerate(branches):
-                out.append(f"{indent}{'when' if i == 0 else 'elsewhen'} {expr(c)} then")
-                for s in body:
-                    out.extend(statement(s, indent + "  "))
-            return [*out, f"{indent}end when;"]
+            return _branches("when", "elsewhen", branches, (), statement, indent)
         case F.FlatBreak():
             return [f"{indent}break;"]
         case F.FlatReturn():
