@@ -96,6 +96,9 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
     outputs3 = _outputs(original, aliases, symbols)
+    # the derivatives the model writes (der(x) of its states), as other tools record them
+    outputs3 += [(names[j], syms[j], (names[j], 1.0, 0.0))
+                 for j in range(system.graph.n_vars) if names[j].startswith("der(")]
     outputs = [(n, e) for n, e, _ in outputs3]
     output_sources = tuple(src for _, _, src in outputs3)
     units = {v.name: _unit(v) for v in original.variables if _unit(v)}

@@ -30,21 +30,56 @@ class SimStats:
 
 
 class SimResult:
-    """Trajectories of every variable (unknowns, aliases and parameters)."""
+    """Trajectories of every variable (unknowns, aliases and parameters).
 
-    def __init__(self, model: str, time: np.ndarray, names: list[str], values: np.ndarray,
+    The trajectories are kept either as a dense matrix (`values`, one row per name) or,
+    when every result variable is a stored variable, a signed alias or a constant, as the
+    distinct rows (`compact = (data, rows, signs, offsets)`: name k is
+    `signs[k] * data[rows[k]] + offsets[k]`), the way result files store aliases. The
+    dense matrix is then built only when asked for (`values`)."""
+
+    def __init__(self, model: str, time: np.ndarray, names: list[str],
+                 values: np.ndarray | None = None,
                  *, units: dict[str, str] | None = None,
                  descriptions: dict[str, str] | None = None,
-                 parameters: dict[str, float] | None = None, stats: SimStats | None = None):
+                 parameters: dict[str, float] | None = None, stats: SimStats | None = None,
+                 index: dict[str, int] | None = None,
+                 compact: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None):
         self.model = model
         self.time = np.asarray(time, dtype=float)
         self.names = list(names)
-        self._index = {n: i for i, n in enumerate(self.names)}
-        self.values = np.asarray(values, dtype=float)  # (n_names, n_times)
+        # `index` (name -> row) may be shared between results of one compiled model, so a
+        # run does not rebuild a dictionary of tens of thousands of names; never mutated
+        self._index = index if index is not None else {n: i for i, n in enumerate(self.names)}
+        if (values is None) == (compact is None):
+            raise ValueError("SimResult needs exactly one of values and compact")
+        self._values = None if values is None else np.asarray(values, dtype=float)
+        self._compact = compact
         self.units = units or {}
         self.descriptions = descriptions or {}
         self.parameters = dict(parameters or {})
         self.stats = stats or SimStats()
+
+    @property
+    def values(self) -> np.ndarray:
+        """(n_names, n_times): every trajectory, one row per name."""
+        if self._values is None:
+            data, rows, signs, offsets = self._compact
+            v = data[rows]
+            flip = signs != 1.0
+            if flip.any():
+                v[flip] *= signs[flip, None]
+            shift = offsets != 0.0
+            if shift.any():
+                v[shift] += offsets[shift, None]
+            self._values = v
+        return self._values
+
+    def _row(self, i: int) -> np.ndarray:
+        if self._values is not None:
+            return self._values[i]
+        data, rows, signs, offsets = self._compact
+        return signs[i] * data[rows[i]] + offsets[i]
 
     def __contains__(self, name: str) -> bool:
         return name in self._index or name in self.parameters or name == "time"
@@ -54,7 +89,7 @@ class SimResult:
             return self.time
         i = self._index.get(name)
         if i is not None:
-            return self.values[i]
+            return self._row(i)
         if name in self.parameters:
             return np.full(self.time.shape, self.parameters[name])
         import difflib
@@ -82,7 +117,8 @@ class SimResult:
             raise ImportError("SimResult.to_pandas needs pandas: pip install "
                               "'pymodelica_lite[pandas]'") from None
 
-        return pd.DataFrame({"time": self.time, **{n: self.values[i]
+        values = self.values
+        return pd.DataFrame({"time": self.time, **{n: values[i]
                                                    for i, n in enumerate(self.names)}})
 
     def to_csv(self, path: str | os.PathLike, names: Iterable[str] | None = None) -> Path:

@@ -77,12 +77,12 @@ class _Variant:
         self.output_names = [n for n, _ in d.outputs]
         self.f_out = ca.Function("outputs", args, [outs], names, ["y"])
         self._out_index = self._output_index()
-        self._build_algebraic_solver()
-        self._build_initialization()
-        self._integrators: dict[tuple, ca.Function] = {}
         from .explicit import explicit_solution
 
         self.explicit_w = explicit_solution(d) if self.nx else None
+        self._build_algebraic_solver()
+        self._build_initialization()
+        self._integrators: dict[tuple, ca.Function] = {}
         self._w_maps: dict[int, ca.Function] = {}
         self._out_maps: dict[int, ca.Function] = {}
         self.solver = "cvodes" if self.explicit_w is not None else "idas"
@@ -93,6 +93,17 @@ class _Variant:
         self._asserts = [(ca.Function(f"assert{k}", args, [c]), msg, level, span)
                          for k, (c, msg, level, span) in enumerate(d.asserts)]
         self._initial_index = d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None
+
+    @property
+    def start_guess(self) -> np.ndarray:
+        """The start values of (x, xd, z) as the initial guess (xd from 0)."""
+        g = self.__dict__.get("_start_guess")
+        if g is None:
+            d = self.dae
+            g = np.array([*(d.start.get(n, 0.0) for n in d.x), *([0.0] * len(d.x)),
+                          *(d.start.get(n, 0.0) for n in d.z)], dtype=float)
+            self._start_guess = g
+        return g.copy()
 
     def _output_index(self):
         """Positions of the outputs in the concatenation (x, xd, z, p, c, t), with signs
@@ -181,10 +192,37 @@ class _Variant:
         self._init_w = w
         self._init_fn = ca.Function("init_residual", [w, par], [g])
         self._init_solver = None
+        self._direct_init = self._direct_initialization(conds) if self.init_ok else None
         if self.init_ok and n_unknown:
             self._init_solver = ca.rootfinder("init", "newton", {"x": w, "p": par, "g": g},
                                               {"abstol": 1e-10, "max_iter": 100,
                                                "error_on_fail": False})
+
+    def _direct_initialization(self, conds: list) -> ca.Function | None:
+        """x0(p, c, t) when the model is an ODE after block solution and each initial
+        condition fixes one state, linearly, by parameters alone (`fixed = true` starts,
+        `x = p`): then the initial system needs no Newton solve, only the explicit
+        solution for the derivatives and the other unknowns."""
+        d = self.dae
+        if self.explicit_w is None or self._pu_idx or len(conds) != self.nx or not self.nx:
+            return None
+        g = ca.vertcat(*conds)
+        if ca.depends_on(g, ca.vertcat(d.xd_sym, d.z_sym)):
+            return None
+        jac = ca.jacobian(g, d.x_sym)
+        if ca.depends_on(jac, d.x_sym) or jac.nnz() != self.nx:
+            return None
+        sp = jac.sparsity()
+        rows, cols = sp.get_triplet()
+        if len(set(rows)) != self.nx or len(set(cols)) != self.nx:
+            return None  # not one state per condition
+        x0: list = [None] * self.nx
+        zero = ca.DM.zeros(self.nx)
+        r0 = ca.substitute(g, d.x_sym, zero)
+        for i, j in zip(rows, cols):
+            x0[j] = -r0[i] / jac[i, j]
+        return ca.Function("direct_init", [ca.vertcat(d.p_sym, d.c_sym, d.t)],
+                           [ca.vertcat(*x0)])
 
     def _integrator(self, m: int, tol: float, max_steps: int) -> ca.Function:
         key = (m, tol, max_steps)
@@ -266,12 +304,27 @@ class CompiledModel:
         run = _Run(self, options, pvals, progress)
         run.initialize()
         run.integrate()
-        values = run.output_matrix()
-        params = {n: float(v) for n, v in zip(d.p, run.p) if not n.startswith("$")}
+        values, compact = run.output_matrix()
+        names, rows, index = self._result_layout()
+        params = dict(zip(names, run.p[rows].tolist()))
         stats = run.stats
         stats.wall_time = _time.perf_counter() - t_start
         return SimResult(d.name, np.array(run.times), self.output_names, values, units=d.units,
-                         descriptions=d.descriptions, parameters=params, stats=stats)
+                         descriptions=d.descriptions, parameters=params, stats=stats,
+                         index=index, compact=compact)
+
+    def _result_layout(self) -> tuple[list[str], np.ndarray, dict[str, int]]:
+        """The user-visible parameters (their names and rows of p) and the name -> row
+        index of the outputs: the same for every run, so built once (for models with
+        tens of thousands of variables, building them per run cost more than a step)."""
+        layout = self.__dict__.get("_layout")
+        if layout is None:
+            d = self.dae
+            rows = [i for i, n in enumerate(d.p) if not n.startswith("$")]
+            layout = ([d.p[i] for i in rows], np.array(rows, dtype=int),
+                      {n: i for i, n in enumerate(self.output_names)})
+            self._layout = layout
+        return layout
 
     def _apply_overrides(self, overrides: dict[str, float]) -> np.ndarray:
         from .parameters import evaluate_parameters
@@ -290,6 +343,7 @@ class CompiledModel:
 
         state = dict(self.__dict__)
         state.pop("trace", None)  # the compile trace is for inspection only
+        state.pop("_layout", None)  # rebuilt on the first run
         state["_builder"] = None  # a closure; after unpickling the known variants remain
         for v in state["variants"].values():
             v._integrators = {}  # rebuilt on demand
@@ -325,16 +379,19 @@ class _Run:
         n = max(o.intervals, 1)
         self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
 
-    def output_matrix(self) -> np.ndarray:
-        """(outputs x points) for every recorded point."""
-        if self.points and all(p[0]._out_index is not None for p in self.points):
-            # every output is a variable, a signed alias or a constant: index, don't evaluate
-            out = np.empty((len(self.points[0][0].output_names), len(self.points)))
-            for k, (v, *vals) in enumerate(self.points):
-                idx, coef, const = v._out_index
-                vec = np.concatenate([np.atleast_1d(np.asarray(a, dtype=float)) for a in vals])
-                out[:, k] = coef * vec[idx] + const
-            return out
+    def output_matrix(self) -> tuple[np.ndarray | None, tuple | None]:
+        """The outputs of every recorded point: (dense outputs x points, None), or, when
+        all points share one variant whose outputs are all variables, signed aliases or
+        constants, (None, (data, rows, signs, offsets)) with the distinct values only
+        (see `SimResult`): gathering tens of thousands of alias rows cost more than the
+        integration."""
+        pts = self.points
+        if pts and all(p[0] is pts[0][0] for p in pts) and pts[0][0]._out_index is not None:
+            idx, coef, const = pts[0][0]._out_index
+            data = np.empty((sum(len(a) for a in pts[0][1:6]) + 1, len(pts)))
+            for k, b in enumerate(pts):  # (x, xd, z, p, c, t) of each point, as a column
+                data[:, k] = np.concatenate([b[1], b[2], b[3], b[4], b[5], [b[6]]])
+            return None, (data, idx, coef, const)
         cols = []
         i = 0
         pts = self.points
@@ -354,8 +411,8 @@ class _Run:
             cols.append(_evaluate_into_numpy(fmap, [*stack, ts], len(v.output_names), n))
             i = j
         if not cols:
-            return np.zeros((len(self.m.output_names), 0))
-        return np.hstack(cols)
+            return np.zeros((len(self.m.output_names), 0)), None
+        return np.hstack(cols), None
 
     # ------------------------------------------------------------------ initialization
     def initialize(self) -> None:
@@ -377,15 +434,7 @@ class _Run:
             warnings.warn(f"states without initial condition start from their start values: "
                           f"{shown}{more}", stacklevel=4)
         t0 = self.o.start_time
-        guess = []
-        for name in d.x:
-            guess.append(d.start.get(name, 0.0))
-        guess += [0.0] * len(d.x)
-        for name in d.z:
-            guess.append(d.start.get(name, 0.0))
-        for i in m._pu_idx:
-            guess.append(self.p[i])
-        w = np.array(guess, dtype=float)
+        w = np.concatenate([m.start_guess, self.p[m._pu_idx]])
         c = self._conditions_from(w, t0, None)
         for _ in range(20):
             w = self._solve_init(w, c, t0)
@@ -482,8 +531,12 @@ class _Run:
         par = np.concatenate([self.p, c, [t]])
         if m._init_solver is None:
             return w
-        sol = np.array(m._init_solver(w, par)).ravel()
-        res = np.array(m._init_fn(sol, par)).ravel()
+        if m._direct_init is not None:
+            x0 = _call(m._direct_init, par)
+            sol = np.concatenate([x0, _call(m.f_w, x0, self.p, c, np.array([t]))])
+        else:
+            sol = np.array(m._init_solver(w, par)).ravel()
+        res = _call(m._init_fn, sol, par)
         if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6:
             sol = self._init_fallback(w, par)
             res = np.array(m._init_fn(sol, par)).ravel()
@@ -841,6 +894,24 @@ def _solver_words(message: str) -> str:
         if flag in message:
             return words
     return "the solver stopped"
+
+
+def _call(f: ca.Function, *args: np.ndarray) -> np.ndarray:
+    """The first output of `f` (dense, flattened) at numpy arguments, through a function
+    buffer: no DM conversion on the way in or out."""
+    buf, trigger = f.buffer()
+    keep = [np.ascontiguousarray(a, dtype=float).ravel(order="F") for a in args]
+    for i, a in enumerate(keep):
+        buf.set_arg(i, memoryview(a))
+    sp = f.sparsity_out(0)
+    out = np.zeros(sp.nnz())
+    buf.set_res(0, memoryview(out))
+    trigger()
+    if sp.is_dense():
+        return out
+    dense = np.zeros(sp.numel())  # the buffer holds the structural nonzeros only
+    dense[np.array(sp.find(), dtype=int)] = out
+    return dense
 
 
 def _evaluate_into_numpy(f: ca.Function, args: list[np.ndarray], rows: int,

@@ -68,9 +68,12 @@ def test_csv_selected_names(result, tmp_path):
 
 
 def test_result_names_are_user_names(result):
-    """Every name in the result (trajectories and parameters) is one of the model's."""
+    """Every name in the result (trajectories and parameters) is one of the model's, or
+    the derivative of its state as the model writes it (`der(v)`, as other tools record)."""
     user = {"R", "C", "k", "u", "v", "i"}
-    assert set(result.names) <= user and {"u", "v", "i"} <= set(result.names)
+    assert set(result.names) <= user | {"der(v)"} and {"u", "v", "i", "der(v)"} <= set(result.names)
+    # der(v) is the derivative: C*der(v) = i
+    np.testing.assert_allclose(result["der(v)"], result["i"] / 0.5, rtol=1e-12, atol=1e-12)
     assert set(result.parameters) <= user, sorted(result.parameters)
 
 
