@@ -59,8 +59,8 @@ class DaeSystem:
     initial_unknowns: tuple[str, ...]  # fixed = false parameters (solved at initialization)
     initial_conditions: tuple[InitialCondition, ...]
     start: dict[str, float] = field(default_factory=dict)  # start values (guesses)
-    # every result variable: name -> expression in (x, xd, z, p, c, t)
-    outputs: tuple[tuple[str, ca.SX], ...] = ()
+    # every result variable, in result order; its value is given by `output_sources`
+    output_names: tuple[str, ...] = ()
     when_equations: tuple[F.FlatWhenEquation, ...] = ()
     # compiled when-clauses: (condition SX, ((kind, index, value SX), ...)) where kind is
     # "reinit" (index into x) or "assign" (index into p: a discrete variable)
@@ -71,7 +71,8 @@ class DaeSystem:
     # numeric state selection
     graph_names: tuple[str, ...] = ()
     graph_syms: ca.SX | None = None
-    # for each output: (variable name or None, sign, constant): sign * variable or constant
+    # for each output: (variable name or None, sign, constant): sign * variable (a name of
+    # x, xd, z, p or "time") or the constant
     output_sources: tuple[tuple[str | None, float, float], ...] = ()
     experiment: F.Experiment = F.Experiment()
     units: dict[str, str] = field(default_factory=dict)

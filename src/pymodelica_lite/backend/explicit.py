@@ -41,6 +41,10 @@ def explicit_solution(d: DaeSystem) -> ca.SX | None:
     blocks = sort_blt(graph, m)
     if any(len(b.eqs) > _MAX_LINEAR_BLOCK for b in blocks):
         return None
+    if all(len(b.eqs) == 1 for b in blocks) and not ca.depends_on(jac, w):
+        sol = _affine_triangular(F, w, jac, blocks)
+        if sol is not None:
+            return sol
     order: list[int] = []
     defs: list[ca.SX] = []
     for b in blocks:
@@ -71,3 +75,33 @@ def explicit_solution(d: DaeSystem) -> ca.SX | None:
     for j, e in zip(order, vdef):
         out[j] = e
     return ca.vertcat(*out)
+
+
+def _affine_triangular(F: ca.SX, w: ca.SX, jac: ca.SX, blocks) -> ca.SX:
+    """The explicit solution when F is affine in w (dF/dw does not depend on w) and the
+    BLT blocks are single equations, built with vector operations instead of one
+    substitution per equation: with the matched pairs (i_k, j_k) in BLT order,
+    w_j = -(F(0)_i + sum over the other columns of dF/dw[i, :] w) / dF/dw[i, j]."""
+    n = w.shape[0]
+    eqs = [b.eqs[0] for b in blocks]
+    var = [b.vars[0] for b in blocks]
+    r0 = ca.substitute(F, w, ca.DM.zeros(n))  # exact: F is affine in all of w
+    # rows of the Jacobian in BLT order, so that the pivot of block k is entry (k, var[k])
+    jp = jac[eqs, :]
+    sp = jp.sparsity()
+    rows, cols = sp.get_triplet()
+    pivot = [k for k, (r, c) in enumerate(zip(rows, cols)) if c == var[r]]
+    if len(pivot) != n:
+        return None  # cannot happen for a perfect matching; stay on the safe side
+    keep = [k for k, (r, c) in enumerate(zip(rows, cols)) if c != var[r]]
+    diag = jp.nz[sorted(pivot, key=lambda k: rows[k])]  # the pivot of row k, k = 0..n-1
+    # the other entries, in the same (column-major) order as the new pattern's nonzeros
+    off = ca.SX(ca.Sparsity.triplet(n, n, [rows[k] for k in keep], [cols[k] for k in keep]),
+                jp.nz[keep] if keep else ca.SX(0, 1))
+    defs = -(r0[eqs] + ca.mtimes(off, w)) / diag
+    # resolve the chain of definitions in BLT order (one vector: definitions in order)
+    vdef, _ = ca.substitute_inplace([w[var]], [defs], [], False)
+    inverse = [0] * n
+    for k, j in enumerate(var):
+        inverse[j] = k
+    return vdef[0][inverse]

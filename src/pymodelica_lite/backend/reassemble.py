@@ -95,12 +95,10 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     inits = _initial_conditions(model, ctx, names)
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
-    outputs3 = _outputs(original, aliases, symbols)
+    outputs = _outputs(original, aliases, symbols)
     # the derivatives the model writes (der(x) of its states), as other tools record them
-    outputs3 += [(names[j], syms[j], (names[j], 1.0, 0.0))
-                 for j in range(system.graph.n_vars) if names[j].startswith("der(")]
-    outputs = [(n, e) for n, e, _ in outputs3]
-    output_sources = tuple(src for _, _, src in outputs3)
+    outputs += [(names[j], (names[j], 1.0, 0.0))
+                for j in range(system.graph.n_vars) if names[j].startswith("der(")]
     units = {v.name: _unit(v) for v in original.variables if _unit(v)}
     descriptions = {v.name: v.description for v in original.variables if v.description}
     return DaeSystem(
@@ -110,11 +108,12 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         p_sym=ca.vertcat(*p_syms) if p_syms else ca.SX(0, 1), p_values=tuple(p_values),
         residual=ca.vertcat(*residuals) if residuals else ca.SX(0, 1), rows=tuple(rows),
         relations=tuple(ctx.relations), c_sym=c_sym, initial_unknowns=tuple(fixed_false),
-        initial_conditions=tuple(inits), start=start, outputs=tuple(outputs),
+        initial_conditions=tuple(inits), start=start,
+        output_names=tuple(n for n, _ in outputs),
         when_equations=system.when_equations, whens=tuple(whens), asserts=tuple(asserts),
         experiment=model.experiment, units=units,
         descriptions=descriptions, graph_names=tuple(names), graph_syms=ca.vertcat(*syms),
-        output_sources=output_sources,
+        output_sources=tuple(src for _, src in outputs),
     )
 
 
@@ -185,21 +184,21 @@ def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[I
 
 
 def _outputs(original: F.FlatModel, aliases: dict, symbols: dict[str, ca.SX]):
-    """(name, expression, source) of every result variable; `source` is (variable name,
-    sign, constant): the value is sign * variable, or the constant when the name is None
-    (so results can be filled in by indexing instead of evaluating)."""
+    """(name, source) of every result variable; `source` is (variable name, sign,
+    constant): the value is sign * variable, or the constant when the name is None (so
+    results are filled in by indexing, and their expressions built as one gather)."""
     out = []
     for v in original.variables:
         if v.type is F.BaseType.STRING:
             continue
         if v.name in symbols:
-            out.append((v.name, symbols[v.name], (v.name, 1.0, 0.0)))
+            out.append((v.name, (v.name, 1.0, 0.0)))
         elif v.name in aliases:
             a = aliases[v.name]
             if a.target is None:
-                out.append((v.name, ca.SX(a.constant), (None, 0.0, a.constant)))
+                out.append((v.name, (None, 0.0, a.constant)))
             else:
-                out.append((v.name, a.sign * symbols[a.target], (a.target, a.sign, 0.0)))
+                out.append((v.name, (a.target, a.sign, 0.0)))
     return out
 
 

@@ -22,6 +22,7 @@ import math
 import time as _time
 import warnings
 from dataclasses import dataclass
+from functools import cached_property
 
 import casadi as ca
 import numpy as np
@@ -73,14 +74,17 @@ class _Variant:
         ind = ca.vertcat(*[r.indicator for r in d.relations]) if d.relations else ca.SX(0, 1)
         self.f_ind = ca.Function("indicators", args, [ind], names, ["g"])
         self.f_dind = self._indicator_rates(ind, args, names) if d.relations else None
-        outs = ca.vertcat(*[e for _, e in d.outputs]) if d.outputs else ca.SX(0, 1)
-        self.output_names = [n for n, _ in d.outputs]
-        self.f_out = ca.Function("outputs", args, [outs], names, ["y"])
+        self.output_names = list(d.output_names)
         self._out_index = self._output_index()
+        idx, coef, const = self._out_index
+        # every output is sign * variable or a constant: one gather, two vector operations
+        every = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym, d.p_sym, d.c_sym, d.t)
+        outs = every[[int(i) for i in idx]] * ca.DM(coef) + ca.DM(const) if len(idx) \
+            else ca.SX(0, 1)
+        self.f_out = ca.Function("outputs", args, [outs], names, ["y"])
         from .explicit import explicit_solution
 
         self.explicit_w = explicit_solution(d) if self.nx else None
-        self._build_algebraic_solver()
         self._build_initialization()
         self._integrators: dict[tuple, ca.Function] = {}
         self._w_maps: dict[int, ca.Function] = {}
@@ -105,28 +109,24 @@ class _Variant:
             self._start_guess = g
         return g.copy()
 
-    def _output_index(self):
+    def _output_index(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Positions of the outputs in the concatenation (x, xd, z, p, c, t), with signs
-        and constants, when every output is a variable, an alias or a constant."""
+        and constants (every output is a variable, an alias or a constant)."""
         d = self.dae
-        if len(d.output_sources) != len(d.outputs):
-            return None
         pos: dict[str, int] = {}
         for k, n in enumerate((*d.x, *d.xd, *d.z, *d.p)):
             pos.setdefault(n, k)
         pos.setdefault("time", len(d.x) + len(d.xd) + len(d.z) + len(d.p) + len(d.relations))
         idx, coef, const = [], [], []
         for name, sign, c in d.output_sources:
-            if name is None:
-                idx.append(0)
+            if name is None:  # a constant: 0 * time (always finite) + c
+                idx.append(pos["time"])
                 coef.append(0.0)
                 const.append(c)
-            elif name in pos:
+            else:
                 idx.append(pos[name])
                 coef.append(sign)
                 const.append(0.0)
-            else:
-                return None
         return np.array(idx, dtype=int), np.array(coef), np.array(const)
 
     def _indicator_rates(self, ind, args, names) -> ca.Function:
@@ -143,17 +143,27 @@ class _Variant:
         return ca.Function("indicator_rates", args, [dg], names, ["dg"])
 
     # ------------------------------------------------------------------ solvers
-    def _build_algebraic_solver(self) -> None:
-        """Solve F(x, xd, z) = 0 for (xd, z) with x known (after events)."""
+    @cached_property
+    def _alg_solver(self) -> ca.Function | None:
+        """Solve F(x, xd, z) = 0 for (xd, z) with x known (after events); built on first
+        use (a Newton rootfinder over thousands of unknowns costs tens of milliseconds,
+        and ODEs after block solution never need it)."""
         d = self.dae
         w = ca.vertcat(d.xd_sym, d.z_sym)
         par = ca.vertcat(d.x_sym, d.p_sym, d.c_sym, d.t)
-        self._alg_solver = None
-        if w.shape[0]:
-            self._alg_solver = ca.rootfinder("alg", "newton", {"x": w, "p": par,
-                                                               "g": d.residual},
-                                             {"abstol": 1e-10, "max_iter": 50,
-                                              "error_on_fail": False})
+        if not w.shape[0]:
+            return None
+        return ca.rootfinder("alg", "newton", {"x": w, "p": par, "g": d.residual},
+                             {"abstol": 1e-10, "max_iter": 50, "error_on_fail": False})
+
+    @cached_property
+    def _init_solver(self) -> ca.Function | None:
+        """The Newton solve of the initial system (built on first use)."""
+        if not (self.init_ok and self._init_w.shape[0]):
+            return None
+        return ca.rootfinder("init", "newton", {"x": self._init_w, "p": self._init_par,
+                                                "g": self._init_g},
+                             {"abstol": 1e-10, "max_iter": 100, "error_on_fail": False})
 
     def _build_initialization(self) -> None:
         d = self.dae
@@ -189,14 +199,9 @@ class _Variant:
         self._init_counts = (n_eq, n_unknown)
         g = ca.vertcat(residual, *conds) if conds else residual
         par = ca.vertcat(d.p_sym, d.c_sym, d.t)
-        self._init_w = w
+        self._init_w, self._init_par, self._init_g = w, par, g
         self._init_fn = ca.Function("init_residual", [w, par], [g])
-        self._init_solver = None
         self._direct_init = self._direct_initialization(conds) if self.init_ok else None
-        if self.init_ok and n_unknown:
-            self._init_solver = ca.rootfinder("init", "newton", {"x": w, "p": par, "g": g},
-                                              {"abstol": 1e-10, "max_iter": 100,
-                                               "error_on_fail": False})
 
     def _direct_initialization(self, conds: list) -> ca.Function | None:
         """x0(p, c, t) when the model is an ODE after block solution and each initial
@@ -379,14 +384,14 @@ class _Run:
         n = max(o.intervals, 1)
         self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
 
-    def output_matrix(self) -> tuple[np.ndarray | None, tuple | None]:
+    def output_matrix(self, compact: bool = True) -> tuple[np.ndarray | None, tuple | None]:
         """The outputs of every recorded point: (dense outputs x points, None), or, when
         all points share one variant whose outputs are all variables, signed aliases or
         constants, (None, (data, rows, signs, offsets)) with the distinct values only
         (see `SimResult`): gathering tens of thousands of alias rows cost more than the
         integration."""
         pts = self.points
-        if pts and all(p[0] is pts[0][0] for p in pts) and pts[0][0]._out_index is not None:
+        if compact and pts and all(p[0] is pts[0][0] for p in pts):
             idx, coef, const = pts[0][0]._out_index
             data = np.empty((sum(len(a) for a in pts[0][1:6]) + 1, len(pts)))
             for k, b in enumerate(pts):  # (x, xd, z, p, c, t) of each point, as a column
@@ -529,7 +534,7 @@ class _Run:
     def _solve_init(self, w, c, t) -> np.ndarray:
         m = self.m
         par = np.concatenate([self.p, c, [t]])
-        if m._init_solver is None:
+        if not m._init_w.shape[0]:
             return w
         if m._direct_init is not None:
             x0 = _call(m._direct_init, par)
@@ -857,11 +862,14 @@ class _Run:
 
     def _resolve_algebraics(self) -> None:
         m = self.m
-        if m._alg_solver is None:
+        if m.explicit_w is not None:  # an ODE after block solution: evaluate, don't solve
+            w = _call(m.f_w, self.x, self.p, self.c, np.array([self.t]))
+        elif m._alg_solver is None:
             return
-        w0 = np.concatenate([self.xd, self.z])
-        par = np.concatenate([self.x, self.p, self.c, [self.t]])
-        w = np.array(m._alg_solver(w0, par)).ravel()
+        else:
+            w0 = np.concatenate([self.xd, self.z])
+            par = np.concatenate([self.x, self.p, self.c, [self.t]])
+            w = np.array(m._alg_solver(w0, par)).ravel()
         r = np.array(m.f_res(self.x, w[:m.nx], w[m.nx:], self.p, self.c, self.t)).ravel()
         if not np.all(np.isfinite(r)) or np.max(np.abs(r), initial=0.0) > 1e-6:
             worst = int(np.argmax(np.abs(np.nan_to_num(r, nan=np.inf))))

@@ -231,13 +231,21 @@ def _check_same_shape(a: Value, b: Value, expr, *, allow_scalar: bool) -> None:
 
 
 def _lower_if(expr: A.IfExpr, env: Env) -> Value:
-    result = lower(expr.else_value, env)
-    for cond, value in reversed(expr.branches):
+    # a branch whose condition is known at translation (a for index, a structural
+    # parameter) decides which values are lowered at all: the others may be invalid for
+    # this index, as in `if k == 1 then 0 else s[k - 1]` (Dymola and OpenModelica agree)
+    pending = []
+    for cond, value in expr.branches:
         c = _scalar(lower(cond, env), cond.span)
-        v = lower(value, env)
         if isinstance(c, F.Lit):
-            result = v if c.value else result
+            if c.value:
+                result = lower(value, env)
+                break
             continue
+        pending.append((c, lower(value, env)))
+    else:
+        result = lower(expr.else_value, env)
+    for c, v in reversed(pending):
         if shape_of(v) != shape_of(result):
             raise FlattenError("F401", "the branches of an if-expression have different sizes",
                                expr.span)

@@ -53,13 +53,8 @@ def test_compact_rows_equal_the_evaluated_outputs(model, monkeypatch):
     # the same run with the index path switched off evaluates every output per point
     original = _Run.output_matrix
 
-    def evaluated(self):
-        v = self.points[0][0]
-        saved, v._out_index = v._out_index, None
-        try:
-            return original(self)
-        finally:
-            v._out_index = saved
+    def evaluated(self, compact=True):
+        return original(self, compact=False)
 
     monkeypatch.setattr(_Run, "output_matrix", evaluated)
     ref = model.simulate(stop_time=2, intervals=40, tolerance=1e-9)
