@@ -35,8 +35,8 @@ _VARIABILITY = {
     A.Variability.DISCRETE: F.Variability.DISCRETE,
     A.Variability.CONTINUOUS: F.Variability.CONTINUOUS,
 }
-_RANK = [F.Variability.CONSTANT, F.Variability.PARAMETER, F.Variability.DISCRETE,
-         F.Variability.CONTINUOUS]
+_RANK = {v: k for k, v in enumerate((F.Variability.CONSTANT, F.Variability.PARAMETER,
+                                      F.Variability.DISCRETE, F.Variability.CONTINUOUS))}
 _MODEL_KINDS = {A.Restriction.MODEL, A.Restriction.BLOCK, A.Restriction.CLASS}
 
 
@@ -184,7 +184,7 @@ class _Flattener:
 
     def _prefix(self, outer: _Prefix, comp: InstComponent, inst: ClassInstance) -> _Prefix:
         var = _VARIABILITY[comp.prefix.variability]
-        if _RANK.index(outer.variability) < _RANK.index(var):
+        if _RANK[outer.variability] < _RANK[var]:
             var = outer.variability
         top = outer.top_level and (inst.owner is None or inst.owner.is_connector)
         return _Prefix(

@@ -185,6 +185,10 @@ class GlobalEnv:
         self.structural: set[str] = set()
         # lowered bindings by (id(expr), id(env)), holding both objects to keep ids unique
         self.lowered: dict[tuple[int, int], tuple[object, object, object]] = {}
+        # import clauses by id(class definition), holding the definition (see _imports)
+        self.imports: dict[int, tuple[A.ClassDef, tuple[A.ImportClause, ...]]] = {}
+        # lookup_first in enclosing scopes by (id(env), name), holding the env
+        self.enclosing_lookups: dict[tuple[int, str], tuple[Env, Found | None]] = {}
 
     def lookup(self, name: str) -> ClassRef | None:
         if name in BUILTIN_TYPES:
@@ -281,6 +285,17 @@ def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False
             return Found(cls=builtin) if builtin else None
         env = env.parent
         skip_instance = False
+        if isinstance(env, Env):
+            # from here on the answer depends only on (enclosing env, name): the same for
+            # every instance of a class, so remembered (every element of an array of
+            # components looks up the same type names in the same enclosing scopes)
+            g = env.global_env
+            key = (id(env), name)
+            hit = g.enclosing_lookups.get(key)
+            if hit is None or hit[0] is not env:
+                hit = (env, lookup_first(name, env, span=span))
+                g.enclosing_lookups[key] = hit
+            return hit[1]
     ref = env.lookup(name)
     return Found(cls=ref) if ref is not None else None
 
@@ -295,9 +310,21 @@ def _local_class(env: Env, name: str) -> ClassRef | None:
     return None
 
 
+def _imports(code: A.ClassDef, g: GlobalEnv) -> tuple[A.ImportClause, ...]:
+    """The import clauses of a class definition (not inherited, spec 13.2.1), remembered
+    per definition: every name looked up in its code passes here."""
+    hit = g.imports.get(id(code))
+    if hit is None or hit[0] is not code:
+        hit = (code, tuple(e for e in _long_elements(code) if isinstance(e, A.ImportClause)))
+        g.imports[id(code)] = hit
+    return hit[1]
+
+
 def _lookup_import(name: str, env: Env, span: Span | None = None) -> Found | None:
     g = env.global_env
-    imports = [e for e in _long_elements(env.code) if isinstance(e, A.ImportClause)]
+    imports = _imports(env.code, g)
+    if not imports:
+        return None
     # qualified and renaming imports first, then unqualified ones (spec 13.2.1)
     for imp in imports:
         if imp.kind is A.ImportKind.RENAMING and imp.alias == name:
