@@ -12,7 +12,12 @@ What it measures (median, min and max of --runs runs, time.perf_counter):
 2. class loading through `Library`: with the disk cache disabled (`ParseCache(None)`) and
    with it populated (a fresh `Library` and `ParseCache(dir)` each run, so only the disk
    cache helps), for a class in the generated single-file package, for a deep library class
-   and for the whole `Modelica` tree (`Library.walk`); the ratio is cold time / warm time;
+   and for the whole `Modelica` tree (`Library.walk`); the ratio is cold time / warm time.
+   The cache loads class bodies lazily, so a loaded class is then forced whole (the body
+   of every class definition in its subtree, `materialize`) in both the cold and the warm
+   row: warm must not win by doing less. The walk has two rows: names only (what
+   `Library.walk` needs; the bodies of classes without nested classes stay in the cache's
+   blobs), and every class walked materialized;
 3. pymoca's parser (`pymoca.parser.parse(text, bypass_cache=True)`, its AST included) on
    the same files in the same run, when an interpreter with pymoca is found (this one, or
    --pymoca-python, or /tmp/benchvenv/bin/python). It runs in a subprocess that times each
@@ -32,6 +37,7 @@ tottime) and the time is split into lark, our callbacks and node construction.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import gc
 import json
 import os
@@ -451,6 +457,18 @@ def find_pymoca(explicit: str | None) -> str | None:
 # Measuring
 
 
+def _nodes(node):
+    """`node` and every syntax node below it (through dataclass fields and tuples)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, tuple):
+            stack.extend(n)
+        elif dataclasses.is_dataclass(n) and not isinstance(n, type):
+            yield n
+            stack.extend(getattr(n, f.name) for f in dataclasses.fields(n))
+
+
 def timed(fn) -> float:
     """Seconds for one call of `fn`; its result is freed after the clock stops (freeing a
     big AST is not part of parsing or loading it)."""
@@ -520,7 +538,7 @@ def main() -> int:
     os.environ.pop("PML_NO_CACHE", None)
     sys.path.insert(0, str(REPO / "src"))
     from pymodelica_lite.frontend.library import Library
-    from pymodelica_lite.frontend.parse_cache import ParseCache
+    from pymodelica_lite.frontend.parse_cache import ParseCache, is_lazy
     from pymodelica_lite.resources import library_dir
     from pymodelica_lite.syntax import ast as A
     from pymodelica_lite.syntax.parser import parse
@@ -586,13 +604,28 @@ def main() -> int:
     gen_path = [gen_dir]
     lib_path = [lib_root]
 
+    def materialize(cd):
+        """Force the body of `cd` and of every class definition inside it to be loaded
+        (reading `specifier` loads a lazy body from the cache's blob)."""
+        stack = [cd]
+        while stack:
+            spec = stack.pop().specifier
+            if isinstance(spec, A.LongClassSpecifier):
+                stack.extend(el for el in spec.elements if isinstance(el, A.ClassDef))
+
     def load(path, name, cache):
         lib = Library(path, cache=cache)
-        return lib.find(name), lib
+        found = lib.find(name)
+        materialize(found.definition)
+        return found, lib
 
-    def walk_all(cache):
+    def walk_all(cache, whole=False):
         lib = Library(path=lib_path, cache=cache)
-        n = sum(1 for _ in lib.walk(lib.find("Modelica")))
+        n = 0
+        for c in lib.walk(lib.find("Modelica")):
+            n += 1
+            if whole:
+                materialize(c.definition)
         return n, lib.files_loaded, lib
 
     load(gen_path, gen_class, ParseCache(cache_dir))
@@ -601,6 +634,13 @@ def main() -> int:
     probe = ParseCache(cache_dir)
     walk_all(probe)
     assert probe.misses == 0 and probe.hits == n_files, (probe.hits, probe.misses)
+    # the forcing is complete: nothing lazy is left in a forced tree, and it equals a parse
+    for path, name in ((gen_path, gen_class), (lib_path, DEEP_CLASS)):
+        warm, _ = load(path, name, ParseCache(cache_dir))
+        assert not any(is_lazy(n) for n in _nodes(warm.definition)), name
+        assert warm == load(path, name, ParseCache(None))[0], name
+    _, _, forced = walk_all(ParseCache(cache_dir), whole=True)
+    assert not any(is_lazy(n) for sd in forced._files.values() for n in _nodes(sd))  # noqa: SLF001
     deep_probe = Library(lib_path, cache=ParseCache(None))
     deep_probe.find(DEEP_CLASS)
     deep_files = deep_probe.files_loaded
@@ -635,10 +675,14 @@ def main() -> int:
             timed(lambda: load(lib_path, DEEP_CLASS, ParseCache(None))))
         row("deep_warm", f"load {DEEP_CLASS} warm", deep_bytes).times.append(
             timed(lambda: load(lib_path, DEEP_CLASS, ParseCache(cache_dir))))
-        row("walk_cold", f"walk Modelica cold ({n_classes} classes, {n_files} files)",
+        row("walk_cold", f"walk Modelica cold, names ({n_classes} classes, {n_files} files)",
             walk_bytes).times.append(timed(lambda: walk_all(ParseCache(None))))
-        row("walk_warm", "walk Modelica warm", walk_bytes).times.append(
+        row("walk_warm", "walk Modelica warm, names", walk_bytes).times.append(
             timed(lambda: walk_all(ParseCache(cache_dir))))
+        row("walkm_cold", "walk Modelica cold, every class materialized",
+            walk_bytes).times.append(timed(lambda: walk_all(ParseCache(None), whole=True)))
+        row("walkm_warm", "walk Modelica warm, every class materialized",
+            walk_bytes).times.append(timed(lambda: walk_all(ParseCache(cache_dir), whole=True)))
     if pm is not None:
         pm.close()
 
@@ -657,7 +701,7 @@ def main() -> int:
     ratio("gen_ours", "gen_ours", "gen_pm", "pml/pymoca speed", by_speed=True)
     sub = "lib_ours_sub" if "lib_ours_sub" in rows else "lib_ours"
     ratio(sub, sub, "lib_pm", "pml/pymoca speed", by_speed=True)
-    for w in ("gen_load", "deep", "walk"):
+    for w in ("gen_load", "deep", "walk", "walkm"):
         ratio(f"{w}_warm", f"{w}_cold", f"{w}_warm", "cold/warm time")
     ratio("build_warm", "build_cold", "build_warm", "cold/warm time")
 
@@ -688,7 +732,7 @@ def main() -> int:
     targets.append(("cold parse >= 300 KB/s incl. AST (generated)", g.kbps >= 300, f"{g.kbps:.0f} KB/s"))
     lb = rows["lib_ours"]
     targets.append(("cold parse >= 300 KB/s incl. AST (library)", lb.kbps >= 300, f"{lb.kbps:.0f} KB/s"))
-    for w in ("gen_load", "deep", "walk"):
+    for w in ("gen_load", "deep", "walk", "walkm"):
         r = rows[f"{w}_warm"]
         targets.append((f"warm >= 10x faster than cold: {r.what}", r.ratio >= 10, f"{r.ratio:.1f}x"))
     for k in ("gen_ours", sub):

@@ -3,7 +3,13 @@
 Consumes the search path (directories) and .nmo/.mo files; produces `LibraryClass`
 records (a class definition with where it came from) on demand. Loading is lazy: finding
 `A.B.C` parses `A/package.nmo`, then `A/B/package.nmo` or `A/B.nmo` (or finds B nested in
-A's file), then C, and nothing else. Parsed files go through `ParseCache`.
+A's file), then C, and nothing else. Parsed files go through `ParseCache`, whose class
+bodies load on first use: a nested class is found by the names its parent knows without its
+body, and finding `P.Q.M` in a single-file package `P` loads the bodies of P and Q only.
+The hot paths use os and strings, not pathlib (a pathlib operation costs 2-5 us, and a
+warm load of a class five files deep takes ~200): a lookup tries the few candidate files
+with os.stat, and `children` lists a package directory with one os.scandir, which the
+`Library` then remembers and looks names up in.
 
 The layout is Modelica's (spec 13.4): a directory package `P/` holds `package.nmo` or
 `package.mo` (the class `P` itself), an optional `package.order`, one file per class
@@ -20,28 +26,57 @@ from __future__ import annotations
 import difflib
 import os
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import FrozenInstanceError
 from pathlib import Path
 
 from ..diagnostics import Note, Span
 from ..resources import library_dir
 from ..syntax import ast as A
 from .errors import LoadError
-from .parse_cache import ParseCache, parse_file, read_text
+from .parse_cache import ParseCache, nested_class_names, parse_file, read_text
 
 EXTENSIONS = (".nmo", ".mo")
 
 __all__ = ["LoadError", "LibraryClass", "Library", "search_path", "EXTENSIONS"]
 
 
-@dataclass(frozen=True, slots=True)
 class LibraryClass:
-    """A class found in the library: its definition and where it lives."""
+    """A class found in the library: its definition and where it lives (`file`, and for a
+    directory package its `directory`, both `Path`s). Immutable.
+
+    Not a dataclass: the paths are kept as given (the loader gives strings) and made
+    `Path`s on first use, since building a Path costs ~2 us and a warm load of a class five
+    packages deep makes ten of them in ~150 us."""
+
+    __slots__ = ("_directory", "_file", "definition", "full_name")
 
     full_name: tuple[str, ...]
     definition: A.ClassDef
-    file: Path
-    directory: Path | None = None  # the package directory, for a directory package
+
+    def __init__(self, full_name: tuple[str, ...], definition: A.ClassDef,
+                 file: str | os.PathLike, directory: str | os.PathLike | None = None) -> None:
+        init = object.__setattr__
+        init(self, "full_name", full_name)
+        init(self, "definition", definition)
+        init(self, "_file", file)
+        init(self, "_directory", directory)
+
+    @property
+    def file(self) -> Path:
+        f = self._file
+        if not isinstance(f, Path):
+            f = Path(f)
+            object.__setattr__(self, "_file", f)
+        return f
+
+    @property
+    def directory(self) -> Path | None:
+        """The package directory, for a directory package."""
+        d = self._directory
+        if d is not None and not isinstance(d, Path):
+            d = Path(d)
+            object.__setattr__(self, "_directory", d)
+        return d
 
     @property
     def name(self) -> str:
@@ -50,6 +85,27 @@ class LibraryClass:
     @property
     def dotted(self) -> str:
         return ".".join(self.full_name)
+
+    def _record(self) -> tuple:
+        return self.full_name, self.definition, self.file, self.directory
+
+    def __eq__(self, other: object) -> bool:
+        if type(other) is not LibraryClass:
+            return NotImplemented
+        return self._record() == other._record()
+
+    def __hash__(self) -> int:
+        return hash((self.full_name, self.file, self.directory))  # not the AST
+
+    def __repr__(self) -> str:
+        return (f"LibraryClass(full_name={self.full_name!r}, definition={self.definition!r}, "
+                f"file={self.file!r}, directory={self.directory!r})")
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise FrozenInstanceError(f"cannot assign to field {name!r}")
+
+    def __delattr__(self, name: str) -> None:
+        raise FrozenInstanceError(f"cannot delete field {name!r}")
 
 
 def search_path(extra: Iterable[str | os.PathLike] = (), *, cwd: str | os.PathLike | None = None,
@@ -71,36 +127,34 @@ def search_path(extra: Iterable[str | os.PathLike] = (), *, cwd: str | os.PathLi
     return tuple(out)
 
 
-def _class_file(directory: Path, name: str) -> tuple[Path, Path | None] | None:
-    """(file, package directory or None) defining class `name` directly in `directory`."""
-    sub = directory / name
-    if sub.is_dir():
-        for ext in EXTENSIONS:
-            pkg = sub / f"package{ext}"
-            if pkg.is_file():
-                return pkg, sub
-    for ext in EXTENSIONS:
-        f = directory / f"{name}{ext}"
-        if f.is_file():
-            return f, None
-    return None
-
-
 def _nested(cd: A.ClassDef, name: str) -> A.ClassDef | None:
-    spec = cd.specifier
-    if not isinstance(spec, A.LongClassSpecifier):
+    """The class `name` defined directly in `cd`, or None. The names of a class read from
+    the cache are known without its body: a miss loads nothing, a hit loads the body of
+    `cd` (with its nested classes still lazy)."""
+    if name not in nested_class_names(cd):
         return None
-    for el in spec.elements:
+    for el in cd.specifier.elements:
         if isinstance(el, A.ClassDef) and el.name == name:
             return el
     return None
 
 
-def _nested_names(cd: A.ClassDef) -> list[str]:
-    spec = cd.specifier
-    if not isinstance(spec, A.LongClassSpecifier):
-        return []
-    return [el.name for el in spec.elements if isinstance(el, A.ClassDef)]
+_PACKAGE_FILES = tuple(f"package{ext}" for ext in EXTENSIONS)
+_SEPARATORS = tuple(c for c in (os.sep, os.altsep) if c)
+
+
+def _join(directory: str, name: str) -> str:
+    """os.path.join of a directory and one plain file name, at a fifth of its cost."""
+    return directory + name if directory.endswith(_SEPARATORS) else directory + os.sep + name
+
+
+def _package_file(entries: dict[str, bool]) -> str | None:
+    """The name of the package file (package.nmo, else package.mo) among `entries` (a
+    directory listing, see `Library._listing`), or None: then it is not a package."""
+    for fn in _PACKAGE_FILES:
+        if entries.get(fn) is False:
+            return fn
+    return None
 
 
 class Library:
@@ -109,8 +163,11 @@ class Library:
     def __init__(self, path: Sequence[Path], cache: ParseCache | None = None) -> None:
         self.path = tuple(path)
         self.cache = cache if cache is not None else ParseCache.default()
-        self._files: dict[Path, A.StoredDefinition] = {}
+        self._files: dict[str, A.StoredDefinition] = {}
         self._classes: dict[tuple[str, ...], LibraryClass | None] = {}
+        # directories listed (by `children`), remembered like the classes found: file
+        # name -> True for a directory, False for a file
+        self._listings: dict[str, dict[str, bool]] = {}
 
     def add_source(self, text: str, filename: str = "<source>") -> list[LibraryClass]:
         """Like `add_file`, for source text that is not in a file."""
@@ -144,14 +201,18 @@ class Library:
     # ------------------------------------------------------------------ files
     def load_file(self, file: Path) -> A.StoredDefinition:
         """Parse one file (through the caches)."""
-        file = Path(file)
-        sd = self._files.get(file)
+        name = str(Path(file))
+        if name not in self._files and not os.path.isfile(name):
+            raise LoadError("L201", f"file not found: {name}", None,
+                            hint="check the spelling and the current directory")
+        return self._load(name)
+
+    def _load(self, name: str) -> A.StoredDefinition:
+        """`load_file` for a file name found in a listing (normalized, known to exist)."""
+        sd = self._files.get(name)
         if sd is None:
-            if not file.is_file():
-                raise LoadError("L201", f"file not found: {file}", None,
-                                hint="check the spelling and the current directory")
-            sd = parse_file(file, self.cache)
-            self._files[file] = sd
+            sd = parse_file(name, self.cache)
+            self._files[name] = sd
         return sd
 
     @property
@@ -185,25 +246,22 @@ class Library:
         """Names of the top-level classes on the path (first occurrence wins)."""
         names: list[str] = []
         for entry in self.path:
-            if not entry.is_dir():
-                continue
-            for child in sorted(entry.iterdir()):
-                n = self._entry_name(child)
-                if n and n not in names:
+            for n in self._names_on_disk(os.fspath(entry)):
+                if n not in names:
                     names.append(n)
         return names
 
     def children(self, cls: LibraryClass) -> list[str]:
         """Names of the classes directly inside `cls`, in `package.order` order if given."""
-        nested = _nested_names(cls.definition)
-        if cls.directory is None:
+        nested = list(nested_class_names(cls.definition))
+        if cls._directory is None:
             return nested
-        order_file = cls.directory / "package.order"
+        directory = os.fspath(cls._directory)
         listed = []
-        if order_file.is_file():
+        if self._listing(directory).get("package.order") is False:
+            order_file = _join(directory, "package.order")
             listed = [ln.strip() for ln in read_text(order_file).splitlines() if ln.strip()]
-        on_disk = sorted(n for n in (self._entry_name(c) for c in cls.directory.iterdir())
-                         if n and n != "package")
+        on_disk = sorted(n for n in set(self._names_on_disk(directory)) if n != "package")
         # package.order orders the nested classes of package.mo too (spec 13.4.2.2); the
         # classes it does not list follow, nested ones first, in source order.
         names: list[str] = []
@@ -213,7 +271,9 @@ class Library:
         return names
 
     def walk(self, cls: LibraryClass) -> Iterable[LibraryClass]:
-        """`cls` and every class inside it, depth first (this loads the whole subtree)."""
+        """`cls` and every class inside it, depth first. This loads every file of the
+        subtree; of a class read from the cache, the body loads only when it is used (or
+        when it holds classes, to reach them)."""
         yield cls
         for n in self.children(cls):
             child = self.lookup((*cls.full_name, n))
@@ -221,19 +281,70 @@ class Library:
                 yield from self.walk(child)
 
     # ------------------------------------------------------------------ helpers
-    @staticmethod
-    def _entry_name(p: Path) -> str | None:
-        if p.is_dir():
-            if any((p / f"package{e}").is_file() for e in EXTENSIONS):
-                return p.name
+    def _listing(self, directory: str) -> dict[str, bool]:
+        """The entries of `directory`: name -> True for a directory, False for a file
+        (others left out; an unreadable or missing directory lists nothing)."""
+        entries = self._listings.get(directory)
+        if entries is None:
+            entries = {}
+            try:
+                with os.scandir(directory) as it:
+                    for e in it:
+                        try:
+                            if e.is_dir():
+                                entries[e.name] = True
+                            elif e.is_file():
+                                entries[e.name] = False
+                        except OSError:
+                            pass  # vanished or unreadable: not a class
+            except OSError:
+                pass
+            self._listings[directory] = entries
+        return entries
+
+    def _names_on_disk(self, directory: str) -> list[str]:
+        """The classes `directory` holds as files or package directories, in the order of
+        the sorted file names."""
+        entries = self._listing(directory)
+        names = []
+        for fn in sorted(entries):
+            if entries[fn]:
+                if _package_file(self._listing(_join(directory, fn))) is not None:
+                    names.append(fn)
+            else:
+                stem, ext = os.path.splitext(fn)
+                if ext in EXTENSIONS:
+                    names.append(stem)
+        return names
+
+    def _class_file(self, directory: str, name: str) -> tuple[str, str | None] | None:
+        """(file, package directory or None) defining class `name` directly in `directory`
+        (a sub-directory with a package file wins over a file). From the listing of
+        `directory` when there is one (`children` makes it); else a few os.stat calls,
+        which cost less than listing a directory to look up one name in it."""
+        entries = self._listings.get(directory)
+        sub = _join(directory, name)
+        if entries is None:
+            for fn in _PACKAGE_FILES:  # a file in `sub` only if `sub` is a directory
+                pkg = _join(sub, fn)
+                if os.path.isfile(pkg):
+                    return pkg, sub
+            for ext in EXTENSIONS:
+                if os.path.isfile(sub + ext):
+                    return sub + ext, None
             return None
-        if p.suffix in EXTENSIONS:
-            return p.stem
+        if entries.get(name) is True:
+            pkg = _package_file(self._listing(sub))
+            if pkg is not None:
+                return _join(sub, pkg), sub
+        for ext in EXTENSIONS:
+            if entries.get(name + ext) is False:
+                return sub + ext, None
         return None
 
     def _find_top(self, name: str) -> LibraryClass | None:
         for entry in self.path:
-            hit = _class_file(entry, name)
+            hit = self._class_file(os.fspath(entry), name)
             if hit is not None:
                 file, directory = hit
                 return self._from_file(file, directory, (name,), expected_within=())
@@ -241,7 +352,8 @@ class Library:
 
     def _find_child(self, parent: LibraryClass, name: str) -> LibraryClass | None:
         nested = _nested(parent.definition, name)
-        hit = _class_file(parent.directory, name) if parent.directory is not None else None
+        directory = parent._directory
+        hit = self._class_file(os.fspath(directory), name) if directory is not None else None
         if nested is not None and hit is not None:
             raise LoadError(
                 "L205", f"the class '{name}' is defined twice in the package '{parent.dotted}'",
@@ -251,15 +363,15 @@ class Library:
             )
         full = (*parent.full_name, name)
         if nested is not None:
-            return LibraryClass(full, nested, parent.file, None)
+            return LibraryClass(full, nested, parent._file, None)
         if hit is not None:
             file, directory = hit
             return self._from_file(file, directory, full, expected_within=parent.full_name)
         return None
 
-    def _from_file(self, file: Path, directory: Path | None, full: tuple[str, ...],
+    def _from_file(self, file: str, directory: str | None, full: tuple[str, ...],
                    expected_within: tuple[str, ...]) -> LibraryClass:
-        sd = self.load_file(file)
+        sd = self._load(file)
         name = full[-1]
         self._check_within(sd, file, expected_within)
         matching = [c for c in sd.classes if c.name == name]
@@ -267,7 +379,8 @@ class Library:
             defined = ", ".join(f"'{c.name}'" for c in sd.classes) or "no class"
             where = sd.classes[0].name_span if sd.classes else sd.span
             raise LoadError(
-                "L204", f"{file.name} must define exactly the class '{name}', but defines {defined}",
+                "L204", f"{os.path.basename(file)} must define exactly the class '{name}', "
+                f"but defines {defined}",
                 where,
                 hint=f"a file in a package directory holds one class named like the file; "
                      f"rename the class to '{name}' or move the others to files of their own",
@@ -275,14 +388,15 @@ class Library:
         return LibraryClass(full, matching[0], file, directory)
 
     @staticmethod
-    def _check_within(sd: A.StoredDefinition, file: Path, expected: tuple[str, ...]) -> None:
+    def _check_within(sd: A.StoredDefinition, file: str, expected: tuple[str, ...]) -> None:
         actual = sd.within.parts if sd.within is not None else ()
         if actual == expected:
             return
         want = f"within {'.'.join(expected)};" if expected else "no 'within' (or 'within;')"
         said = f"'within {'.'.join(actual)};'" if sd.within is not None and actual else "no 'within'"
         raise LoadError(
-            "L203", f"{file.name} says {said}, but its place in the library needs {want}",
+            "L203", f"{os.path.basename(file)} says {said}, but its place in the library "
+            f"needs {want}",
             sd.within.span if sd.within is not None else sd.span,
             hint=f"write 'within {'.'.join(expected)};' as the first line" if expected
             else "remove the 'within' clause, or put the file inside its package directory",

@@ -11,6 +11,7 @@ import pytest
 from pymodelica_lite.frontend.library import Library, LoadError, search_path
 from pymodelica_lite.frontend.parse_cache import ParseCache
 from pymodelica_lite.resources import library_dir
+from pymodelica_lite.syntax import ast as A
 
 BROKEN = "model Broken\n  Real x\n  Real y;\nend Broken;\n"  # missing ';' on line 2
 
@@ -393,3 +394,133 @@ def test_pml_path_shadows_the_bundled_library(tmp_path) -> None:
 
     bundled = Library(search_path([], cwd=cwd, env={}), cache)
     assert bundled.find("Modelica").file.is_relative_to(library_dir().resolve())
+
+
+# ---------------------------------------------------------------------------------------
+# Through the parse cache: lazy class bodies, directory listings
+
+
+def _big_package(n_packages: int = 12, n_models: int = 6) -> str:
+    body = []
+    for i in range(n_packages):
+        models = "".join(f"    model M{j}\n      Real x{j};\n    equation\n      x{j} = {j};\n"
+                         f"    end M{j};\n" for j in range(n_models))
+        body.append(f"  package P{i}\n{models}  end P{i};\n")
+    return _package("Big", inner="".join(body))
+
+
+def test_warm_find_in_a_single_file_package_loads_only_the_bodies_on_the_way(
+        write_tree, tmp_path) -> None:
+    from pymodelica_lite.frontend.parse_cache import is_lazy
+
+    root = write_tree({"Big.mo": _big_package()})
+    cache_dir = tmp_path / "ast-cache"
+    Library((root.resolve(),), ParseCache(cache_dir)).find("Big.P7.M3")  # fills the cache
+
+    cache = ParseCache(cache_dir)
+    lib = Library((root.resolve(),), cache)
+    m3 = lib.find("Big.P7.M3")
+    assert (cache.hits, cache.misses) == (1, 0)
+    big, p7 = lib.find("Big").definition, lib.find("Big.P7").definition
+    assert not is_lazy(big) and not is_lazy(p7)  # their bodies held the classes looked up
+    siblings = [e for e in big.specifier.elements if isinstance(e, A.ClassDef)]
+    assert [p.name for p in siblings if is_lazy(p)] == [f"P{i}" for i in range(12) if i != 7]
+    in_p7 = [e for e in p7.specifier.elements if isinstance(e, A.ClassDef)]
+    assert [m.name for m in in_p7 if is_lazy(m)] == [f"M{j}" for j in range(6)]  # M3 too
+    assert m3.definition is in_p7[3]
+
+    assert m3.definition.specifier.elements  # used: now loaded, and only it
+    assert [m.name for m in in_p7 if is_lazy(m)] == ["M0", "M1", "M2", "M4", "M5"]
+    assert sum(is_lazy(p) for p in siblings) == 11
+
+    fresh = Library((root.resolve(),), ParseCache(None)).find("Big.P7.M3")
+    assert m3 == fresh
+    assert lib.children(lib.find("Big.P7")) == [f"M{j}" for j in range(6)]
+    assert sum(is_lazy(m) for m in in_p7) == 5  # listing the names loaded nothing
+
+
+def test_a_missing_nested_class_loads_no_body(write_tree, tmp_path) -> None:
+    from pymodelica_lite.frontend.parse_cache import is_lazy
+
+    root = write_tree({"Big.mo": _big_package(3, 2)})
+    cache_dir = tmp_path / "ast-cache"
+    Library((root.resolve(),), ParseCache(cache_dir)).find("Big")
+    lib = Library((root.resolve(),), ParseCache(cache_dir))
+    assert lib.lookup(("Big", "Nope")) is None
+    assert is_lazy(lib.find("Big").definition)  # its names told: no 'Nope' in it
+
+
+def _walk_names(lib: Library, top: str) -> list[str]:
+    return [c.dotted for c in lib.walk(lib.find(top))]
+
+
+def test_walk_over_a_cached_library_gives_the_names_of_an_uncached_one(tmp_path) -> None:
+    cold = Library((library_dir(),), ParseCache(None))
+    expected = _walk_names(cold, "Modelica")
+    assert len(expected) > 200
+    cache_dir = tmp_path / "ast-cache"
+    first = Library((library_dir(),), ParseCache(cache_dir))
+    assert _walk_names(first, "Modelica") == expected
+    warm_cache = ParseCache(cache_dir)
+    warm = Library((library_dir(),), warm_cache)
+    assert _walk_names(warm, "Modelica") == expected
+    assert warm_cache.misses == 0 and warm_cache.hits == warm.files_loaded == cold.files_loaded
+    for name in ("Modelica.Blocks.Interfaces.RealInput", "Modelica.Mechanics.Rotational"):
+        assert warm.find(name) == cold.find(name)
+
+
+def test_walk_through_the_cache_keeps_package_order_and_nested_classes(write_tree,
+                                                                       tmp_path) -> None:
+    root = write_tree({
+        "P/package.mo": _package("P", inner="  model N\n  end N;\n  package S\n"
+                                 "    model T\n    end T;\n  end S;\n"),
+        "P/B.mo": _model("B", "P"),
+        "P/C.mo": _package("C", "P", inner="  model D\n  end D;\n"),
+        "P/package.order": "C\nS\nN\nB\n",
+    })
+    cache_dir = tmp_path / "ast-cache"
+    uncached = _walk_names(Library((root.resolve(),), ParseCache(None)), "P")
+    assert uncached == ["P", "P.C", "P.C.D", "P.S", "P.S.T", "P.N", "P.B"]
+    assert _walk_names(Library((root.resolve(),), ParseCache(cache_dir)), "P") == uncached
+    warm = ParseCache(cache_dir)
+    assert _walk_names(Library((root.resolve(),), warm), "P") == uncached
+    assert (warm.hits, warm.misses) == (3, 0)
+
+
+@pytest.mark.parametrize("listed_first", [False, True])
+def test_a_directory_without_package_file_does_not_hide_the_class_file(write_tree,
+                                                                       make_library,
+                                                                       listed_first) -> None:
+    # found through os.stat, or through the directory listing that `children` made
+    root = write_tree({"P/package.mo": _package("P"), "P/M/readme.txt": "no package here",
+                       "P/M.mo": _model("M", "P"), "P/Sub/package.nmo": _package("Sub", "P"),
+                       "P/Sub.mo": "model Sub\nend Sub;\n"})
+    lib = make_library(root)
+    if listed_first:
+        assert lib.children(lib.find("P")) == ["M", "Sub"]
+    m = lib.find("P.M")
+    assert m.file == root.resolve() / "P" / "M.mo" and m.directory is None
+    sub = lib.find("P.Sub")  # the package directory wins over the file
+    assert sub.file == root.resolve() / "P" / "Sub" / "package.nmo"
+    assert sub.directory == root.resolve() / "P" / "Sub"
+
+
+def test_library_class_is_an_immutable_record_with_paths(write_tree, make_library) -> None:
+    from dataclasses import FrozenInstanceError
+
+    from pymodelica_lite.frontend.library import LibraryClass
+
+    root = write_tree({"P/package.mo": _package("P"), "P/M.mo": _model("M", "P")})
+    lib = make_library(root)
+    p = lib.find("P")
+    assert isinstance(p.file, Path) and isinstance(p.directory, Path)
+    assert p.file is p.file  # made once
+    assert lib.find("P.M").directory is None
+    same = LibraryClass(("P",), p.definition, str(p.file), p.directory)
+    assert same == p and hash(same) == hash(p)
+    assert LibraryClass(("Q",), p.definition, p.file, p.directory) != p
+    assert "full_name=('P',)" in repr(p) and "package.mo" in repr(p)
+    with pytest.raises(FrozenInstanceError):
+        p.full_name = ("X",)  # type: ignore[misc]
+    with pytest.raises(FrozenInstanceError):
+        p.file = Path("x")  # type: ignore[misc]

@@ -5,6 +5,7 @@ only costs time. Counts hits and misses; measures nothing with timers."""
 from __future__ import annotations
 
 import pickle
+import zlib
 from pathlib import Path
 
 import pytest
@@ -60,7 +61,7 @@ def test_cached_ast_equals_a_fresh_parse(model_file, cache_dir) -> None:
     cached = parse_file(model_file, cache)
     assert cache.hits == 1
     fresh = parse(SOURCE, str(model_file))
-    assert cached == fresh  # spans included
+    assert cached == fresh  # spans: see test_lazy_cache.py, which compares them too
     assert cached == parse_file(model_file, None)
     assert cached.file == str(model_file)
     assert cached.classes[0].name == "M"
@@ -93,12 +94,22 @@ def _wrong_object(p: Path) -> None:
 
 
 def _wrong_payload(p: Path) -> None:
-    # a well-formed header around something that is not a StoredDefinition
-    header, _ = pickle.loads(p.read_bytes())
-    p.write_bytes(pickle.dumps((header, "model M end M;")))
+    # a well-formed header and checksum around something that is not a StoredDefinition
+    header, _, _, blobs = pickle.loads(p.read_bytes())
+    head = pickle.dumps("model M end M;")
+    p.write_bytes(pickle.dumps((header, zlib.crc32(head), head, blobs)))
 
 
-@pytest.mark.parametrize("damage", [_truncate, _garbage, _empty, _wrong_object, _wrong_payload])
+def _flipped_head(p: Path) -> None:
+    # one byte of the head (outside every class body) changed: the head's CRC fails
+    header, crc, head, blobs = pickle.loads(p.read_bytes())
+    i = head.index(b"M\x94")  # the class name 'M', memoized
+    head = head[:i] + b"N" + head[i + 1:]
+    p.write_bytes(pickle.dumps((header, crc, head, blobs)))
+
+
+@pytest.mark.parametrize("damage", [_truncate, _garbage, _empty, _wrong_object, _wrong_payload,
+                                    _flipped_head])
 def test_corrupt_entry_is_ignored_and_rebuilt(model_file, cache_dir, damage) -> None:
     parse_file(model_file, ParseCache(cache_dir))
     entries = _entries(cache_dir)
@@ -144,8 +155,8 @@ def test_entry_moved_to_another_paths_key_is_not_used(model_file, cache_dir, tmp
     slot.write_bytes(entry.read_bytes())  # header names the other key: rejected
     assert cache.get(key, str(other)) is None
 
-    sd_of_model_file = pickle.loads(entry.read_bytes())[1]
-    slot.write_bytes(pickle.dumps(((pc._FORMAT, key), sd_of_model_file)))  # right key, wrong file
+    sd_of_model_file = parse(SOURCE, str(model_file))
+    slot.write_bytes(pc._entry_bytes(key, sd_of_model_file))  # right key, wrong file
     assert cache.get(key, str(other)) is None
 
     sd = parse_file(other, cache)
