@@ -17,7 +17,11 @@ What it measures (median, min and max of --runs runs, time.perf_counter):
    of every class definition in its subtree, `materialize`) in both the cold and the warm
    row: warm must not win by doing less. The walk has two rows: names only (what
    `Library.walk` needs; the bodies of classes without nested classes stay in the cache's
-   blobs), and every class walked materialized;
+   blobs), and every class walked materialized. The same class loads are also timed as a
+   first and a second run of pml see them: each in a new interpreter (the clock starts
+   after the imports), without and with the AST cache (lark's grammar cache present in
+   both), so that per-process costs count where they fall (building the parser is needed
+   only when something must be parsed);
 3. pymoca's parser (`pymoca.parser.parse(text, bypass_cache=True)`, its AST included) on
    the same files in the same run, when an interpreter with pymoca is found (this one, or
    --pymoca-python, or /tmp/benchvenv/bin/python). It runs in a subprocess that times each
@@ -517,6 +521,42 @@ def parser_build_times(runs: int, tmp: Path) -> tuple[list[float], list[float]]:
     return cold, warm
 
 
+_PROCESS_LOAD = """
+import sys, time
+from pathlib import Path
+from pymodelica_lite.frontend.library import Library
+from pymodelica_lite.frontend.parse_cache import ParseCache
+from pymodelica_lite.syntax import ast as A
+root, name, ast_dir = sys.argv[1], sys.argv[2], sys.argv[3]
+t = time.perf_counter()
+lib = Library([Path(root)], cache=ParseCache(Path(ast_dir) if ast_dir else None))
+stack = [lib.find(name).definition]
+while stack:  # the whole class, as the in-process rows force it
+    spec = stack.pop().specifier
+    if isinstance(spec, A.LongClassSpecifier):
+        stack.extend(el for el in spec.elements if isinstance(el, A.ClassDef))
+print(time.perf_counter() - t)
+"""
+
+
+def process_load_times(root: Path, name: str, ast_dir: Path, tmp: Path,
+                       runs: int) -> tuple[list[float], list[float]]:
+    """A load of `name` as a first and a second `pml` run see it: each in a new
+    interpreter (imports done before the clock starts), without the AST cache, then with
+    it populated. Both have lark's grammar cache, so the first run builds the parser from
+    it (~9 ms) only because it has to parse; the second does not parse at all."""
+    env = {**os.environ, "PML_CACHE_DIR": str(tmp / "process-cache")}
+    cold, warm = [], []
+    for _ in range(runs + 1):  # the first round writes the lark cache; it is not counted
+        c, w = (float(subprocess.run([sys.executable, "-c", _PROCESS_LOAD, str(root), name,
+                                      d], env=env, capture_output=True, text=True,
+                                     check=True).stdout.strip())
+                for d in ("", str(ast_dir)))
+        cold.append(c)
+        warm.append(w)
+    return cold[1:], warm[1:]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=5)
@@ -686,6 +726,12 @@ def main() -> int:
     if pm is not None:
         pm.close()
 
+    # a class load as a first and as a second run of pml see it (fresh interpreters)
+    for key, root, name in (("gen_proc", gen_dir, gen_class), ("deep_proc", lib_root, DEEP_CLASS)):
+        c, w = process_load_times(root, name, cache_dir, tmp, args.runs)
+        row(f"{key}_cold", f"load {name.split('.')[-1]}, new process, no AST cache").times.extend(c)
+        row(f"{key}_warm", f"load {name.split('.')[-1]}, new process, AST cache").times.extend(w)
+
     # first-call cost of building our LALR parser (fresh interpreters)
     b_cold, b_warm = parser_build_times(args.runs, tmp)
     row("build_cold", "build LALR parser, no lark cache (new process)").times.extend(b_cold)
@@ -701,7 +747,7 @@ def main() -> int:
     ratio("gen_ours", "gen_ours", "gen_pm", "pml/pymoca speed", by_speed=True)
     sub = "lib_ours_sub" if "lib_ours_sub" in rows else "lib_ours"
     ratio(sub, sub, "lib_pm", "pml/pymoca speed", by_speed=True)
-    for w in ("gen_load", "deep", "walk", "walkm"):
+    for w in ("gen_load", "deep", "walk", "walkm", "gen_proc", "deep_proc"):
         ratio(f"{w}_warm", f"{w}_cold", f"{w}_warm", "cold/warm time")
     ratio("build_warm", "build_cold", "build_warm", "cold/warm time")
 
@@ -732,7 +778,7 @@ def main() -> int:
     targets.append(("cold parse >= 300 KB/s incl. AST (generated)", g.kbps >= 300, f"{g.kbps:.0f} KB/s"))
     lb = rows["lib_ours"]
     targets.append(("cold parse >= 300 KB/s incl. AST (library)", lb.kbps >= 300, f"{lb.kbps:.0f} KB/s"))
-    for w in ("gen_load", "deep", "walk", "walkm"):
+    for w in ("gen_load", "deep", "walk", "walkm", "gen_proc", "deep_proc"):
         r = rows[f"{w}_warm"]
         targets.append((f"warm >= 10x faster than cold: {r.what}", r.ratio >= 10, f"{r.ratio:.1f}x"))
     for k in ("gen_ours", sub):

@@ -295,9 +295,11 @@ def _constant_list() -> list:
 _CONSTANTS = _Constants(_constant_list())
 _CONSTANT_INDEX = {id(c): i for i, c in enumerate(_CONSTANTS)}  # constants live forever
 # which constants there are, in which order, is part of the key: entries index them
+# (names only: a repr of a built-in such as object.__new__ holds its address, which
+# changes from one process to the next, and every entry would be a miss in the next run)
 _CONSTANTS_SIGNATURE = ";".join(
     f"{c.__module__}.{c.__qualname__}" if isinstance(c, type)
-    else f"{type(c).__qualname__}.{c.name}" if isinstance(c, enum.Enum) else repr(c)
+    else f"{type(c).__qualname__}.{c.name}" if isinstance(c, enum.Enum) else c.__qualname__
     for c in _CONSTANTS)
 _ATOMIC = (bool, int, str, type(None), enum.Enum)
 

@@ -5,6 +5,8 @@ only costs time. Counts hits and misses; measures nothing with timers."""
 from __future__ import annotations
 
 import pickle
+import subprocess
+import sys
 import zlib
 from pathlib import Path
 
@@ -53,6 +55,27 @@ def test_second_load_is_a_hit(model_file, cache_dir) -> None:
     second_run = ParseCache(cache_dir)  # a new process: nothing in memory
     parse_file(model_file, second_run)
     assert (second_run.hits, second_run.misses) == (1, 0)
+
+
+def test_an_entry_written_by_one_process_is_a_hit_in_the_next(model_file, cache_dir) -> None:
+    """The key must not depend on anything that changes between processes (addresses,
+    hash seeds): a real second run, in a new interpreter, finds the entry of the first."""
+    code = ("import sys; from pathlib import Path; "
+            "from pymodelica_lite.frontend.parse_cache import ParseCache, parse_file; "
+            "c = ParseCache(Path(sys.argv[2])); parse_file(sys.argv[1], c); "
+            "print(c.hits, c.misses)")
+    runs = [subprocess.run([sys.executable, "-c", code, str(model_file), str(cache_dir)],
+                           capture_output=True, text=True, check=True,
+                           env={"PYTHONHASHSEED": seed, **_env()}).stdout.split()
+            for seed in ("1", "2")]
+    assert runs == [["0", "1"], ["1", "0"]]
+    assert len(_entries(cache_dir)) == 1
+
+
+def _env() -> dict[str, str]:
+    import os
+
+    return {k: v for k, v in os.environ.items() if k != "PYTHONHASHSEED"}
 
 
 def test_cached_ast_equals_a_fresh_parse(model_file, cache_dir) -> None:
