@@ -229,8 +229,11 @@ class _Variant:
         return ca.Function("direct_init", [ca.vertcat(d.p_sym, d.c_sym, d.t)],
                            [ca.vertcat(*x0)])
 
-    def _integrator(self, m: int, tol: float, max_steps: int) -> ca.Function:
-        key = (m, tol, max_steps)
+    def _integrator(self, m: int, tol: float, max_steps: int,
+                    step0: float | None = None) -> ca.Function:
+        """The integrator over one window of `m` output intervals (time scaled to [0, 1]);
+        `step0`: the first step, in that scaled time (IDAS's own choice can fail)."""
+        key = (m, tol, max_steps, step0)
         f = self._integrators.get(key)
         if f is not None:
             return f
@@ -248,6 +251,8 @@ class _Variant:
                 "linear_solver": "csparse",
                 # failures are reported by pml with names and times, not by SUNDIALS' prints
                 "disable_internal_warnings": True, "show_eval_warnings": False}
+        if step0 is not None:
+            opts["step0"] = step0
         if self.explicit_w is not None and not extra_state:
             # an ODE after block solution: CVODES on x' = xd(x)
             xd_expr = self.explicit_w[:self.nx]
@@ -380,6 +385,11 @@ class _Run:
         self.warned: set[int] = set()
         self.terminated: str | None = None
         self._short_window = 0
+        # IDAS picks its first step from the derivatives it is given, and those of the
+        # algebraic unknowns start at zero: at tight tolerances every first step then fails
+        # the error test (measured: a 12-state chain at 1e-9). After such a failure the
+        # windows start with a step this small (scaled time) instead.
+        self._step0: float | None = None
         self.points: list[tuple] = []
         n = max(o.intervals, 1)
         self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
@@ -609,6 +619,9 @@ class _Run:
             try:
                 xs, zs = self._window(t_a, h, n)
             except SimulationError as err:
+                if self._step0 is None and self.m.solver == "idas":
+                    self._step0 = min(1e-6, max(1e-12, 10 * self.o.tolerance))
+                    continue
                 # the current states may have become singular inside the window, or the
                 # solution fails somewhere in it: advance in shorter windows (switching
                 # states where the choice degrades) down to one output interval
@@ -650,7 +663,8 @@ class _Run:
 
     def _window(self, t0, h, n):
         m = self.m
-        f = m._integrator(n, self.o.tolerance, self.o.max_steps)
+        f = m._integrator(n, self.o.tolerance, self.o.max_steps,
+                          self._step0 if m.solver == "idas" else None)
         z0 = np.concatenate([self.xd, self.z])
         x0 = self.x if m.nx else np.zeros(1)
         par = np.concatenate([self.p, self.c, [t0, h]])
@@ -758,7 +772,8 @@ class _Run:
         if t <= t_a:
             return x, xd, z
         m = self.m
-        f = m._integrator(1, self.o.tolerance, self.o.max_steps)
+        f = m._integrator(1, self.o.tolerance, self.o.max_steps,
+                          self._step0 if m.solver == "idas" else None)
         par = np.concatenate([self.p, self.c, [t_a, t - t_a]])
         x0 = x if m.nx else np.zeros(1)
         try:

@@ -100,21 +100,23 @@ def test_nonlinear_in_its_own_variable_has_no_explicit_solution():
 
 @pytest.mark.parametrize("name,source", [("Chain", CHAIN), ("SmallLoop", LOOP)])
 def test_simulation_with_explicit_solution_matches_idas(name, source):
-    """The same model through CVODES (explicit) and IDAS (explicit solution disabled)."""
+    """The same model through CVODES (explicit) and IDAS (explicit solution disabled), at a
+    tight tolerance: IDAS's own first step fails the error test there (the derivatives of
+    the algebraic unknowns start at zero), so this also checks the small-first-step retry."""
     model = pml.compile(name, source=source)
     v = model.compiled.default
     assert v.solver == "cvodes"
-    cv = model.simulate(stop_time=1, intervals=20, tolerance=1e-8)
+    cv = model.simulate(stop_time=1, intervals=20, tolerance=1e-10)
     saved = v.explicit_w
     v.explicit_w = None
     v.solver = "idas"
     v._integrators.clear()
     try:
-        ida = model.simulate(stop_time=1, intervals=20, tolerance=1e-8)
+        ida = model.simulate(stop_time=1, intervals=20, tolerance=1e-9)
     finally:
         v.explicit_w, v.solver = saved, "cvodes"
         v._integrators.clear()
     assert ida.stats.solver == "idas" and cv.stats.solver == "cvodes"
     for n in cv.names:
         # two integrators, each within its tolerance of the solution
-        np.testing.assert_allclose(cv[n], ida[n], rtol=1e-5, atol=1e-5, err_msg=n)
+        np.testing.assert_allclose(cv[n], ida[n], rtol=1e-6, atol=1e-6, err_msg=n)
