@@ -223,7 +223,7 @@ def _recover_body(node: _LazyClassDef) -> A.ClassSpecifier:
     name = d.get("name", "?")
     origin = d.get("_origin")
     if origin is None:  # a stub pickled and unpickled outside the cache, then damaged
-        raise LoadError("L206", f"the cached body of the class '{name}' is damaged, and the "
+        raise LoadError("L207", f"the cached body of the class '{name}' is damaged, and the "
                         "file it came from is not known", None,
                         hint="delete the cache directory, or load with --no-cache")
     (file, key, cache_root), path = origin
@@ -241,7 +241,7 @@ def _recover_body(node: _LazyClassDef) -> A.ClassSpecifier:
 
 
 def _changed_while_loading(file: str, name: str) -> LoadError:
-    return LoadError("L206", f"{file} changed while it was being loaded (the class '{name}' "
+    return LoadError("L207", f"{file} changed while it was being loaded (the class '{name}' "
                      "could not be read again)", None,
                      hint="run again once the file is no longer being changed")
 

@@ -281,14 +281,14 @@ def test_a_blob_that_unpickles_to_something_else_is_not_used(package_file, tmp_p
     assert len(calls) == 1
 
 
-def test_a_damaged_body_of_a_file_changed_meanwhile_is_L206(package_file, tmp_path) -> None:
+def test_a_damaged_body_of_a_file_changed_meanwhile_is_L207(package_file, tmp_path) -> None:
     sd, _ = _warm(package_file, tmp_path / "ast")
     p = sd.classes[0]
     p.__dict__["_crc"] ^= 1
     package_file.write_text(PACKAGE.replace("k = 2", "k = 4"), encoding="utf-8")
     with pytest.raises(LoadError) as info:
         p.specifier  # noqa: B018 - reading it loads the body
-    assert info.value.code == "L206"
+    assert info.value.code == "L207"
     assert "changed while it was being loaded" in info.value.message
     assert str(package_file) in info.value.message
 
