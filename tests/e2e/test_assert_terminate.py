@@ -1,0 +1,68 @@
+"""assert (error and warning level), terminate and their times, against the analytic
+solution x = exp(-t) (x = 1/2 at t = ln 2)."""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import pymodelica_lite as pml
+from pymodelica_lite.backend.simulate import SimulationError
+
+HALF = math.log(2.0)
+
+TEMPLATE = """
+model Decay
+  Real x(start = 1, fixed = true);
+equation
+  der(x) = -x;
+  {extra}
+end Decay;
+"""
+
+
+def _model(extra: str) -> pml.Model:
+    return pml.compile("Decay", source=TEMPLATE.format(extra=extra))
+
+
+def test_error_assert_stops_the_run_at_the_first_violation():
+    m = _model('assert(x > 0.5, "x fell below one half");')
+    with pytest.raises(SimulationError) as info:
+        m.simulate(stop_time=2, intervals=10, tolerance=1e-8)
+    err = info.value
+    assert err.code == "R708" and "x fell below one half" in err.message
+    # checked at the output points (every 0.2 s here), then located between them
+    assert err.time == pytest.approx(HALF, abs=1e-6)
+    assert err.span is not None and err.span.line == 6
+
+
+def test_an_assert_that_holds_changes_nothing():
+    res = _model('assert(x > 0.1, "never");').simulate(stop_time=2, intervals=10,
+                                                           tolerance=1e-8)
+    np.testing.assert_allclose(res["x"], np.exp(-res.time), rtol=1e-6)
+
+
+def test_warning_assert_warns_once_and_the_run_completes():
+    m = _model('assert(x > 0.5, "x is low", AssertionLevel.warning);')
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        res = m.simulate(stop_time=2, intervals=20, tolerance=1e-8)
+    msgs = [str(w.message) for w in caught if "assertion" in str(w.message)]
+    assert len(msgs) == 1 and "x is low" in msgs[0]
+    assert res.time[-1] == pytest.approx(2.0)
+    t_warn = float(msgs[0].split("t = ")[1].split(":")[0])
+    assert HALF < t_warn <= HALF + 0.1 + 1e-9  # the first output point after the violation
+
+
+def test_terminate_in_a_when_ends_the_run_at_the_event():
+    m = _model('when x < 0.5 then terminate("reached one half"); end when;')
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        res = m.simulate(stop_time=2, intervals=20, tolerance=1e-9)
+    assert any("reached one half" in str(w.message) for w in caught)
+    assert res.time[-1] == pytest.approx(HALF, abs=1e-6)
+    assert res["x"][-1] == pytest.approx(0.5, abs=1e-6)
+    np.testing.assert_allclose(res["x"], np.exp(-res.time), rtol=1e-6)
