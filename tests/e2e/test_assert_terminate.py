@@ -66,3 +66,40 @@ def test_terminate_in_a_when_ends_the_run_at_the_event():
     assert res.time[-1] == pytest.approx(HALF, abs=1e-6)
     assert res["x"][-1] == pytest.approx(0.5, abs=1e-6)
     np.testing.assert_allclose(res["x"], np.exp(-res.time), rtol=1e-6)
+
+
+TERMINAL = """
+model Final
+  Real x(start = 1, fixed = true);
+  discrete Real xEnd(start = 0, fixed = true);
+  Real atEnd;
+equation
+  der(x) = -x;
+  atEnd = if terminal() then 1 else 0;
+  when terminal() then
+    xEnd = x;
+  end when;
+  {extra}
+end Final;
+"""
+
+
+@pytest.mark.parametrize("extra,t_end", [("", 2.0),
+                                         ('when x < 0.5 then terminate("half"); end when;',
+                                          HALF)])
+def test_terminal_is_true_once_at_the_end_of_the_run(extra, t_end):
+    m = pml.compile("Final", source=TERMINAL.format(extra=extra))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # terminate's own warning
+        res = m.simulate(stop_time=2, intervals=20, tolerance=1e-9)
+    # the end is recorded twice: before and after terminal() becomes true
+    assert res.time[-1] == res.time[-2] == pytest.approx(t_end, abs=1e-6)
+    np.testing.assert_array_equal(res["atEnd"][:-1], 0.0)
+    assert res["atEnd"][-1] == 1.0
+    np.testing.assert_array_equal(res["xEnd"][:-1], 0.0)
+    assert res["xEnd"][-1] == pytest.approx(math.exp(-t_end), rel=1e-6)
+
+
+def test_a_model_without_terminal_ends_with_one_point():
+    res = _model("").simulate(stop_time=1, intervals=10)
+    assert len(res.time) == 11 and res.time[-1] > res.time[-2]

@@ -19,6 +19,7 @@ from ..flat import ir as F
 from .symbolic import Relation
 
 INITIAL_FLAG = "$initial"  # the parameter that holds the value of initial()
+TERMINAL_FLAG = "$terminal"  # ... of terminal(): 1 only at the end of the run
 
 
 @dataclass(frozen=True, slots=True)

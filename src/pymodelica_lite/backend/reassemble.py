@@ -16,7 +16,7 @@ import numpy as np
 from ..flat import ir as F
 from ..structure.graph import IndexReduction, StateSelection
 from ..structure.incidence import ContinuousSystem
-from .dae import INITIAL_FLAG, DaeSystem, InitialCondition, Row
+from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition, Row
 from .symbolic import CompileError, SymbolContext, to_sx
 
 
@@ -40,11 +40,13 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
               and v.variability is F.Variability.CONTINUOUS]
     p_names = [v.name for v in pvars] + [v.name for v in discrete] + [v.name for v in inputs]
     p_names.append(INITIAL_FLAG)  # the value of initial(): 1 only at initialization
+    p_names.append(TERMINAL_FLAG)  # the value of terminal(): 1 only at the end
     p_syms = [ca.SX.sym(n) for n in p_names]
     symbols: dict[str, ca.SX] = {"time": t}
     symbols.update(zip(p_names, p_syms))
     symbols.update(zip(names, syms))
-    ctx = SymbolContext(symbols, {f.name: f for f in model.functions}, initial=p_syms[-1])
+    ctx = SymbolContext(symbols, {f.name: f for f in model.functions}, initial=p_syms[-2],
+                        terminal=p_syms[-1])
 
     residuals: list[ca.SX] = []
     rows: list[Row] = []

@@ -28,7 +28,7 @@ import casadi as ca
 import numpy as np
 
 from ..diagnostics import Note, PmlError
-from .dae import INITIAL_FLAG, DaeSystem
+from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem
 from .results import SimResult, SimStats
 from .symbolic import relation_value
 
@@ -97,6 +97,14 @@ class _Variant:
         self._asserts = [(ca.Function(f"assert{k}", args, [c]), msg, level, span)
                          for k, (c, msg, level, span) in enumerate(d.asserts)]
         self._initial_index = d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None
+        # terminal(): only for models that use it does the run end with one more point
+        self._terminal_index = None
+        if TERMINAL_FLAG in d.p:
+            k = d.p.index(TERMINAL_FLAG)
+            flag = d.p_sym[k]
+            if ca.depends_on(d.residual, flag) or any(ca.depends_on(cond, flag)
+                                                       for cond, _ in d.whens):
+                self._terminal_index = k
 
     @property
     def start_guess(self) -> np.ndarray:
@@ -314,6 +322,7 @@ class CompiledModel:
         run = _Run(self, options, pvals, progress)
         run.initialize()
         run.integrate()
+        run.finish()
         values, compact = run.output_matrix()
         names, rows, index = self._result_layout()
         params = dict(zip(names, run.p[rows].tolist()))
@@ -390,43 +399,58 @@ class _Run:
         # the error test (measured: a 12-state chain at 1e-9). After such a failure the
         # windows start with a step this small (scaled time) instead.
         self._step0: float | None = None
-        self.points: list[tuple] = []
+        # recorded points, in blocks sharing a variant, p and c:
+        # (variant, x (nx, k), xd (nx, k), z (nz, k), p, c, times (k,))
+        self.blocks: list[tuple] = []
         n = max(o.intervals, 1)
         self.grid = np.linspace(o.start_time, o.stop_time, n + 1)
 
     def output_matrix(self, compact: bool = True) -> tuple[np.ndarray | None, tuple | None]:
         """The outputs of every recorded point: (dense outputs x points, None), or, when
-        all points share one variant whose outputs are all variables, signed aliases or
-        constants, (None, (data, rows, signs, offsets)) with the distinct values only
+        all points share one variant (every output is a variable, a signed alias or a
+        constant), (None, (data, rows, signs, offsets)) with the distinct values only
         (see `SimResult`): gathering tens of thousands of alias rows cost more than the
-        integration."""
-        pts = self.points
-        if compact and pts and all(p[0] is pts[0][0] for p in pts):
-            idx, coef, const = pts[0][0]._out_index
-            data = np.empty((sum(len(a) for a in pts[0][1:6]) + 1, len(pts)))
-            for k, b in enumerate(pts):  # (x, xd, z, p, c, t) of each point, as a column
-                data[:, k] = np.concatenate([b[1], b[2], b[3], b[4], b[5], [b[6]]])
+        integration. Points are recorded in blocks (see `_record_block`)."""
+        blocks = self.blocks
+        if not blocks:
+            return np.zeros((len(self.m.output_names), 0)), None
+        if compact and all(b[0] is blocks[0][0] for b in blocks):
+            v = blocks[0][0]
+            idx, coef, const = v._out_index
+            nx, nz = v.nx, v.nz
+            npar, nc = len(blocks[0][4]), len(blocks[0][5])
+            total = sum(len(b[6]) for b in blocks)
+            data = np.empty((2 * nx + nz + npar + nc + 1, total))
+            col = 0
+            for _, xs, xds, zs, p, c, ts in blocks:  # rows: x, xd, z, p, c, t
+                k = len(ts)
+                cols = slice(col, col + k)
+                data[:nx, cols] = xs
+                data[nx:2 * nx, cols] = xds
+                data[2 * nx:2 * nx + nz, cols] = zs
+                data[2 * nx + nz:2 * nx + nz + npar, cols] = p[:, None]
+                data[2 * nx + nz + npar:-1, cols] = c[:, None]
+                data[-1, cols] = ts
+                col += k
             return None, (data, idx, coef, const)
         cols = []
         i = 0
-        pts = self.points
-        while i < len(pts):
+        while i < len(blocks):  # runs of blocks with the same variant, one mapped call each
             j = i
-            while j < len(pts) and pts[j][0] is pts[i][0]:
+            while j < len(blocks) and blocks[j][0] is blocks[i][0]:
                 j += 1
-            v = pts[i][0]
-            block = pts[i:j]
-            n = len(block)
-            stack = [np.column_stack([b[k] for b in block]) if len(block[0][k]) else
-                     np.zeros((0, n)) for k in range(1, 6)]
-            ts = np.array([[b[6] for b in block]])
+            v = blocks[i][0]
+            run = blocks[i:j]
+            n = sum(len(b[6]) for b in run)
+            stack = [np.hstack([b[k] for b in run]) for k in (1, 2, 3)]
+            stack += [np.hstack([np.repeat(b[k][:, None], len(b[6]), axis=1) for b in run])
+                      for k in (4, 5)]
+            ts = np.concatenate([b[6] for b in run]).reshape(1, -1)
             fmap = v._out_maps.get(n)
             if fmap is None:
                 fmap = v._out_maps[n] = v.f_out.map(n)
             cols.append(_evaluate_into_numpy(fmap, [*stack, ts], len(v.output_names), n))
             i = j
-        if not cols:
-            return np.zeros((len(self.m.output_names), 0)), None
         return np.hstack(cols), None
 
     # ------------------------------------------------------------------ initialization
@@ -532,6 +556,29 @@ class _Run:
             self.p = new_p
             self._resolve_algebraics()
 
+    def finish(self) -> None:
+        """terminal() becomes true at the end of the run (the stop time, or terminate()):
+        `when terminal()` clauses act, and the point is recorded again with terminal() = 1
+        (as an event's right limit), for models that use terminal()."""
+        m = self.m
+        if m._terminal_index is None:
+            return
+        p1 = self.p.copy()
+        p1[m._terminal_index] = 1.0
+        args0 = (self.x, self.xd, self.z, self.p, self.c, self.t)
+        args1 = (self.x, self.xd, self.z, p1, self.c, self.t)
+        new_x, new_p = self.x.copy(), p1.copy()
+        for clause in m._whens:
+            if float(clause.condition(*args1)) and not float(clause.condition(*args0)):
+                for kind, index, fn in clause.actions:
+                    if kind == "assign":
+                        new_p[index] = float(fn(*args1))
+                    elif kind == "reinit":
+                        new_x[index] = float(fn(*args1))
+        self.x, self.p = new_x, new_p
+        self._resolve_algebraics()
+        self._record()
+
     def _conditions_from(self, w, t, c_old) -> np.ndarray:
         m = self.m
         if m.nc == 0:
@@ -584,23 +631,59 @@ class _Run:
 
     # ------------------------------------------------------------------ output
     def _record(self) -> None:
-        """Keep the point; the outputs of all points are evaluated at the end in one
-        mapped call per state selection (evaluating tens of thousands of outputs point by
-        point cost more than the integration)."""
+        """Keep the current point (a block of one, see `_record_block`)."""
+        self._record_block(self.x.reshape(-1, 1).copy(), self.xd.reshape(-1, 1).copy(),
+                           self.z.reshape(-1, 1).copy(), np.array([self.t], dtype=float))
+
+    def _record_block(self, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
+                      ts: np.ndarray) -> None:
+        """Keep points of the current variant, p and c (one column each); the outputs of
+        all of them are evaluated or gathered at the end, not point by point (that cost
+        more than the integration). Assertions are checked at every point."""
         m = self.m
-        args = (self.x, self.xd, self.z, self.p, self.c, self.t)
-        self.times.append(self.t)
-        self.points.append((m, self.x.copy(), self.xd.copy(), self.z.copy(), self.p.copy(),
-                            self.c.copy(), float(self.t)))
-        for k, (fn, msg, level, span) in enumerate(m._asserts):
-            if float(fn(*args)) == 0.0:
-                if level == 2:
-                    raise SimulationError("R708", f"assertion failed at t = {self.t:.6g}: {msg}",
-                                          span, time=self.t)
-                if k not in self.warned:
-                    self.warned.add(k)
-                    warnings.warn(f"assertion (warning level) at t = {self.t:.6g}: {msg}",
-                                  stacklevel=3)
+        p, c = self.p.copy(), self.c.copy()
+        self.times.extend(ts.tolist())
+        self.blocks.append((m, xs, xds, zs, p, c, ts))
+        for j in range(len(ts)) if m._asserts else ():
+            t = float(ts[j])
+            args = (xs[:, j], xds[:, j], zs[:, j], p, c, t)
+            for k, (fn, msg, level, span) in enumerate(m._asserts):
+                if float(fn(*args)) == 0.0:
+                    if level == 2:
+                        t = self._first_violation(fn, xs, xds, zs, ts, j)
+                        raise SimulationError("R708", f"assertion failed at t = {t:.6g}: {msg}",
+                                              span, time=t)
+                    if k not in self.warned:
+                        self.warned.add(k)
+                        warnings.warn(f"assertion (warning level) at t = {t:.6g}: {msg}",
+                                      stacklevel=4)
+
+    def _first_violation(self, fn, xs, xds, zs, ts, j) -> float:
+        """When the assertion `fn` first fails, between the point before column `j` (of
+        this block, or the last recorded one) and column j: bisection on the integrated
+        solution, to the tolerance of time events (assertions make no events of their
+        own, so they are checked at the recorded points and then located)."""
+        if j > 0:
+            t0, x0, xd0, z0 = float(ts[j - 1]), xs[:, j - 1], xds[:, j - 1], zs[:, j - 1]
+        elif len(self.blocks) > 1 and self.blocks[-2][0] is self.m:
+            prev = self.blocks[-2]
+            t0, x0, xd0, z0 = float(prev[6][-1]), prev[1][:, -1], prev[2][:, -1], prev[3][:, -1]
+        else:
+            return float(ts[j])
+        good, bad = t0, float(ts[j])
+        try:
+            for _ in range(60):
+                if bad - good <= 1e-10 * max(1.0, abs(bad)):
+                    break
+                mid = 0.5 * (good + bad)
+                x, xd, z = self._state_at(t0, x0, xd0, z0, mid)
+                if float(fn(x, xd, z, self.p, self.c, mid)) == 0.0:
+                    bad = mid
+                else:
+                    good = mid
+        except SimulationError:
+            pass  # the integration itself fails there: report what is known
+        return bad
 
     # ------------------------------------------------------------------ integration
     def integrate(self) -> None:
@@ -634,13 +717,21 @@ class _Run:
             event_at = self._first_event(xs, zs, t_a, h, n)
             upto = n if event_at is None else event_at
             switched = False
-            for i in range(upto):
+            nx = self.m.nx
+            if self.cm.selector is None and upto:  # the whole run of points at once
+                ts = t_a + h * np.arange(1, upto + 1) / n
+                self._record_block(xs[:, :upto], zs[:nx, :upto], zs[nx:, :upto], ts)
+                self.t = float(ts[-1])
+                self.x = xs[:, upto - 1].copy()
+                self.xd, self.z = zs[:nx, upto - 1].copy(), zs[nx:, upto - 1].copy()
+                k += upto
+            for i in range(upto) if self.cm.selector is not None else ():
                 self.t = t_a + h * (i + 1) / n
                 self.x = xs[:, i]
-                self.xd, self.z = zs[:self.m.nx, i], zs[self.m.nx:, i]
+                self.xd, self.z = zs[:nx, i], zs[nx:, i]
                 self._record()
                 k += 1
-                if self.cm.selector is not None and self._select_states():
+                if self._select_states():
                     switched = True
                     break
             if switched:

@@ -69,6 +69,7 @@ class SymbolContext:
     relations: list[Relation] = field(default_factory=list)
     pre: Callable[[str], ca.SX] | None = None  # pre(x) of a discrete variable
     initial: ca.SX | None = None  # the value of initial(): 1 during initialization
+    terminal: ca.SX | None = None  # the value of terminal(): 1 at the end of the run
     _memo: dict = field(default_factory=dict)
     _rel_memo: dict = field(default_factory=dict)
 
@@ -163,7 +164,7 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
     if f == "initial":
         return ctx.initial if ctx.initial is not None else ca.SX(0.0)
     if f == "terminal":
-        return ca.SX(0.0)
+        return ctx.terminal if ctx.terminal is not None else ca.SX(0.0)
     xs = [to_sx(a, ctx, span, no_event=no_event) for a in args]
     if f in ("size", "sum", "product", "ndims") or (f in ("min", "max") and len(xs) == 1):
         v = xs[0]
