@@ -180,7 +180,7 @@ class SimResult:
             os.close(fd)
             try:
                 fig.savefig(tmp, dpi=120, bbox_inches="tight")
-                os.replace(tmp, target)
+                _publish(tmp, target)
             except BaseException:
                 Path(tmp).unlink(missing_ok=True)
                 raise
@@ -196,11 +196,29 @@ def _atomic_write(path: Path, data: bytes) -> Path:
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
-        os.replace(tmp, path)
+        _publish(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def _publish(tmp: str, path: Path) -> None:
+    """Rename the finished temporary file `tmp` to `path`. mkstemp made it private
+    (0600); it gets the permissions of the file it replaces, or those any new file gets
+    (0666 less the umask)."""
+    try:
+        mode = Path(path).stat().st_mode & 0o7777
+    except OSError:
+        mode = 0o666 & ~_umask()
+    os.chmod(tmp, mode)
+    os.replace(tmp, path)
+
+
+def _umask() -> int:
+    mask = os.umask(0)  # the only way to read it is to set it
+    os.umask(mask)
+    return mask
 
 
 def _mat_header(name: str, mtype: int, rows: int, cols: int) -> bytes:

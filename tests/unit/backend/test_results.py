@@ -256,3 +256,22 @@ def test_failed_plot_write_leaves_no_temporary_file(result, tmp_path, monkeypatc
         result.plot("v", path=target)
     monkeypatch.undo()
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX permission bits")
+@pytest.mark.parametrize("fmt", ["csv", "mat", "png"])
+def test_result_files_get_the_permissions_of_new_files(result, tmp_path, fmt):
+    """Written through a private temporary file, but readable like any new file (umask),
+    and an existing file keeps its permissions."""
+    old = os.umask(0o022)
+    try:
+        target = tmp_path / f"r.{fmt}"
+        write = {"csv": result.to_csv, "mat": result.to_mat,
+                 "png": lambda p: result.plot("v", path=p)}[fmt]
+        write(target)
+        assert target.stat().st_mode & 0o777 == 0o644
+        target.chmod(0o640)
+        write(target)
+        assert target.stat().st_mode & 0o777 == 0o640
+    finally:
+        os.umask(old)
