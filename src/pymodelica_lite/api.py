@@ -149,16 +149,19 @@ def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None
 
 
 def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
-            file: str | os.PathLike | None = None, cache: bool = True, check: bool = True):
-    """The `FlatModel` of a model (full name or unique suffix); with `check`, also verify
-    that it is balanced."""
+            file: str | os.PathLike | None = None, source: str | None = None,
+            cache: bool = True, check: bool = True):
+    """The `FlatModel` of a model (full name or unique suffix; from the library path,
+    `file` or `source`, as in `compile`); with `check`, also verify that it is balanced."""
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
 
     lib = library(path, cache=cache)
     if file is not None:
         lib.add_file(Path(file))
-    full = find_model(name, lib, file=file)
+    if source is not None:
+        lib.add_source(source, "<source>")
+    full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
     with _compiling():
         model = _flatten(lib, full)
         if check:

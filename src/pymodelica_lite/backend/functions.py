@@ -8,25 +8,56 @@ inside branches need run-time control flow and are reported (C602).
 
 from __future__ import annotations
 
+import itertools
+
 import casadi as ca
 
 from ..flat import ir as F
 from .symbolic import CompileError, SymbolContext, to_sx
 
 
-def inline_call(fn: F.FlatFunction, args: list, ctx: SymbolContext, span, index: int = 1):
+def inline_call(fn: F.FlatFunction, args: list, ctx: SymbolContext, span, index: int = 1,
+                part: str = "", key=None):
+    """The SX of output `index` (its element `part`, for an array output) of `fn` at the
+    SX arguments `args` (an array argument as one column, row-major). With `key` (the
+    flat call's function and arguments) the body runs once per call in `ctx`: the
+    elements of an array output reuse its local values."""
+    local = ctx._calls.get(key) if key is not None else None
+    if local is None:
+        local = _execute(fn, args, ctx, span)
+        if key is not None:
+            ctx._calls[key] = local
+    out = fn.outputs[index - 1].name + part
+    return local[out]
+
+
+def _names(p: F.FunctionParam) -> list[str]:
+    if not p.dims:
+        return [p.name]
+    return [f"{p.name}[{','.join(map(str, i))}]"
+            for i in itertools.product(*(range(1, n + 1) for n in p.dims))]
+
+
+def _execute(fn: F.FlatFunction, args: list, ctx: SymbolContext, span) -> dict[str, ca.SX]:
     if len(args) != len(fn.inputs):
         raise CompileError("C604", f"'{fn.name}' called with {len(args)} arguments, it takes "
                                    f"{len(fn.inputs)}", span)
-    local: dict[str, ca.SX] = {p.name: a for p, a in zip(fn.inputs, args)}
-    for p in (*fn.outputs, *fn.protected):
+    local: dict[str, ca.SX] = {}
+    for p, a in zip(fn.inputs, args):
+        names = _names(p)
+        if a.numel() != len(names):
+            raise CompileError("C604", f"'{fn.name}': the argument '{p.name}' has {a.numel()} "
+                                       f"elements, the function takes {len(names)}", span)
         if p.dims:
-            raise CompileError("C602", f"'{fn.name}': array variables in functions cannot be "
-                                       f"simulated yet", span)
-        local.setdefault(p.name, ca.SX(float("nan")))
+            for k, n in enumerate(names):
+                local[n] = a[k]
+        else:
+            local[p.name] = a
+    for p in (*fn.outputs, *fn.protected):
+        for n in _names(p):
+            local.setdefault(n, ca.SX(float("nan")))
     _run(fn.algorithm, local, ctx, fn, span)
-    out = fn.outputs[index - 1].name
-    return local[out]
+    return local
 
 
 def _local_ctx(local: dict, ctx: SymbolContext) -> SymbolContext:

@@ -72,6 +72,7 @@ class SymbolContext:
     terminal: ca.SX | None = None  # the value of terminal(): 1 at the end of the run
     _memo: dict = field(default_factory=dict)
     _rel_memo: dict = field(default_factory=dict)
+    _calls: dict = field(default_factory=dict)  # a function's local values per call site
 
 
 def to_sx(e: F.Expr, ctx: SymbolContext, span: Span | None = None, *, no_event: bool = False):
@@ -213,5 +214,5 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
     if fn is not None:
         from .functions import inline_call
 
-        return inline_call(fn, xs, ctx, span, e.index)
+        return inline_call(fn, xs, ctx, span, e.index, e.part, key=(f, e.args, no_event))
     raise CompileError("C601", f"the function '{f}' cannot be simulated yet", span)

@@ -76,11 +76,14 @@ class IfExp:
 class Call:
     """A call of a built-in (`der`, `pre`, `sin`, `noEvent`, ...) or of a Modelica function
     by its full name (`Modelica.Math.sin`); `index` selects one output of a function with
-    several outputs (1-based; 1 for the first)."""
+    several outputs (1-based; 1 for the first) and `part` one element of an array output.
+    A function with array arguments is called by the name of its specialization to the
+    argument sizes, `P.f<v[3]>` (see frontend/functions.py)."""
 
     func: str
     args: tuple[Expr, ...]
     index: int = 1
+    part: str = ""  # an element of an array output: "[2]", "[1,3]" ("" for a scalar)
 
 
 @_node

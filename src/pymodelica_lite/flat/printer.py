@@ -72,9 +72,9 @@ def expr(e: F.Expr, prec: int = 0) -> str:
         case F.Call(func=":", args=args):
             s = ":".join(expr(a, 5) for a in args)
             return f"({s})" if prec > 0 else s
-        case F.Call(func=f, args=args, index=i):
+        case F.Call(func=f, args=args, index=i, part=part):
             s = f"{f}({', '.join(expr(a) for a in args)})"
-            return s if i == 1 else f"{s}[{i}]"
+            return (s if i == 1 else f"{s}[{i}]") + part
         case F.ArrayLit(elements=els):
             return "{" + ", ".join(expr(x) for x in els) + "}"
     raise TypeError(f"not a flat expression: {e!r}")

@@ -14,13 +14,13 @@ from .builtins import BUILTIN_FUNCTIONS, SMOOTH_MATH
 from .lower import FlattenError, lookup_function, lower
 from .scope import ClassRef, ComponentElement, Env, resolve_type
 from .values import (
-    ArrayVal, InstRef, RecordVal, UnknownArray, Value, array_map, from_rows, shape_of,
+    ArrayVal, InstRef, RecordVal, Value, array_map, from_rows, index_tuples,
+    shape_of,
 )
 
 _ELEMENTWISE = (SMOOTH_MATH - {"atan2"}) | {"abs", "sign", "floor", "ceil", "integer", "der",
                                             "pre", "noEvent", "edge", "change"}
 _BINARY_ELEMENTWISE = {"mod", "rem", "div", "atan2"}
-_WHOLE_ARRAY = {"size", "sum", "product", "min", "max", "ndims"}
 _PASSTHROUGH = {"initial", "terminal", "sample", "delay", "homotopy", "semiLinear", "String",
                 "cardinality"}
 
@@ -71,14 +71,6 @@ def _builtin(name: str, call: A.Call, env: Env) -> Value:
         raise FlattenError("F404", f"{name}() takes no named arguments", call.named[0].span)
     _check_arity(name, call)
     span = call.span
-    if name in _WHOLE_ARRAY and call.args:
-        first = lower(call.args[0], env)
-        if isinstance(first, UnknownArray):
-            # an array of a function whose size is known only at the call: keep the call
-            rest = tuple(lower(a, env) for a in call.args[1:])
-            if name in ("min", "max") and rest:
-                raise FlattenError("F409", f"{name}(a, b) with an array of unknown size", span)
-            return F.Call(name, (F.Var(first.name), *rest))
     if name in ("reinit", "assert", "terminate"):
         raise FlattenError("F404", f"{name}(...) is an equation or statement, not an expression",
                            span)
@@ -193,8 +185,6 @@ def _fold_call(name: str, args: tuple[F.Expr, ...]) -> F.Expr:
 
 
 def _as_arg(v: Value) -> F.Expr:
-    if isinstance(v, UnknownArray):
-        return F.Var(v.name)
     if isinstance(v, ArrayVal):
         return F.ArrayLit(tuple(_as_arg(x) for x in v.items))
     if isinstance(v, (InstRef, RecordVal)):
@@ -258,6 +248,9 @@ def _function_call(ref: ClassRef, call: A.Call, env: Env) -> Value:
         raise FlattenError("F404", f"the function '{ref.full_name}' has no output and cannot be "
                                    f"used in an expression", call.span)
     args = match_arguments(ins, call, env, f"'{ref.full_name}'")
+    from .functions import check_argument_shapes, specialize, specialized_name
+
+    check_argument_shapes(ref, ins, args, call.span)
     flat_args = tuple(_as_arg(a) for a in args)
     if all(_is_literal(a) for a in flat_args):
         from .evaluate import call_function
@@ -265,8 +258,16 @@ def _function_call(ref: ClassRef, call: A.Call, env: Env) -> Value:
         result = call_function(ref, list(args), call.span)
         if result is not None:
             return result
-    env.global_env.function_refs.setdefault(ref.full_name, ref)
-    return F.Call(ref.full_name, flat_args)
+    shapes = tuple(shape_of(a) for a in args)
+    name = specialized_name(ref.full_name, [p.name for p in ins], shapes)
+    g = env.global_env
+    g.function_refs.setdefault(name, (ref, shapes))
+    fn = specialize(name, ref, shapes, g)
+    dims = fn.outputs[0].dims if fn.outputs else ()
+    if dims:  # an array output: one call per element (the back end runs the body once)
+        return ArrayVal(dims, tuple(F.Call(name, flat_args, 1, "[" + ",".join(map(str, i)) + "]")
+                                    for i in index_tuples(dims)))
+    return F.Call(name, flat_args)
 
 
 def _is_literal(e: F.Expr) -> bool:

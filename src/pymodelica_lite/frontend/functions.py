@@ -1,9 +1,10 @@
 """Flat definitions of the Modelica functions a model calls (spec 12).
 
 Consumes `GlobalEnv.function_refs` (filled while lowering calls); produces `FlatFunction`s
-sorted by name, including the functions those functions call. In a function body the
-inputs, outputs and protected variables are plain local names (`Var("u")`); arrays of
-known size are split into `u[1]`, `u[2]`, ...
+sorted by name, including the functions those functions call. A function is specialized
+to the sizes of its array arguments at each call (`P.f<u[3]>`): then every array in its
+body has a known size, is split into scalars (`u[1]`, `u[2]`, ...) and every loop over one
+is unrolled. Inputs, outputs and protected variables are plain local names (`Var("y")`).
 """
 
 from __future__ import annotations
@@ -15,15 +16,46 @@ from .evaluate import evaluate_scalar
 from .lower import FlattenError
 from .scope import ClassRef, GlobalEnv, lookup_class, resolve_type
 from .statements import lower_statements
-from .values import ArrayVal, UnknownArray, index_tuples
+from .values import ArrayVal, index_tuples
 
 
 def flat_functions(g: GlobalEnv) -> tuple[F.FlatFunction, ...]:
-    done: dict[str, F.FlatFunction] = {}
-    while len(done) < len(g.function_refs):
-        for name in sorted(set(g.function_refs) - set(done)):
-            done[name] = _function(g.function_refs[name], g)
-    return tuple(done[n] for n in sorted(done))
+    """Every function called (and specialized), sorted by name."""
+    while len(g.built_functions) < len(g.function_refs):
+        for name in sorted(set(g.function_refs) - set(g.built_functions)):
+            ref, shapes = g.function_refs[name]
+            specialize(name, ref, shapes, g)
+    return tuple(g.built_functions[n] for n in sorted(g.built_functions))
+
+
+def specialized_name(full_name: str, input_names: list[str],
+                     shapes: tuple[tuple[int, ...], ...]) -> str:
+    """The name of a function specialized to the sizes of its array arguments, e.g.
+    `P.poly<c[3]>`; a function without array arguments keeps its name."""
+    sized = [f"{n}[{','.join(map(str, sh))}]" for n, sh in zip(input_names, shapes) if sh]
+    return f"{full_name}<{','.join(sized)}>" if sized else full_name
+
+
+def specialize(name: str, ref: ClassRef, shapes: tuple[tuple[int, ...], ...],
+               g: GlobalEnv) -> F.FlatFunction:
+    """The flat function `name`: `ref` with its array inputs of the sizes `shapes`, so
+    that every array in its body (outputs and protected variables sized from the inputs,
+    `size(v, 1)`) has a known size and every loop over one is unrolled (built once)."""
+    fn = g.built_functions.get(name)
+    if fn is not None:
+        return fn
+    if name in g.building_functions:
+        raise FlattenError("F409", f"the function '{ref.full_name}' calls itself; recursive "
+                                   f"functions are outside the subset",
+                           ref.definition.span if isinstance(ref.definition, A.ClassDef)
+                           else None)
+    g.building_functions.add(name)
+    try:
+        fn = _function(name, ref, shapes, g)
+    finally:
+        g.building_functions.discard(name)
+    g.built_functions[name] = fn
+    return fn
 
 
 def _param_type(el, env) -> F.BaseType:
@@ -38,59 +70,108 @@ def _param_type(el, env) -> F.BaseType:
                        el.decl.span)
 
 
-def _dims(el) -> tuple[int | None, ...]:
+def _dims(el, env, fname: str) -> tuple[int, ...]:
+    """The sizes of a function's output or protected variable, in `env` (the inputs
+    bound, so that `size(u, 1)` is known)."""
+    out: list[int] = []
+    for s in (*el.clause.type_subscripts, *el.decl.subscripts):
+        if isinstance(s, A.Colon):
+            raise FlattenError("F409", f"'{el.name}' of the function '{fname}' has a size ':' "
+                                       f"that no argument gives", el.decl.span,
+                               hint="give the size from the inputs, e.g. size(u, 1)")
+        try:
+            out.append(int(evaluate_scalar(s, _with(el.env, env), f"the size of '{el.name}'")))
+        except FlattenError:
+            raise
+        except Exception as e:  # noqa: BLE001 - e.g. a size given by an input's value
+            raise FlattenError("F409", f"the size of '{el.name}' in the function '{fname}' "
+                                       f"is not known from the sizes of the arguments", el.decl.span,
+                               hint="sizes may depend on the sizes of array inputs "
+                                    "(size(u, 1)), not on input values") from e
+    return tuple(out)
+
+
+def _declared_input_dims(el, env) -> tuple[int | None, ...]:
+    """The sizes an input is declared with (None for ':' or a size the inputs give)."""
     out: list[int | None] = []
     for s in (*el.clause.type_subscripts, *el.decl.subscripts):
         if isinstance(s, A.Colon):
             out.append(None)
             continue
         try:
-            out.append(int(evaluate_scalar(s, el.env, f"the size of '{el.name}'")))
-        except Exception:  # noqa: BLE001 - a size given by an input is known only at run time
+            out.append(int(evaluate_scalar(s, _with(el.env, env), f"the size of '{el.name}'")))
+        except Exception:  # noqa: BLE001 - sized by another input: checked through its shape
             out.append(None)
     return tuple(out)
 
 
-def _function(ref: ClassRef, g: GlobalEnv) -> F.FlatFunction:
+def check_argument_shapes(ref: ClassRef, ins, args, span) -> None:
+    """Each argument has as many dimensions as its input, of the declared sizes."""
+    from .values import shape_of
+
+    g = ref.env.global_env if hasattr(ref.env, "global_env") else ref.env
+    env = g.package_instance(ref).env
+    for el, a in zip(ins, args):
+        want = _declared_input_dims(el, env)
+        got = shape_of(a)
+        if len(want) != len(got) or any(w is not None and w != n for w, n in zip(want, got)):
+            def text(dims):
+                return "a scalar" if not dims else "size [" + ", ".join(
+                    ":" if d is None else str(d) for d in dims) + "]"
+            raise FlattenError("F401", f"the argument '{el.name}' of '{ref.full_name}' has "
+                                       f"{text(got)}, the function takes {text(want)}", span)
+
+
+def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
+    from .calls import function_signature
+
     inst = g.package_instance(ref)
     env = inst.env
+    public_ins, _ = function_signature(ref)
+    shape_of_input = {el.name: sh for el, sh in zip(public_ins, shapes)}
     ins, outs, prot = [], [], []
     local_env = env
+    dims_of: dict[str, tuple[int, ...]] = {}
     for el in inst.component_elements():
-        dims = _dims(el)
-        if dims and None not in dims:
+        c = el.clause.type_prefix.causality
+        if c is A.Causality.INPUT and el.name in shape_of_input:
+            dims = shape_of_input[el.name]
+        elif c is A.Causality.INPUT:
+            dims = tuple(d or 0 for d in _declared_input_dims(el, local_env))
+        else:
+            dims = _dims(el, local_env, ref.full_name)
+        dims_of[el.name] = dims
+        if dims:
             value = ArrayVal(dims, tuple(F.Var(el.name + "[" + ",".join(map(str, i)) + "]")
                                          for i in index_tuples(dims)))
-        elif dims:
-            value = UnknownArray(el.name, len(dims))
         else:
             value = F.Var(el.name)
         local_env = local_env.with_iterator(el.name, value)
     for el in inst.component_elements():
-        p = F.FunctionParam(el.name, _param_type(el, env), _dims(el))
+        p = F.FunctionParam(el.name, _param_type(el, env), dims_of[el.name])
         c = el.clause.type_prefix.causality
         (ins if c is A.Causality.INPUT else outs if c is A.Causality.OUTPUT else prot).append(p)
     body: list[F.Statement] = []
+    from .lower import lower
+    from .statements import assignments
+
     for el in inst.component_elements():
         b = el.mod.binding
         c = el.clause.type_prefix.causality
         if b is not None and c is not A.Causality.INPUT:
-            from .lower import lower
-
-            body.append(F.FlatAssign(F.Var(el.name), lower(b.expr, _with(b.env, local_env)),
-                                     el.decl.span))
+            target = local_env.iterators[el.name]
+            body.extend(assignments(target, lower(b.expr, _with(b.env, local_env)), el.decl.span))
     defaults = {}
     for el in inst.component_elements():
         b = el.mod.binding
-        if b is not None and el.clause.type_prefix.causality is A.Causality.INPUT:
-            from .lower import lower
-
+        if b is not None and el.clause.type_prefix.causality is A.Causality.INPUT \
+                and not dims_of[el.name]:
             defaults[el.name] = lower(b.expr, _with(b.env, local_env))
     ins = [F.FunctionParam(p.name, p.type, p.dims, defaults.get(p.name)) for p in ins]
     for section in inst.sections:
         if isinstance(section.node, A.AlgorithmSection):
             body.extend(lower_statements(section.node.statements, _with(section.env, local_env)))
-    return F.FlatFunction(ref.full_name, tuple(ins), tuple(outs), tuple(prot), tuple(body),
+    return F.FlatFunction(name, tuple(ins), tuple(outs), tuple(prot), tuple(body),
                           ref.definition.span if isinstance(ref.definition, A.ClassDef) else None)
 
 

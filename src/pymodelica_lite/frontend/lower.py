@@ -162,12 +162,6 @@ def lower(expr: A.Expr, env: Env) -> Value:
 
 
 def _scalar(v: Value, span: Span | None) -> F.Expr:
-    from .values import UnknownArray
-
-    if isinstance(v, UnknownArray):
-        raise FlattenError("F409", f"the array '{v.name}' (size known only when the function "
-                                   f"is called) can be used only whole, in size(), sum(), "
-                                   f"product(), min() or max()", span)
     if isinstance(v, (ArrayVal, InstRef, RecordVal)):
         what = "an array" if isinstance(v, ArrayVal) else "a record or connector"
         raise FlattenError("F402", f"expected a scalar here, found {what}", span)

@@ -32,6 +32,7 @@ from .errors import LoadError
 from .modifiers import EMPTY, InstantiationError, Mod, from_class_modification, merge
 
 if TYPE_CHECKING:
+    from ..flat import ir as F
     from .instance import ClassInstance
     from .library import Library
 
@@ -178,7 +179,10 @@ class GlobalEnv:
         # filled while flattening: flat variable name -> (component, index)
         self.leaves: dict[str, tuple[object, tuple[int, ...]]] = {}
         # Modelica functions called, by full name
-        self.function_refs: dict[str, ClassRef] = {}
+        # by (specialized) name: the function class and the sizes of its array arguments
+        self.function_refs: dict[str, tuple[ClassRef, tuple[tuple[int, ...], ...]]] = {}
+        self.built_functions: dict[str, F.FlatFunction] = {}
+        self.building_functions: set[str] = set()
         # names being evaluated (cycle detection)
         self.evaluating: set[str] = set()
         # parameters whose values shaped the model (changing them needs a new flattening)

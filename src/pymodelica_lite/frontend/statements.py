@@ -13,7 +13,7 @@ from .evaluate import iterator_values
 from .lower import FlattenError, lower
 from .modifiers import InstantiationError
 from .scope import Env
-from .values import ArrayVal, InstRef, RecordVal
+from .values import ArrayVal, InstRef, RecordVal, Value
 
 
 def lower_statements(stmts, env: Env) -> tuple[F.Statement, ...]:
@@ -39,15 +39,20 @@ def _values(v) -> list[F.Expr]:
     return [v]
 
 
+def assignments(target: Value, value: Value, span) -> list[F.Statement]:
+    """`target := value`, element by element for arrays."""
+    ts = _targets(target, span)
+    vs = _values(value)
+    if len(ts) != len(vs):
+        raise FlattenError("F401", f"assignment of {len(vs)} value(s) to {len(ts)} "
+                                   f"variable(s)", span)
+    return [F.FlatAssign(t, v, span) for t, v in zip(ts, vs)]
+
+
 def _statement(st, env: Env) -> list[F.Statement]:
     match st:
         case A.Assignment(target=target, value=value):
-            ts = _targets(lower(target, env), target.span)
-            vs = _values(lower(value, env))
-            if len(ts) != len(vs):
-                raise FlattenError("F401", f"assignment of {len(vs)} value(s) to {len(ts)} "
-                                           f"variable(s)", st.span)
-            return [F.FlatAssign(t, v, st.span) for t, v in zip(ts, vs)]
+            return assignments(lower(target, env), lower(value, env), st.span)
         case A.TupleAssignment(targets=outs, value=call):
             value = lower(call, env)
             if not isinstance(value, F.Call):

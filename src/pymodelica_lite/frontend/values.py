@@ -77,16 +77,7 @@ class RecordVal:
         raise KeyError(name)
 
 
-@dataclass(frozen=True, slots=True)
-class UnknownArray:
-    """A function's array variable whose size is known only when it is called
-    (`input Real v[:]`): usable whole, in size(), sum(), product(), min(), max()."""
-
-    name: str
-    ndims: int
-
-
-Value = Any  # F.Expr | ArrayVal | InstRef | RecordVal | UnknownArray
+Value = Any  # F.Expr | ArrayVal | InstRef | RecordVal
 
 
 def shape_of(v: Value) -> tuple[int, ...]:

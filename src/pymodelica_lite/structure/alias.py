@@ -281,8 +281,8 @@ class _Substitution:
                     return F.Lit(0.0)
                 d = F.Call("der", (F.Var(a.target),))
                 return d if a.sign == 1.0 else F.Unary("-", d)
-            case F.Call(func=f, args=args, index=i):
-                return F.Call(f, tuple(self.expr(x) for x in args), i)
+            case F.Call(func=f, args=args, index=i, part=part):
+                return F.Call(f, tuple(self.expr(x) for x in args), i, part)
             case F.Unary(op=op, operand=a):
                 return F.Unary(op, self.expr(a))
             case F.Binary(op=op, left=a, right=b):

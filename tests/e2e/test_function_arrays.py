@@ -1,0 +1,138 @@
+"""Modelica functions with array inputs, outputs and protected variables, simulated
+(each call specialized to its argument sizes, frontend/functions.py), against the same
+formulas evaluated in numpy at the simulated a(t) = exp(-t)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import pymodelica_lite as pml
+
+FUNCTIONS = """
+  function norm2 "fixed-size input"
+    input Real v[2];
+    output Real n;
+  algorithm
+    n := sqrt(v[1]^2 + v[2]^2);
+  end norm2;
+  function total "a loop over an input of any size"
+    input Real v[:];
+    output Real s;
+  algorithm
+    s := 0;
+    for i in 1:size(v, 1) loop
+      s := s + v[i];
+    end for;
+  end total;
+  function poly "Horner, coefficients from the constant term up"
+    input Real c[:];
+    input Real x;
+    output Real y;
+  algorithm
+    y := 0;
+    for i in size(c, 1):-1:1 loop
+      y := y*x + c[i];
+    end for;
+  end poly;
+  function powers "a protected array and a scalar product"
+    input Real c[3];
+    input Real x;
+    output Real y;
+  protected
+    Real p[3];
+  algorithm
+    p := {1, x, x^2};
+    y := c*p;
+  end powers;
+  function rot "an array output"
+    input Real a;
+    input Real v[2];
+    output Real w[2];
+  algorithm
+    w := {cos(a)*v[1] - sin(a)*v[2], sin(a)*v[1] + cos(a)*v[2]};
+  end rot;
+  function scale "an output sized by an input, from a loop"
+    input Real v[:];
+    input Real k;
+    output Real w[size(v, 1)];
+  algorithm
+    for i in 1:size(v, 1) loop
+      w[i] := k*v[i];
+    end for;
+  end scale;
+  function mv "a matrix input"
+    input Real A[:, :];
+    input Real x[size(A, 2)];
+    output Real y[size(A, 1)];
+  algorithm
+    y := A*x;
+  end mv;
+"""
+
+MODEL = """
+package F
+%s
+  model M
+    Real a(start = 1, fixed = true);
+    Real n, s2, s4, p, q;
+    Real w[2], u[2], m[3];
+  equation
+    der(a) = -a;
+    n = norm2({a, 2*a});
+    s2 = total({a, 1});
+    s4 = total({a, a, a, 1});
+    p = poly({1, 2, 3}, a);
+    q = powers({1, 2, 3}, a);
+    w = rot(a, {1, 2});
+    u = scale(rot(a, {1, 2}), 3);
+    m = mv({{1, 2}, {3, 4}, {5, 6}}, {a, 1});
+  end M;
+end F;
+""" % FUNCTIONS
+
+
+@pytest.fixture(scope="module")
+def result():
+    return pml.compile("F.M", source=MODEL).simulate(stop_time=1, intervals=10,
+                                                     tolerance=1e-10)
+
+
+def test_array_functions_match_numpy(result):
+    a = result["a"]
+    np.testing.assert_allclose(a, np.exp(-result.time), rtol=1e-8)
+    np.testing.assert_allclose(result["n"], np.sqrt(5) * a, rtol=1e-12)
+    np.testing.assert_allclose(result["s2"], a + 1, rtol=1e-12)
+    np.testing.assert_allclose(result["s4"], 3 * a + 1, rtol=1e-12)
+    np.testing.assert_allclose(result["p"], 1 + 2 * a + 3 * a**2, rtol=1e-12)
+    np.testing.assert_allclose(result["q"], 1 + 2 * a + 3 * a**2, rtol=1e-12)
+    w = np.array([np.cos(a) - 2 * np.sin(a), np.sin(a) + 2 * np.cos(a)])
+    np.testing.assert_allclose([result["w[1]"], result["w[2]"]], w, rtol=1e-12)
+    np.testing.assert_allclose([result["u[1]"], result["u[2]"]], 3 * w, rtol=1e-12)
+    A = np.array([[1, 2], [3, 4], [5, 6]])
+    m = A @ np.array([a, np.ones_like(a)])
+    np.testing.assert_allclose([result[f"m[{i}]"] for i in (1, 2, 3)], m, rtol=1e-12)
+
+
+def test_each_argument_size_is_its_own_specialization():
+    flat = pml.flatten("F.M", source=MODEL)
+    names = {f.name for f in flat.functions}
+    assert {"F.total<v[2]>", "F.total<v[4]>", "F.poly<c[3]>", "F.rot<v[2]>",
+            "F.scale<v[2]>", "F.mv<A[3,2],x[2]>", "F.norm2<v[2]>"} <= names
+    scale = next(f for f in flat.functions if f.name == "F.scale<v[2]>")
+    assert scale.outputs[0].dims == (2,)
+
+
+@pytest.mark.parametrize("call,message", [
+    ("norm2({a, a, a})", "the argument 'v' of 'F.norm2' has size [3], the function takes size [2]"),
+    ("norm2(a)", "the argument 'v' of 'F.norm2' has a scalar, the function takes size [2]"),
+    ("mv({a, a}, {a, a})", "the argument 'A' of 'F.mv' has size [2], the function takes size [:, :]"),
+])
+def test_wrong_argument_sizes_are_errors_at_the_call(call, message):
+    src = MODEL.replace("    n = norm2({a, 2*a});", f"    n = {call};") if "mv" not in call \
+        else MODEL.replace("    n = norm2({a, 2*a});", f"    n = sum({call});")
+    with pytest.raises(pml.PmlError) as info:
+        pml.flatten("F.M", source=src)
+    assert message in str(info.value)
+    assert info.value.diagnostics[0].span.line == src.splitlines().index(
+        next(ln for ln in src.splitlines() if call in ln)) + 1
