@@ -136,3 +136,77 @@ def test_wrong_argument_sizes_are_errors_at_the_call(call, message):
     assert message in str(info.value)
     assert info.value.diagnostics[0].span.line == src.splitlines().index(
         next(ln for ln in src.splitlines() if call in ln)) + 1
+
+
+RECORDS = """
+package R
+  record Hull
+    parameter Real L = 2 "length";
+    parameter Real B = 0.5 "beam";
+    constant Real rho = 1025;
+    Real c[2] = {1, 2};
+  end Hull;
+  record Point
+    Real x;
+    Real y;
+  end Point;
+  function area "a record input (a parameter record or a constructor), with a default"
+    input Hull h;
+    input Real k = 1;
+    output Real A;
+  algorithm
+    A := k*h.L*h.B + h.c[2] + h.rho/1025;
+  end area;
+  function mirror "a record output built by a constructor"
+    input Point p;
+    output Point q;
+  algorithm
+    q := Point(x = -p.x, y = p.y);
+  end mirror;
+  function dist
+    input Point p;
+    output Real d;
+  algorithm
+    d := sqrt(p.x^2 + p.y^2);
+  end dist;
+  model M
+    parameter Hull hull(L = 3);
+    Real a(start = 1, fixed = true);
+    Real A, A2, d;
+    Point q;
+  equation
+    der(a) = -a;
+    A = area(hull);
+    A2 = area(Hull(L = a, B = 2), k = 2);
+    q = mirror(Point(x = a, y = 2*a));
+    d = dist(mirror(Point(x = a, y = 2*a)));
+  end M;
+end R;
+"""
+
+
+def test_records_in_and_out_of_functions():
+    res = pml.compile("R.M", source=RECORDS).simulate(stop_time=1, intervals=10,
+                                                      tolerance=1e-10)
+    a = res["a"]
+    np.testing.assert_allclose(res["A"], 3 * 0.5 + 2 + 1, rtol=1e-12)
+    np.testing.assert_allclose(res["A2"], 2 * a * 2 + 2 + 1, rtol=1e-12)
+    np.testing.assert_allclose(res["q.x"], -a, rtol=1e-12)
+    np.testing.assert_allclose(res["q.y"], 2 * a, rtol=1e-12)
+    np.testing.assert_allclose(res["d"], np.sqrt(5) * a, rtol=1e-12)
+
+
+def test_a_record_function_flattens_to_its_fields():
+    flat = pml.flatten("R.M", source=RECORDS)
+    area = next(f for f in flat.functions if f.name == "R.area")
+    assert [p.name for p in area.inputs] == ["h.L", "h.B", "h.rho", "h.c", "k"]
+    assert area.inputs[3].dims == (2,)
+    mirror = next(f for f in flat.functions if f.name == "R.mirror")
+    assert [p.name for p in mirror.outputs] == ["q.x", "q.y"]
+
+
+def test_passing_a_number_for_a_record_is_an_error():
+    src = RECORDS.replace("    d = dist(mirror(Point(x = a, y = 2*a)));", "    d = dist(a);")
+    with pytest.raises(pml.PmlError) as info:
+        pml.flatten("R.M", source=src)
+    assert "the argument 'p' must be a record of type 'R.Point'" in str(info.value)

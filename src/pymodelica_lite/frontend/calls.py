@@ -187,8 +187,6 @@ def _fold_call(name: str, args: tuple[F.Expr, ...]) -> F.Expr:
 def _as_arg(v: Value) -> F.Expr:
     if isinstance(v, ArrayVal):
         return F.ArrayLit(tuple(_as_arg(x) for x in v.items))
-    if isinstance(v, (InstRef, RecordVal)):
-        raise FlattenError("F409", "records as function arguments are outside the subset", None)
     return v
 
 
@@ -251,8 +249,10 @@ def _function_call(ref: ClassRef, call: A.Call, env: Env) -> Value:
     from .functions import check_argument_shapes, specialize, specialized_name
 
     check_argument_shapes(ref, ins, args, call.span)
-    flat_args = tuple(_as_arg(a) for a in args)
-    if all(_is_literal(a) for a in flat_args):
+    g = env.global_env
+    flat_args = tuple(x for p, a in zip(ins, args) for x in _leaf_args(p, a, g, call.span))
+    if all(_is_literal(a) for a in flat_args) and not any(
+            isinstance(a, (InstRef, RecordVal)) for a in args):
         from .evaluate import call_function
 
         result = call_function(ref, list(args), call.span)
@@ -260,14 +260,73 @@ def _function_call(ref: ClassRef, call: A.Call, env: Env) -> Value:
             return result
     shapes = tuple(shape_of(a) for a in args)
     name = specialized_name(ref.full_name, [p.name for p in ins], shapes)
-    g = env.global_env
     g.function_refs.setdefault(name, (ref, shapes))
     fn = specialize(name, ref, shapes, g)
-    dims = fn.outputs[0].dims if fn.outputs else ()
-    if dims:  # an array output: one call per element (the back end runs the body once)
-        return ArrayVal(dims, tuple(F.Call(name, flat_args, 1, "[" + ",".join(map(str, i)) + "]")
-                                    for i in index_tuples(dims)))
-    return F.Call(name, flat_args)
+    # the first output in terms of its leaves; each leaf is one call (the back end runs
+    # the body once per call site): an array element `y[2]` or a record field `h.L`
+    where: dict[str, tuple[int, str]] = {}
+    for k, p in enumerate(fn.outputs, 1):
+        if p.dims:
+            for i in index_tuples(p.dims):
+                part = "[" + ",".join(map(str, i)) + "]"
+                where[p.name + part] = (k, part)
+        else:
+            where[p.name] = (k, "")
+    return _map_leaves(g.function_results[name],
+                       lambda n: F.Call(name, flat_args, *where[n]))
+
+
+def _map_leaves(v: Value, fn) -> Value:
+    if isinstance(v, ArrayVal):
+        return ArrayVal(v.shape, tuple(_map_leaves(x, fn) for x in v.items))
+    if isinstance(v, RecordVal):
+        return RecordVal(v.type_name, tuple((n, _map_leaves(x, fn)) for n, x in v.fields))
+    return fn(v.name)
+
+
+def _leaf_args(param: ComponentElement, value: Value, g, span) -> list[F.Expr]:
+    """The flat arguments for one input: a scalar or array as itself, a record as the
+    values of its fields, in the order of the input's record type (see
+    functions._local)."""
+    from .functions import record_fields, record_type
+
+    rec = record_type(param)
+    if rec is None:
+        if isinstance(value, (InstRef, RecordVal)):
+            raise FlattenError("F404", f"the argument '{param.name}' must be a number or an "
+                                       f"array, not a record", span)
+        return [_as_arg(value)]
+    if not isinstance(value, (InstRef, RecordVal)):
+        raise FlattenError("F404", f"the argument '{param.name}' must be a record of type "
+                                   f"'{rec.full_name}'", span)
+    out: list[F.Expr] = []
+    for f in record_fields(rec, g):
+        v = _record_field(value, f.name, rec, span)
+        out.extend(_leaf_args(f, v, g, span))
+    return out
+
+
+def _record_field(value: Value, name: str, rec: ClassRef, span) -> Value:
+    from .lower import leaf
+
+    if isinstance(value, RecordVal):
+        for n, v in value.fields:
+            if n == name:
+                return v
+        # a record constructor leaves constants out (spec 12.6): they have their values
+        inst = rec.env.global_env.package_instance(rec) if isinstance(rec.env, Env) else None
+        el = inst.element(name) if inst is not None else None
+        if el is not None and el.clause.type_prefix.variability is A.Variability.CONSTANT \
+                and el.mod.binding is not None:
+            return lower(el.mod.binding.expr, el.mod.binding.env)
+    else:
+        comp = value.instance.component(name) if value.instance.element(name) else None
+        if comp is not None and comp.enabled:
+            dims = comp.dims
+            vals = [leaf(comp, idx, span) for idx in (index_tuples(dims) if dims else [()])]
+            return ArrayVal(dims, tuple(vals)) if dims else vals[0]
+    raise FlattenError("F404", f"the record passed has no field '{name}' of "
+                               f"'{rec.full_name}'", span)
 
 
 def _is_literal(e: F.Expr) -> bool:

@@ -16,7 +16,7 @@ from .evaluate import evaluate_scalar
 from .lower import FlattenError
 from .scope import ClassRef, GlobalEnv, lookup_class, resolve_type
 from .statements import lower_statements
-from .values import ArrayVal, index_tuples
+from .values import ArrayVal, RecordVal, index_tuples
 
 
 def flat_functions(g: GlobalEnv) -> tuple[F.FlatFunction, ...]:
@@ -65,9 +65,23 @@ def _param_type(el, env) -> F.BaseType:
         return base.base
     if isinstance(base, EnumerationType):
         return F.BaseType.ENUMERATION
-    raise FlattenError("F409", f"the function argument '{el.name}' has the class type "
-                               f"'{rt.base.full_name}'; record arguments are outside the subset",
-                       el.decl.span)
+    raise FlattenError("F409", f"the function variable '{el.name}' has the class type "
+                               f"'{rt.base.full_name}'; only records (and predefined types) "
+                               f"can be passed to functions", el.decl.span)
+
+
+def record_type(el) -> ClassRef | None:
+    """The record class of a function variable or record field, or None."""
+    rt = resolve_type(lookup_class(el.clause.type_name, el.env))
+    if rt.base.restriction in (A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD):
+        return rt.base
+    return None
+
+
+def record_fields(ref: ClassRef, g: GlobalEnv) -> list:
+    """The public fields of a record class, in declaration order (they travel with the
+    record into a function: constants and parameters too)."""
+    return [el for el in g.package_instance(ref).component_elements() if not el.protected]
 
 
 def _dims(el, env, fname: str) -> tuple[int, ...]:
@@ -122,6 +136,31 @@ def check_argument_shapes(ref: ClassRef, ins, args, span) -> None:
                                        f"{text(got)}, the function takes {text(want)}", span)
 
 
+def _local(name: str, el, dims: tuple[int, ...], env, g: GlobalEnv, fname: str):
+    """The value a function variable has in the body (scalars `Var("y")`, arrays split
+    into `Var("y[2]")`, records into their fields `Var("h.L")`), and its flat parameters
+    (one per scalar, array or record leaf) as (name, element, dims)."""
+    rec = record_type(el)
+    if rec is None:
+        if dims:
+            value = ArrayVal(dims, tuple(F.Var(name + "[" + ",".join(map(str, i)) + "]")
+                                         for i in index_tuples(dims)))
+        else:
+            value = F.Var(name)
+        return value, [(name, el, dims)]
+    if dims:
+        raise FlattenError("F409", f"'{el.name}' of the function '{fname}' is an array of "
+                                   f"records; arrays of records in functions are outside the "
+                                   f"subset", el.decl.span)
+    rec_env = g.package_instance(rec).env
+    fields, leaves = [], []
+    for f in record_fields(rec, g):
+        v, ls = _local(f"{name}.{f.name}", f, _dims(f, rec_env, rec.full_name), env, g, fname)
+        fields.append((f.name, v))
+        leaves.extend(ls)
+    return RecordVal(rec.full_name, tuple(fields)), leaves
+
+
 def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
     from .calls import function_signature
 
@@ -131,7 +170,7 @@ def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
     shape_of_input = {el.name: sh for el, sh in zip(public_ins, shapes)}
     ins, outs, prot = [], [], []
     local_env = env
-    dims_of: dict[str, tuple[int, ...]] = {}
+    leaves_of: dict[str, list] = {}
     for el in inst.component_elements():
         c = el.clause.type_prefix.causality
         if c is A.Causality.INPUT and el.name in shape_of_input:
@@ -140,17 +179,13 @@ def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
             dims = tuple(d or 0 for d in _declared_input_dims(el, local_env))
         else:
             dims = _dims(el, local_env, ref.full_name)
-        dims_of[el.name] = dims
-        if dims:
-            value = ArrayVal(dims, tuple(F.Var(el.name + "[" + ",".join(map(str, i)) + "]")
-                                         for i in index_tuples(dims)))
-        else:
-            value = F.Var(el.name)
+        value, leaves_of[el.name] = _local(el.name, el, dims, local_env, g, ref.full_name)
         local_env = local_env.with_iterator(el.name, value)
     for el in inst.component_elements():
-        p = F.FunctionParam(el.name, _param_type(el, env), dims_of[el.name])
         c = el.clause.type_prefix.causality
-        (ins if c is A.Causality.INPUT else outs if c is A.Causality.OUTPUT else prot).append(p)
+        group = ins if c is A.Causality.INPUT else outs if c is A.Causality.OUTPUT else prot
+        for leaf_name, leaf_el, dims in leaves_of[el.name]:
+            group.append(F.FunctionParam(leaf_name, _param_type(leaf_el, env), dims))
     body: list[F.Statement] = []
     from .lower import lower
     from .statements import assignments
@@ -165,12 +200,16 @@ def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
     for el in inst.component_elements():
         b = el.mod.binding
         if b is not None and el.clause.type_prefix.causality is A.Causality.INPUT \
-                and not dims_of[el.name]:
+                and leaves_of[el.name] == [(el.name, el, ())]:
             defaults[el.name] = lower(b.expr, _with(b.env, local_env))
     ins = [F.FunctionParam(p.name, p.type, p.dims, defaults.get(p.name)) for p in ins]
     for section in inst.sections:
         if isinstance(section.node, A.AlgorithmSection):
             body.extend(lower_statements(section.node.statements, _with(section.env, local_env)))
+    first_out = next((el for el in inst.component_elements()
+                      if el.clause.type_prefix.causality is A.Causality.OUTPUT
+                      and not el.protected), None)
+    g.function_results[name] = local_env.iterators[first_out.name] if first_out else None
     return F.FlatFunction(name, tuple(ins), tuple(outs), tuple(prot), tuple(body),
                           ref.definition.span if isinstance(ref.definition, A.ClassDef) else None)
 

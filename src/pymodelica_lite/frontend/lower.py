@@ -305,11 +305,24 @@ def lower_ref(cref: A.ComponentRef, env: Env) -> Value:
                            hint=_did_you_mean(first, [n for n in dict.fromkeys(visible_names(env))
                                                       if n != first]))
     if found.is_iterator:
-        return _subscript_value(found.iterator, parts[0], env)
+        value = _subscript_value(found.iterator, parts[0], env)
+        for part in parts[1:]:  # fields of a record value (a function's record variable)
+            value = _field_of(value, part, cref, env)
+        return value
     if found.component is not None:
         comp = found.instance.component(first)
         return navigate(comp, parts, 0, cref, env)
     return _class_path(found.cls, parts, 1, cref, env)
+
+
+def _field_of(value: Value, part: A.RefPart, cref: A.ComponentRef, env: Env) -> Value:
+    if isinstance(value, RecordVal):
+        for n, v in value.fields:
+            if n == part.name:
+                return _subscript_value(v, part, env)
+        raise LookupError_("L210", f"'{cref.dotted}': the record has no field '{part.name}'",
+                           part.span, hint=_did_you_mean(part.name, [n for n, _ in value.fields]))
+    raise FlattenError("F402", f"'{cref.dotted}': only records have fields", part.span)
 
 
 def _did_you_mean(name: str, candidates: list[str]) -> str | None:

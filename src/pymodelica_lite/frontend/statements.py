@@ -40,7 +40,19 @@ def _values(v) -> list[F.Expr]:
 
 
 def assignments(target: Value, value: Value, span) -> list[F.Statement]:
-    """`target := value`, element by element for arrays."""
+    """`target := value`, element by element for arrays and field by field for records
+    (a function's record variables are records of their fields' variables)."""
+    if isinstance(target, RecordVal):
+        if not isinstance(value, RecordVal):
+            raise FlattenError("F404", f"a record of type '{target.type_name}' can be assigned "
+                                       f"only a record", span)
+        given = dict(value.fields)
+        missing = [n for n, _ in target.fields if n not in given]
+        if missing:
+            raise FlattenError("F404", f"the record assigned has no field "
+                                       f"{', '.join(repr(n) for n in missing)} of "
+                                       f"'{target.type_name}'", span)
+        return [st for n, t in target.fields for st in assignments(t, given[n], span)]
     ts = _targets(target, span)
     vs = _values(value)
     if len(ts) != len(vs):
