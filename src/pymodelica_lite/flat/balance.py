@@ -70,8 +70,6 @@ def _assigned(stmts, out: set[str]) -> None:
         match s:
             case F.FlatAssign(target=F.Var(name=n)):
                 out.add(n)
-            case F.FlatTupleAssign(targets=ts):
-                out.update(t.name for t in ts if isinstance(t, F.Var))
             case F.FlatIfStatement(branches=bs, else_body=eb):
                 for _, body in bs:
                     _assigned(body, out)

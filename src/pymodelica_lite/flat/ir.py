@@ -221,13 +221,6 @@ class FlatAssign:
 
 
 @_node
-class FlatTupleAssign:
-    targets: tuple[Expr | None, ...]
-    value: Call
-    span: Span = field(compare=False, hash=False, repr=False)
-
-
-@_node
 class FlatCallStatement:
     call: Call
     span: Span = field(compare=False, hash=False, repr=False)
@@ -274,7 +267,7 @@ class FlatReturn:
 
 
 Statement = (
-    FlatAssign | FlatTupleAssign | FlatCallStatement | FlatIfStatement | FlatForStatement
+    FlatAssign | FlatCallStatement | FlatIfStatement | FlatForStatement
     | FlatWhileStatement | FlatWhenStatement | FlatBreak | FlatReturn
 )
 

@@ -140,9 +140,6 @@ def statement(st: F.Statement, indent: str) -> list[str]:
     match st:
         case F.FlatAssign(target=t, value=v):
             return [f"{indent}{expr(t)} := {expr(v)};"]
-        case F.FlatTupleAssign(targets=ts, value=v):
-            lhs = ", ".join(expr(t) if t is not None else "" for t in ts)
-            return [f"{indent}({lhs}) := {expr(v)};"]
         case F.FlatCallStatement(call=c):
             return [f"{indent}{expr(c)};"]
         case F.FlatIfStatement(branches=branches, else_body=else_body):

@@ -240,7 +240,24 @@ def match_arguments(params: list[ComponentElement], call: A.Call, env: Env,
     return slots  # type: ignore[return-value]
 
 
-def _function_call(ref: ClassRef, call: A.Call, env: Env) -> Value:
+def lower_outputs(call: A.Call, env: Env, n: int) -> list[Value]:
+    """The first `n` outputs of a Modelica function call, `(a, b) = f(x)` (spec 8.3.1)."""
+    target = lookup_function(call.func, env)
+    rt = resolve_type(target) if not isinstance(target, str) else None
+    if rt is None or rt.base.restriction not in (A.Restriction.FUNCTION,
+                                                 A.Restriction.OPERATOR_FUNCTION):
+        raise FlattenError("F404", f"'{call.func.dotted}' is not a Modelica function: the right "
+                                   f"side of '(a, b) = ...' must call one", call.span)
+    _, outs = function_signature(rt.base)
+    if n > len(outs):
+        raise FlattenError("F404", f"'{rt.base.full_name}' has {len(outs)} output(s), the left "
+                                   f"side has {n} places", call.span)
+    return _function_call(rt.base, call, env, outputs=n)
+
+
+def _function_call(ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None):
+    """The value of the call (its first output), or with `outputs` a list of the first
+    that many outputs."""
     ins, outs = function_signature(ref)
     if not outs:
         raise FlattenError("F404", f"the function '{ref.full_name}' has no output and cannot be "
@@ -251,7 +268,7 @@ def _function_call(ref: ClassRef, call: A.Call, env: Env) -> Value:
     check_argument_shapes(ref, ins, args, call.span)
     g = env.global_env
     flat_args = tuple(x for p, a in zip(ins, args) for x in _leaf_args(p, a, g, call.span))
-    if all(_is_literal(a) for a in flat_args) and not any(
+    if outputs is None and all(_is_literal(a) for a in flat_args) and not any(
             isinstance(a, (InstRef, RecordVal)) for a in args):
         from .evaluate import call_function
 
@@ -272,8 +289,9 @@ def _function_call(ref: ClassRef, call: A.Call, env: Env) -> Value:
                 where[p.name + part] = (k, part)
         else:
             where[p.name] = (k, "")
-    return _map_leaves(g.function_results[name],
-                       lambda n: F.Call(name, flat_args, *where[n]))
+    values = [_map_leaves(v, lambda n: F.Call(name, flat_args, *where[n]))
+              for v in g.function_results[name][:1 if outputs is None else outputs]]
+    return values[0] if outputs is None else values
 
 
 def _map_leaves(v: Value, fn) -> Value:

@@ -305,6 +305,15 @@ class _Flattener:
     def _equation(self, eq: A.Equation, env: Env, origin: F.EquationOrigin, *,
                   in_when: bool) -> list[F.AnyEquation]:
         match eq:
+            case A.SimpleEquation(lhs=A.OutputList(targets=targets), rhs=call):
+                from .calls import lower_outputs
+
+                values = lower_outputs(call, env, len(targets))
+                out = []
+                for t, v in zip(targets, values):
+                    if t is not None:  # an empty slot drops that output
+                        out.extend(_equate(lower(t, env), v, origin, eq.span))
+                return out
             case A.SimpleEquation(lhs=lhs, rhs=rhs):
                 return _equate(lower(lhs, env), lower(rhs, env), origin, eq.span)
             case A.CallEquation(call=call):

@@ -206,10 +206,9 @@ def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
     for section in inst.sections:
         if isinstance(section.node, A.AlgorithmSection):
             body.extend(lower_statements(section.node.statements, _with(section.env, local_env)))
-    first_out = next((el for el in inst.component_elements()
-                      if el.clause.type_prefix.causality is A.Causality.OUTPUT
-                      and not el.protected), None)
-    g.function_results[name] = local_env.iterators[first_out.name] if first_out else None
+    g.function_results[name] = [local_env.iterators[el.name] for el in inst.component_elements()
+                                if el.clause.type_prefix.causality is A.Causality.OUTPUT
+                                and not el.protected]
     return F.FlatFunction(name, tuple(ins), tuple(outs), tuple(prot), tuple(body),
                           ref.definition.span if isinstance(ref.definition, A.ClassDef) else None)
 

@@ -183,8 +183,8 @@ class GlobalEnv:
         self.function_refs: dict[str, tuple[ClassRef, tuple[tuple[int, ...], ...]]] = {}
         self.built_functions: dict[str, F.FlatFunction] = {}
         self.building_functions: set[str] = set()
-        # the value of each built function's first output in terms of its output leaves
-        self.function_results: dict[str, object] = {}
+        # the values of each built function's outputs in terms of its output leaves
+        self.function_results: dict[str, list] = {}
         # names being evaluated (cycle detection)
         self.evaluating: set[str] = set()
         # parameters whose values shaped the model (changing them needs a new flattening)

@@ -66,12 +66,11 @@ def _statement(st, env: Env) -> list[F.Statement]:
         case A.Assignment(target=target, value=value):
             return assignments(lower(target, env), lower(value, env), st.span)
         case A.TupleAssignment(targets=outs, value=call):
-            value = lower(call, env)
-            if not isinstance(value, F.Call):
-                raise FlattenError("F404", "the right side of a tuple assignment must be a "
-                                           "function call", call.span)
-            targets = tuple(lower(t, env) if t is not None else None for t in outs.targets)
-            return [F.FlatTupleAssign(targets, value, st.span)]
+            from .calls import lower_outputs
+
+            values = lower_outputs(call, env, len(outs.targets))
+            return [a for t, v in zip(outs.targets, values) if t is not None
+                    for a in assignments(lower(t, env), v, st.span)]
         case A.CallStatement(call=call):
             name = call.func.dotted
             if name in ("assert", "terminate"):

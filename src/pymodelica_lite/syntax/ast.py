@@ -485,7 +485,9 @@ class ElementSection:
 
 @_node
 class SimpleEquation:
-    lhs: Expr
+    """`lhs = rhs;`, or `(a, , b) = f(x);` with an OutputList on the left."""
+
+    lhs: Expr | OutputList
     rhs: Expr
     description: Description | None = None
     span: Span = _span()

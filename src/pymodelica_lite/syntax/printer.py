@@ -523,6 +523,8 @@ def _section_lines(section: ast.Section, indent: int, *, first: bool) -> list[st
 def _equation_lines(eq: ast.Equation, indent: int) -> list[str]:
     pad = _INDENT * indent
     match eq:
+        case ast.SimpleEquation(lhs=ast.OutputList() as outs, rhs=rhs, description=d):
+            return [f"{pad}{_output_list(outs)} = {print_expr(rhs)}{_description(d)};"]
         case ast.SimpleEquation(lhs=lhs, rhs=rhs, description=d):
             # The left side is a simple_expression: an if-expression there needs parentheses.
             return [f"{pad}{_expr(lhs, _Prec.RANGE)} = {print_expr(rhs)}{_description(d)};"]

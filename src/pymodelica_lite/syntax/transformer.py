@@ -511,6 +511,15 @@ class AstBuilder(Transformer):
         lhs, rhs, desc = c
         return A.SimpleEquation(lhs=lhs, rhs=rhs, description=desc, span=self._span(c))
 
+    def tuple_equation(self, c):
+        """`(a, , b) = f(x);`: a simple equation whose left side is an OutputList (two or
+        more slots; `(a) = f(x)` is a parenthesized expression)."""
+        lpar, first, targets, rpar, func, args, desc = c
+        outs = A.OutputList(targets=(first, *targets), span=self._span([lpar, rpar]))
+        call = self._make_call(func, args)
+        return A.SimpleEquation(lhs=outs, rhs=call, description=desc,
+                                span=self._span([lpar, call, desc]))
+
     def call_equation(self, c):
         expr, desc = c
         if not isinstance(expr, A.Call):

@@ -1,6 +1,7 @@
-"""Modelica functions with array inputs, outputs and protected variables, simulated
-(each call specialized to its argument sizes, frontend/functions.py), against the same
-formulas evaluated in numpy at the simulated a(t) = exp(-t)."""
+"""Modelica functions with array and record inputs, outputs and protected variables, and
+several outputs (tuple equations and assignments), simulated (each call specialized to
+its argument sizes, frontend/functions.py), against the same formulas evaluated in numpy
+at the simulated a(t) = exp(-t)."""
 
 from __future__ import annotations
 
@@ -210,3 +211,49 @@ def test_passing_a_number_for_a_record_is_an_error():
     with pytest.raises(pml.PmlError) as info:
         pml.flatten("R.M", source=src)
     assert "the argument 'p' must be a record of type 'R.Point'" in str(info.value)
+
+
+TUPLES = """
+package T
+  function split
+    input Real x;
+    output Real lo;
+    output Real v[2];
+    output Real hi;
+  algorithm
+    lo := x - 1;
+    v := {x, 2*x};
+    hi := x + 1;
+  end split;
+  function spread "a tuple assignment inside a function"
+    input Real x;
+    output Real y;
+  protected
+    Real l, h;
+  algorithm
+    (l, , h) := split(x);
+    y := h - l;
+  end spread;
+  model M
+    Real a(start = 1, fixed = true);
+    Real lo, v[2], hi, hi2, s;
+  equation
+    der(a) = -a;
+    (lo, v, hi) = split(a);
+    (, , hi2) = split(3*a);
+    s = spread(a);
+  end M;
+end T;
+"""
+
+
+def test_several_outputs_in_equations_assignments_and_function_bodies():
+    res = pml.compile("T.M", source=TUPLES).simulate(stop_time=1, intervals=10,
+                                                     tolerance=1e-10)
+    a = res["a"]
+    np.testing.assert_allclose(res["lo"], a - 1, rtol=1e-12)
+    np.testing.assert_allclose(res["v[1]"], a, rtol=1e-12)
+    np.testing.assert_allclose(res["v[2]"], 2 * a, rtol=1e-12)
+    np.testing.assert_allclose(res["hi"], a + 1, rtol=1e-12)
+    np.testing.assert_allclose(res["hi2"], 3 * a + 1, rtol=1e-12)
+    np.testing.assert_allclose(res["s"], 2.0, rtol=1e-12)
