@@ -13,6 +13,7 @@ import itertools
 import casadi as ca
 
 from ..flat import ir as F
+from ..structure.algorithms import ALGORITHM_PREFIX
 from .symbolic import CompileError, SymbolContext, to_sx
 
 
@@ -60,9 +61,16 @@ def _execute(fn: F.FlatFunction, args: list, ctx: SymbolContext, span) -> dict[s
     return local
 
 
-def _local_ctx(local: dict, ctx: SymbolContext) -> SymbolContext:
+def _local_ctx(local: dict, ctx: SymbolContext, fn: F.FlatFunction | None = None) -> SymbolContext:
+    """The context a statement of `fn` is compiled in: its local values over the model's
+    symbols. Relations in a function make no events (spec 8.5); those of a model's
+    algorithm section (structure/algorithms.py) do, as in its equations."""
     symbols = dict(ctx.symbols)
     symbols.update(local)
+    if fn is not None and fn.name.startswith(ALGORITHM_PREFIX):
+        return SymbolContext(symbols, ctx.functions, events=ctx.events,
+                             relations=ctx.relations, pre=ctx.pre, initial=ctx.initial,
+                             terminal=ctx.terminal)
     return SymbolContext(symbols, ctx.functions, events=False)
 
 
@@ -70,7 +78,7 @@ def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
     for st in stmts:
         match st:
             case F.FlatAssign(target=F.Var(name=n), value=v):
-                local[n] = to_sx(v, _local_ctx(local, ctx), span)
+                local[n] = to_sx(v, _local_ctx(local, ctx, fn), span)
             case F.FlatIfStatement(branches=branches, else_body=else_body):
                 _if(list(branches), else_body, local, ctx, fn, span)
             case F.FlatCallStatement(call=F.Call(func="assert" | "terminate")):
@@ -89,7 +97,7 @@ def _if(branches, else_body, local, ctx, fn, span) -> None:
         _run(else_body, local, ctx, fn, span)
         return
     cond, body = branches[0]
-    c = to_sx(cond, _local_ctx(local, ctx), span)
+    c = to_sx(cond, _local_ctx(local, ctx, fn), span)
     then_local = dict(local)
     _run(body, then_local, ctx, fn, span)
     else_local = dict(local)
@@ -105,7 +113,7 @@ def _loop(index: str, bounds, body, local: dict, ctx: SymbolContext, fn, span) -
     (the range must be constant once the arguments are substituted)."""
     vals = []
     for b in bounds:
-        v = to_sx(b, _local_ctx(local, ctx), span)
+        v = to_sx(b, _local_ctx(local, ctx, fn), span)
         if not v.is_constant():
             raise CompileError("C602", f"'{fn.name}': the range of 'for {index}' depends on "
                                        f"values known only during simulation", span)
@@ -132,7 +140,7 @@ def _while(cond, body, local: dict, ctx: SymbolContext, fn, span) -> None:
     constants and the loop's own counters) is executed here; others need run-time control
     flow (C602)."""
     for _ in range(100000):
-        c = to_sx(cond, _local_ctx(local, ctx), span)
+        c = to_sx(cond, _local_ctx(local, ctx, fn), span)
         if not c.is_constant():
             raise CompileError("C602", f"'{fn.name}': a while-loop whose condition depends on "
                                        f"values known only during simulation cannot be "

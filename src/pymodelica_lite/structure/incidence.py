@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from ..diagnostics import Span
 from ..flat import ir as F
+from .algorithms import ALGORITHM_PREFIX, algorithms_as_equations
 from .alias import StructureError
 from .graph import IncidenceGraph
 
@@ -62,6 +63,9 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
 
     def add(eq):
         match eq:
+            case F.FlatEquation(lhs=l, rhs=F.Call(func=f) as r) if f.startswith(ALGORITHM_PREFIX):
+                equations.append(ScalarEquation(_residual(l, r), eq.origin, eq.span,
+                                                f"{show(l)} := ... (the algorithm section)"))
             case F.FlatEquation(lhs=l, rhs=r):
                 equations.append(ScalarEquation(_residual(l, r), eq.origin, eq.span,
                                                 f"{show(l)} = {show(r)}"))
@@ -73,12 +77,9 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
             case F.FlatCallEquation():
                 asserts.append(eq)
 
+    model = algorithms_as_equations(model)
     for eq in model.equations:
         add(eq)
-    if model.algorithms:
-        raise StructureError("S509", "algorithm sections in models are not yet supported by the "
-                                     "simulator", model.algorithms[0].span,
-                             hint="write the algorithm as equations")
     derivs: list[str] = []
     der_index: dict[str, int] = {}
     eq_vars: list[tuple[int, ...]] = []

@@ -1,0 +1,112 @@
+"""Algorithm sections of a model as equations (spec 11.1.2).
+
+Consumes a `FlatModel`; produces the same model with each algorithm section replaced by
+one equation per variable it assigns, `v_k = $algorithm<i>(u...)[k]`, where `$algorithm<i>`
+is a function made of the section: its inputs are the variables the section reads and
+does not assign (and the derivatives it reads), its outputs the variables it assigns. As
+the specification says, an assigned variable starts each execution at its start value, so
+the function begins with `v_k := start`. Matching and BLT see an algorithm as a block whose
+equations each involve all its inputs and outputs; the back end inlines the function.
+
+Sections that assign discrete variables or hold when-statements or reinit need event
+semantics that equations do not give them here: S509 names them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from ..flat import ir as F
+from .alias import StructureError
+
+__all__ = ["algorithms_as_equations", "ALGORITHM_PREFIX"]
+
+ALGORITHM_PREFIX = "$algorithm"
+
+
+def algorithms_as_equations(model: F.FlatModel) -> F.FlatModel:
+    if not model.algorithms:
+        return model
+    variables = {v.name: v for v in model.variables}
+    equations = list(model.equations)
+    functions = list(model.functions)
+    for i, alg in enumerate(model.algorithms):
+        assigned: dict[str, object] = {}  # name -> span of its first assignment
+        read: list[F.Expr] = []
+        _scan(alg.statements, assigned, read, alg.span)
+        for n, where in assigned.items():
+            v = variables.get(n)
+            if v is None or v.variability is not F.Variability.CONTINUOUS:
+                raise StructureError(
+                    "S509", f"the algorithm assigns '{n}', which is not a continuous variable; "
+                            f"algorithms with discrete variables are not yet supported by the "
+                            f"simulator", where or alg.span, hint="write this part as equations")
+        name = f"{ALGORITHM_PREFIX}{i}"
+        inputs: list[F.Expr] = []
+        seen: set[str] = set()
+        for e in read:
+            key = _input_name(e)
+            if key not in seen and not (isinstance(e, F.Var) and e.name in assigned):
+                seen.add(key)
+                inputs.append(e)
+        start = [F.FlatAssign(F.Var(n), _start(variables[n]), alg.span) for n in assigned]
+        functions.append(F.FlatFunction(
+            name, tuple(F.FunctionParam(_input_name(e), F.BaseType.REAL) for e in inputs),
+            tuple(F.FunctionParam(n, F.BaseType.REAL) for n in assigned), (),
+            (*start, *alg.statements), alg.span))
+        origin = F.EquationOrigin(F.OriginKind.DECLARED, "algorithm")
+        for k, n in enumerate(assigned, 1):
+            equations.append(F.FlatEquation(F.Var(n), F.Call(name, tuple(inputs), k),
+                                            origin, alg.span))
+    return dataclasses.replace(model, equations=tuple(equations), functions=tuple(functions),
+                               algorithms=())
+
+
+def _input_name(e: F.Expr) -> str:
+    return e.name if isinstance(e, F.Var) else f"der({e.args[0].name})"
+
+
+def _start(v: F.FlatVar) -> F.Expr:
+    s = v.attribute("start")
+    return s if s is not None else F.Lit(0.0)
+
+
+def _scan(stmts, assigned: dict, read: list[F.Expr], span) -> None:
+    for st in stmts:
+        match st:
+            case F.FlatAssign(target=F.Var(name=n), value=v):
+                _reads(v, read)
+                assigned.setdefault(n, st.span)
+            case F.FlatIfStatement(branches=branches, else_body=else_body):
+                for c, body in branches:
+                    _reads(c, read)
+                    _scan(body, assigned, read, span)
+                _scan(else_body, assigned, read, span)
+            case F.FlatWhileStatement(condition=c, body=body):
+                _reads(c, read)
+                _scan(body, assigned, read, span)
+            case F.FlatCallStatement(call=F.Call(func="assert" | "terminate") as c):
+                _reads(c, read)
+            case F.FlatWhenStatement() | F.FlatCallStatement(call=F.Call(func="reinit")):
+                raise StructureError("S509", "when-statements and reinit in algorithm sections "
+                                             "are not yet supported by the simulator",
+                                     st.span or span, hint="write them as when-equations")
+            case _:
+                raise StructureError("S509", f"{type(st).__name__} in an algorithm section is "
+                                             f"not yet supported by the simulator",
+                                     getattr(st, "span", None) or span)
+
+
+def _reads(e: F.Expr, read: list[F.Expr]) -> None:
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, F.Var):
+            read.append(x)
+        elif isinstance(x, F.Call) and x.func == "der" and isinstance(x.args[0], F.Var):
+            read.append(x)
+        elif isinstance(x, F.Call) and x.func == "pre":
+            raise StructureError("S509", "pre() in an algorithm section is not yet supported "
+                                         "by the simulator", None)
+        else:
+            stack.extend(reversed(F.subexpressions(x)))

@@ -1,0 +1,101 @@
+"""Algorithm sections of models (structure/algorithms.py): executed as one block whose
+assigned variables start at their start values (spec 11.1.2), relations in them make
+events as in equations, and they take part in algebraic loops and BLT like equations.
+Checked against the analytic solution of the equations they stand for."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import pymodelica_lite as pml
+
+PIECEWISE = """
+model A
+  parameter Real k = 2;
+  Real x(start = 1, fixed = true);
+  Real y, z, w(start = 5);
+  Real s[3], total;
+equation
+  der(x) = -k*y;
+algorithm
+  y := x;
+  if x > 0.5 then
+    z := 2*y;
+  else
+    z := y;
+  end if;
+  w := w + der(x) "w starts from its start value at every execution";
+  for i in 1:3 loop
+    s[i] := i*x;
+  end for;
+  total := 0;
+  for i in 1:3 loop
+    total := total + s[i];
+  end for;
+end A;
+"""
+
+
+@pytest.fixture(scope="module")
+def piecewise():
+    return pml.compile("A", source=PIECEWISE).simulate(stop_time=1, intervals=20,
+                                                      tolerance=1e-10)
+
+
+def test_algorithm_values_match_the_analytic_solution(piecewise):
+    r = piecewise
+    x = np.exp(-2 * r.time)
+    np.testing.assert_allclose(r["x"], x, rtol=1e-7)
+    np.testing.assert_allclose(r["y"], r["x"], rtol=0, atol=0)
+    np.testing.assert_allclose(r["w"], 5 - 2 * r["x"], rtol=1e-12)
+    for i in (1, 2, 3):
+        np.testing.assert_allclose(r[f"s[{i}]"], i * r["x"], rtol=1e-12)
+    np.testing.assert_allclose(r["total"], 6 * r["x"], rtol=1e-12)
+
+
+def test_a_relation_in_an_algorithm_is_an_event(piecewise):
+    r = piecewise
+    t_switch = math.log(2) / 2  # x = 1/2
+    assert r.stats.events == 1
+    assert r.stats.event_times[0] == pytest.approx(t_switch, abs=1e-7)
+    before, after = r.time < t_switch - 1e-9, r.time > t_switch + 1e-9
+    np.testing.assert_allclose(r["z"][before], 2 * r["x"][before], rtol=1e-12)
+    np.testing.assert_allclose(r["z"][after], r["x"][after], rtol=1e-12)
+
+
+def test_an_algorithm_inside_an_algebraic_loop():
+    src = """
+    model Loop
+      Real u(start = 0, fixed = true);
+      Real a, b;
+    equation
+      der(u) = 1;
+      b = 3 - a;
+    algorithm
+      a := 2*b + u;
+    end Loop;
+    """
+    r = pml.compile("Loop", source=src).simulate(stop_time=1, intervals=5)
+    # a = 2(3 - a) + u  ->  a = (6 + u)/3
+    np.testing.assert_allclose(r["a"], (6 + r["u"]) / 3, rtol=1e-9)
+    np.testing.assert_allclose(r["b"], 3 - r["a"], rtol=1e-12)
+
+
+def test_an_algorithm_that_assigns_a_discrete_variable_is_a_clear_error():
+    src = """
+    model D
+      Real x(start = 0, fixed = true);
+      discrete Integer n(start = 0, fixed = true);
+    equation
+      der(x) = 1;
+    algorithm
+      n := 2;
+    end D;
+    """
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("D", source=src)
+    assert info.value.diagnostics[0].code == "S509"
+    assert "'n'" in str(info.value) and info.value.diagnostics[0].span.line == 8
