@@ -41,6 +41,7 @@ class CheckReport:
     classes: tuple[str, ...]
     files: int
     models: tuple[str, ...] = ()
+    warnings: tuple = ()  # Diagnostics (e.g. an outer checked without its inner)
 
 
 def looks_like_file(target: str) -> bool:
@@ -61,34 +62,42 @@ def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = 
             sd = lib.load_file(p)
             lib.add_file(p)
             names = tuple(_walk_names(sd.classes, _prefix(sd)))
-            models = _check_models(lib, [n for n, cd in _walk_defs(sd.classes, _prefix(sd))
-                                         if _is_model(cd)])
-            return CheckReport(str(p), names, lib.files_loaded, models)
+            models, warnings = _check_models(
+                lib, [n for n, cd in _walk_defs(sd.classes, _prefix(sd)) if _is_model(cd)])
+            return CheckReport(str(p), names, lib.files_loaded, models, warnings)
     root = lib.find(target)
     classes = list(lib.walk(root))
-    models = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)])
-    return CheckReport(root.dotted, tuple(c.dotted for c in classes), lib.files_loaded, models)
+    models, warnings = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)])
+    return CheckReport(root.dotted, tuple(c.dotted for c in classes), lib.files_loaded, models,
+                       warnings)
 
 
 def _is_model(cd: A.ClassDef) -> bool:
     return cd.restriction in (A.Restriction.MODEL, A.Restriction.BLOCK) and not cd.partial
 
 
-def _check_models(lib: Library, names: list[str]) -> tuple[str, ...]:
-    """Flatten and balance-check each model; all their errors are reported together."""
+def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tuple]:
+    """Flatten and balance-check each model; all their errors are reported together. A
+    component model is checked on its own: its outers without inners act as their own
+    inners, with a warning (returned with the names)."""
     from .diagnostics import PmlError
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
 
-    diagnostics = []
+    import dataclasses
+
+    diagnostics, warnings = [], []
     for name in names:
+        found: list = []
         try:
-            check_balance(_flatten(lib, name), _diagnose_balance)
+            check_balance(_flatten(lib, name, warnings=found), _diagnose_balance)
         except PmlError as e:
             diagnostics.extend(e.diagnostics)
+        warnings.extend(dataclasses.replace(w, message=f"checking '{name}' on its own: "
+                                                       f"{w.message}") for w in found)
     if diagnostics:
         raise PmlError.collect(diagnostics)
-    return tuple(names)
+    return tuple(names), tuple(warnings)
 
 
 def _walk_defs(classes: Iterable[A.ClassDef], prefix: tuple[str, ...]):

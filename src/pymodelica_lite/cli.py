@@ -207,6 +207,10 @@ def _cmd_dump(args: argparse.Namespace) -> int:
 
 def _cmd_check(args: argparse.Namespace) -> int:
     report = api.check(args.target, args.path, cache=not args.no_cache)
+    from .diagnostics import render
+
+    for w in report.warnings:
+        print(render(w), file=sys.stderr)
     if not args.quiet:
         n = len(report.classes)
         m = len(report.models)

@@ -273,7 +273,7 @@ def evaluate_dimension(sub, env: Env, comp: InstComponent) -> int:
             raise InstantiationError("I308", f"the size of '{comp.path}' is ':' but it has no "
                                              f"binding to take the size from", comp.span)
         v = binding_value(b)
-        dims = comp.element.clause.type_subscripts + comp.element.decl.subscripts
+        dims = [s for s, _ in comp.element.subscripts()]
         k = next(i for i, s in enumerate(dims) if s is sub)
         shape = v.shape if isinstance(v, ArrayVal) else ()
         if k >= len(shape):

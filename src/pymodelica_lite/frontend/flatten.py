@@ -52,14 +52,20 @@ class _Prefix:
 
 
 def flatten(library: Library, class_name: str,
-            modifiers: dict[str, float | int | bool] | None = None) -> F.FlatModel:
+            modifiers: dict[str, float | int | bool] | None = None, *,
+            warnings: list | None = None) -> F.FlatModel:
     """Instantiate and flatten the class `class_name` (a full name) of `library`;
     `modifiers` give new values to parameters (`{"n": 3, "mass.m": 2.0}`), as a modifier
-    of the top class would."""
+    of the top class would. With a `warnings` list (checking a component model on its
+    own), an outer without an inner serves as its own inner and a warning is added."""
     g = GlobalEnv(library)
+    g.auto_inner = warnings is not None
     with evaluation_context(g):
         ref = resolve_global(tuple(class_name.split(".")), g, None)
-        return _Flattener(g).model(ref, _top_modification(modifiers or {}))
+        model = _Flattener(g).model(ref, _top_modification(modifiers or {}))
+    if warnings is not None:
+        warnings.extend(g.warnings)
+    return model
 
 
 def _top_modification(values: dict[str, float | int | bool]):
@@ -137,9 +143,8 @@ class _Flattener:
     def instance(self, inst: ClassInstance, prefix: _Prefix) -> None:
         for el in inst.component_elements():
             comp = inst.component(el.name)
-            if el.prefixes.outer:
-                comp.outer_target  # noqa: B018 - resolves now, so a missing inner is an error
-                continue
+            if el.prefixes.outer and comp.outer_target is not comp:
+                continue  # its inner stands for it (resolved now: a missing inner is an error)
             if not comp.enabled:
                 continue
             p = self._prefix(prefix, comp, inst)

@@ -15,7 +15,7 @@ tree; on-demand evaluation is why this stage is lazy instead — see the closing
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 from ..diagnostics import Note, Span
@@ -231,7 +231,7 @@ class ClassInstance:
         if not isinstance(red.element, A.ComponentClause):
             raise InstantiationError("I315", f"'{el.name}' is a component; redeclare it with a "
                                              f"component declaration", red.span)
-        new_clause = red.element
+        new_clause = _inherit_prefixes(red.element, el.clause)
         new_decl = new_clause.components[0]
         new_own = from_modification(new_decl.modification, red.env, span=new_decl.span)
         # what the original declaration passes on (7.3.2): its constraining clause's
@@ -310,6 +310,7 @@ class ClassInstance:
                                              f"redeclared", el.decl.span,
                                      notes=[Note("declared here", old.decl.span)])
         el.redeclared, el.original = True, old
+        el.clause = _inherit_prefixes(el.clause, old.clause)
         el.constraining = el.constraining or old.constraining or _implied_constraint(old)
         _check_plug_compatible(el, old, self.global_env)
         return el
@@ -402,9 +403,25 @@ def _check_final_class(ref: ClassRef, mod: Mod) -> None:
                     notes=[Note(f"'{ref.full_name}' is declared final here", cd.name_span)])
 
 
-def _strip_redeclare(mod: Mod) -> Mod:
-    from dataclasses import replace
+def _inherit_prefixes(new: A.ComponentClause, old: A.ComponentClause) -> A.ComponentClause:
+    """`new` with each group of prefixes it does not give taken from `old` (spec 7.3): flow
+    or stream, discrete/parameter/constant, input or output, and inner/outer (array
+    dimensions: `ComponentElement.subscripts`)."""
+    tp, otp = new.type_prefix, old.type_prefix
+    merged = A.TypePrefix(
+        connector=tp.connector if tp.connector is not A.Connector.NONE else otp.connector,
+        variability=tp.variability if tp.variability is not A.Variability.CONTINUOUS
+        else otp.variability,
+        causality=tp.causality if tp.causality is not A.Causality.NONE else otp.causality)
+    pre = new.prefixes
+    if not (pre.inner or pre.outer):
+        pre = replace(pre, inner=old.prefixes.inner, outer=old.prefixes.outer)
+    if merged == tp and pre == new.prefixes:
+        return new
+    return replace(new, type_prefix=merged, prefixes=pre)
 
+
+def _strip_redeclare(mod: Mod) -> Mod:
     return replace(mod, redeclare=None)
 
 
@@ -613,8 +630,7 @@ class InstComponent:
         if self._dims is None:
             from .evaluate import evaluate_dimension
 
-            subs = [(s, self.element.env) for s in self.element.clause.type_subscripts]
-            subs += [(s, self.element.env) for s in self.element.decl.subscripts]
+            subs = self.element.subscripts()
             subs += list(self.type.dims)
             self._dims = tuple(evaluate_dimension(s, env, self) for s, env in subs)
         return self._dims
@@ -698,9 +714,21 @@ def _find_inner(comp: InstComponent) -> InstComponent:
             inner = inst.component(comp.name)
             _check_inner_type(inner, comp)
             return inner
+    hint = (f"declare 'inner {comp.element.clause.type_name} {comp.name}' in a model that "
+            f"contains this one (usually the top-level model)")
+    g = comp.owner.global_env
+    if g.auto_inner:
+        first = g.auto_inners.setdefault(comp.name, comp)
+        if first is comp:
+            from ..diagnostics import Diagnostic, Severity
+
+            g.warnings.append(Diagnostic(
+                "I314", f"the outer component '{comp.path}' has no matching inner "
+                        f"declaration; checked as if it were its own inner", comp.span,
+                Severity.WARNING, hint))
+        else:
+            _check_inner_type(first, comp)
+        return first
     raise InstantiationError(
         "I314", f"the outer component '{comp.path}' has no matching inner declaration",
-        comp.span,
-        hint=f"declare 'inner {comp.element.clause.type_name} {comp.name}' in a model that "
-             f"contains this one (usually the top-level model)",
-    )
+        comp.span, hint=hint)

@@ -136,6 +136,15 @@ class ComponentElement:
     def prefixes(self) -> A.ElementPrefixes:
         return self.clause.prefixes
 
+    def subscripts(self) -> list[tuple[A.Subscript, Env]]:
+        """The array dimensions with the scope each is evaluated in: the declaration's own
+        (type subscripts first), or, for a redeclaration without any, those of the
+        original declaration in its scope (spec 7.3: array dimensions are inherited)."""
+        own = [*self.clause.type_subscripts, *self.decl.subscripts]
+        if not own and self.original is not None:
+            return self.original.subscripts()
+        return [(s, self.env) for s in own]
+
 
 Element = ClassElement | ComponentElement
 
@@ -185,6 +194,11 @@ class GlobalEnv:
         self.building_functions: set[str] = set()
         # the values of each built function's outputs in terms of its output leaves
         self.function_results: dict[str, list] = {}
+        # checking a component model on its own: an outer without an inner serves as its
+        # own inner (one per name, with a warning), as other tools do in a check
+        self.auto_inner = False
+        self.auto_inners: dict[str, object] = {}
+        self.warnings: list = []
         # names being evaluated (cycle detection)
         self.evaluating: set[str] = set()
         # parameters whose values shaped the model (changing them needs a new flattening)
