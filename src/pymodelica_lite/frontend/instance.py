@@ -97,10 +97,12 @@ class ClassInstance:
         env = self.env if cd is self.definition else Env(self, cd, parent_env)
         self._expanding.append(cd)
         self._visible.setdefault(id(cd), set())
+        self.global_env.expanding += 1  # element tables incomplete: see scope.lookup_first
         try:
             self._expand_body(cd, spec, env, mod, chain)
         finally:
             self._expanding.pop()
+            self.global_env.expanding -= 1
 
     def _expand_body(self, cd, spec, env, mod, chain) -> None:
         elements = [(el, s.visibility) for s in spec.sections if isinstance(s, A.ElementSection)

@@ -209,6 +209,7 @@ class GlobalEnv:
         self.imports: dict[int, tuple[A.ClassDef, tuple[A.ImportClause, ...]]] = {}
         # lookup_first in enclosing scopes by (id(env), name), holding the env
         self.enclosing_lookups: dict[tuple[int, str], tuple[Env, Found | None]] = {}
+        self.expanding = 0  # instances whose element tables are being built
 
     def lookup(self, name: str) -> ClassRef | None:
         if name in BUILTIN_TYPES:
@@ -308,12 +309,18 @@ def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False
         if isinstance(env, Env):
             # from here on the answer depends only on (enclosing env, name): the same for
             # every instance of a class, so remembered (every element of an array of
-            # components looks up the same type names in the same enclosing scopes)
+            # components looks up the same type names in the same enclosing scopes). Only
+            # answers found while no instance is being expanded are kept: an element table
+            # still being filled (a plug-compatibility check, a local base class) may not
+            # hold the name yet, and its answer must not outlive the expansion.
             g = env.global_env
             key = (id(env), name)
             hit = g.enclosing_lookups.get(key)
             if hit is None or hit[0] is not env:
-                hit = (env, lookup_first(name, env, span=span))
+                found = lookup_first(name, env, span=span)
+                if g.expanding:
+                    return found
+                hit = (env, found)
                 g.enclosing_lookups[key] = hit
             return hit[1]
     ref = env.lookup(name)
