@@ -200,8 +200,9 @@ def test_records_in_and_out_of_functions():
 def test_a_record_function_flattens_to_its_fields():
     flat = pml.flatten("R.M", source=RECORDS)
     area = next(f for f in flat.functions if f.name == "R.area")
-    assert [p.name for p in area.inputs] == ["h.L", "h.B", "h.rho", "h.c", "k"]
-    assert area.inputs[3].dims == (2,)
+    # a constant travels as its value (h.rho / 1025 is 1 in the body), not as an argument
+    assert [p.name for p in area.inputs] == ["h.L", "h.B", "h.c", "k"]
+    assert area.inputs[2].dims == (2,)
     mirror = next(f for f in flat.functions if f.name == "R.mirror")
     assert [p.name for p in mirror.outputs] == ["q.x", "q.y"]
 
@@ -257,3 +258,41 @@ def test_several_outputs_in_equations_assignments_and_function_bodies():
     np.testing.assert_allclose(res["hi"], a + 1, rtol=1e-12)
     np.testing.assert_allclose(res["hi2"], 3 * a + 1, rtol=1e-12)
     np.testing.assert_allclose(res["s"], 2.0, rtol=1e-12)
+
+
+CONSTANT_FIELD = """
+package K
+  record Hull
+    Real L;
+    constant Real rho = 1025;
+  end Hull;
+  function make "a constructor leaves the constant out"
+    input Real L;
+    output Hull h;
+  algorithm
+    h := Hull(L = L);
+  end make;
+  function make2 "field by field"
+    input Real L;
+    output Hull h;
+  algorithm
+    h.L := L*h.rho/1025;
+  end make2;
+  model M
+    Real x(start = 1, fixed = true);
+    Hull h, h2;
+  equation
+    der(x) = -x;
+    h = make(x);
+    h2 = make2(2*x);
+  end M;
+end K;
+"""
+
+
+def test_records_with_constant_fields_come_out_of_functions():
+    res = pml.compile("K.M", source=CONSTANT_FIELD).simulate(stop_time=1, intervals=4,
+                                                             tolerance=1e-10)
+    np.testing.assert_allclose(res["h.L"], res["x"], rtol=1e-12)
+    np.testing.assert_allclose(res["h2.L"], 2 * res["x"], rtol=1e-12)
+    assert res.final("h.rho") == 1025

@@ -99,3 +99,43 @@ def test_an_algorithm_that_assigns_a_discrete_variable_is_a_clear_error():
         pml.compile("D", source=src)
     assert info.value.diagnostics[0].code == "S509"
     assert "'n'" in str(info.value) and info.value.diagnostics[0].span.line == 8
+
+
+@pytest.mark.parametrize("eq,sign", [("z = y", 1.0), ("z = -y", -1.0)])
+def test_an_assigned_variable_that_is_also_an_alias(eq, sign):
+    """Alias elimination must not rewrite the target of an assignment (`y := x` became
+    `-z := x`); the algorithm becomes equations before aliases are eliminated."""
+    src = f"""
+    model A
+      Real x(start = 1, fixed = true);
+      Real z, y(start = 7);
+    equation
+      {eq};
+      der(x) = -x;
+    algorithm
+      y := x;
+    end A;
+    """
+    r = pml.compile("A", source=src).simulate(stop_time=1, intervals=4, tolerance=1e-10)
+    np.testing.assert_allclose(r["y"], np.exp(-r.time), rtol=1e-8)
+    np.testing.assert_allclose(r["z"], sign * r["y"], rtol=1e-12)
+
+
+@pytest.mark.parametrize("stmt", ['assert(y < 1, "y too big");',
+                                  'if x > 0.25 then terminate("stop"); end if;'])
+def test_assert_and_terminate_in_an_algorithm_are_refused_not_ignored(stmt):
+    src = f"""
+    model B
+      Real x(start = 0, fixed = true);
+      Real y;
+    equation
+      der(x) = 1;
+    algorithm
+      y := 2*x;
+      {stmt}
+    end B;
+    """
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("B", source=src)
+    assert info.value.diagnostics[0].code == "S509"
+    assert info.value.diagnostics[0].span is not None

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 from ..diagnostics import Note
 from ..flat import ir as F
+from ..structure.algorithms import algorithms_as_equations
 from ..structure.alias import AliasResult, StructureError, eliminate_aliases
 from ..structure.errors import StateSelectionError, StructuralError
 from ..structure.graph import IndexReduction, Matching, StateSelection
@@ -54,7 +55,9 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
 
     values = evaluate_parameters(flat, parameters)
     lap("parameters")
-    tr.aliases = eliminate_aliases(flat)
+    # algorithm sections first become equations, so that alias elimination never rewrites
+    # the targets of their assignments (structure/algorithms.py)
+    tr.aliases = eliminate_aliases(algorithms_as_equations(flat))
     lap("alias elimination")
     model = tr.aliases.model
     tr.system = build_system(model, state_priorities(model, _enum_values(flat, values)))

@@ -32,6 +32,11 @@ def inline_call(fn: F.FlatFunction, args: list, ctx: SymbolContext, span, index:
     return local[out]
 
 
+def _what(fn: F.FlatFunction) -> str:
+    """The function in words: a model's algorithm section is not a function to its user."""
+    return "an algorithm section" if fn.name.startswith(ALGORITHM_PREFIX) else f"'{fn.name}'"
+
+
 def _names(p: F.FunctionParam) -> list[str]:
     if not p.dims:
         return [p.name]
@@ -47,7 +52,7 @@ def _execute(fn: F.FlatFunction, args: list, ctx: SymbolContext, span) -> dict[s
     for p, a in zip(fn.inputs, args):
         names = _names(p)
         if a.numel() != len(names):
-            raise CompileError("C604", f"'{fn.name}': the argument '{p.name}' has {a.numel()} "
+            raise CompileError("C604", f"{_what(fn)}: the argument '{p.name}' has {a.numel()} "
                                        f"elements, the function takes {len(names)}", span)
         if p.dims:
             for k, n in enumerate(names):
@@ -88,7 +93,7 @@ def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
             case F.FlatWhileStatement(condition=cond, body=body):
                 _while(cond, body, local, ctx, fn, span)
             case _:
-                raise CompileError("C602", f"'{fn.name}': {type(st).__name__} in a function "
+                raise CompileError("C602", f"{_what(fn)}: {type(st).__name__} in a function "
                                            f"body cannot be simulated yet", span)
 
 
@@ -115,13 +120,13 @@ def _loop(index: str, bounds, body, local: dict, ctx: SymbolContext, fn, span) -
     for b in bounds:
         v = to_sx(b, _local_ctx(local, ctx, fn), span)
         if not v.is_constant():
-            raise CompileError("C602", f"'{fn.name}': the range of 'for {index}' depends on "
+            raise CompileError("C602", f"{_what(fn)}: the range of 'for {index}' depends on "
                                        f"values known only during simulation", span)
         vals.append(float(v))
     start, stop = vals[0], vals[-1]
     step = vals[1] if len(vals) == 3 else 1.0
     if step == 0:
-        raise CompileError("C602", f"'{fn.name}': the step of 'for {index}' is zero", span)
+        raise CompileError("C602", f"{_what(fn)}: the step of 'for {index}' is zero", span)
     k = start
     n = 0
     while (k <= stop + 1e-12) if step > 0 else (k >= stop - 1e-12):
@@ -130,7 +135,7 @@ def _loop(index: str, bounds, body, local: dict, ctx: SymbolContext, fn, span) -
         k += step
         n += 1
         if n > 100000:
-            raise CompileError("C602", f"'{fn.name}': 'for {index}' runs too long to unroll",
+            raise CompileError("C602", f"{_what(fn)}: 'for {index}' runs too long to unroll",
                                span)
     local.pop(index, None)
 
@@ -142,10 +147,10 @@ def _while(cond, body, local: dict, ctx: SymbolContext, fn, span) -> None:
     for _ in range(100000):
         c = to_sx(cond, _local_ctx(local, ctx, fn), span)
         if not c.is_constant():
-            raise CompileError("C602", f"'{fn.name}': a while-loop whose condition depends on "
+            raise CompileError("C602", f"{_what(fn)}: a while-loop whose condition depends on "
                                        f"values known only during simulation cannot be "
                                        f"simulated yet", span)
         if float(c) == 0.0:
             return
         _run(body, local, ctx, fn, span)
-    raise CompileError("C602", f"'{fn.name}': a while-loop did not end", span)
+    raise CompileError("C602", f"{_what(fn)}: a while-loop did not end", span)

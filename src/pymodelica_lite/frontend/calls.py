@@ -299,7 +299,7 @@ def _map_leaves(v: Value, fn) -> Value:
         return ArrayVal(v.shape, tuple(_map_leaves(x, fn) for x in v.items))
     if isinstance(v, RecordVal):
         return RecordVal(v.type_name, tuple((n, _map_leaves(x, fn)) for n, x in v.fields))
-    return fn(v.name)
+    return fn(v.name) if isinstance(v, F.Var) else v  # a record constant keeps its value
 
 
 def _leaf_args(param: ComponentElement, value: Value, g, span) -> list[F.Expr]:
@@ -331,12 +331,6 @@ def _record_field(value: Value, name: str, rec: ClassRef, span) -> Value:
         for n, v in value.fields:
             if n == name:
                 return v
-        # a record constructor leaves constants out (spec 12.6): they have their values
-        inst = rec.env.global_env.package_instance(rec) if isinstance(rec.env, Env) else None
-        el = inst.element(name) if inst is not None else None
-        if el is not None and el.clause.type_prefix.variability is A.Variability.CONSTANT \
-                and el.mod.binding is not None:
-            return lower(el.mod.binding.expr, el.mod.binding.env)
     else:
         comp = value.instance.component(name) if value.instance.element(name) else None
         if comp is not None and comp.enabled:

@@ -541,6 +541,13 @@ def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> lis
         return out
     if isinstance(lhs, (InstRef, RecordVal)) or isinstance(rhs, (InstRef, RecordVal)):
         lf, rf = _fields(lhs, span), _fields(rhs, span)
+        # a record component's unknowns are its fields that are not parameters or
+        # constants; a record value (a constructor, a function's result) may carry those
+        # too: they are matched by name and left out
+        if isinstance(lhs, InstRef) and isinstance(rhs, RecordVal):
+            rf = _restricted(rf, lf)
+        elif isinstance(rhs, InstRef) and isinstance(lhs, RecordVal):
+            lf = _restricted(lf, rf)
         if [n for n, _ in lf] != [n for n, _ in rf]:
             raise FlattenError("F405", "the two sides of this record equation have different "
                                        "fields", span)
@@ -550,6 +557,15 @@ def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> lis
             out.extend(_equate(a, b, rec, span))
         return out
     return [F.FlatEquation(lhs, rhs, origin, span)]
+
+
+def _restricted(fields: list, to: list) -> list:
+    """`fields` in the order of the names of `to` (left as they are if some is missing, so
+    that the caller reports the mismatch)."""
+    by_name = dict(fields)
+    if not all(n in by_name for n, _ in to):
+        return fields
+    return [(n, by_name[n]) for n, _ in to]
 
 
 def _fields(v: Value, span: Span) -> list[tuple[str, Value]]:

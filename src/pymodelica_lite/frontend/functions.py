@@ -79,9 +79,23 @@ def record_type(el) -> ClassRef | None:
 
 
 def record_fields(ref: ClassRef, g: GlobalEnv) -> list:
-    """The public fields of a record class, in declaration order (they travel with the
-    record into a function: constants and parameters too)."""
-    return [el for el in g.package_instance(ref).component_elements() if not el.protected]
+    """The public fields of a record class that travel with a record into and out of a
+    function, in declaration order: parameters too, not constants (a constant has its
+    value everywhere, and a record constructor leaves it out, spec 12.6)."""
+    return [el for el in g.package_instance(ref).component_elements() if not el.protected
+            and el.clause.type_prefix.variability is not A.Variability.CONSTANT]
+
+
+def _record_constants(ref: ClassRef, g: GlobalEnv) -> list[tuple[str, object]]:
+    """(name, value) of the public constants of a record class."""
+    from .lower import lower
+
+    out = []
+    for el in g.package_instance(ref).component_elements():
+        if not el.protected and el.clause.type_prefix.variability is A.Variability.CONSTANT \
+                and el.mod.binding is not None:
+            out.append((el.name, lower(el.mod.binding.expr, el.mod.binding.env)))
+    return out
 
 
 def _dims(el, env, fname: str) -> tuple[int, ...]:
@@ -158,7 +172,8 @@ def _local(name: str, el, dims: tuple[int, ...], env, g: GlobalEnv, fname: str):
         v, ls = _local(f"{name}.{f.name}", f, _dims(f, rec_env, rec.full_name), env, g, fname)
         fields.append((f.name, v))
         leaves.extend(ls)
-    return RecordVal(rec.full_name, tuple(fields)), leaves
+    # constants are read (h.rho) but neither passed nor assigned: their values
+    return RecordVal(rec.full_name, (*fields, *_record_constants(rec, g))), leaves
 
 
 def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:

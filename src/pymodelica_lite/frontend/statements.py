@@ -47,18 +47,27 @@ def assignments(target: Value, value: Value, span) -> list[F.Statement]:
             raise FlattenError("F404", f"a record of type '{target.type_name}' can be assigned "
                                        f"only a record", span)
         given = dict(value.fields)
-        missing = [n for n, _ in target.fields if n not in given]
+        # a constant field of the target holds its value, not a variable: not assigned
+        fields = [(n, t) for n, t in target.fields if not _is_value(t)]
+        missing = [n for n, _ in fields if n not in given]
         if missing:
             raise FlattenError("F404", f"the record assigned has no field "
                                        f"{', '.join(repr(n) for n in missing)} of "
                                        f"'{target.type_name}'", span)
-        return [st for n, t in target.fields for st in assignments(t, given[n], span)]
+        return [st for n, t in fields for st in assignments(t, given[n], span)]
     ts = _targets(target, span)
     vs = _values(value)
     if len(ts) != len(vs):
         raise FlattenError("F401", f"assignment of {len(vs)} value(s) to {len(ts)} "
                                    f"variable(s)", span)
     return [F.FlatAssign(t, v, span) for t, v in zip(ts, vs)]
+
+
+def _is_value(v: Value) -> bool:
+    """A literal (or an array of literals): a record constant's value."""
+    if isinstance(v, ArrayVal):
+        return all(_is_value(x) for x in v.items)
+    return isinstance(v, (F.Lit, F.EnumLit))
 
 
 def _statement(st, env: Env) -> list[F.Statement]:

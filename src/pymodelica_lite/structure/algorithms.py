@@ -8,8 +8,8 @@ the specification says, an assigned variable starts each execution at its start 
 the function begins with `v_k := start`. Matching and BLT see an algorithm as a block whose
 equations each involve all its inputs and outputs; the back end inlines the function.
 
-Sections that assign discrete variables or hold when-statements or reinit need event
-semantics that equations do not give them here: S509 names them.
+Sections that assign discrete variables or hold when-statements, reinit, pre, assert or
+terminate need event semantics that equations do not give them here: S509 names them.
 """
 
 from __future__ import annotations
@@ -75,29 +75,30 @@ def _scan(stmts, assigned: dict, read: list[F.Expr], span) -> None:
     for st in stmts:
         match st:
             case F.FlatAssign(target=F.Var(name=n), value=v):
-                _reads(v, read)
+                _reads(v, read, st.span)
                 assigned.setdefault(n, st.span)
             case F.FlatIfStatement(branches=branches, else_body=else_body):
                 for c, body in branches:
-                    _reads(c, read)
+                    _reads(c, read, st.span)
                     _scan(body, assigned, read, span)
                 _scan(else_body, assigned, read, span)
             case F.FlatWhileStatement(condition=c, body=body):
-                _reads(c, read)
+                _reads(c, read, st.span)
                 _scan(body, assigned, read, span)
-            case F.FlatCallStatement(call=F.Call(func="assert" | "terminate") as c):
-                _reads(c, read)
-            case F.FlatWhenStatement() | F.FlatCallStatement(call=F.Call(func="reinit")):
-                raise StructureError("S509", "when-statements and reinit in algorithm sections "
-                                             "are not yet supported by the simulator",
-                                     st.span or span, hint="write them as when-equations")
+            case F.FlatWhenStatement() | F.FlatCallStatement(
+                    call=F.Call(func="reinit" | "assert" | "terminate")):
+                raise StructureError("S509", "when-statements, reinit, assert and terminate in "
+                                             "algorithm sections are not yet supported by the "
+                                             "simulator", st.span or span,
+                                     hint="write them as equations (when-equations, assert(...) "
+                                          "in an equation section)")
             case _:
                 raise StructureError("S509", f"{type(st).__name__} in an algorithm section is "
                                              f"not yet supported by the simulator",
                                      getattr(st, "span", None) or span)
 
 
-def _reads(e: F.Expr, read: list[F.Expr]) -> None:
+def _reads(e: F.Expr, read: list[F.Expr], span) -> None:
     stack = [e]
     while stack:
         x = stack.pop()
@@ -107,6 +108,6 @@ def _reads(e: F.Expr, read: list[F.Expr]) -> None:
             read.append(x)
         elif isinstance(x, F.Call) and x.func == "pre":
             raise StructureError("S509", "pre() in an algorithm section is not yet supported "
-                                         "by the simulator", None)
+                                         "by the simulator", span)
         else:
             stack.extend(reversed(F.subexpressions(x)))
