@@ -103,3 +103,24 @@ def test_terminal_is_true_once_at_the_end_of_the_run(extra, t_end):
 def test_a_model_without_terminal_ends_with_one_point():
     res = _model("").simulate(stop_time=1, intervals=10)
     assert len(res.time) == 11 and res.time[-1] > res.time[-2]
+
+
+def test_relations_are_settled_after_terminal_acts():
+    """After `when terminal()` re-initializes a state, the relations that depend on it are
+    re-evaluated at the recorded end point (an event iteration, as at any event)."""
+    src = """
+    model M
+      Real x(start = 1, fixed = true);
+      Real y;
+    equation
+      der(x) = -x;
+      y = if x > 2 then 1 else 0;
+      when terminal() then
+        reinit(x, 5);
+      end when;
+    end M;
+    """
+    res = pml.compile("M", source=src).simulate(stop_time=1, intervals=2)
+    assert res.time[-1] == res.time[-2] == 1.0
+    assert (res["x"][-2], res["x"][-1]) == (pytest.approx(math.exp(-1), rel=1e-5), 5.0)
+    assert (res["y"][-2], res["y"][-1]) == (0.0, 1.0)

@@ -539,44 +539,26 @@ class _Run:
         m = self.m
         if m._initial_index is None or not m._whens:
             return
-        p0 = self.p.copy()
         p1 = self.p.copy()
         p1[m._initial_index] = 1.0
-        args0 = (self.x, self.xd, self.z, p0, self.c, self.t)
-        args1 = (self.x, self.xd, self.z, p1, self.c, self.t)
-        new_p = self.p.copy()
-        fired = False
-        for clause in m._whens:
-            if float(clause.condition(*args1)) and not float(clause.condition(*args0)):
-                fired = True
-                for kind, index, fn in clause.actions:
-                    if kind == "assign":
-                        new_p[index] = float(fn(*args1))
-        if fired:
-            self.p = new_p
+        p0 = self.p
+        if self._fire_whens(p0, self.c, p1, self.c):
+            self.p[m._initial_index] = 0.0  # initial() holds only during initialization
             self._resolve_algebraics()
 
     def finish(self) -> None:
         """terminal() becomes true at the end of the run (the stop time, or terminate()):
-        `when terminal()` clauses act, and the point is recorded again with terminal() = 1
-        (as an event's right limit), for models that use terminal()."""
+        `when terminal()` clauses act, the event iteration settles the relations, and the
+        point is recorded again (as an event's right limit), for models that use it."""
         m = self.m
         if m._terminal_index is None:
             return
         p1 = self.p.copy()
         p1[m._terminal_index] = 1.0
-        args0 = (self.x, self.xd, self.z, self.p, self.c, self.t)
-        args1 = (self.x, self.xd, self.z, p1, self.c, self.t)
-        new_x, new_p = self.x.copy(), p1.copy()
-        for clause in m._whens:
-            if float(clause.condition(*args1)) and not float(clause.condition(*args0)):
-                for kind, index, fn in clause.actions:
-                    if kind == "assign":
-                        new_p[index] = float(fn(*args1))
-                    elif kind == "reinit":
-                        new_x[index] = float(fn(*args1))
-        self.x, self.p = new_x, new_p
+        self._fire_whens(self.p, self.c, p1, self.c)
+        self.p[m._terminal_index] = 1.0
         self._resolve_algebraics()
+        self._apply_event()
         self._record()
 
     def _conditions_from(self, w, t, c_old) -> np.ndarray:
@@ -934,6 +916,8 @@ class _Run:
         the root-finding accuracy takes the side it is moving to (else a bouncing ball
         would see a second event right after the first, when h leaves zero again)."""
         m = self.m
+        if m.nc == 0:
+            return np.zeros(0)
         args = (self.x, self.xd, self.z, self.p, self.c, self.t)
         g = np.array(m.f_ind(*args)).ravel()
         dg = np.array(m.f_dind(*args)).ravel()
@@ -945,25 +929,33 @@ class _Run:
         return np.array(out)
 
     def _apply_whens(self, c_old) -> bool:
-        m = self.m
+        return self._fire_whens(self.p, c_old, self.p, self.c)
+
+    def _fire_whens(self, p_before, c_before, p_after, c_after) -> bool:
+        """Act on the when-clauses whose condition rises from (p_before, c_before) to
+        (p_after, c_after) at the current state: assignments to discrete variables,
+        reinit of states and terminate; the new values are computed from the state before
+        any of them (spec 8.3.5). `self.p` becomes `p_after` with the assignments applied.
+        True if a clause acted."""
+        x0 = self.x
         fired = False
-        for clause in m._whens:
-            before = float(clause.condition(self.x, self.xd, self.z, self.p, c_old, self.t))
-            after = float(clause.condition(self.x, self.xd, self.z, self.p, self.c, self.t))
+        new_x, new_p = self.x.copy(), np.array(p_after, dtype=float)
+        for clause in self.m._whens:
+            before = float(clause.condition(x0, self.xd, self.z, p_before, c_before, self.t))
+            after = float(clause.condition(x0, self.xd, self.z, p_after, c_after, self.t))
             if after and not before:
                 fired = True
-                new_x = self.x.copy()
-                new_p = self.p.copy()
                 for kind, index, fn in clause.actions:
                     if kind == "terminate":
                         self.terminated = fn
                         continue
-                    value = float(fn(self.x, self.xd, self.z, self.p, self.c, self.t))
+                    value = float(fn(x0, self.xd, self.z, p_after, c_after, self.t))
                     if kind == "reinit":
                         new_x[index] = value
                     else:
                         new_p[index] = value
-                self.x, self.p = new_x, new_p
+        if fired:
+            self.x, self.p = new_x, new_p
         return fired
 
     def _resolve_algebraics(self) -> None:
