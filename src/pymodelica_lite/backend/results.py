@@ -75,6 +75,11 @@ class SimResult:
             self._values = v
         return self._values
 
+    @values.setter
+    def values(self, values: np.ndarray) -> None:
+        self._values = np.asarray(values, dtype=float)
+        self._compact = None
+
     def _row(self, i: int) -> np.ndarray:
         if self._values is not None:
             return self._values[i]

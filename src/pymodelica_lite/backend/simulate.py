@@ -1,13 +1,16 @@
 """Initialization and integration of a `DaeSystem` with CasADi (R7xx).
 
 Consumes a `DaeSystem`; produces a `SimResult`. One compile builds the CasADi functions
-(residual, event indicators, outputs, the initialization rootfinder); integrators are made
-on demand per output-window length and cached. Parameters are inputs of every function,
-so changing a parameter does not rebuild anything.
+(residual, event indicators, outputs, the explicit solution when the system is an ODE
+after block solution); the Newton rootfinders (initialization, algebraics after events)
+and the integrators (per output-window length) are made on first use and cached.
+Parameters are inputs of every function, so changing a parameter does not rebuild
+anything. An ODE whose initial conditions each fix a state is initialized without a
+Newton solve.
 
-The integration runs window by window over the output grid with IDAS on the
-semi-explicit form `x' = xd, 0 = F(...)`, in scaled time `t = t0 + tau*h` so that one
-integrator serves any window. Events are driven here, not by CasADi's event support
+The integration runs window by window over the output grid, with CVODES on x' = xd(x) for
+an ODE after block solution, else IDAS on the semi-explicit form `x' = xd, 0 = F(...)`, in
+scaled time `t = t0 + tau*h` so that one integrator serves any window. Events are driven here, not by CasADi's event support
 (notes/casadi-3.8.md lists the cases where it fails): relations are held constant during
 a window; after each window the indicators are checked at every output point; at a sign
 change the crossing is located by an Illinois-type secant search on re-integrations over
@@ -1022,17 +1025,9 @@ def _call(f: ca.Function, *args: np.ndarray) -> np.ndarray:
 
 def _evaluate_into_numpy(f: ca.Function, args: list[np.ndarray], rows: int,
                          cols: int) -> np.ndarray:
-    """Evaluate `f` with its result written straight into a numpy array (CasADi's
-    function buffers): converting a large DM result to numpy cost more than evaluating."""
-    flat_args = [np.ascontiguousarray(np.asarray(a, dtype=float).ravel(order="F"))
-                 for a in args]
-    out = np.zeros(rows * cols)
-    buf, trigger = f.buffer()
-    for i, a in enumerate(flat_args):
-        buf.set_arg(i, memoryview(a))
-    buf.set_res(0, memoryview(out))
-    trigger()
-    return out.reshape(cols, rows).T
+    """A mapped function's (rows x cols) result, through `_call`: converting a large DM
+    result to numpy cost more than evaluating."""
+    return _call(f, *args).reshape(cols, rows).T
 
 
 class _quiet:  # noqa: N801 - a context manager used like a function

@@ -167,25 +167,6 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
     if f == "terminal":
         return ctx.terminal if ctx.terminal is not None else ca.SX(0.0)
     xs = [to_sx(a, ctx, span, no_event=no_event) for a in args]
-    if f in ("size", "sum", "product", "ndims") or (f in ("min", "max") and len(xs) == 1):
-        v = xs[0]
-        match f:
-            case "size":
-                k = int(float(xs[1])) if len(xs) > 1 else 1
-                return ca.SX(float(v.shape[k - 1] if k <= 2 else 1))
-            case "ndims":
-                return ca.SX(1.0)
-            case "sum":
-                return ca.sum1(v)
-            case "product":
-                out = ca.SX(1.0)
-                for i in range(v.shape[0]):
-                    out = out * v[i]
-                return out
-            case "min":
-                return ca.mmin(v)
-            case "max":
-                return ca.mmax(v)
     if f in _UN:
         return _un(_UN[f], xs[0])
     match f:

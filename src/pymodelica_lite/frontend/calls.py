@@ -1,5 +1,6 @@
 """Lowering of calls: built-in operators and functions, array built-ins, reductions,
-Modelica functions (kept as calls by full name) and record constructors (spec 12.4, 12.6).
+Modelica functions (calls of their specialization to the argument sizes, one call per
+element of an array or record output) and record constructors (spec 12.4, 12.6).
 
 Consumes an `A.Call` and its `Env`; produces a `Value`. Functions called here are
 recorded in `GlobalEnv.function_refs` so that flattening can add their definitions.

@@ -20,11 +20,7 @@ from .values import ArrayVal, RecordVal, index_tuples
 
 
 def flat_functions(g: GlobalEnv) -> tuple[F.FlatFunction, ...]:
-    """Every function called (and specialized), sorted by name."""
-    while len(g.built_functions) < len(g.function_refs):
-        for name in sorted(set(g.function_refs) - set(g.built_functions)):
-            ref, shapes = g.function_refs[name]
-            specialize(name, ref, shapes, g)
+    """Every function called (each specialized when its call was lowered), by name."""
     return tuple(g.built_functions[n] for n in sorted(g.built_functions))
 
 
@@ -101,26 +97,18 @@ def _record_constants(ref: ClassRef, g: GlobalEnv) -> list[tuple[str, object]]:
 def _dims(el, env, fname: str) -> tuple[int, ...]:
     """The sizes of a function's output or protected variable, in `env` (the inputs
     bound, so that `size(u, 1)` is known)."""
-    out: list[int] = []
-    for s in (*el.clause.type_subscripts, *el.decl.subscripts):
-        if isinstance(s, A.Colon):
-            raise FlattenError("F409", f"'{el.name}' of the function '{fname}' has a size ':' "
-                                       f"that no argument gives", el.decl.span,
-                               hint="give the size from the inputs, e.g. size(u, 1)")
-        try:
-            out.append(int(evaluate_scalar(s, _with(el.env, env), f"the size of '{el.name}'")))
-        except FlattenError:
-            raise
-        except Exception as e:  # noqa: BLE001 - e.g. a size given by an input's value
-            raise FlattenError("F409", f"the size of '{el.name}' in the function '{fname}' "
-                                       f"is not known from the sizes of the arguments", el.decl.span,
-                               hint="sizes may depend on the sizes of array inputs "
-                                    "(size(u, 1)), not on input values") from e
-    return tuple(out)
+    out = _sizes(el, env)
+    if None in out:
+        raise FlattenError("F409", f"the size of '{el.name}' in the function '{fname}' is not "
+                                   f"known from the sizes of the arguments", el.decl.span,
+                           hint="sizes may depend on the sizes of array inputs (size(u, 1)), "
+                                "not on input values")
+    return out  # type: ignore[return-value]
 
 
-def _declared_input_dims(el, env) -> tuple[int | None, ...]:
-    """The sizes an input is declared with (None for ':' or a size the inputs give)."""
+def _sizes(el, env) -> tuple[int | None, ...]:
+    """The declared sizes of a function variable (None for ':' or a size that cannot be
+    evaluated here, such as one given by an input's value)."""
     out: list[int | None] = []
     for s in (*el.clause.type_subscripts, *el.decl.subscripts):
         if isinstance(s, A.Colon):
@@ -128,7 +116,7 @@ def _declared_input_dims(el, env) -> tuple[int | None, ...]:
             continue
         try:
             out.append(int(evaluate_scalar(s, _with(el.env, env), f"the size of '{el.name}'")))
-        except Exception:  # noqa: BLE001 - sized by another input: checked through its shape
+        except Exception:  # noqa: BLE001 - known only from the arguments
             out.append(None)
     return tuple(out)
 
@@ -140,7 +128,7 @@ def check_argument_shapes(ref: ClassRef, ins, args, span) -> None:
     g = ref.env.global_env if hasattr(ref.env, "global_env") else ref.env
     env = g.package_instance(ref).env
     for el, a in zip(ins, args):
-        want = _declared_input_dims(el, env)
+        want = _sizes(el, env)
         got = shape_of(a)
         if len(want) != len(got) or any(w is not None and w != n for w, n in zip(want, got)):
             def text(dims):
@@ -191,7 +179,7 @@ def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
         if c is A.Causality.INPUT and el.name in shape_of_input:
             dims = shape_of_input[el.name]
         elif c is A.Causality.INPUT:
-            dims = tuple(d or 0 for d in _declared_input_dims(el, local_env))
+            dims = tuple(d or 0 for d in _sizes(el, local_env))
         else:
             dims = _dims(el, local_env, ref.full_name)
         value, leaves_of[el.name] = _local(el.name, el, dims, local_env, g, ref.full_name)

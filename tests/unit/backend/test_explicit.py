@@ -113,10 +113,13 @@ def test_simulation_with_explicit_solution_matches_idas(name, source):
     v._integrators.clear()
     try:
         ida = model.simulate(stop_time=1, intervals=20, tolerance=1e-9)
+        first_steps = {key[3] for key in v._integrators}  # (windows, tol, steps, step0)
     finally:
         v.explicit_w, v.solver = saved, "cvodes"
         v._integrators.clear()
     assert ida.stats.solver == "idas" and cv.stats.solver == "cvodes"
+    if name == "Chain":  # IDAS's own first step failed here: the retry's step was used
+        assert first_steps - {None}, first_steps
     for n in cv.names:
         # two integrators, each within its tolerance of the solution
         np.testing.assert_allclose(cv[n], ida[n], rtol=1e-6, atol=1e-6, err_msg=n)

@@ -2,8 +2,8 @@
 backend/results.py).
 
 A result whose variables are all stored variables, signed aliases or constants keeps the
-distinct rows only (`SimResult(compact=...)`); every name must still read exactly what the
-dense layout (the per-point evaluation of every output) gives. An ODE whose initial
+distinct rows only (`SimResult(compact=...)`); every name must read what the dense layout
+gives and what the physics says (an underdamped oscillator, its aliases and a constant). An ODE whose initial
 conditions each fix one state by parameters is initialized without a Newton solve; its
 initial point must be the one the Newton solve finds, and the trajectories must match the
 analytic solution."""
@@ -65,6 +65,14 @@ def test_compact_rows_equal_the_evaluated_outputs(model, monkeypatch):
     np.testing.assert_array_equal(res["y"], res["x"])
     np.testing.assert_array_equal(res["mv"], -res["v"])
     np.testing.assert_array_equal(res["c3"], np.full(len(res.time), 3.0))
+    # and independently of the alias table: the underdamped oscillator itself
+    w0, zeta = 2.0, 0.4 / (2 * 2.0)
+    wd = w0 * np.sqrt(1 - zeta ** 2)
+    t = res.time
+    x = 1.5 * np.exp(-zeta * w0 * t) * (np.cos(wd * t) + zeta * w0 / wd * np.sin(wd * t))
+    np.testing.assert_allclose(res["y"], x, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(res["a"], -4 * res["x"] - 0.4 * res["v"], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(res["der(v)"], res["a"], rtol=0, atol=0)
 
 
 def test_direct_initialization_matches_newton_and_the_analytic_solution(model):
