@@ -163,3 +163,24 @@ def test_when_with_pre_sampler():
     np.testing.assert_allclose(r["tNext"][far], 0.1 + period*n, atol=1e-12)
     np.testing.assert_allclose(r["ys"][far], np.where(n > 0, np.sin(t_k[np.maximum(n - 1, 0)]),
                                                       0.0), atol=1e-6)
+
+
+@pytest.mark.parametrize("p,x0", [(1.0, 1.0), (-1.0, 2.0)])
+def test_a_relation_only_in_an_initial_equation(p, x0):
+    """Its condition is part of the conditions like any other (it was missing from them,
+    and indexing past their end failed inside CasADi)."""
+    import pymodelica_lite as pml
+
+    src = """
+    model InitRel
+      parameter Real p = 1;
+      Real x;
+    equation
+      der(x) = -x;
+    initial equation
+      x = if p > 0 then 1 else 2;
+    end InitRel;
+    """
+    r = pml.compile("InitRel", source=src).simulate(stop_time=1, intervals=4,
+                                                    parameters={"p": p}, tolerance=1e-9)
+    np.testing.assert_allclose(r["x"], x0 * np.exp(-r.time), rtol=1e-7)

@@ -78,3 +78,6 @@ class DaeSystem:
     experiment: F.Experiment = F.Experiment()
     units: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)
+    # p holds the parameters and constants first, then discrete variables, inputs and
+    # the initial()/terminal() flags: how many of its entries are parameters
+    n_parameters: int = 0

@@ -85,6 +85,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     z_sym = ca.vertcat(*[syms[j] for j in z_idx]) if z_idx else ca.SX(0, 1)
     whens = _compile_whens(system.when_equations, ctx, [names[j] for j in states], p_names)
     asserts = _compile_asserts(system.assertions, ctx)
+    inits = _initial_conditions(model, ctx, names)  # their relations are conditions too
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
     start = _start_values(model, params, ctx)
@@ -94,7 +95,6 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     for i, n in enumerate(p_names):  # discrete variables start from their start values
         if n in start and n not in params:
             p_values[i] = start[n]
-    inits = _initial_conditions(model, ctx, names)
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
     outputs = _outputs(original, aliases, symbols)
@@ -115,7 +115,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         when_equations=system.when_equations, whens=tuple(whens), asserts=tuple(asserts),
         experiment=model.experiment, units=units,
         descriptions=descriptions, graph_names=tuple(names), graph_syms=ca.vertcat(*syms),
-        output_sources=tuple(src for _, src in outputs),
+        output_sources=tuple(src for _, src in outputs), n_parameters=len(pvars),
     )
 
 

@@ -342,7 +342,8 @@ class CompiledModel:
         layout = self.__dict__.get("_layout")
         if layout is None:
             d = self.dae
-            rows = [i for i, n in enumerate(d.p) if not n.startswith("$")]
+            # the parameters; discrete variables and inputs (also in p) are trajectories
+            rows = [i for i, n in enumerate(d.p[:d.n_parameters]) if not n.startswith("$")]
             layout = ([d.p[i] for i in rows], np.array(rows, dtype=int),
                       {n: i for i, n in enumerate(self.output_names)})
             self._layout = layout

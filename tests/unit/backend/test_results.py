@@ -275,3 +275,28 @@ def test_result_files_get_the_permissions_of_new_files(result, tmp_path, fmt):
         assert target.stat().st_mode & 0o777 == 0o640
     finally:
         os.umask(old)
+
+
+def test_discrete_variables_are_trajectories_not_parameters(tmp_path):
+    """A discrete variable changes at events: it is a trajectory in the result (and in
+    data_2 of a MAT file), never a parameter with its final value."""
+    src = """
+    model Counter
+      parameter Real k = 2;
+      Real x(start = 0, fixed = true);
+      discrete Integer n(start = 0, fixed = true);
+    equation
+      der(x) = k;
+      when x > 1 then
+        n = pre(n) + 1;
+      end when;
+    end Counter;
+    """
+    r = pml.compile("Counter", source=src).simulate(stop_time=1, intervals=4)
+    assert r.parameters == {"k": 2.0}
+    assert r["n"][0] == 0 and r["n"][-1] == 1
+    mat = _load(r.to_mat(tmp_path / "c.mat"))
+    names = _strings(mat["name"], columnwise=True)
+    block = {n: int(mat["dataInfo"][0, j]) for j, n in enumerate(names)}
+    assert block["n"] == 2 and block["k"] == 1  # n in data_2 (trajectories), k in data_1
+    np.testing.assert_array_equal(_decode(mat, {"n"})["n"], r["n"])
