@@ -296,3 +296,47 @@ def test_records_with_constant_fields_come_out_of_functions():
     np.testing.assert_allclose(res["h.L"], res["x"], rtol=1e-12)
     np.testing.assert_allclose(res["h2.L"], 2 * res["x"], rtol=1e-12)
     assert res.final("h.rho") == 1025
+
+
+def test_a_nested_call_runs_once_per_argument_value(monkeypatch):
+    """`w := scale(scale(v, 2), 3)` assigns w element by element: the inner and outer calls
+    must each run once, not once per element (the symbolic body grew with n^2)."""
+    import pymodelica_lite.backend.functions as BF
+
+    runs: dict[str, int] = {}
+    original = BF._execute
+
+    def counted(fn, args, ctx, span):
+        runs[fn.name] = runs.get(fn.name, 0) + 1
+        return original(fn, args, ctx, span)
+
+    monkeypatch.setattr(BF, "_execute", counted)
+    src = """
+    package N
+      function scale
+        input Real v[:];
+        input Real k;
+        output Real w[size(v, 1)];
+      algorithm
+        for i in 1:size(v, 1) loop
+          w[i] := k*v[i];
+        end for;
+      end scale;
+      function twice
+        input Real v[:];
+        output Real w[size(v, 1)];
+      algorithm
+        w := scale(scale(v, 2), 3);
+      end twice;
+      model M
+        Real x(start = 1, fixed = true);
+        Real y[8];
+      equation
+        der(x) = -x;
+        y = twice({x, x, x, x, x, x, x, x});
+      end M;
+    end N;
+    """
+    res = pml.compile("N.M", source=src).simulate(stop_time=1, intervals=2)
+    assert runs == {"N.twice<v[8]>": 1, "N.scale<v[8]>": 2}
+    np.testing.assert_allclose(res["y[8]"], 6 * res["x"], rtol=1e-12)

@@ -9,6 +9,7 @@ inside branches need run-time control flow and are reported (C602).
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 
 import casadi as ca
 
@@ -62,7 +63,11 @@ def _execute(fn: F.FlatFunction, args: list, ctx: SymbolContext, span) -> dict[s
     for p in (*fn.outputs, *fn.protected):
         for n in _names(p):
             local.setdefault(n, ca.SX(float("nan")))
-    _run(fn.algorithm, local, ctx, fn, span)
+    # the body's own context: the calls in it are remembered across its statements (the
+    # elements of an array output assigned one by one run the call once), keyed by the
+    # versions of the locals they read
+    body_ctx = replace(ctx, _memo={}, _rel_memo={}, _calls={}, versions={})
+    _run(fn.algorithm, local, body_ctx, fn, span)
     return local
 
 
@@ -75,8 +80,14 @@ def _local_ctx(local: dict, ctx: SymbolContext, fn: F.FlatFunction | None = None
     if fn is not None and fn.name.startswith(ALGORITHM_PREFIX):
         return SymbolContext(symbols, ctx.functions, events=ctx.events,
                              relations=ctx.relations, pre=ctx.pre, initial=ctx.initial,
-                             terminal=ctx.terminal)
-    return SymbolContext(symbols, ctx.functions, events=False)
+                             terminal=ctx.terminal, _calls=ctx._calls, versions=ctx.versions)
+    return SymbolContext(symbols, ctx.functions, events=False, _calls=ctx._calls,
+                         versions=ctx.versions)
+
+
+def _assigned(ctx: SymbolContext, name: str) -> None:
+    if ctx.versions is not None:
+        ctx.versions[name] = ctx.versions.get(name, 0) + 1
 
 
 def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
@@ -84,6 +95,7 @@ def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
         match st:
             case F.FlatAssign(target=F.Var(name=n), value=v):
                 local[n] = to_sx(v, _local_ctx(local, ctx, fn), span)
+                _assigned(ctx, n)
             case F.FlatIfStatement(branches=branches, else_body=else_body):
                 _if(list(branches), else_body, local, ctx, fn, span)
             case F.FlatCallStatement(call=F.Call(func="assert" | "terminate")):
@@ -131,6 +143,7 @@ def _loop(index: str, bounds, body, local: dict, ctx: SymbolContext, fn, span) -
     n = 0
     while (k <= stop + 1e-12) if step > 0 else (k >= stop - 1e-12):
         local[index] = ca.SX(k)
+        _assigned(ctx, index)
         _run(body, local, ctx, fn, span)
         k += step
         n += 1

@@ -73,6 +73,9 @@ class SymbolContext:
     _memo: dict = field(default_factory=dict)
     _rel_memo: dict = field(default_factory=dict)
     _calls: dict = field(default_factory=dict)  # a function's local values per call site
+    # inside a function body: how often each local was assigned, so that a call is run
+    # once per value of its arguments, not once per statement (backend/functions.py)
+    versions: dict | None = None
 
 
 def to_sx(e: F.Expr, ctx: SymbolContext, span: Span | None = None, *, no_event: bool = False):
@@ -195,5 +198,9 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
     if fn is not None:
         from .functions import inline_call
 
-        return inline_call(fn, xs, ctx, span, e.index, e.part, key=(f, e.args, no_event))
+        key = (f, e.args, no_event)
+        if ctx.versions is not None:
+            names = set().union(*(F.variable_names(a) for a in e.args)) if e.args else set()
+            key += tuple(sorted((n, ctx.versions.get(n, 0)) for n in names))
+        return inline_call(fn, xs, ctx, span, e.index, e.part, key=key)
     raise CompileError("C601", f"the function '{f}' cannot be simulated yet", span)
