@@ -209,3 +209,20 @@ def test_unreadable_package_order_is_a_user_error(tmp_path, capsys) -> None:
     err = capsys.readouterr().err
     assert "package.order:2:1: error[L206]" in err
     assert "internal error" not in err
+
+
+def test_warnings_are_printed_in_words(tmp_path, capsys):
+    """A compile-time warning (a parameter without a value) is one 'warning:' line, not a
+    Python warning with pml's own source line."""
+    f = _write(tmp_path / "NoValue.mo", """
+model NoValue
+  parameter Real k(start = 2);
+  Real x(start = 1, fixed = true);
+equation
+  der(x) = -k*x;
+end NoValue;
+""")
+    assert cli.main(["simulate", "NoValue", "--file", str(f), "--stop-time", "0.1"]) == 0
+    err = capsys.readouterr().err
+    assert "warning: parameter 'k' has no value; using its start value 2" in err
+    assert "UserWarning" not in err and ".py:" not in err

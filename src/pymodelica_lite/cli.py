@@ -250,6 +250,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.command is None:
         ap.print_help(sys.stderr)
         return EXIT_USAGE
+    import warnings
+
+    shown = warnings.showwarning
+    # warnings (e.g. a parameter without a value) in words, not with pml's source lines
+    warnings.showwarning = lambda message, *_a, **_k: print(f"warning: {message}",
+                                                            file=sys.stderr)
     try:
         return _COMMANDS[args.command](args)
     except PmlError as e:
@@ -271,6 +277,8 @@ def main(argv: Sequence[str] | None = None) -> int:
               f"the command you ran and the files it used (PML_DEBUG=1 shows the traceback).",
               file=sys.stderr)
         return EXIT_INTERNAL
+    finally:
+        warnings.showwarning = shown
 
 
 if __name__ == "__main__":

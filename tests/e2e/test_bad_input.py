@@ -154,3 +154,15 @@ def test_finite_escape_message_is_in_user_terms():
     assert ".cpp" not in text
     assert "documentation." not in text
     assert "CasADi - " not in text  # no solver warnings flooding the output either
+
+
+def test_a_component_simulated_on_its_own_names_its_loose_connectors():
+    """A component model with unconnected connectors is structurally singular (their
+    flows are zero); the hint says so in the user's names."""
+    import pymodelica_lite as pml
+
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("Modelica.Mechanics.Rotational.Components.Spring", parameters={"c": 1.0})
+    d = info.value.diagnostics[0]
+    assert d.code == "S501"
+    assert "'flange_a', 'flange_b' are not connected" in d.hint
