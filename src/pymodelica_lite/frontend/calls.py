@@ -315,6 +315,11 @@ def _leaf_args(param: ComponentElement, value: Value, g, span) -> list[F.Expr]:
             raise FlattenError("F404", f"the argument '{param.name}' must be a number or an "
                                        f"array, not a record", span)
         return [_as_arg(value)]
+    if isinstance(value, ArrayVal) and value.items and all(
+            isinstance(x, (InstRef, RecordVal)) for x in value.items):
+        raise FlattenError("F409", f"the argument '{param.name}' is an array of records; arrays "
+                                   f"of records as function arguments are outside the subset",
+                           span, hint="pass the records one by one")
     if not isinstance(value, (InstRef, RecordVal)):
         raise FlattenError("F404", f"the argument '{param.name}' must be a record of type "
                                    f"'{rec.full_name}'", span)

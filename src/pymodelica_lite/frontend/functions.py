@@ -94,13 +94,13 @@ def _record_constants(ref: ClassRef, g: GlobalEnv) -> list[tuple[str, object]]:
     return out
 
 
-def _dims(el, env, fname: str) -> tuple[int, ...]:
-    """The sizes of a function's output or protected variable, in `env` (the inputs
-    bound, so that `size(u, 1)` is known)."""
+def _dims(el, env, fname: str, what: str | None = None) -> tuple[int, ...]:
+    """The sizes of a function's output or protected variable (or of the field `what` of
+    a record variable), in `env` (the inputs bound, so that `size(u, 1)` is known)."""
     out = _sizes(el, env)
     if None in out:
-        raise FlattenError("F409", f"the size of '{el.name}' in the function '{fname}' is not "
-                                   f"known from the sizes of the arguments", el.decl.span,
+        raise FlattenError("F409", f"the size of '{what or el.name}' in the function '{fname}' "
+                                   f"is not known from the sizes of the arguments", el.decl.span,
                            hint="sizes may depend on the sizes of array inputs (size(u, 1)), "
                                 "not on input values")
     return out  # type: ignore[return-value]
@@ -157,7 +157,8 @@ def _local(name: str, el, dims: tuple[int, ...], env, g: GlobalEnv, fname: str):
     rec_env = g.package_instance(rec).env
     fields, leaves = [], []
     for f in record_fields(rec, g):
-        v, ls = _local(f"{name}.{f.name}", f, _dims(f, rec_env, rec.full_name), env, g, fname)
+        v, ls = _local(f"{name}.{f.name}", f, _dims(f, rec_env, fname, f"{name}.{f.name}"),
+                       env, g, fname)
         fields.append((f.name, v))
         leaves.extend(ls)
     # constants are read (h.rho) but neither passed nor assigned: their values
