@@ -139,3 +139,27 @@ def test_assert_and_terminate_in_an_algorithm_are_refused_not_ignored(stmt):
         pml.compile("B", source=src)
     assert info.value.diagnostics[0].code == "S509"
     assert info.value.diagnostics[0].span is not None
+
+
+def test_an_initial_algorithm_sets_the_initial_state():
+    """`initial algorithm` sections are initial conditions (they were ignored, and the
+    states started from their start values with a warning)."""
+    src = """
+    model IA
+      parameter Real a = 3;
+      Real x, y;
+    equation
+      der(x) = -x;
+      der(y) = 0;
+    initial algorithm
+      x := a;
+      y := 2*x;
+    end IA;
+    """
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no "states without initial condition" warning
+        r = pml.compile("IA", source=src).simulate(stop_time=1, intervals=4, tolerance=1e-10)
+    np.testing.assert_allclose(r["x"], 3 * np.exp(-r.time), rtol=1e-8)
+    np.testing.assert_allclose(r["y"], 6.0, rtol=1e-12)

@@ -1,7 +1,7 @@
 """Algorithm sections of a model as equations (spec 11.1.2).
 
 Consumes a `FlatModel`; produces the same model with each algorithm section replaced by
-one equation per variable it assigns, `v_k = $algorithm<i>(u...)[k]`, where `$algorithm<i>`
+one equation per variable it assigns (an initial algorithm section by initial equations), `v_k = $algorithm<i>(u...)[k]`, where `$algorithm<i>`
 is a function made of the section: its inputs are the variables the section reads and
 does not assign (and the derivatives it reads), its outputs the variables it assigns. As
 the specification says, an assigned variable starts each execution at its start value, so
@@ -25,41 +25,52 @@ ALGORITHM_PREFIX = "$algorithm"
 
 
 def algorithms_as_equations(model: F.FlatModel) -> F.FlatModel:
-    if not model.algorithms:
+    """`model` with its algorithm sections as equations, and its initial algorithm
+    sections as initial equations, through functions made of them (see above)."""
+    if not model.algorithms and not model.initial_algorithms:
         return model
     variables = {v.name: v for v in model.variables}
     equations = list(model.equations)
+    initial = list(model.initial_equations)
     functions = list(model.functions)
-    for i, alg in enumerate(model.algorithms):
-        assigned: dict[str, object] = {}  # name -> span of its first assignment
-        read: list[F.Expr] = []
-        _scan(alg.statements, assigned, read, alg.span)
-        for n, where in assigned.items():
-            v = variables.get(n)
-            if v is None or v.variability is not F.Variability.CONTINUOUS:
-                raise StructureError(
-                    "S509", f"the algorithm assigns '{n}', which is not a continuous variable; "
-                            f"algorithms with discrete variables are not yet supported by the "
-                            f"simulator", where or alg.span, hint="write this part as equations")
-        name = f"{ALGORITHM_PREFIX}{i}"
-        inputs: list[F.Expr] = []
-        seen: set[str] = set()
-        for e in read:
-            key = _input_name(e)
-            if key not in seen and not (isinstance(e, F.Var) and e.name in assigned):
-                seen.add(key)
-                inputs.append(e)
-        start = [F.FlatAssign(F.Var(n), _start(variables[n]), alg.span) for n in assigned]
-        functions.append(F.FlatFunction(
-            name, tuple(F.FunctionParam(_input_name(e), F.BaseType.REAL) for e in inputs),
-            tuple(F.FunctionParam(n, F.BaseType.REAL) for n in assigned), (),
-            (*start, *alg.statements), alg.span))
-        origin = F.EquationOrigin(F.OriginKind.DECLARED, "algorithm")
-        for k, n in enumerate(assigned, 1):
-            equations.append(F.FlatEquation(F.Var(n), F.Call(name, tuple(inputs), k),
-                                            origin, alg.span))
-    return dataclasses.replace(model, equations=tuple(equations), functions=tuple(functions),
-                               algorithms=())
+    for target, algs, tag in ((equations, model.algorithms, ""),
+                              (initial, model.initial_algorithms, "init")):
+        for i, alg in enumerate(algs):
+            fn, eqs = _as_function(alg, f"{ALGORITHM_PREFIX}{tag}{i}", variables)
+            functions.append(fn)
+            target.extend(eqs)
+    return dataclasses.replace(model, equations=tuple(equations),
+                               initial_equations=tuple(initial), functions=tuple(functions),
+                               algorithms=(), initial_algorithms=())
+
+
+def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
+    assigned: dict[str, object] = {}  # name -> span of its first assignment
+    read: list[F.Expr] = []
+    _scan(alg.statements, assigned, read, alg.span)
+    for n, where in assigned.items():
+        v = variables.get(n)
+        if v is None or v.variability is not F.Variability.CONTINUOUS:
+            raise StructureError(
+                "S509", f"the algorithm assigns '{n}', which is not a continuous variable; "
+                        f"algorithms with discrete variables are not yet supported by the "
+                        f"simulator", where or alg.span, hint="write this part as equations")
+    inputs: list[F.Expr] = []
+    seen: set[str] = set()
+    for e in read:
+        key = _input_name(e)
+        if key not in seen and not (isinstance(e, F.Var) and e.name in assigned):
+            seen.add(key)
+            inputs.append(e)
+    start = [F.FlatAssign(F.Var(n), _start(variables[n]), alg.span) for n in assigned]
+    fn = F.FlatFunction(
+        name, tuple(F.FunctionParam(_input_name(e), F.BaseType.REAL) for e in inputs),
+        tuple(F.FunctionParam(n, F.BaseType.REAL) for n in assigned), (),
+        (*start, *alg.statements), alg.span)
+    origin = F.EquationOrigin(F.OriginKind.DECLARED, "algorithm")
+    eqs = [F.FlatEquation(F.Var(n), F.Call(name, tuple(inputs), k), origin, alg.span)
+           for k, n in enumerate(assigned, 1)]
+    return fn, eqs
 
 
 def _input_name(e: F.Expr) -> str:
