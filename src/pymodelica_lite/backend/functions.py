@@ -122,7 +122,10 @@ def _if(branches, else_body, local, ctx, fn, span) -> None:
     for k in set(then_local) | set(else_local):
         a = then_local.get(k, local.get(k))
         b = else_local.get(k, local.get(k))
-        local[k] = a if a is b else ca.if_else(c, a, b)
+        merged = a if a is b else ca.if_else(c, a, b)
+        if merged is not local.get(k):
+            _assigned(ctx, k)  # a new value: calls cached in a branch no longer apply
+        local[k] = merged
 
 
 def _loop(index: str, bounds, body, local: dict, ctx: SymbolContext, fn, span) -> None:

@@ -85,7 +85,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     z_sym = ca.vertcat(*[syms[j] for j in z_idx]) if z_idx else ca.SX(0, 1)
     whens = _compile_whens(system.when_equations, ctx, [names[j] for j in states], p_names)
     asserts = _compile_asserts(system.assertions, ctx)
-    inits = _initial_conditions(model, ctx, names)  # their relations are conditions too
+    inits = _initial_conditions(model, ctx, names)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
     start = _start_values(model, params, ctx)
@@ -162,13 +162,14 @@ def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[I
     out = []
     for eq in model.initial_equations:
         match eq:
+            # solved once, at the start: their relations make no events (no_event)
             case F.FlatEquation(lhs=l, rhs=r):
-                out.append(InitialCondition(to_sx(_residual(l, r), ctx, eq.span),
+                out.append(InitialCondition(to_sx(_residual(l, r), ctx, eq.span, no_event=True),
                                             f"{show(l)} = {show(r)}", eq.span, "initial equation"))
             case F.FlatIfEquation():
                 for res, text in _if_residuals(eq):
-                    out.append(InitialCondition(to_sx(res, ctx, eq.span), text, eq.span,
-                                                "initial equation"))
+                    out.append(InitialCondition(to_sx(res, ctx, eq.span, no_event=True), text,
+                                                eq.span, "initial equation"))
             case _:
                 continue
     known = set(names)

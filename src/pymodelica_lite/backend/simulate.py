@@ -10,13 +10,14 @@ Newton solve.
 
 The integration runs window by window over the output grid, with CVODES on x' = xd(x) for
 an ODE after block solution, else IDAS on the semi-explicit form `x' = xd, 0 = F(...)`, in
-scaled time `t = t0 + tau*h` so that one integrator serves any window. Events are driven here, not by CasADi's event support
-(notes/casadi-3.8.md lists the cases where it fails): relations are held constant during
-a window; after each window the indicators are checked at every output point; at a sign
-change the crossing is located by an Illinois-type secant search on re-integrations over
-the last interval, the state is taken at the left limit, conditions are updated, when-
-clauses applied (reinit, discrete assignments), the event iteration repeated until no
-condition changes, the algebraic variables re-solved, and the run continues.
+scaled time `t = t0 + tau*h` so that one integrator serves any window. Events are driven
+here, not by CasADi's event support (notes/casadi-3.8.md lists the cases where it fails):
+relations are held constant during a window; after each window the indicators are checked
+at every output point; at a sign change the crossing is located by an Illinois-type secant
+search on re-integrations over the last interval, the state is taken at the left limit,
+conditions are updated, when- clauses applied (reinit, discrete assignments), the event
+iteration repeated until no condition changes, the algebraic variables re-solved, and the
+run continues.
 """
 
 from __future__ import annotations
@@ -549,6 +550,7 @@ class _Run:
         if self._fire_whens(p0, self.c, p1, self.c):
             self.p[m._initial_index] = 0.0  # initial() holds only during initialization
             self._resolve_algebraics()
+            self._apply_event()  # the relations and clauses that depend on what it set
 
     def finish(self) -> None:
         """terminal() becomes true at the end of the run (the stop time, or terminate()):
@@ -673,6 +675,9 @@ class _Run:
 
     # ------------------------------------------------------------------ integration
     def integrate(self) -> None:
+        if self.terminated is not None:  # terminate() in a when initial()
+            warnings.warn(f"terminate at t = {self.t:.6g}: {self.terminated}", stacklevel=3)
+            return
         grid = self.grid
         k = 0  # index of the last grid point reached
         while k < len(grid) - 1:
@@ -938,9 +943,10 @@ class _Run:
     def _fire_whens(self, p_before, c_before, p_after, c_after) -> bool:
         """Act on the when-clauses whose condition rises from (p_before, c_before) to
         (p_after, c_after) at the current state: assignments to discrete variables,
-        reinit of states and terminate; the new values are computed from the state before
-        any of them (spec 8.3.5). `self.p` becomes `p_after` with the assignments applied.
-        True if a clause acted."""
+        reinit of states and terminate. The conditions are those of the state before the
+        event; the actions are applied clause by clause, so that a clause reads what an
+        earlier one assigned (`b = a` after `a = pre(a) + 1`). `self.p` becomes
+        `p_after` with the assignments. True if a clause acted."""
         x0 = self.x
         fired = False
         new_x, new_p = self.x.copy(), np.array(p_after, dtype=float)
@@ -953,7 +959,7 @@ class _Run:
                     if kind == "terminate":
                         self.terminated = fn
                         continue
-                    value = float(fn(x0, self.xd, self.z, p_after, c_after, self.t))
+                    value = float(fn(new_x, self.xd, self.z, new_p, c_after, self.t))
                     if kind == "reinit":
                         new_x[index] = value
                     else:

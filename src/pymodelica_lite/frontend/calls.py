@@ -2,8 +2,9 @@
 Modelica functions (calls of their specialization to the argument sizes, one call per
 element of an array or record output) and record constructors (spec 12.4, 12.6).
 
-Consumes an `A.Call` and its `Env`; produces a `Value`. Functions called here are
-recorded in `GlobalEnv.function_refs` so that flattening can add their definitions.
+Consumes an `A.Call` and its `Env`; produces a `Value`. Functions called here are built
+(frontend/functions.py) into `GlobalEnv.built_functions`, which flattening adds to the
+flat model.
 """
 
 from __future__ import annotations
@@ -278,7 +279,6 @@ def _function_call(ref: ClassRef, call: A.Call, env: Env, outputs: int | None = 
             return result
     shapes = tuple(shape_of(a) for a in args)
     name = specialized_name(ref.full_name, [p.name for p in ins], shapes)
-    g.function_refs.setdefault(name, (ref, shapes))
     fn = specialize(name, ref, shapes, g)
     # the first output in terms of its leaves; each leaf is one call (the back end runs
     # the body once per call site): an array element `y[2]` or a record field `h.L`

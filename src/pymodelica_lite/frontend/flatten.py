@@ -542,12 +542,12 @@ def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> lis
     if isinstance(lhs, (InstRef, RecordVal)) or isinstance(rhs, (InstRef, RecordVal)):
         lf, rf = _fields(lhs, span), _fields(rhs, span)
         # a record component's unknowns are its fields that are not parameters or
-        # constants; a record value (a constructor, a function's result) may carry those
-        # too: they are matched by name and left out
+        # constants; a function's record result carries the constants too (their values):
+        # those are left out, anything else must match
         if isinstance(lhs, InstRef) and isinstance(rhs, RecordVal):
-            rf = _restricted(rf, lf)
+            rf = _without_constants(rf, lhs)
         elif isinstance(rhs, InstRef) and isinstance(lhs, RecordVal):
-            lf = _restricted(lf, rf)
+            lf = _without_constants(lf, rhs)
         if [n for n, _ in lf] != [n for n, _ in rf]:
             raise FlattenError("F405", "the two sides of this record equation have different "
                                        "fields", span)
@@ -559,13 +559,17 @@ def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> lis
     return [F.FlatEquation(lhs, rhs, origin, span)]
 
 
-def _restricted(fields: list, to: list) -> list:
-    """`fields` in the order of the names of `to` (left as they are if some is missing, so
-    that the caller reports the mismatch)."""
-    by_name = dict(fields)
-    if not all(n in by_name for n, _ in to):
-        return fields
-    return [(n, by_name[n]) for n, _ in to]
+def _without_constants(fields: list, ref: InstRef) -> list:
+    """`fields` of a record value without those that are constants of the record
+    component `ref` (which has them as constants, not as unknowns)."""
+    out = []
+    for n, v in fields:
+        el = ref.instance.element(n)
+        if el is not None and getattr(el, "clause", None) is not None \
+                and el.clause.type_prefix.variability is A.Variability.CONSTANT:
+            continue
+        out.append((n, v))
+    return out
 
 
 def _fields(v: Value, span: Span) -> list[tuple[str, Value]]:

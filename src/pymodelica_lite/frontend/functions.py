@@ -1,7 +1,8 @@
 """Flat definitions of the Modelica functions a model calls (spec 12).
 
-Consumes `GlobalEnv.function_refs` (filled while lowering calls); produces `FlatFunction`s
-sorted by name, including the functions those functions call. A function is specialized
+Consumes the function classes called (while their calls are lowered, frontend/calls.py);
+produces `FlatFunction`s in `GlobalEnv.built_functions`, including the functions those
+functions call. A function is specialized
 to the sizes of its array arguments at each call (`P.f<u[3]>`): then every array in its
 body has a known size, is split into scalars (`u[1]`, `u[2]`, ...) and every loop over one
 is unrolled. Inputs, outputs and protected variables are plain local names (`Var("y")`).
@@ -97,7 +98,7 @@ def _record_constants(ref: ClassRef, g: GlobalEnv) -> list[tuple[str, object]]:
 def _dims(el, env, fname: str, what: str | None = None) -> tuple[int, ...]:
     """The sizes of a function's output or protected variable (or of the field `what` of
     a record variable), in `env` (the inputs bound, so that `size(u, 1)` is known)."""
-    out = _sizes(el, env)
+    out = _sizes(el, env, strict=True)
     if None in out:
         raise FlattenError("F409", f"the size of '{what or el.name}' in the function '{fname}' "
                                    f"is not known from the sizes of the arguments", el.decl.span,
@@ -106,9 +107,10 @@ def _dims(el, env, fname: str, what: str | None = None) -> tuple[int, ...]:
     return out  # type: ignore[return-value]
 
 
-def _sizes(el, env) -> tuple[int | None, ...]:
+def _sizes(el, env, *, strict: bool = False) -> tuple[int | None, ...]:
     """The declared sizes of a function variable (None for ':' or a size that cannot be
-    evaluated here, such as one given by an input's value)."""
+    evaluated here, such as one given by an input's value); `strict`: an error in the size
+    expression itself (an unknown name, say) is reported, not taken as unknown."""
     out: list[int | None] = []
     for s in (*el.clause.type_subscripts, *el.decl.subscripts):
         if isinstance(s, A.Colon):
@@ -116,6 +118,10 @@ def _sizes(el, env) -> tuple[int | None, ...]:
             continue
         try:
             out.append(int(evaluate_scalar(s, _with(el.env, env), f"the size of '{el.name}'")))
+        except FlattenError:
+            if strict:
+                raise
+            out.append(None)
         except Exception:  # noqa: BLE001 - known only from the arguments
             out.append(None)
     return tuple(out)

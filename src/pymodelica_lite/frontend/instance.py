@@ -720,7 +720,8 @@ def _find_inner(comp: InstComponent) -> InstComponent:
             f"contains this one (usually the top-level model)")
     g = comp.owner.global_env
     if g.auto_inner:
-        first = g.auto_inners.setdefault(comp.name, comp)
+        # one per name and type: outers of different types stay apart
+        first = g.auto_inners.setdefault((comp.name, comp.type.base.full_name), comp)
         if first is comp:
             from ..diagnostics import Diagnostic, Severity
 

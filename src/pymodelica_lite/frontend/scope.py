@@ -188,8 +188,7 @@ class GlobalEnv:
         # filled while flattening: flat variable name -> (component, index)
         self.leaves: dict[str, tuple[object, tuple[int, ...]]] = {}
         # Modelica functions called, by full name
-        # by (specialized) name: the function class and the sizes of its array arguments
-        self.function_refs: dict[str, tuple[ClassRef, tuple[tuple[int, ...], ...]]] = {}
+        # the functions called, by (specialized) name, built when their call is lowered
         self.built_functions: dict[str, F.FlatFunction] = {}
         self.building_functions: set[str] = set()
         # the values of each built function's outputs in terms of its output leaves
@@ -197,7 +196,7 @@ class GlobalEnv:
         # checking a component model on its own: an outer without an inner serves as its
         # own inner (one per name, with a warning), as other tools do in a check
         self.auto_inner = False
-        self.auto_inners: dict[str, object] = {}
+        self.auto_inners: dict[tuple[str, str], object] = {}
         self.warnings: list = []
         # names being evaluated (cycle detection)
         self.evaluating: set[str] = set()

@@ -64,9 +64,11 @@ def assignments(target: Value, value: Value, span) -> list[F.Statement]:
 
 
 def _is_value(v: Value) -> bool:
-    """A literal (or an array of literals): a record constant's value."""
+    """A literal (or an array or record of literals): a record constant's value."""
     if isinstance(v, ArrayVal):
         return all(_is_value(x) for x in v.items)
+    if isinstance(v, RecordVal):
+        return all(_is_value(x) for _, x in v.fields)
     return isinstance(v, (F.Lit, F.EnumLit))
 
 

@@ -1,12 +1,13 @@
 """Algorithm sections of a model as equations (spec 11.1.2).
 
 Consumes a `FlatModel`; produces the same model with each algorithm section replaced by
-one equation per variable it assigns (an initial algorithm section by initial equations), `v_k = $algorithm<i>(u...)[k]`, where `$algorithm<i>`
-is a function made of the section: its inputs are the variables the section reads and
-does not assign (and the derivatives it reads), its outputs the variables it assigns. As
-the specification says, an assigned variable starts each execution at its start value, so
-the function begins with `v_k := start`. Matching and BLT see an algorithm as a block whose
-equations each involve all its inputs and outputs; the back end inlines the function.
+one equation per variable it assigns (an initial algorithm section by initial equations),
+`v_k = $algorithm<i>(u...)[k]`, where `$algorithm<i>` is a function made of the section:
+its inputs are the variables the section reads and does not assign (and the derivatives it
+reads), its outputs the variables it assigns. As the specification says, an assigned
+variable starts each execution at its start value, so the function begins with `v_k :=
+start`. Matching and BLT see an algorithm as a block whose equations each involve all its
+inputs and outputs; the back end inlines the function.
 
 Sections that assign discrete variables or hold when-statements, reinit, pre, assert or
 terminate need event semantics that equations do not give them here: S509 names them.

@@ -3,10 +3,10 @@ backend/results.py).
 
 A result whose variables are all stored variables, signed aliases or constants keeps the
 distinct rows only (`SimResult(compact=...)`); every name must read what the dense layout
-gives and what the physics says (an underdamped oscillator, its aliases and a constant). An ODE whose initial
-conditions each fix one state by parameters is initialized without a Newton solve; its
-initial point must be the one the Newton solve finds, and the trajectories must match the
-analytic solution."""
+gives and what the physics says (an underdamped oscillator, its aliases and a constant).
+An ODE whose initial conditions each fix one state by parameters is initialized without a
+Newton solve; its initial point must be the one the Newton solve finds, and the
+trajectories must match the analytic solution."""
 
 from __future__ import annotations
 
