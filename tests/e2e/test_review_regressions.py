@@ -208,3 +208,47 @@ def test_a_record_constant_of_record_type_comes_out_of_a_function():
     """
     r = pml.compile("RC3.M", source=src).simulate(stop_time=1, intervals=2)
     assert r.final("b.L") == pytest.approx(4.0)
+
+
+def test_pre_in_when_clauses_is_the_value_before_the_event():
+    """Two clauses at one event swap a and b through pre(): each reads the other's value
+    from before the event (pre(v) used to be v itself)."""
+    src = """
+    model Swap
+      discrete Integer a(start = 1, fixed = true);
+      discrete Integer b(start = 2, fixed = true);
+      Real x(start = 0, fixed = true);
+    equation
+      der(x) = 1;
+      when x > 0.5 then
+        a = pre(b);
+      end when;
+      when x > 0.5 then
+        b = pre(a);
+      end when;
+    end Swap;
+    """
+    r = pml.compile("Swap", source=src).simulate(stop_time=1)
+    assert (r.final("a"), r.final("b")) == (2.0, 1.0)
+
+
+@pytest.mark.parametrize("first,second,expected", [
+    ("x > 0.5", "x > 0.5", 1.0),   # both rise at once: the first branch only
+    ("x > 2", "x > 0.5", 2.0),     # only the elsewhen rises
+])
+def test_one_branch_of_a_when_elsewhen_acts(first, second, expected):
+    src = f"""
+    model W
+      discrete Integer a(start = 0, fixed = true);
+      Real x(start = 0, fixed = true);
+    equation
+      der(x) = 1;
+      when {first} then
+        a = 1;
+      elsewhen {second} then
+        a = 2;
+      end when;
+    end W;
+    """
+    r = pml.compile("W", source=src).simulate(stop_time=1)
+    assert r.final("a") == expected

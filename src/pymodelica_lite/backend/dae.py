@@ -63,9 +63,14 @@ class DaeSystem:
     # every result variable, in result order; its value is given by `output_sources`
     output_names: tuple[str, ...] = ()
     when_equations: tuple[F.FlatWhenEquation, ...] = ()
-    # compiled when-clauses: (condition SX, ((kind, index, value SX), ...)) where kind is
-    # "reinit" (index into x) or "assign" (index into p: a discrete variable)
-    whens: tuple[tuple[ca.SX, tuple[tuple[str, int, ca.SX], ...]], ...] = ()
+    # compiled when-clauses: (condition SX, ((kind, index, value SX), ...), when index)
+    # where kind is "reinit" (index into x) or "assign" (index into p: a discrete variable)
+    whens: tuple[tuple[ca.SX, tuple[tuple[str, int, ca.SX], ...], int], ...] = ()
+    # pre(v) of a discrete variable inside a when-clause's actions: one symbol per entry of
+    # p, bound to p as it was before the event (the actions also read p as it is after the
+    # clauses before them acted); the last element of a `whens` entry is the index of its
+    # when-equation (an elsewhen branch acts only if no earlier branch of it did)
+    pre_p_sym: ca.SX | None = None
     # assert(condition, message, level) equations: level 1 warning, 2 error
     asserts: tuple[tuple[ca.SX, str, int, Span | None], ...] = ()
     # every variable of the reduced graph, in graph order (names and symbols), for the

@@ -83,7 +83,16 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     x_sym = ca.vertcat(*[syms[j] for j in states]) if states else ca.SX(0, 1)
     xd_sym = ca.vertcat(*[syms[j] for j in state_ders]) if states else ca.SX(0, 1)
     z_sym = ca.vertcat(*[syms[j] for j in z_idx]) if z_idx else ca.SX(0, 1)
-    whens = _compile_whens(system.when_equations, ctx, [names[j] for j in states], p_names)
+    pre_p = ca.SX.sym("pre", len(p_names))
+    index_of = {n: i for i, n in enumerate(p_names)}
+    # the actions of when-clauses read pre(v) of a discrete variable as its value before
+    # the event; elsewhere pre(v) is v (they are equal between events)
+    action_ctx = SymbolContext(symbols, ctx.functions, relations=ctx.relations,
+                               initial=ctx.initial, terminal=ctx.terminal,
+                               pre=lambda n: pre_p[index_of[n]] if n in index_of
+                               else symbols[n])
+    whens = _compile_whens(system.when_equations, ctx, action_ctx,
+                           [names[j] for j in states], p_names)
     asserts = _compile_asserts(system.assertions, ctx)
     inits = _initial_conditions(model, ctx, names)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
@@ -112,7 +121,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         relations=tuple(ctx.relations), c_sym=c_sym, initial_unknowns=tuple(fixed_false),
         initial_conditions=tuple(inits), start=start,
         output_names=tuple(n for n, _ in outputs),
-        when_equations=system.when_equations, whens=tuple(whens), asserts=tuple(asserts),
+        when_equations=system.when_equations, whens=tuple(whens), pre_p_sym=pre_p,
+        asserts=tuple(asserts),
         experiment=model.experiment, units=units,
         descriptions=descriptions, graph_names=tuple(names), graph_syms=ca.vertcat(*syms),
         output_sources=tuple(src for _, src in outputs), n_parameters=len(pvars),
@@ -205,10 +215,12 @@ def _outputs(original: F.FlatModel, aliases: dict, symbols: dict[str, ca.SX]):
     return out
 
 
-def _compile_whens(whens, ctx: SymbolContext, state_names: list[str], p_names: list[str]):
-    """Each branch of each when-equation as (condition, actions)."""
+def _compile_whens(whens, ctx: SymbolContext, action_ctx: SymbolContext,
+                   state_names: list[str], p_names: list[str]):
+    """Each branch of each when-equation as (condition, actions, when index); the actions
+    are compiled in `action_ctx` (pre() is the value before the event)."""
     out = []
-    for w in whens:
+    for group, w in enumerate(whens):
         for cond, body in w.branches:
             c = to_sx(cond, ctx, w.span)
             actions = []
@@ -221,9 +233,11 @@ def _compile_whens(whens, ctx: SymbolContext, state_names: list[str], p_names: l
                                         f"simulated model", eq.span,
                                 hint="reinit applies to variables that appear differentiated "
                                      "and were selected as states")
-                        actions.append(("reinit", state_names.index(n), to_sx(e, ctx, eq.span)))
+                        actions.append(("reinit", state_names.index(n),
+                                        to_sx(e, action_ctx, eq.span)))
                     case F.FlatEquation(lhs=F.Var(name=n), rhs=e) if n in p_names:
-                        actions.append(("assign", p_names.index(n), to_sx(e, ctx, eq.span)))
+                        actions.append(("assign", p_names.index(n),
+                                        to_sx(e, action_ctx, eq.span)))
                     case F.FlatCallEquation(call=F.Call(func="terminate", args=args)):
                         actions.append(("terminate", -1, _message(args[0])))
                     case F.FlatCallEquation():
@@ -232,7 +246,7 @@ def _compile_whens(whens, ctx: SymbolContext, state_names: list[str], p_names: l
                         raise CompileError(
                             "C605", "inside a when-equation only 'discrete = expression' and "
                                     "reinit(...) can be simulated yet", eq.span)
-            out.append((c, tuple(actions)))
+            out.append((c, tuple(actions), group))
     return out
 
 

@@ -107,7 +107,7 @@ class _Variant:
             k = d.p.index(TERMINAL_FLAG)
             flag = d.p_sym[k]
             if ca.depends_on(d.residual, flag) or any(ca.depends_on(cond, flag)
-                                                       for cond, _ in d.whens):
+                                                       for cond, *_ in d.whens):
                 self._terminal_index = k
 
     @property
@@ -945,21 +945,28 @@ class _Run:
         (p_after, c_after) at the current state: assignments to discrete variables,
         reinit of states and terminate. The conditions are those of the state before the
         event; the actions are applied clause by clause, so that a clause reads what an
-        earlier one assigned (`b = a` after `a = pre(a) + 1`). `self.p` becomes
-        `p_after` with the assignments. True if a clause acted."""
+        earlier one assigned (`b = a` after `a = pre(a) + 1`), while pre(v) is v before the
+        event (`a = pre(b); b = pre(a)` swaps). Of the branches of one when/elsewhen, the
+        first whose condition rises acts. `self.p` becomes `p_after` with the
+        assignments. True if a clause acted."""
         x0 = self.x
         fired = False
+        acted: set[int] = set()  # when-equations one of whose branches acted
+        pre = np.array(p_before, dtype=float)
         new_x, new_p = self.x.copy(), np.array(p_after, dtype=float)
         for clause in self.m._whens:
+            if clause.group in acted:
+                continue  # an earlier branch of the same when/elsewhen acted
             before = float(clause.condition(x0, self.xd, self.z, p_before, c_before, self.t))
             after = float(clause.condition(x0, self.xd, self.z, p_after, c_after, self.t))
             if after and not before:
                 fired = True
+                acted.add(clause.group)
                 for kind, index, fn in clause.actions:
                     if kind == "terminate":
                         self.terminated = fn
                         continue
-                    value = float(fn(new_x, self.xd, self.z, new_p, c_after, self.t))
+                    value = float(fn(new_x, self.xd, self.z, new_p, c_after, self.t, pre))
                     if kind == "reinit":
                         new_x[index] = value
                     else:
@@ -1100,16 +1107,18 @@ def _locate(g, a, b, ga, gb, tol) -> float:
 @dataclass(frozen=True, slots=True)
 class _WhenClause:
     condition: ca.Function
-    actions: tuple  # (kind, index, ca.Function)
+    actions: tuple  # (kind, index, ca.Function of (x, xd, z, p, c, t, pre(p)))
+    group: int  # its when-equation: one branch of a when/elsewhen acts per event
 
 
 def _compile_whens(d: DaeSystem) -> list[_WhenClause]:
     args = [d.x_sym, d.xd_sym, d.z_sym, d.p_sym, d.c_sym, d.t]
+    pre = d.pre_p_sym if d.pre_p_sym is not None else ca.SX.sym("pre", d.p_sym.shape[0])
     out = []
-    for k, (cond, actions) in enumerate(d.whens):
+    for k, (cond, actions, group) in enumerate(d.whens):
         cf = ca.Function(f"when{k}", args, [cond])
         acts = tuple((kind, index, value if kind == "terminate" else
-                      ca.Function(f"when{k}_{i}", args, [value]))
+                      ca.Function(f"when{k}_{i}", [*args, pre], [value]))
                      for i, (kind, index, value) in enumerate(actions))
-        out.append(_WhenClause(cf, acts))
+        out.append(_WhenClause(cf, acts, group))
     return out
