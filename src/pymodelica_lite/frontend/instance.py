@@ -115,9 +115,15 @@ class ClassInstance:
                 self._add_class(el, env, mod, vis, chain[-1])
         if cd is self.definition:
             self._add_library_children(env, mod)
+        # an element this class redeclares itself (`redeclare ... p` as an element) takes
+        # the modifications of p from outside; the inherited p it replaces does not
+        local = {d.name for el, _ in elements if isinstance(el, A.ComponentClause)
+                 and el.prefixes.redeclare for d in el.components}
+        base_mod = mod.without(*local) if local and any(n in local for n in mod.names()) \
+            else mod
         for el, _ in elements:
             if isinstance(el, A.ExtendsClause):
-                self._extends(el, env, mod, chain)
+                self._extends(el, env, base_mod, chain)
         for el, vis in elements:
             if isinstance(el, A.ComponentClause):
                 for decl in el.components:
@@ -190,12 +196,12 @@ class ClassInstance:
         if clause.prefixes.replaceable and clause.constraining is not None and \
                 (outer is None or outer.redeclare is None):
             self._check_default_compatible(el)
-        if outer is not None and outer.redeclare is not None:
-            el = self._redeclare_component(el, outer, own)
+        if clause.prefixes.redeclare:  # first it replaces the inherited element, ...
+            el = self._local_component_redeclare(el)
+        if outer is not None and outer.redeclare is not None:  # ... then a redeclaration
+            el = self._redeclare_component(el, outer, own)     # from outside replaces it
         else:
             el.mod = merge(outer, own, name)
-        if clause.prefixes.redeclare:
-            el = self._local_component_redeclare(el)
         self._put(name, el, decl.span)
 
     def _put(self, name: str, el, span: Span | None) -> None:
