@@ -84,7 +84,7 @@ def test_an_algorithm_inside_an_algebraic_loop():
     np.testing.assert_allclose(r["b"], 3 - r["a"], rtol=1e-12)
 
 
-def test_an_algorithm_that_assigns_a_discrete_variable_is_a_clear_error():
+def test_an_algorithm_that_assigns_a_discrete_variable_outside_a_when_is_a_clear_error():
     src = """
     model D
       Real x(start = 0, fixed = true);
@@ -163,3 +163,33 @@ def test_an_initial_algorithm_sets_the_initial_state():
         r = pml.compile("IA", source=src).simulate(stop_time=1, intervals=4, tolerance=1e-10)
     np.testing.assert_allclose(r["x"], 3 * np.exp(-r.time), rtol=1e-8)
     np.testing.assert_allclose(r["y"], 6.0, rtol=1e-12)
+
+
+def test_when_statements_in_an_algorithm_act_at_their_events():
+    """A top-level when/elsewhen statement assigning discrete variables is a when-equation:
+    its assignments run in order (m reads the new n) and one branch acts per event; the
+    rest of the section stays a continuous algorithm that reads the discrete values."""
+    src = """
+    model AW
+      Real x(start = 0, fixed = true);
+      discrete Integer n(start = 0, fixed = true);
+      discrete Real m(start = 0, fixed = true);
+      Real y;
+    equation
+      der(x) = 1;
+    algorithm
+      y := 2*x + n;
+      when x > 0.3 then
+        n := pre(n) + 1;
+        m := 10*n;
+      elsewhen x > 0.6 then
+        n := pre(n) + 5;
+      end when;
+    end AW;
+    """
+    r = pml.compile("AW", source=src).simulate(stop_time=1, intervals=10, tolerance=1e-9)
+    assert r.stats.events == 2
+    np.testing.assert_allclose(r.stats.event_times, [0.3, 0.6], atol=1e-7)
+    assert (r.final("n"), r.final("m"), r.final("y")) == (6.0, 10.0, pytest.approx(8.0))
+    # an event at an output point is recorded twice (left and right limit), not three times
+    assert max(np.sum(np.isclose(r.time, t, atol=1e-9)) for t in (0.3, 0.6)) == 2

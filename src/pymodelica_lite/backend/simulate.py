@@ -898,7 +898,8 @@ class _Run:
             best_t = min(best_t, t_i)
         x, xd, z = self._state_at(t_a, x_a, xd_a, z_a, best_t)
         self.t, self.x, self.xd, self.z = best_t, x, xd, z
-        self._record()  # left limit
+        if not (self.times and best_t - self.times[-1] <= 1e-14 * max(1.0, abs(best_t))):
+            self._record()  # left limit (an event at an output point has it already)
         self._apply_event()
         self._record()  # right limit
         self.stats.events += 1

@@ -9,8 +9,10 @@ variable starts each execution at its start value, so the function begins with `
 start`. Matching and BLT see an algorithm as a block whose equations each involve all its
 inputs and outputs; the back end inlines the function.
 
-Sections that assign discrete variables or hold when-statements, reinit, pre, assert or
-terminate need event semantics that equations do not give them here: S509 names them.
+A section's top-level when-statements that assign discrete variables become when-equations
+(their assignments run in order at the event). Other assignments to discrete variables,
+and reinit, pre, assert or terminate outside such a when-statement, need event semantics
+that equations do not give them here: S509 names them.
 """
 
 from __future__ import annotations
@@ -37,12 +39,51 @@ def algorithms_as_equations(model: F.FlatModel) -> F.FlatModel:
     for target, algs, tag in ((equations, model.algorithms, ""),
                               (initial, model.initial_algorithms, "init")):
         for i, alg in enumerate(algs):
+            if not tag:  # when-statements of a section: when-equations (see _whens)
+                whens, rest = _whens(alg, variables)
+                equations.extend(whens)
+                alg = dataclasses.replace(alg, statements=rest)
+                if not rest:
+                    continue
             fn, eqs = _as_function(alg, f"{ALGORITHM_PREFIX}{tag}{i}", variables)
             functions.append(fn)
             target.extend(eqs)
     return dataclasses.replace(model, equations=tuple(equations),
                                initial_equations=tuple(initial), functions=tuple(functions),
                                algorithms=(), initial_algorithms=())
+
+
+def _whens(alg: F.FlatAlgorithm, variables: dict):
+    """The top-level when-statements of an algorithm section whose branches only assign
+    discrete variables (or reinit states, or terminate) as when-equations, and the other
+    statements. A when-statement acts at its events only, on discrete variables, so it
+    does not depend on the rest of the section, and its assignments run in order, as a
+    when-equation's actions do (backend/simulate.py)."""
+    whens, rest = [], []
+    origin = F.EquationOrigin(F.OriginKind.DECLARED, "algorithm")
+    for st in alg.statements:
+        if not isinstance(st, F.FlatWhenStatement):
+            rest.append(st)
+            continue
+        branches = []
+        for cond, body in st.branches:
+            eqs = []
+            for b in body:
+                match b:
+                    case F.FlatAssign(target=F.Var(name=n), value=v) if n in variables and \
+                            variables[n].variability is F.Variability.DISCRETE:
+                        eqs.append(F.FlatEquation(F.Var(n), v, origin, b.span))
+                    case F.FlatCallStatement(call=F.Call(func="reinit" | "terminate") as c):
+                        eqs.append(F.FlatCallEquation(c, origin, b.span))
+                    case _:
+                        raise StructureError(
+                            "S509", "inside a when-statement of an algorithm section only "
+                                    "assignments to discrete variables, reinit and terminate "
+                                    "can be simulated yet", b.span or st.span,
+                            hint="write it as a when-equation")
+            branches.append((cond, tuple(eqs)))
+        whens.append(F.FlatWhenEquation(tuple(branches), origin, st.span))
+    return whens, rest
 
 
 def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
