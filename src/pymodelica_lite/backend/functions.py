@@ -9,6 +9,7 @@ inside branches need run-time control flow and are reported (C602).
 from __future__ import annotations
 
 import itertools
+from collections import ChainMap
 from dataclasses import replace
 
 import casadi as ca
@@ -75,8 +76,7 @@ def _local_ctx(local: dict, ctx: SymbolContext, fn: F.FlatFunction | None = None
     """The context a statement of `fn` is compiled in: its local values over the model's
     symbols. Relations in a function make no events (spec 8.5); those of a model's
     algorithm section (structure/algorithms.py) do, as in its equations."""
-    symbols = dict(ctx.symbols)
-    symbols.update(local)
+    symbols = ChainMap(local, ctx.symbols)  # no copy of a large model's symbol table
     if fn is not None and fn.name.startswith(ALGORITHM_PREFIX):
         return SymbolContext(symbols, ctx.functions, events=ctx.events,
                              relations=ctx.relations, pre=ctx.pre, initial=ctx.initial,

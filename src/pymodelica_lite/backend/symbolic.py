@@ -11,7 +11,7 @@ execution of their algorithm (`functions`).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -63,7 +63,7 @@ class Relation:
 class SymbolContext:
     """What expressions are built against."""
 
-    symbols: dict[str, ca.SX]  # flat variable name (and 'time') -> SX
+    symbols: Mapping[str, ca.SX]  # flat variable name (and "time") -> SX
     functions: dict[str, F.FlatFunction] = field(default_factory=dict)
     events: bool = True  # replace relations by condition symbols
     relations: list[Relation] = field(default_factory=list)
