@@ -165,12 +165,7 @@ def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
 
-    lib = library(path, cache=cache)
-    if file is not None:
-        lib.add_file(Path(file))
-    if source is not None:
-        lib.add_source(source, "<source>")
-    full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
+    lib, full = _locate(name, path, file, source, cache)
     with _compiling():
         model = _flatten(lib, full)
         if check:
@@ -306,12 +301,7 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
 
-    lib = library(path, cache=cache)
-    if file is not None:
-        lib.add_file(Path(file))
-    if source is not None:
-        lib.add_source(source, "<source>")
-    full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
+    lib, full = _locate(name, path, file, source, cache)
     with _compiling():
         flat = _flatten(lib, full, modifiers)
         check_balance(flat, _diagnose_balance)
@@ -319,6 +309,18 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     model = Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)
     model._modifiers = dict(modifiers or {})
     return model
+
+
+def _locate(name: str, path, file, source, cache: bool) -> tuple[Library, str]:
+    """The library (with `file` or `source` added) and the full name of the model `name`
+    (a full name or a unique suffix)."""
+    lib = library(path, cache=cache)
+    if file is not None:
+        lib.add_file(Path(file))
+    if source is not None:
+        lib.add_source(source, "<source>")
+    full = find_model(name, lib, file=file) if source is None else _source_model(name, lib)
+    return lib, full
 
 
 def _source_model(name: str, lib: Library) -> str:
