@@ -5,18 +5,12 @@ The pipeline (see STYLE.md): text -> syntax.ast -> instance tree -> flat model -
 sub-packages `syntax`, `frontend`, ...
 """
 
-from importlib.metadata import PackageNotFoundError, version as _version
-
-try:
-    __version__ = _version("pymodelica_lite")
-except PackageNotFoundError:  # running from a source checkout without installation
-    __version__ = "0.1.0+src"
-
-from .api import (  # noqa: E402
+from .api import (
     CheckReport, Library, LibraryClass, Model, check, compile, flatten, library, parse,
     parse_file, simulate,
 )
-from .diagnostics import PmlError  # noqa: E402
+from .diagnostics import PmlError
+from .version import __version__
 
 __all__ = ["__version__", "PmlError", "parse", "parse_file", "library", "check", "CheckReport",
            "Library", "LibraryClass", "flatten", "compile", "simulate", "Model"]

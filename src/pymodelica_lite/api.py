@@ -88,9 +88,11 @@ def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tupl
 
     diagnostics, warnings = [], []
     for name in names:
-        found: list = []
+        found: tuple = ()
         try:
-            check_balance(_flatten(lib, name, warnings=found), _diagnose_balance)
+            result = _flatten(lib, name, auto_inner=True)
+            found = result.warnings
+            check_balance(result.model, _diagnose_balance)
         except PmlError as e:
             diagnostics.extend(e.diagnostics)
         warnings.extend(dataclasses.replace(w, message=f"checking '{name}' on its own: "
@@ -167,7 +169,7 @@ def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
 
     lib, full = _locate(name, path, file, source, cache)
     with _compiling():
-        model = _flatten(lib, full)
+        model = _flatten(lib, full).model
         if check:
             check_balance(model, _diagnose_balance)
     return model
@@ -303,7 +305,7 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
 
     lib, full = _locate(name, path, file, source, cache)
     with _compiling():
-        flat = _flatten(lib, full, modifiers)
+        flat = _flatten(lib, full, modifiers).model
         check_balance(flat, _diagnose_balance)
         compiled = compile_flat(flat, parameters)
     model = Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)

@@ -12,7 +12,8 @@ import sys
 import traceback
 from collections.abc import Sequence
 
-from . import __version__, api
+from . import api
+from .version import __version__
 from .diagnostics import PmlError
 
 EXIT_OK, EXIT_USER, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3

@@ -177,10 +177,9 @@ def test_checking_outers_of_different_types_with_one_name():
     lib.add_source(src, "IO3.mo")
     from pymodelica_lite.frontend.flatten import flatten
 
-    found: list = []
-    flat = flatten(lib, "IO3.Sys", warnings=found)
-    names = {v.name for v in flat.variables}
-    assert {"a.env.g", "b.env.rho"} <= names and len(found) == 2
+    result = flatten(lib, "IO3.Sys", auto_inner=True)
+    names = {v.name for v in result.model.variables}
+    assert {"a.env.g", "b.env.rho"} <= names and len(result.warnings) == 2
 
 
 def test_a_record_constant_of_record_type_comes_out_of_a_function():

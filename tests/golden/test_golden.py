@@ -41,7 +41,7 @@ def run_case(path: Path) -> str:
     assert model, f"{path.name}: missing '// model:' header"
     lib = Library(search_path([GOLDEN], cwd=GOLDEN), ParseCache(None))
     try:
-        flat = flatten(lib, model)
+        flat = flatten(lib, model).model
         check_balance(flat)
         out = print_flat(flat)
     except PmlError as e:

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 from ..diagnostics import Note
 from ..flat import ir as F
+from ..flat.builtins import BUILTIN_ENUMS
 from ..structure.algorithms import algorithms_as_equations
 from ..structure.alias import AliasResult, StructureError, eliminate_aliases
 from ..structure.errors import StateSelectionError, StructuralError
@@ -100,8 +101,6 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
 
 def _enum_values(flat: F.FlatModel, values: dict[str, float]) -> dict[str, object]:
     """Parameter values with enumerations as literals (for stateSelect parameters)."""
-    from ..frontend.builtins import BUILTIN_ENUMS
-
     out: dict[str, object] = {}
     for v in flat.variables:
         if v.type is F.BaseType.ENUMERATION and v.name in values and v.enum_type in BUILTIN_ENUMS:

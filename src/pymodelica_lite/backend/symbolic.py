@@ -18,6 +18,7 @@ import casadi as ca
 
 from ..diagnostics import PmlError, Span
 from ..flat import ir as F
+from ..flat.builtins import BUILTINS
 
 
 class CompileError(PmlError):
@@ -33,10 +34,6 @@ class CompileError(PmlError):
 _BIN = {"+": ca.OP_ADD, "-": ca.OP_SUB, "*": ca.OP_MUL, "/": ca.OP_DIV, "^": ca.OP_POW,
         "<": ca.OP_LT, "<=": ca.OP_LE, "==": ca.OP_EQ, "<>": ca.OP_NE, "and": ca.OP_AND,
         "or": ca.OP_OR}
-_UN = {"sin": ca.OP_SIN, "cos": ca.OP_COS, "tan": ca.OP_TAN, "asin": ca.OP_ASIN,
-       "acos": ca.OP_ACOS, "atan": ca.OP_ATAN, "sinh": ca.OP_SINH, "cosh": ca.OP_COSH,
-       "tanh": ca.OP_TANH, "exp": ca.OP_EXP, "log": ca.OP_LOG, "sqrt": ca.OP_SQRT,
-       "abs": ca.OP_FABS, "floor": ca.OP_FLOOR, "ceil": ca.OP_CEIL}
 _RELATIONS = {"<", "<=", ">", ">="}
 
 
@@ -169,31 +166,12 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
         return ctx.initial if ctx.initial is not None else ca.SX(0.0)
     if f == "terminal":
         return ctx.terminal if ctx.terminal is not None else ca.SX(0.0)
+    builtin = BUILTINS.get(f)
+    if builtin is not None and builtin.expand is not None:
+        return to_sx(builtin.expand(*args), ctx, span, no_event=no_event)
     xs = [to_sx(a, ctx, span, no_event=no_event) for a in args]
-    if f in _UN:
-        return _un(_UN[f], xs[0])
-    match f:
-        case "sign":
-            return _un(ca.OP_SIGN, xs[0])
-        case "min":
-            return _bin(ca.OP_FMIN, xs[0], xs[1])
-        case "max":
-            return _bin(ca.OP_FMAX, xs[0], xs[1])
-        case "atan2":
-            return _bin(ca.OP_ATAN2, xs[0], xs[1])
-        case "log10":
-            return _bin(ca.OP_DIV, _un(ca.OP_LOG, xs[0]), ca.SX(2.302585092994046))
-        case "integer":
-            return _un(ca.OP_FLOOR, xs[0])
-        case "mod":
-            return xs[0] - ca.floor(xs[0] / xs[1]) * xs[1]
-        case "rem":
-            return _bin(ca.OP_FMOD, xs[0], xs[1])
-        case "div":
-            q = xs[0] / xs[1]
-            return ca.sign(q) * ca.floor(ca.fabs(q))
-        case "semiLinear":
-            return ca.if_else(xs[0] >= 0, xs[1] * xs[0], xs[2] * xs[0])
+    if builtin is not None and builtin.casadi is not None:
+        return builtin.casadi(ca, *xs)
     fn = ctx.functions.get(f)
     if fn is not None:
         from .functions import inline_call

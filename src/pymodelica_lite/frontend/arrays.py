@@ -8,57 +8,22 @@ from __future__ import annotations
 
 from ..diagnostics import Span
 from ..flat import ir as F
-from .values import ArrayVal, Value, from_rows, shape_of
+from .errors import FlattenError
+from .operators import binary, product_tree, sum_tree, unary
+from .values import ArrayVal, Value, array_map, from_rows, shape_of
 
 
-def _err(code: str, message: str, span: Span | None):
-    from .lower import FlattenError
-
+def _err(code: str, message: str, span: Span | None) -> FlattenError:
     return FlattenError(code, message, span)
 
 
-def _b(op, a, b):
-    return _binary()(op, a, b)
-
-
-def _binary():
-    """`lower.binary`, imported on first use (lower imports this module)."""
-    global _BINARY
-    if _BINARY is None:
-        from .lower import binary
-
-        _BINARY = binary
-    return _BINARY
-
-
-_BINARY = None
-
-
-def _tree(op: str, items: list[F.Expr], empty: int) -> F.Expr:
-    """items joined by op ('+' or '*'): left to right up to a few dozen terms (as
-    written), else as a balanced tree (depth log n, so that no walker recurses deeply)."""
-    if not items:
-        return F.Lit(empty)
-    if len(items) <= _LINEAR:
-        acc = items[0]
-        for x in items[1:]:
-            acc = _b(op, acc, x)
-        return acc
-    mid = len(items) // 2
-    return _b(op, _tree(op, items[:mid], empty), _tree(op, items[mid:], empty))
-
-
-def _sum(items: list[F.Expr]) -> F.Expr:
-    return _tree("+", items, 0)
-
-
-_LINEAR = 32
+_b = binary
+_sum = sum_tree
+_product = product_tree
 
 
 def multiply(a: Value, b: Value, span: Span | None) -> Value:
     """`a * b` (spec 10.6.4): scalar times array, vector·vector, matrix products."""
-    from .values import array_map
-
     sa, sb = shape_of(a), shape_of(b)
     if not sa or not sb:
         return array_map(lambda x, y: _b("*", x, y), a, b)
@@ -188,14 +153,8 @@ def skew(x: Value, span: Span | None) -> ArrayVal:
         raise _err("F404", "skew needs a vector of size 3", span)
     a = x.items
     z = F.Lit(0)
-    from .lower import unary
-
     return ArrayVal((3, 3), (z, unary("-", a[2]), a[1], a[2], z, unary("-", a[0]),
                              unary("-", a[1]), a[0], z))
-
-
-def _product(items: list[F.Expr]) -> F.Expr:
-    return _tree("*", items, 1)
 
 
 def reduce(op: str, v: Value, span: Span | None) -> F.Expr:

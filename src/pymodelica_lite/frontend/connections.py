@@ -20,8 +20,11 @@ import networkx as nx
 from ..diagnostics import Note, Span
 from ..flat import ir as F
 from ..syntax import ast as A
-from .lower import FlattenError, leaf, lower
-from .scope import Env, GlobalEnv, lookup_first
+from .errors import FlattenError
+from .lower import subscript_text
+from .operators import signed_sum
+from .scope import Env, lookup_first
+from .statements import Lowering
 from .values import ArrayVal, InstRef
 
 INSIDE, OUTSIDE = "inside", "outside"
@@ -44,14 +47,17 @@ class _Primitive:
     causality: A.Causality
 
 
-def connection_equations(connects: list[ConnectStatement], flow_vars: list[str],
-                         g: GlobalEnv) -> list[F.FlatEquation]:
-    order = {name: i for i, name in enumerate(g.leaves)}
+def connection_equations(connects: list[ConnectStatement], flow_vars: dict[str, Span],
+                         lw: Lowering) -> list[F.FlatEquation]:
+    """The equations of the connection sets (see the module docstring); `flow_vars` are
+    the flow variables of the model with the span of their connector."""
+    leaves = lw.ev.leaves
+    order = {name: i for i, name in enumerate(leaves)}
     graph = nx.Graph()
     seen_span: dict[tuple[str, str], Span] = {}
     causal: dict[tuple[str, str], tuple[A.Causality, Span]] = {}
     for st in connects:
-        pairs = _expand(st, g)
+        pairs = _expand(st, lw)
         for (pa, sa), (pb, sb) in pairs:
             na, nb = (pa.var, sa), (pb.var, sb)
             graph.add_edge(na, nb)
@@ -62,54 +68,31 @@ def connection_equations(connects: list[ConnectStatement], flow_vars: list[str],
                     causal[n] = (p.causality, st.span)
     for name in flow_vars:
         graph.add_node((name, INSIDE))
-    flows = set(flow_vars)
+    flows = flow_vars
     out: list[F.FlatEquation] = []
     sets = sorted((sorted(c, key=lambda n: (order.get(n[0], 0), n[1])) for c in
                    nx.connected_components(graph)), key=lambda s: (order.get(s[0][0], 0), s[0][1]))
     for members in sets:
         if members[0][0] in flows:
-            out.append(_flow_sum(members, seen_span))
+            out.append(_flow_sum(members, seen_span, flow_vars))
         else:
             _check_causality(members, causal)
             out.extend(_equalities(members, seen_span))
     return out
 
 
-def balanced_sum(terms: list[F.Expr]) -> F.Expr:
-    """a + b + c + ... as a balanced tree: a connection set or a sum over a large array
-    must not make an expression as deep as it is long (every walker of it would recurse)."""
-    if len(terms) <= 32:  # small sets read left to right, as other tools print them
-        acc = terms[0]
-        for t in terms[1:]:
-            acc = F.Binary("-", acc, t.operand) if isinstance(t, F.Unary) and t.op == "-" \
-                else F.Binary("+", acc, t)
-        return acc
-    mid = len(terms) // 2
-    left, right = balanced_sum(terms[:mid]), balanced_sum(terms[mid:])
-    if isinstance(right, F.Unary) and right.op == "-":
-        return F.Binary("-", left, right.operand)
-    return F.Binary("+", left, right)
-
-
-def _flow_sum(members, spans) -> F.FlatEquation:
+def _flow_sum(members, spans, flow_vars: dict[str, Span]) -> F.FlatEquation:
     terms = [F.Var(var) if side == INSIDE else F.Unary("-", F.Var(var))
              for var, side in members]
-    expr = balanced_sum(terms)
+    expr = signed_sum(terms)
     if len(members) == 1:
         var = members[0][0]
         span = spans.get(members[0])
         return F.FlatEquation(F.Var(var), F.Lit(0.0), F.EquationOrigin(
-            F.OriginKind.UNCONNECTED_FLOW, var), span or _var_span(var))
+            F.OriginKind.UNCONNECTED_FLOW, var), span or flow_vars[var])
     span = next((spans[m] for m in members if m in spans), None)
     names = ", ".join(v for v, _ in members)
     return F.FlatEquation(expr, F.Lit(0.0), F.EquationOrigin(F.OriginKind.FLOW_SUM, names), span)
-
-
-_SPANS_BY_VAR: dict[str, Span] = {}
-
-
-def _var_span(var: str) -> Span | None:
-    return _SPANS_BY_VAR.get(var)
 
 
 def _equalities(members, spans) -> list[F.FlatEquation]:
@@ -157,17 +140,18 @@ def _side(cref: A.ComponentRef, env: Env) -> str:
     return OUTSIDE if comp.is_connector else INSIDE
 
 
-def _expand(st: ConnectStatement, g: GlobalEnv):
+def _expand(st: ConnectStatement, lw: Lowering):
+    leaves = lw.ev.leaves
     try:
-        va = lower(st.a, st.env)
-        vb = lower(st.b, st.env)
+        va = lw.lower(st.a, st.env)
+        vb = lw.lower(st.b, st.env)
     except FlattenError as e:
         if e.code == "F406":
             return []  # a connect to a disabled conditional component is removed (4.4.5)
         raise
     sa, sb = _side(st.a, st.env), _side(st.b, st.env)
     for v, cref in ((va, st.a), (vb, st.b)):
-        if not _is_connector_value(v, g):
+        if not _is_connector_value(v, leaves):
             raise FlattenError("F407", f"'{cref.dotted}' is not a connector", cref.span,
                                hint="connect takes two connectors (or elements of connectors)")
     sha, shb = _shape(va), _shape(vb)
@@ -178,7 +162,7 @@ def _expand(st: ConnectStatement, g: GlobalEnv):
                     f"{_shape_text(shb)}", st.span,
             hint="arrays of connectors are connected element by element and must have the "
                  "same sizes")
-    pa, pb = _primitives(va, "", g), _primitives(vb, "", g)
+    pa, pb = _primitives(va, "", lw), _primitives(vb, "", lw)
     ka, kb = {p.rel: p for p in pa}, {p.rel: p for p in pb}
     if set(ka) != set(kb):
         only_a = sorted(set(ka) - set(kb))
@@ -227,26 +211,26 @@ def _connector_or_inside(comp) -> bool:
     return False
 
 
-def _is_connector_value(v, g: GlobalEnv) -> bool:
+def _is_connector_value(v, leaves) -> bool:
     """A connector, or an element of one (a component of a model is not)."""
     if isinstance(v, ArrayVal):
-        return all(_is_connector_value(x, g) for x in v.items)
+        return all(_is_connector_value(x, leaves) for x in v.items)
     if isinstance(v, InstRef):
         return _connector_or_inside(v.comp)
     if isinstance(v, F.Var):
-        entry = g.leaves.get(v.name)
+        entry = leaves.get(v.name)
         return entry is not None and _connector_or_inside(entry[0])
     return False
 
 
-def _primitives(v, rel: str, g: GlobalEnv) -> list[_Primitive]:
+def _primitives(v, rel: str, lw: Lowering) -> list[_Primitive]:
     if isinstance(v, ArrayVal):
         out = []
         for i, item in enumerate(v.items, 1):
-            out.extend(_primitives(item, f"{rel}[{i}]", g))
+            out.extend(_primitives(item, f"{rel}[{i}]", lw))
         return out
     if isinstance(v, F.Var):
-        comp, _ = g.leaves[v.name]
+        comp, _ = lw.ev.leaves[v.name]
         if comp.prefix.variability in (A.Variability.PARAMETER, A.Variability.CONSTANT):
             return []
         return [_Primitive(rel, v.name, comp.prefix.connector is A.Connector.FLOW,
@@ -260,8 +244,7 @@ def _primitives(v, rel: str, g: GlobalEnv) -> list[_Primitive]:
                     A.Variability.PARAMETER, A.Variability.CONSTANT):
                 continue
             for idx in (comp.indices() if comp.dims else [()]):
-                sub = f"{rel}.{el.name}" + ("[" + ",".join(map(str, idx)) + "]" if idx else "")
-                val = leaf(comp, idx, comp.span)
-                out.extend(_primitives(val, sub, g))
+                sub = f"{rel}.{el.name}" + (subscript_text(idx) if idx else "")
+                out.extend(_primitives(lw.leaf(comp, idx, comp.span), sub, lw))
         return out
     return []

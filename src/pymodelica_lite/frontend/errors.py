@@ -1,10 +1,6 @@
-"""Errors of the library loader (L2xx); lookup errors of later front-end passes join them.
-
-L201 file not found       L204 file does not define the class it is named after
-L202 class not found      L205 class defined twice in one package
-L203 'within' mismatch    L206 file cannot be read (I/O or encoding)
-L207 a cached class body cannot be used (damaged, and its file changed since or unknown)
-"""
+"""The error classes of the front end: library loading and lookup (L2xx), instantiation
+and modification (I3xx), flattening and connections (F4xx). The meaning of every code is
+in the code registry (`pymodelica_lite.errors`)."""
 
 from __future__ import annotations
 
@@ -12,6 +8,25 @@ from ..diagnostics import PmlError
 
 
 class LoadError(PmlError):
-    """A file or class cannot be found or does not fit the package layout."""
+    """A file or class cannot be found or does not fit the package layout (L201-L209)."""
 
     phase = "load"
+
+
+class LookupError_(PmlError):
+    # the trailing underscore: Python's own LookupError keeps its name
+    """A name that cannot be found or is the wrong kind of thing (L210-L219)."""
+
+    phase = "lookup"
+
+
+class InstantiationError(PmlError):
+    """Errors of instantiation and modification, and of compile-time evaluation (I3xx)."""
+
+    phase = "instantiate"
+
+
+class FlattenError(PmlError):
+    """Errors while flattening expressions, equations and connections (F4xx)."""
+
+    phase = "flatten"

@@ -13,20 +13,20 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..diagnostics import Note, Span
+from ..diagnostics import Diagnostic, Note, Span
 from ..flat import ir as F
+from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
-from .builtins import BuiltinType, EnumerationType
 from .connections import ConnectStatement, connection_equations
-from .evaluate import (
-    _enclosing_record_value, binding_value, element_of, evaluation_context, fold,
-    iterator_values,
-)
-from .instance import ClassInstance, InstComponent
+from .errors import FlattenError, InstantiationError
+from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
-from .lower import FlattenError, lower
-from .modifiers import EMPTY, InstantiationError
-from .scope import ClassRef, Env, GlobalEnv, resolve_global, resolve_type
+from .lower import subscript_text
+from .modifiers import EMPTY, Binding, Mod, merge
+from .printer_util import show_ast
+from .scope import ClassRef, Env, LookupScope, resolve_global, resolve_type
+from .statements import Lowering
+from .structural import StructuralEvaluator, element_of
 from .values import ArrayVal, InstRef, RecordVal, Value, index_tuples, shape_of
 
 _VARIABILITY = {
@@ -51,27 +51,32 @@ class _Prefix:
     stream: bool = False
 
 
+@dataclass(frozen=True, slots=True)
+class FlattenResult:
+    """What flattening produces: the flat model (with the functions it calls) and the
+    warnings found on the way."""
+
+    model: F.FlatModel
+    warnings: tuple[Diagnostic, ...] = ()
+
+
 def flatten(library: Library, class_name: str,
             modifiers: dict[str, float | int | bool] | None = None, *,
-            warnings: list | None = None) -> F.FlatModel:
+            auto_inner: bool = False) -> FlattenResult:
     """Instantiate and flatten the class `class_name` (a full name) of `library`;
     `modifiers` give new values to parameters (`{"n": 3, "mass.m": 2.0}`), as a modifier
-    of the top class would. With a `warnings` list (checking a component model on its
-    own), an outer without an inner serves as its own inner and a warning is added."""
-    g = GlobalEnv(library)
-    g.auto_inner = warnings is not None
-    with evaluation_context(g):
-        ref = resolve_global(tuple(class_name.split(".")), g, None)
-        model = _Flattener(g).model(ref, _top_modification(modifiers or {}))
-    if warnings is not None:
-        warnings.extend(g.warnings)
-    return model
+    of the top class would. With `auto_inner` (checking a component model on its own), an
+    outer without an inner serves as its own inner, with a warning."""
+    scope = LookupScope(library)
+    ev = StructuralEvaluator(scope)
+    ctx = InstanceContext(scope, ev, auto_inner=auto_inner)
+    ref = resolve_global(tuple(class_name.split(".")), scope, None)
+    model = _Flattener(ev, ctx).model(ref, _top_modification(modifiers or {}))
+    return FlattenResult(model, tuple(ctx.warnings))
 
 
-def _top_modification(values: dict[str, float | int | bool]):
+def _top_modification(values: dict[str, float | int | bool]) -> Mod:
     """The Mod of `Model(a.b = value, ...)` for values given outside any source file."""
-    from .modifiers import Binding, Mod
-
     mod = EMPTY
     for name, value in sorted(values.items()):
         text = repr(value)
@@ -87,23 +92,23 @@ def _top_modification(values: dict[str, float | int | bool]):
             leaf = Mod(subs=((part, leaf),), span=span)
         first = name.split(".")[0]
         subs = dict(mod.subs)
-        from .modifiers import merge
-
         subs[first] = merge(leaf, subs.get(first), first) if first in subs else leaf
         mod = Mod(subs=tuple(subs.items()), span=span)
     return mod
 
 
 class _Flattener:
-    def __init__(self, g: GlobalEnv) -> None:
-        self.g = g
+    def __init__(self, ev: StructuralEvaluator, ctx: InstanceContext) -> None:
+        self.ev = ev
+        self.ctx = ctx
+        self.lw: Lowering = ev.lw
         self.variables: list[F.FlatVar] = []
         self.equations: list[F.AnyEquation] = []
         self.initial_equations: list[F.AnyEquation] = []
         self.algorithms: list[F.FlatAlgorithm] = []
         self.initial_algorithms: list[F.FlatAlgorithm] = []
         self.connects: list[ConnectStatement] = []
-        self.flow_vars: list[str] = []
+        self.flow_vars: dict[str, Span] = {}  # flow variable -> the span of its connector
         self.checked_connectors: set[str] = set()
         self.unbound_inputs: list[InstComponent] = []
 
@@ -123,20 +128,19 @@ class _Flattener:
                 "I309", f"'{ref.full_name}' is partial and cannot be instantiated", cd.name_span,
                 hint="partial classes are meant to be extended; instantiate a class that "
                      "extends it")
-        top = ClassInstance.create(ref, mod, path="", owner=None, global_env=self.g)
+        top = ClassInstance.create(ref, mod, path="", owner=None, ctx=self.ctx)
         self.instance(top, _Prefix())
-        self.equations.extend(connection_equations(self.connects, self.flow_vars, self.g))
-        from .functions import flat_functions
-
-        functions = flat_functions(self.g)
-        self.model_span = cd.span
+        self.equations.extend(connection_equations(self.connects, self.flow_vars, self.lw))
+        functions = self.ev.functions.collect([
+            *self.variables, *self.equations, *self.initial_equations, *self.algorithms,
+            *self.initial_algorithms])
         return F.FlatModel(
             name=ref.full_name, variables=tuple(self.variables), equations=tuple(self.equations),
             initial_equations=tuple(self.initial_equations), algorithms=tuple(self.algorithms),
             initial_algorithms=tuple(self.initial_algorithms), functions=functions,
-            experiment=_experiment(top), span=cd.span,
+            experiment=_experiment(top, self.lw), span=cd.span,
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
-            structural_parameters=tuple(sorted(self.g.structural)),
+            structural_parameters=tuple(sorted(self.ev.structural)),
         )
 
     # ------------------------------------------------------------------ components
@@ -215,8 +219,7 @@ class _Flattener:
             causality = {A.Causality.INPUT: F.Causality.INPUT,
                          A.Causality.OUTPUT: F.Causality.OUTPUT}.get(comp.causality,
                                                                     F.Causality.NONE)
-        attrs_allowed = base.attributes if isinstance(base, BuiltinType) else \
-            ("quantity", "min", "max", "start", "fixed")
+        attrs_allowed = base.attributes if isinstance(base, BuiltinType) else ENUM_ATTRS
         for name, sub in mod.subs:
             if name not in attrs_allowed:
                 raise InstantiationError(
@@ -226,10 +229,8 @@ class _Flattener:
         dims = comp.dims
         for name, sub in mod.subs:
             if sub.each and sub.binding is not None and dims:
-                v = binding_value(sub.binding)
+                v = self.ev.binding_value(sub.binding)
                 if isinstance(v, ArrayVal):
-                    from .printer_util import show_ast
-
                     raise InstantiationError(
                         "I304", f"'each {name}' gives every element of '{comp.name}' the whole "
                                 f"array {show_ast(sub.binding.expr)}, but the '{name}' of one "
@@ -242,10 +243,11 @@ class _Flattener:
         if var in (F.Variability.PARAMETER, F.Variability.CONSTANT):
             # a field of a record parameter bound as a whole, `Rec r = Rec(...)`: the
             # record's value overrides the field's own binding (spec 7.2.3)
-            binding = _enclosing_record_value(comp)
+            binding = self.ev.enclosing_record_value(comp)
         if binding is None and mod.binding is not None:
-            binding = binding_value(mod.binding)
-        attr_values = [(n, binding_value(s.binding)) for n, s in mod.subs if s.binding is not None]
+            binding = self.ev.binding_value(mod.binding)
+        attr_values = [(n, self.ev.binding_value(s.binding)) for n, s in mod.subs
+                       if s.binding is not None]
         desc = comp.element.decl.description.text if comp.element.decl.description else ""
         if binding is None and not p.top_level and comp.causality is A.Causality.INPUT \
                 and not comp.is_connector and not _inside_connector(comp) \
@@ -257,8 +259,8 @@ class _Flattener:
                 "F401", f"'{comp.path}' has size {_shape(dims)} but its binding has size "
                         f"{_shape(shape_of(binding))}", mod.binding.span)
         for idx in (index_tuples(dims) if dims else [()]):
-            name = comp.path + ("[" + ",".join(map(str, idx)) + "]" if idx else "")
-            self.g.leaves[name] = (comp, idx)
+            name = comp.path + (subscript_text(idx) if idx else "")
+            self.ev.leaves[name] = (comp, idx)
             attrs = tuple((n, _scalar_attr(element_of(v, idx, comp.span, comp.path), n, comp))
                           for n, v in attr_values)
             value = element_of(binding, idx, comp.span, comp.path) if binding is not None else None
@@ -273,7 +275,7 @@ class _Flattener:
                 protected=p.protected, declared_in=comp.element.env.code.name,
             ))
             if p.flow:
-                self.flow_vars.append(name)
+                self.flow_vars[name] = _connector_span(comp)
             if value is not None and not keep_binding:
                 self.equations.append(F.FlatEquation(
                     F.Var(name), value, F.EquationOrigin(F.OriginKind.BINDING, name),
@@ -286,10 +288,10 @@ class _Flattener:
         b = comp.element.mod.binding
         if b is None or p.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT):
             return
-        value = element_of(binding_value(b), idx, b.span, comp.path)
+        value = element_of(self.ev.binding_value(b), idx, b.span, comp.path)
         target = InstRef(comp, idx)
         self.equations.extend(_equate(target, value, F.EquationOrigin(
-            F.OriginKind.BINDING, comp.path), b.span))
+            F.OriginKind.BINDING, comp.path), b.span, self.lw))
 
     # ------------------------------------------------------------------ sections
     def _sections(self, inst: ClassInstance) -> None:
@@ -301,9 +303,7 @@ class _Flattener:
                 for eq in node.equations:
                     target.extend(self._equation(eq, env, origin, in_when=False))
             else:
-                from .statements import lower_statements
-
-                stmts = lower_statements(node.statements, env)
+                stmts = self.lw.lower_statements(node.statements, env)
                 target = self.initial_algorithms if node.initial else self.algorithms
                 target.append(F.FlatAlgorithm(stmts, node.span))
 
@@ -311,16 +311,15 @@ class _Flattener:
                   in_when: bool) -> list[F.AnyEquation]:
         match eq:
             case A.SimpleEquation(lhs=A.OutputList(targets=targets), rhs=call):
-                from .calls import lower_outputs
-
-                values = lower_outputs(call, env, len(targets))
+                values = self.lw.lower_outputs(call, env, len(targets))
                 out = []
                 for t, v in zip(targets, values):
                     if t is not None:  # an empty slot drops that output
-                        out.extend(_equate(lower(t, env), v, origin, eq.span))
+                        out.extend(_equate(self.lw.lower(t, env), v, origin, eq.span, self.lw))
                 return out
             case A.SimpleEquation(lhs=lhs, rhs=rhs):
-                return _equate(lower(lhs, env), lower(rhs, env), origin, eq.span)
+                return _equate(self.lw.lower(lhs, env), self.lw.lower(rhs, env), origin,
+                               eq.span, self.lw)
             case A.CallEquation(call=call):
                 return [self._call_equation(call, env, origin, eq.span, in_when)]
             case A.ConnectEquation(a=a, b=b):
@@ -338,7 +337,7 @@ class _Flattener:
                     raise FlattenError("F409", "when-equations cannot be nested", eq.span)
                 out = []
                 for cond, body in branches:
-                    c = lower(cond, env)
+                    c = self.lw.lower(cond, env)
                     c = F.ArrayLit(c.items) if isinstance(c, ArrayVal) else c
                     eqs = [x for e in body for x in self._equation(e, env, origin, in_when=True)]
                     out.append((c, tuple(eqs)))
@@ -348,7 +347,7 @@ class _Flattener:
     def _for(self, indices, body, env: Env, origin, in_when: bool) -> list[F.AnyEquation]:
         it = indices[0]
         out: list[F.AnyEquation] = []
-        for v in iterator_values(it, env):
+        for v in self.lw.iterator_values(it, env):
             inner = env.with_iterator(it.name, v)
             if len(indices) > 1:
                 out.extend(self._for(indices[1:], body, inner, origin, in_when))
@@ -358,11 +357,11 @@ class _Flattener:
         return out
 
     def _if(self, eq: A.IfEquation, env: Env, origin, in_when: bool) -> list[F.AnyEquation]:
-        conds = [lower(c, env) for c, _ in eq.branches]
+        conds = [self.lw.lower(c, env) for c, _ in eq.branches]
         if all(self._is_parameter_expr(c) for c in conds):
             # a parameter if-equation is resolved now (spec 8.3.4)
             for (cond, body), c in zip(eq.branches, conds):
-                if fold(c, cond.span, "the condition of an if-equation"):
+                if self.lw.fold(c, cond.span, "the condition of an if-equation"):
                     return [x for e in body for x in self._equation(e, env, origin,
                                                                     in_when=in_when)]
             return [x for e in eq.else_body for x in self._equation(e, env, origin,
@@ -388,7 +387,7 @@ class _Flattener:
 
     def _is_parameter_expr(self, e: F.Expr) -> bool:
         for name in _var_names(e):
-            entry = self.g.leaves.get(name)
+            entry = self.ev.leaves.get(name)
             if entry is None or name == "time":
                 return False
             comp = entry[0]
@@ -404,16 +403,14 @@ class _Flattener:
                                    span)
             if len(call.args) != 2:
                 raise FlattenError("F404", "reinit(x, expr) takes two arguments", span)
-            target = lower(call.args[0], env)
+            target = self.lw.lower(call.args[0], env)
             if not isinstance(target, F.Var):
                 raise FlattenError("F404", "the first argument of reinit must be a variable",
                                    call.args[0].span)
-            return F.FlatCallEquation(F.Call("reinit", (target, lower(call.args[1], env))),
+            return F.FlatCallEquation(F.Call("reinit", (target, self.lw.lower(call.args[1], env))),
                                       origin, span)
         if name in ("assert", "terminate"):
-            from .statements import lower_assert_like
-
-            return F.FlatCallEquation(lower_assert_like(call, env), origin, span)
+            return F.FlatCallEquation(self.lw.lower_assert_like(call, env), origin, span)
         raise FlattenError("F404", f"'{name}(...)' cannot stand alone as an equation", span,
                            hint="a call used as an equation must be assert, terminate or reinit")
 
@@ -444,6 +441,18 @@ def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
         elif comp.prefix.connector is A.Connector.NONE and comp.causality is A.Causality.NONE:
             potentials += [el.name] * n
     return flows, potentials
+
+
+def _connector_span(comp: InstComponent) -> Span:
+    """The declaration of the connector a flow variable belongs to (the outermost
+    connector component around it), or of the variable itself."""
+    span = comp.span
+    owner = comp.owner.owner
+    while owner is not None:
+        if owner.is_connector:
+            span = owner.span
+        owner = owner.owner.owner
+    return span
 
 
 def _unbound(comp: InstComponent) -> tuple[str, str, Span]:
@@ -516,7 +525,7 @@ def _var_names(e) -> list[str]:
 def _has_dynamic_call(e) -> bool:
     match e:
         case F.Call(func=f, args=args):
-            if f in ("initial", "terminal", "sample", "der", "pre", "edge", "change"):
+            if is_dynamic(f):
                 return True
             return any(_has_dynamic_call(a) for a in args)
         case F.Unary(operand=a):
@@ -528,7 +537,8 @@ def _has_dynamic_call(e) -> bool:
     return False
 
 
-def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> list[F.FlatEquation]:
+def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span,
+            lw: Lowering) -> list[F.FlatEquation]:
     """`lhs = rhs` for scalars, arrays (elementwise) and records (field by field)."""
     if isinstance(lhs, ArrayVal) or isinstance(rhs, ArrayVal):
         sl, sr = shape_of(lhs), shape_of(rhs)
@@ -537,10 +547,10 @@ def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> lis
                                        f"{_shape(sl)} and {_shape(sr)}", span)
         out = []
         for a, b in zip(lhs.items, rhs.items):
-            out.extend(_equate(a, b, origin, span))
+            out.extend(_equate(a, b, origin, span, lw))
         return out
     if isinstance(lhs, (InstRef, RecordVal)) or isinstance(rhs, (InstRef, RecordVal)):
-        lf, rf = _fields(lhs, span), _fields(rhs, span)
+        lf, rf = _fields(lhs, span, lw), _fields(rhs, span, lw)
         # a record component's unknowns are its fields that are not parameters or
         # constants; a function's record result carries the constants too (their values):
         # those are left out, anything else must match
@@ -554,7 +564,7 @@ def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span) -> lis
         rec = F.EquationOrigin(F.OriginKind.RECORD, origin.detail)
         out = []
         for (_, a), (_, b) in zip(lf, rf):
-            out.extend(_equate(a, b, rec, span))
+            out.extend(_equate(a, b, rec, span, lw))
         return out
     return [F.FlatEquation(lhs, rhs, origin, span)]
 
@@ -572,9 +582,7 @@ def _without_constants(fields: list, ref: InstRef) -> list:
     return out
 
 
-def _fields(v: Value, span: Span) -> list[tuple[str, Value]]:
-    from .lower import leaf
-
+def _fields(v: Value, span: Span, lw: Lowering) -> list[tuple[str, Value]]:
     if isinstance(v, RecordVal):
         return list(v.fields)
     if isinstance(v, InstRef):
@@ -587,14 +595,12 @@ def _fields(v: Value, span: Span) -> list[tuple[str, Value]]:
             comp = inst.component(el.name)
             if not comp.enabled:
                 continue
-            dims = comp.dims
-            vals = [leaf(comp, idx, span) for idx in (index_tuples(dims) if dims else [()])]
-            out.append((el.name, ArrayVal(dims, tuple(vals)) if dims else vals[0]))
+            out.append((el.name, lw.leaves_of(comp, span)))
         return out
     raise FlattenError("F405", "a record is equated with a non-record value", span)
 
 
-def _experiment(top: ClassInstance) -> F.Experiment:
+def _experiment(top: ClassInstance, lw: Lowering) -> F.Experiment:
     keys = {"StartTime": "start_time", "StopTime": "stop_time", "Interval": "interval",
             "Tolerance": "tolerance"}
     values: dict[str, float] = {}
@@ -606,8 +612,8 @@ def _experiment(top: ClassInstance) -> F.Experiment:
                     if isinstance(sub, A.ElementModification) and sub.name.parts[0] in keys \
                             and sub.modification is not None and sub.modification.binding:
                         try:
-                            x = fold(lower(sub.modification.binding, env), sub.span,
-                                     "an experiment setting")
+                            x = lw.evaluate(sub.modification.binding, env,
+                                            "an experiment setting")
                             values[keys[sub.name.parts[0]]] = float(x)
                         except Exception:  # noqa: BLE001 - a bad annotation is ignored, as
                             continue  # annotations must not make a model invalid (spec 18)

@@ -1,28 +1,28 @@
 """Flat definitions of the Modelica functions a model calls (spec 12).
 
-Consumes the function classes called (while their calls are lowered, frontend/calls.py);
-produces `FlatFunction`s in `GlobalEnv.built_functions`, including the functions those
-functions call. A function is specialized
-to the sizes of its array arguments at each call (`P.f<u[3]>`): then every array in its
-body has a known size, is split into scalars (`u[1]`, `u[2]`, ...) and every loop over one
-is unrolled. Inputs, outputs and protected variables are plain local names (`Var("y")`).
+Consumes the function classes called. While calls are lowered, `FunctionBuilder.signature`
+specializes a function to the sizes of its array arguments (`P.f<u[3]>`): then every array
+in its body has a known size, is split into scalars (`u[1]`, `u[2]`, ...) and every loop
+over one is unrolled; the signature (its flat outputs and what each declared output is in
+terms of them) is all that lowering a call needs. After flattening, `collect_functions`
+builds the bodies of the functions the flat model calls, and of the functions those call
+(a pass over the flat model, as OpenModelica's front end collects functions), producing
+`FlatFunction`s. Inputs, outputs and protected variables are plain local names
+(`Var("y")`).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ..flat import ir as F
+from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
-from .builtins import BuiltinType, EnumerationType
-from .evaluate import evaluate_scalar
-from .lower import FlattenError
-from .scope import ClassRef, GlobalEnv, lookup_class, resolve_type
-from .statements import lower_statements
-from .values import ArrayVal, RecordVal, index_tuples
-
-
-def flat_functions(g: GlobalEnv) -> tuple[F.FlatFunction, ...]:
-    """Every function called (each specialized when its call was lowered), by name."""
-    return tuple(g.built_functions[n] for n in sorted(g.built_functions))
+from .calls import Signature, function_signature, record_fields, record_type, with_locals
+from .errors import FlattenError
+from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
+from .statements import Lowering, assignments
+from .values import ArrayVal, RecordVal, Value, index_tuples
 
 
 def specialized_name(full_name: str, input_names: list[str],
@@ -33,29 +33,187 @@ def specialized_name(full_name: str, input_names: list[str],
     return f"{full_name}<{','.join(sized)}>" if sized else full_name
 
 
-def specialize(name: str, ref: ClassRef, shapes: tuple[tuple[int, ...], ...],
-               g: GlobalEnv) -> F.FlatFunction:
-    """The flat function `name`: `ref` with its array inputs of the sizes `shapes`, so
-    that every array in its body (outputs and protected variables sized from the inputs,
-    `size(v, 1)`) has a known size and every loop over one is unrolled (built once)."""
-    fn = g.built_functions.get(name)
-    if fn is not None:
-        return fn
-    if name in g.building_functions:
-        raise FlattenError("F409", f"the function '{ref.full_name}' calls itself; recursive "
-                                   f"functions are outside the subset",
-                           ref.definition.span if isinstance(ref.definition, A.ClassDef)
-                           else None)
-    g.building_functions.add(name)
-    try:
-        fn = _function(name, ref, shapes, g)
-    finally:
-        g.building_functions.discard(name)
-    g.built_functions[name] = fn
-    return fn
+@dataclass(frozen=True, slots=True)
+class _Specialization:
+    """A function specialized to its argument sizes: its signature, the parameters of its
+    flat definition, and the environment of its body (every local name bound)."""
+
+    ref: ClassRef
+    signature: Signature
+    inputs: tuple[F.FunctionParam, ...]
+    protected: tuple[F.FunctionParam, ...]
+    local_env: Env
+    scalar_inputs: frozenset[str]  # inputs passed as one scalar (they may have defaults)
 
 
-def _param_type(el, env) -> F.BaseType:
+class FunctionBuilder:
+    """The functions of one flattening: signatures while lowering, bodies afterwards."""
+
+    def __init__(self, lw: Lowering) -> None:
+        self.lw = lw
+        self._specs: dict[str, _Specialization] = {}
+
+    def signature(self, ref: ClassRef, shapes: tuple[tuple[int, ...], ...]) -> Signature:
+        """The signature of `ref` for array arguments of `shapes` (built once)."""
+        ins, _ = function_signature(ref)
+        name = specialized_name(ref.full_name, [p.name for p in ins], shapes)
+        spec = self._specs.get(name)
+        if spec is None:
+            spec = self._specs[name] = self._specialize(name, ref, shapes)
+        return spec.signature
+
+    def _specialize(self, name: str, ref: ClassRef, shapes) -> _Specialization:
+        g = _scope_of(ref)
+        inst = g.package_instance(ref)
+        public_ins, _ = function_signature(ref)
+        shape_of_input = {el.name: sh for el, sh in zip(public_ins, shapes)}
+        local_env = inst.env
+        leaves_of: dict[str, list] = {}
+        for el in inst.component_elements():
+            c = el.clause.type_prefix.causality
+            if c is A.Causality.INPUT and el.name in shape_of_input:
+                dims = shape_of_input[el.name]
+            elif c is A.Causality.INPUT:
+                dims = tuple(d or 0 for d in self.lw.declared_sizes(el, local_env))
+            else:
+                dims = self._dims(el, local_env, ref.full_name)
+            value, leaves_of[el.name] = self._local(el.name, el, dims, g, ref.full_name)
+            local_env = local_env.with_iterator(el.name, value)
+        groups: dict[A.Causality, list[F.FunctionParam]] = {c: [] for c in A.Causality}
+        for el in inst.component_elements():
+            c = el.clause.type_prefix.causality
+            for leaf_name, leaf_el, dims in leaves_of[el.name]:
+                groups[c].append(F.FunctionParam(leaf_name, _param_type(leaf_el), dims))
+        results = tuple(local_env.iterators[el.name] for el in inst.component_elements()
+                        if el.clause.type_prefix.causality is A.Causality.OUTPUT
+                        and not el.protected)
+        scalar_inputs = frozenset(el.name for el in inst.component_elements()
+                                  if leaves_of[el.name] == [(el.name, el, ())])
+        return _Specialization(
+            ref, Signature(name, tuple(groups[A.Causality.OUTPUT]), results),
+            tuple(groups[A.Causality.INPUT]), tuple(groups[A.Causality.NONE]), local_env,
+            scalar_inputs)
+
+    def _dims(self, el, env, fname: str, what: str | None = None) -> tuple[int, ...]:
+        """The sizes of a function's output or protected variable (or of the field `what`
+        of a record variable), in `env` (the inputs bound, so that `size(u, 1)` is known)."""
+        out = self.lw.declared_sizes(el, env, strict=True)
+        if None in out:
+            raise FlattenError("F409", f"the size of '{what or el.name}' in the function "
+                                       f"'{fname}' is not known from the sizes of the "
+                                       f"arguments", el.decl.span,
+                               hint="sizes may depend on the sizes of array inputs "
+                                    "(size(u, 1)), not on input values")
+        return out  # type: ignore[return-value]
+
+    def _local(self, name: str, el, dims: tuple[int, ...], g: LookupScope, fname: str):
+        """The value a function variable has in the body (scalars `Var("y")`, arrays split
+        into `Var("y[2]")`, records into their fields `Var("h.L")`), and its flat
+        parameters (one per scalar, array or record leaf) as (name, element, dims)."""
+        rec = record_type(el)
+        if rec is None:
+            if dims:
+                value = ArrayVal(dims, tuple(F.Var(name + "[" + ",".join(map(str, i)) + "]")
+                                             for i in index_tuples(dims)))
+            else:
+                value = F.Var(name)
+            return value, [(name, el, dims)]
+        if dims:
+            raise FlattenError("F409", f"'{el.name}' of the function '{fname}' is an array of "
+                                       f"records; arrays of records in functions are outside "
+                                       f"the subset", el.decl.span)
+        rec_env = g.package_instance(rec).env
+        fields, leaves = [], []
+        for f in record_fields(rec, g):
+            v, ls = self._local(f"{name}.{f.name}", f,
+                                self._dims(f, rec_env, fname, f"{name}.{f.name}"), g, fname)
+            fields.append((f.name, v))
+            leaves.extend(ls)
+        # constants are read (h.rho) but neither passed nor assigned: their values
+        return RecordVal(rec.full_name, (*fields, *self._record_constants(rec, g))), leaves
+
+    def _record_constants(self, ref: ClassRef, g: LookupScope) -> list[tuple[str, Value]]:
+        """(name, value) of the public constants of a record class."""
+        return [(el.name, self.lw.lower(el.mod.binding.expr, el.mod.binding.env))
+                for el in g.package_instance(ref).component_elements()
+                if not el.protected and el.clause.type_prefix.variability
+                is A.Variability.CONSTANT and el.mod.binding is not None]
+
+    # ------------------------------------------------------------------ bodies
+    def body(self, name: str) -> F.FlatFunction:
+        """The flat definition of the specialization `name` (its signature was built)."""
+        spec = self._specs[name]
+        inst = _scope_of(spec.ref).package_instance(spec.ref)
+        lw, local_env = self.lw, spec.local_env
+        statements: list[F.Statement] = []
+        defaults: dict[str, Value] = {}
+        for el in inst.component_elements():
+            b = el.mod.binding
+            if b is None:
+                continue
+            value = lw.lower(b.expr, with_locals(b.env, local_env))
+            if el.clause.type_prefix.causality is not A.Causality.INPUT:
+                statements.extend(assignments(local_env.iterators[el.name], value,
+                                              el.decl.span))
+            elif el.name in spec.scalar_inputs:
+                defaults[el.name] = value
+        for section in inst.sections:
+            if isinstance(section.node, A.AlgorithmSection):
+                statements.extend(lw.lower_statements(section.node.statements,
+                                                      with_locals(section.env, local_env)))
+        ins = tuple(F.FunctionParam(p.name, p.type, p.dims, defaults.get(p.name))
+                    for p in spec.inputs)
+        ref = spec.ref
+        return F.FlatFunction(name, ins, spec.signature.outputs, spec.protected,
+                              tuple(statements),
+                              ref.definition.span if isinstance(ref.definition, A.ClassDef)
+                              else None)
+
+    def collect(self, roots) -> tuple[F.FlatFunction, ...]:
+        """The flat definitions of the functions called in `roots` (flat equations,
+        statements and variables) and of those they call, sorted by name."""
+        built: dict[str, F.FlatFunction] = {}
+        callees: dict[str, set[str]] = {}
+        pending = sorted(self._called(roots))
+        while pending:
+            name = pending.pop()
+            if name in built:
+                continue
+            fn = built[name] = self.body(name)
+            callees[name] = self._called([fn])
+            pending.extend(sorted(callees[name] - set(built)))
+        self._check_recursion(callees, built)
+        return tuple(built[n] for n in sorted(built))
+
+    def _called(self, roots) -> set[str]:
+        return {n for n in _called_names(roots) if n in self._specs}
+
+    def _check_recursion(self, callees: dict[str, set[str]], built) -> None:
+        """Recursive functions are outside the subset (their bodies are inlined)."""
+        state: dict[str, int] = {}
+
+        def visit(n: str) -> None:
+            state[n] = 1
+            for m in sorted(callees.get(n, ())):
+                if state.get(m) == 1:
+                    ref = self._specs[m].ref
+                    raise FlattenError("F409", f"the function '{ref.full_name}' calls itself; "
+                                               f"recursive functions are outside the subset",
+                                       built[m].span)
+                if m not in state:
+                    visit(m)
+            state[n] = 2
+
+        for n in sorted(callees):
+            if n not in state:
+                visit(n)
+
+
+def _scope_of(ref: ClassRef) -> LookupScope:
+    return ref.env.scope if isinstance(ref.env, Env) else ref.env
+
+
+def _param_type(el: ComponentElement) -> F.BaseType:
     rt = resolve_type(lookup_class(el.clause.type_name, el.env))
     base = rt.base.definition
     if isinstance(base, BuiltinType):
@@ -67,165 +225,45 @@ def _param_type(el, env) -> F.BaseType:
                                f"can be passed to functions", el.decl.span)
 
 
-def record_type(el) -> ClassRef | None:
-    """The record class of a function variable or record field, or None."""
-    rt = resolve_type(lookup_class(el.clause.type_name, el.env))
-    if rt.base.restriction in (A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD):
-        return rt.base
-    return None
-
-
-def record_fields(ref: ClassRef, g: GlobalEnv) -> list:
-    """The public fields of a record class that travel with a record into and out of a
-    function, in declaration order: parameters too, not constants (a constant has its
-    value everywhere, and a record constructor leaves it out, spec 12.6)."""
-    return [el for el in g.package_instance(ref).component_elements() if not el.protected
-            and el.clause.type_prefix.variability is not A.Variability.CONSTANT]
-
-
-def _record_constants(ref: ClassRef, g: GlobalEnv) -> list[tuple[str, object]]:
-    """(name, value) of the public constants of a record class."""
-    from .lower import lower
-
-    out = []
-    for el in g.package_instance(ref).component_elements():
-        if not el.protected and el.clause.type_prefix.variability is A.Variability.CONSTANT \
-                and el.mod.binding is not None:
-            out.append((el.name, lower(el.mod.binding.expr, el.mod.binding.env)))
+def _called_names(roots) -> set[str]:
+    """The names of the functions called anywhere in `roots` (flat IR nodes)."""
+    out: set[str] = set()
+    stack = list(roots)
+    while stack:
+        x = stack.pop()
+        match x:
+            case F.Call(func=f, args=args):
+                out.add(f)
+                stack.extend(args)
+            case F.Unary() | F.Binary() | F.IfExp() | F.ArrayLit():
+                stack.extend(F.subexpressions(x))
+            case F.FlatVar(binding=b, attributes=attrs):
+                stack.extend(v for _, v in attrs)
+                if b is not None:
+                    stack.append(b)
+            case F.FlatEquation(lhs=a, rhs=b) | F.FlatAssign(target=a, value=b):
+                stack.extend((a, b))
+            case F.FlatCallEquation(call=c) | F.FlatCallStatement(call=c):
+                stack.append(c)
+            case F.FlatIfEquation(branches=bs, else_body=eb) | \
+                    F.FlatIfStatement(branches=bs, else_body=eb):
+                for c, body in bs:
+                    stack.append(c)
+                    stack.extend(body)
+                stack.extend(eb)
+            case F.FlatWhenEquation(branches=bs) | F.FlatWhenStatement(branches=bs):
+                for c, body in bs:
+                    stack.append(c)
+                    stack.extend(body)
+            case F.FlatForStatement(range=r, body=body):
+                stack.append(r)
+                stack.extend(body)
+            case F.FlatWhileStatement(condition=c, body=body):
+                stack.append(c)
+                stack.extend(body)
+            case F.FlatAlgorithm(statements=sts):
+                stack.extend(sts)
+            case F.FlatFunction(inputs=ins, algorithm=sts):
+                stack.extend(p.default for p in ins if p.default is not None)
+                stack.extend(sts)
     return out
-
-
-def _dims(el, env, fname: str, what: str | None = None) -> tuple[int, ...]:
-    """The sizes of a function's output or protected variable (or of the field `what` of
-    a record variable), in `env` (the inputs bound, so that `size(u, 1)` is known)."""
-    out = _sizes(el, env, strict=True)
-    if None in out:
-        raise FlattenError("F409", f"the size of '{what or el.name}' in the function '{fname}' "
-                                   f"is not known from the sizes of the arguments", el.decl.span,
-                           hint="sizes may depend on the sizes of array inputs (size(u, 1)), "
-                                "not on input values")
-    return out  # type: ignore[return-value]
-
-
-def _sizes(el, env, *, strict: bool = False) -> tuple[int | None, ...]:
-    """The declared sizes of a function variable (None for ':' or a size that cannot be
-    evaluated here, such as one given by an input's value); `strict`: an error in the size
-    expression itself (an unknown name, say) is reported, not taken as unknown."""
-    out: list[int | None] = []
-    for s in (*el.clause.type_subscripts, *el.decl.subscripts):
-        if isinstance(s, A.Colon):
-            out.append(None)
-            continue
-        try:
-            out.append(int(evaluate_scalar(s, _with(el.env, env), f"the size of '{el.name}'")))
-        except FlattenError:
-            if strict:
-                raise
-            out.append(None)
-        except Exception:  # noqa: BLE001 - known only from the arguments
-            out.append(None)
-    return tuple(out)
-
-
-def check_argument_shapes(ref: ClassRef, ins, args, span) -> None:
-    """Each argument has as many dimensions as its input, of the declared sizes."""
-    from .values import shape_of
-
-    g = ref.env.global_env if hasattr(ref.env, "global_env") else ref.env
-    env = g.package_instance(ref).env
-    for el, a in zip(ins, args):
-        want = _sizes(el, env)
-        got = shape_of(a)
-        if len(want) != len(got) or any(w is not None and w != n for w, n in zip(want, got)):
-            def text(dims):
-                return "a scalar" if not dims else "size [" + ", ".join(
-                    ":" if d is None else str(d) for d in dims) + "]"
-            raise FlattenError("F401", f"the argument '{el.name}' of '{ref.full_name}' has "
-                                       f"{text(got)}, the function takes {text(want)}", span)
-
-
-def _local(name: str, el, dims: tuple[int, ...], env, g: GlobalEnv, fname: str):
-    """The value a function variable has in the body (scalars `Var("y")`, arrays split
-    into `Var("y[2]")`, records into their fields `Var("h.L")`), and its flat parameters
-    (one per scalar, array or record leaf) as (name, element, dims)."""
-    rec = record_type(el)
-    if rec is None:
-        if dims:
-            value = ArrayVal(dims, tuple(F.Var(name + "[" + ",".join(map(str, i)) + "]")
-                                         for i in index_tuples(dims)))
-        else:
-            value = F.Var(name)
-        return value, [(name, el, dims)]
-    if dims:
-        raise FlattenError("F409", f"'{el.name}' of the function '{fname}' is an array of "
-                                   f"records; arrays of records in functions are outside the "
-                                   f"subset", el.decl.span)
-    rec_env = g.package_instance(rec).env
-    fields, leaves = [], []
-    for f in record_fields(rec, g):
-        v, ls = _local(f"{name}.{f.name}", f, _dims(f, rec_env, fname, f"{name}.{f.name}"),
-                       env, g, fname)
-        fields.append((f.name, v))
-        leaves.extend(ls)
-    # constants are read (h.rho) but neither passed nor assigned: their values
-    return RecordVal(rec.full_name, (*fields, *_record_constants(rec, g))), leaves
-
-
-def _function(name: str, ref: ClassRef, shapes, g: GlobalEnv) -> F.FlatFunction:
-    from .calls import function_signature
-
-    inst = g.package_instance(ref)
-    env = inst.env
-    public_ins, _ = function_signature(ref)
-    shape_of_input = {el.name: sh for el, sh in zip(public_ins, shapes)}
-    ins, outs, prot = [], [], []
-    local_env = env
-    leaves_of: dict[str, list] = {}
-    for el in inst.component_elements():
-        c = el.clause.type_prefix.causality
-        if c is A.Causality.INPUT and el.name in shape_of_input:
-            dims = shape_of_input[el.name]
-        elif c is A.Causality.INPUT:
-            dims = tuple(d or 0 for d in _sizes(el, local_env))
-        else:
-            dims = _dims(el, local_env, ref.full_name)
-        value, leaves_of[el.name] = _local(el.name, el, dims, local_env, g, ref.full_name)
-        local_env = local_env.with_iterator(el.name, value)
-    for el in inst.component_elements():
-        c = el.clause.type_prefix.causality
-        group = ins if c is A.Causality.INPUT else outs if c is A.Causality.OUTPUT else prot
-        for leaf_name, leaf_el, dims in leaves_of[el.name]:
-            group.append(F.FunctionParam(leaf_name, _param_type(leaf_el, env), dims))
-    body: list[F.Statement] = []
-    from .lower import lower
-    from .statements import assignments
-
-    for el in inst.component_elements():
-        b = el.mod.binding
-        c = el.clause.type_prefix.causality
-        if b is not None and c is not A.Causality.INPUT:
-            target = local_env.iterators[el.name]
-            body.extend(assignments(target, lower(b.expr, _with(b.env, local_env)), el.decl.span))
-    defaults = {}
-    for el in inst.component_elements():
-        b = el.mod.binding
-        if b is not None and el.clause.type_prefix.causality is A.Causality.INPUT \
-                and leaves_of[el.name] == [(el.name, el, ())]:
-            defaults[el.name] = lower(b.expr, _with(b.env, local_env))
-    ins = [F.FunctionParam(p.name, p.type, p.dims, defaults.get(p.name)) for p in ins]
-    for section in inst.sections:
-        if isinstance(section.node, A.AlgorithmSection):
-            body.extend(lower_statements(section.node.statements, _with(section.env, local_env)))
-    g.function_results[name] = [local_env.iterators[el.name] for el in inst.component_elements()
-                                if el.clause.type_prefix.causality is A.Causality.OUTPUT
-                                and not el.protected]
-    return F.FlatFunction(name, tuple(ins), tuple(outs), tuple(prot), tuple(body),
-                          ref.definition.span if isinstance(ref.definition, A.ClassDef) else None)
-
-
-def _with(env, local_env):
-    """`env` with the function's local names bound (they shadow everything else)."""
-    e = env
-    for k, v in local_env.iterators.items():
-        e = e.with_iterator(k, v)
-    return e

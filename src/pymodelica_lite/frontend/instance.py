@@ -15,29 +15,69 @@ tree; on-demand evaluation is why this stage is lazy instead — see the closing
 
 from __future__ import annotations
 
+import difflib
+import itertools
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING
 
-from ..diagnostics import Note, Span
+from ..diagnostics import Diagnostic, Note, Severity, Span
+from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
-from .builtins import BuiltinType, EnumerationType
+from .constant import Evaluator
+from .errors import InstantiationError
 from .modifiers import (
-    EMPTY, InstantiationError, Mod, from_class_modification, from_modification, mark_final, merge,
+    EMPTY,
+    Mod,
+    from_class_modification,
+    from_modification,
+    mark_final,
+    merge,
+    split_mod,
 )
 from .scope import (
-    ClassElement, ClassRef, ComponentElement, Env, GlobalEnv, ResolvedType, lookup_class,
-    lookup_extends_base, resolve_type,
+    ClassElement,
+    ClassRef,
+    ComponentElement,
+    Env,
+    LookupScope,
+    ResolvedType,
+    lookup_class,
+    lookup_extends_base,
+    resolve_type,
 )
-
-if TYPE_CHECKING:
-    from collections.abc import Iterable
-
 
 _KINDS_WITH_INSTANCES = {
     A.Restriction.MODEL, A.Restriction.BLOCK, A.Restriction.CONNECTOR,
     A.Restriction.EXPANDABLE_CONNECTOR, A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD,
     A.Restriction.CLASS, A.Restriction.TYPE,
 }
+
+
+class InstanceContext:
+    """What every instance of one flattening shares: the lookup scope, the evaluator of
+    structural values (array sizes, conditions: passed in by the layer above), the
+    registry of package instances (it serves lookup as its `Packages`), and the
+    instantiation options with the warnings they produce."""
+
+    def __init__(self, scope: LookupScope, evaluator: Evaluator, *,
+                 auto_inner: bool = False) -> None:
+        self.scope = scope
+        self.evaluator = evaluator
+        # checking a component model on its own: an outer without an inner serves as its
+        # own inner (one per name and type, with a warning), as other tools do in a check
+        self.auto_inner = auto_inner
+        self.auto_inners: dict[tuple[str, str], InstComponent] = {}
+        self.warnings: list[Diagnostic] = []
+        self._packages: dict[str, ClassInstance] = {}
+        scope.packages = self
+
+    def package(self, ref: ClassRef) -> ClassInstance:
+        """The (unmodified) instance of a package or other class used as a namespace."""
+        inst = self._packages.get(ref.full_name)
+        if inst is None:
+            inst = ClassInstance.create(ref, EMPTY, path=None, owner=None, ctx=self)
+            self._packages[ref.full_name] = inst
+        return inst
 
 
 @dataclass(slots=True, eq=False)
@@ -52,7 +92,7 @@ class ClassInstance:
     """A long class expanded in one context (see the module docstring)."""
 
     def __init__(self, ref: ClassRef, rtype: ResolvedType, mod: Mod, path: str | None,
-                 owner: InstComponent | None, global_env: GlobalEnv) -> None:
+                 owner: InstComponent | None, ctx: InstanceContext) -> None:
         self.ref = ref
         self.rtype = rtype
         self.definition: A.ClassDef = rtype.base.definition
@@ -60,7 +100,7 @@ class ClassInstance:
         self.mod = mod
         self.path = path  # the flat name prefix ("a.b[2]"); None outside a model
         self.owner = owner  # the component this instance is the type of
-        self.global_env = global_env
+        self.ctx = ctx
         self._elements: dict[str, ClassElement | ComponentElement] = {}
         self._order: list[str] = []
         self.sections: list[Section] = []
@@ -75,14 +115,14 @@ class ClassInstance:
     # ------------------------------------------------------------------ construction
     @classmethod
     def create(cls, ref: ClassRef, mod: Mod, *, path: str | None, owner: InstComponent | None,
-               global_env: GlobalEnv, span: Span | None = None) -> ClassInstance:
+               ctx: InstanceContext, span: Span | None = None) -> ClassInstance:
         rtype = resolve_type(ref, span)
         base = rtype.base
         if not isinstance(base.definition, A.ClassDef):
             raise InstantiationError("I305", f"'{ref.full_name}' is a predefined type, not a "
                                              f"class with elements", span)
         _check_final_class(ref, mod)
-        inst = cls(ref, rtype, merge(mod, rtype.mod), path, owner, global_env)
+        inst = cls(ref, rtype, merge(mod, rtype.mod), path, owner, ctx)
         inst._expand(base.definition, base.env, inst.mod, chain=(base.full_name,))
         inst._check_modified_names(inst.mod, span)
         return inst
@@ -97,12 +137,12 @@ class ClassInstance:
         env = self.env if cd is self.definition else Env(self, cd, parent_env)
         self._expanding.append(cd)
         self._visible.setdefault(id(cd), set())
-        self.global_env.expanding += 1  # element tables incomplete: see scope.lookup_first
+        self.ctx.scope.expanding += 1  # element tables incomplete: see scope.lookup_first
         try:
             self._expand_body(cd, spec, env, mod, chain)
         finally:
             self._expanding.pop()
-            self.global_env.expanding -= 1
+            self.ctx.scope.expanding -= 1
 
     def _expand_body(self, cd, spec, env, mod, chain) -> None:
         elements = [(el, s.visibility) for s in spec.sections if isinstance(s, A.ElementSection)
@@ -157,7 +197,7 @@ class ClassInstance:
                     sub.span or ext.span, hint=self._element_hint(name))
 
     def _add_library_children(self, env: Env, mod: Mod) -> None:
-        for name, load in self.global_env.library_children(self.full_name):
+        for name, load in self.ctx.scope.library_children(self.full_name):
             if name not in self._elements:
                 el = ClassElement(name, load, env, f"{self.full_name}.{name}")
                 self._put(name, el, None)
@@ -258,7 +298,7 @@ class ClassInstance:
             constraining=red.constraining or el.constraining or _implied_constraint(el),
             constraining_env=red.env if red.constraining else el.constraining_env, original=el,
         )
-        _check_plug_compatible(new, el, self.global_env)
+        _check_plug_compatible(new, el, self.ctx.scope)
         return new
 
     def _redeclare_class(self, el: ClassElement, outer: Mod) -> ClassElement:
@@ -289,7 +329,7 @@ class ClassInstance:
             protected=el.protected, redeclared=True, _definition=red.element,
             inner_mod=carried,
         )
-        _check_class_plug_compatible(new, el, self.global_env, red.span)
+        _check_class_plug_compatible(new, el, self.ctx.scope, red.span)
         return new
 
     def _check_default_compatible(self, el: ComponentElement) -> None:
@@ -299,7 +339,7 @@ class ClassInstance:
             own = lookup_class(el.clause.type_name, el.env)
         except Exception:  # noqa: BLE001 - unknown names are reported when instantiating
             return
-        problems = _interface_problems(own, cons, self.global_env)
+        problems = _interface_problems(own, cons, self.ctx.scope)
         if problems:
             raise InstantiationError(
                 "I311", f"the default class '{resolve_type(own).base.full_name}' of the "
@@ -320,7 +360,7 @@ class ClassInstance:
         el.redeclared, el.original = True, old
         el.clause = _inherit_prefixes(el.clause, old.clause)
         el.constraining = el.constraining or old.constraining or _implied_constraint(old)
-        _check_plug_compatible(el, old, self.global_env)
+        _check_plug_compatible(el, old, self.ctx.scope)
         return el
 
     def _local_class_redeclare(self, el: ClassElement) -> ClassElement:
@@ -391,8 +431,6 @@ class ClassInstance:
                                 if isinstance(el, ComponentElement) else _element_span(el))])
 
     def _element_hint(self, name: str) -> str | None:
-        import difflib
-
         close = difflib.get_close_matches(name, self._order, n=3, cutoff=0.6)
         if close:
             return "did you mean " + " or ".join(f"'{c}'" for c in close) + "?"
@@ -472,7 +510,7 @@ def _component_signature(el: ComponentElement) -> tuple:
     return (tp.variability, tp.causality, tp.connector)
 
 
-def _interface(ref: ClassRef, g: GlobalEnv, depth: int = 0) -> dict[str, tuple]:
+def _interface(ref: ClassRef, g: LookupScope, depth: int = 0) -> dict[str, tuple]:
     rt = resolve_type(ref)
     if not isinstance(rt.base.definition, A.ClassDef):
         return {}
@@ -506,7 +544,7 @@ def _compatible(have: tuple, want: tuple) -> bool:
     return have == want
 
 
-def _interface_problems(new_ref: ClassRef, cons_ref: ClassRef, g: GlobalEnv) -> list[str]:
+def _interface_problems(new_ref: ClassRef, cons_ref: ClassRef, g: LookupScope) -> list[str]:
     want = _interface(cons_ref, g)
     have = _interface(new_ref, g)
     problems = []
@@ -518,7 +556,7 @@ def _interface_problems(new_ref: ClassRef, cons_ref: ClassRef, g: GlobalEnv) -> 
     return problems
 
 
-def _check_plug_compatible(new: ComponentElement, old: ComponentElement, g: GlobalEnv) -> None:
+def _check_plug_compatible(new: ComponentElement, old: ComponentElement, g: LookupScope) -> None:
     cons = new.constraining
     cons_env = new.constraining_env or old.env
     try:
@@ -530,7 +568,7 @@ def _check_plug_compatible(new: ComponentElement, old: ComponentElement, g: Glob
                         old.decl.span)
 
 
-def _check_class_plug_compatible(new: ClassElement, old: ClassElement, g: GlobalEnv,
+def _check_class_plug_compatible(new: ClassElement, old: ClassElement, g: LookupScope,
                                  span: Span) -> None:
     cons_env = new.constraining_env or old.env
     try:
@@ -542,7 +580,7 @@ def _check_class_plug_compatible(new: ClassElement, old: ClassElement, g: Global
                         old.definition.name_span)
 
 
-def _compare_interfaces(new_ref: ClassRef, cons_ref: ClassRef, g: GlobalEnv, span: Span,
+def _compare_interfaces(new_ref: ClassRef, cons_ref: ClassRef, g: LookupScope, span: Span,
                         what: str, decl_span: Span | None) -> None:
     if new_ref.is_builtin or cons_ref.is_builtin:
         nb, cb = resolve_type(new_ref).base, resolve_type(cons_ref).base
@@ -636,11 +674,10 @@ class InstComponent:
     @property
     def dims(self) -> tuple[int, ...]:
         if self._dims is None:
-            from .evaluate import evaluate_dimension
-
             subs = self.element.subscripts()
             subs += list(self.type.dims)
-            self._dims = tuple(evaluate_dimension(s, env, self) for s, env in subs)
+            ev = self.owner.ctx.evaluator
+            self._dims = tuple(ev.dimension(s, env, self) for s, env in subs)
         return self._dims
 
     @property
@@ -651,29 +688,23 @@ class InstComponent:
             if cond is None:
                 self._enabled = True
             else:
-                from .evaluate import evaluate_condition
-
-                self._enabled = evaluate_condition(cond, self.element.env,
-                                                   f"the condition of '{self.path}'")
+                self._enabled = self.owner.ctx.evaluator.condition(
+                    cond, self.element.env, f"the condition of '{self.path}'")
         return self._enabled
 
     def indices(self) -> list[tuple[int, ...]]:
-        import itertools
-
         return list(itertools.product(*(range(1, n + 1) for n in self.dims)))
 
     def instance(self, index: tuple[int, ...] = ()) -> ClassInstance:
         """The class instance of one element of this (array of) component(s)."""
         inst = self._instances.get(index)
         if inst is None:
-            from .evaluate import split_mod
-
             if self.is_builtin:
                 raise InstantiationError("I305", f"'{self.path}' has a predefined type", self.span)
-            mod = split_mod(self.element.mod, index, self.dims, self.path)
+            mod = split_mod(self.element.mod, index)
             path = self.path + (_subscript_text(index) if index else "")
             inst = ClassInstance.create(self.type.named, mod, path=path, owner=self,
-                                        global_env=self.owner.global_env,
+                                        ctx=self.owner.ctx,
                                         span=self.element.clause.type_name.span)
             self._instances[index] = inst
         return inst
@@ -696,7 +727,7 @@ def _check_inner_type(inner: InstComponent, outer: InstComponent) -> None:
         problems = []
     else:
         problems = _interface_problems(inner.type.named, outer.type.named,
-                                       inner.owner.global_env)
+                                       inner.owner.ctx.scope)
         ok = not problems
     if not ok:
         raise InstantiationError(
@@ -724,14 +755,12 @@ def _find_inner(comp: InstComponent) -> InstComponent:
             return inner
     hint = (f"declare 'inner {comp.element.clause.type_name} {comp.name}' in a model that "
             f"contains this one (usually the top-level model)")
-    g = comp.owner.global_env
-    if g.auto_inner:
+    ctx = comp.owner.ctx
+    if ctx.auto_inner:
         # one per name and type: outers of different types stay apart
-        first = g.auto_inners.setdefault((comp.name, comp.type.base.full_name), comp)
+        first = ctx.auto_inners.setdefault((comp.name, comp.type.base.full_name), comp)
         if first is comp:
-            from ..diagnostics import Diagnostic, Severity
-
-            g.warnings.append(Diagnostic(
+            ctx.warnings.append(Diagnostic(
                 "I314", f"the outer component '{comp.path}' has no matching inner "
                         f"declaration; checked as if it were its own inner", comp.span,
                 Severity.WARNING, hint))

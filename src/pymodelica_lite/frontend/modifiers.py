@@ -17,24 +17,9 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any
 
-from ..diagnostics import Note, PmlError, Span
+from ..diagnostics import Note, Span
 from ..syntax import ast as A
-
-
-class InstantiationError(PmlError):
-    """Errors of instantiation and modification (I3xx).
-
-    I301 final element modified          I309 partial class instantiated
-    I302 element modified twice           I310 redeclared element is not replaceable
-    I303 modified element does not exist  I311 redeclaration not plug-compatible
-    I304 array modifier of wrong size     I312 extends cycle
-    I305 not a class / wrong kind         I313 conflicting inherited elements
-    I306 cannot evaluate at compile time  I314 outer without inner
-    I307 invalid modifier value           I315 invalid redeclaration
-    I308 dimension / subscript error      I316 function call error
-    """
-
-    phase = "instantiate"
+from .errors import InstantiationError
 
 
 @dataclass(frozen=True, slots=True)
@@ -236,3 +221,15 @@ def _final_error(name: str, outer: Mod, inner: Mod) -> None:
 def mark_final(mod: Mod) -> Mod:
     """The whole modification final (the `final` element prefix)."""
     return replace(mod, final=True, subs=tuple((n, mark_final(m)) for n, m in mod.subs))
+
+
+def split_mod(mod: Mod, index: tuple[int, ...]) -> Mod:
+    """The modification of one element of an array of components (spec 7.2.5): parts
+    marked `each` apply unchanged, the others take their element of the array value."""
+    if not index or mod.each:
+        return mod
+    b = mod.binding
+    if b is not None and not b.each:
+        b = replace(b, index=b.index + index)
+    subs = tuple((n, split_mod(m, index)) for n, m in mod.subs)
+    return replace(mod, binding=b, subs=subs)

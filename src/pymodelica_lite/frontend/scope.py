@@ -21,31 +21,19 @@ predefined classes; `B` and `C` among the elements of what `A` is. L2xx diagnost
 from __future__ import annotations
 
 import difflib
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Protocol
 
-from ..diagnostics import Note, PmlError, Span
+from ..diagnostics import Note, Span
+from ..flat.builtins import BUILTIN_ENUMS, BUILTIN_TYPES, BUILTINS, BuiltinType, EnumerationType
 from ..syntax import ast as A
-from .builtins import BUILTIN_ENUMS, BUILTIN_FUNCTIONS, BUILTIN_TYPES, BuiltinType, EnumerationType
-from .errors import LoadError
-from .modifiers import EMPTY, InstantiationError, Mod, from_class_modification, merge
+from .errors import InstantiationError, LoadError, LookupError_
+from .modifiers import EMPTY, Mod, from_class_modification, merge
 
 if TYPE_CHECKING:
-    from ..flat import ir as F
     from .instance import ClassInstance
     from .library import Library
-
-
-class LookupError_(PmlError):
-    """A name that cannot be found or is the wrong kind of thing (L2xx).
-
-    L210 unknown name          L213 not a class
-    L211 unknown member        L214 not a component
-    L212 import not found      L215 component used as a class or class as a value
-    """
-
-    phase = "lookup"
 
 
 # ---------------------------------------------------------------------------------------
@@ -62,7 +50,7 @@ class ClassRef:
     redeclaration or a constraining clause)."""
 
     definition: ClassDefinition
-    env: Env | GlobalEnv
+    env: Env | LookupScope
     full_name: str
     mod: Mod = EMPTY
     # modifications a redeclaration inherits from the declaration it replaces (spec 7.3.2):
@@ -159,11 +147,11 @@ class Env:
 
     instance: ClassInstance
     code: A.ClassDef
-    parent: Env | GlobalEnv
+    parent: Env | LookupScope
     iterators: dict[str, object] = field(default_factory=dict)
 
     @property
-    def global_env(self) -> GlobalEnv:
+    def scope(self) -> LookupScope:
         p = self.parent
         while isinstance(p, Env):
             p = p.parent
@@ -178,32 +166,22 @@ class Env:
         return self.instance.full_name
 
 
-class GlobalEnv:
-    """The top of every lookup chain: the library's top-level classes and the predefined
-    classes. Also the registry of package instances (one per package, unmodified)."""
+class Packages(Protocol):
+    """Where lookup gets the element table of a class used as a namespace (a package, or
+    any class whose members are named): the instance layer, passed in."""
 
-    def __init__(self, library: Library) -> None:
+    def package(self, ref: ClassRef) -> Any:
+        """The unmodified instance of `ref` (a `frontend.instance.ClassInstance`)."""
+
+
+class LookupScope:
+    """The top of every lookup chain: the library's top-level classes and the predefined
+    classes, with the memos of lookup. Element tables of classes used as namespaces come
+    from `packages`, which the instance layer provides."""
+
+    def __init__(self, library: Library, packages: Packages | None = None) -> None:
         self.library = library
-        self._packages: dict[str, ClassInstance] = {}
-        # filled while flattening: flat variable name -> (component, index)
-        self.leaves: dict[str, tuple[object, tuple[int, ...]]] = {}
-        # Modelica functions called, by full name
-        # the functions called, by (specialized) name, built when their call is lowered
-        self.built_functions: dict[str, F.FlatFunction] = {}
-        self.building_functions: set[str] = set()
-        # the values of each built function's outputs in terms of its output leaves
-        self.function_results: dict[str, list] = {}
-        # checking a component model on its own: an outer without an inner serves as its
-        # own inner (one per name, with a warning), as other tools do in a check
-        self.auto_inner = False
-        self.auto_inners: dict[tuple[str, str], object] = {}
-        self.warnings: list = []
-        # names being evaluated (cycle detection)
-        self.evaluating: set[str] = set()
-        # parameters whose values shaped the model (changing them needs a new flattening)
-        self.structural: set[str] = set()
-        # lowered bindings by (id(expr), id(env)), holding both objects to keep ids unique
-        self.lowered: dict[tuple[int, int], tuple[object, object, object]] = {}
+        self.packages = packages
         # import clauses by id(class definition), holding the definition (see _imports)
         self.imports: dict[int, tuple[A.ClassDef, tuple[A.ImportClause, ...]]] = {}
         # lookup_first in enclosing scopes by (id(env), name), holding the env
@@ -223,15 +201,9 @@ class GlobalEnv:
     def top_names(self) -> list[str]:
         return [*self.library.top_level_names(), *BUILTIN_TYPES, *BUILTIN_ENUMS]
 
-    def package_instance(self, ref: ClassRef) -> ClassInstance:
+    def package_instance(self, ref: ClassRef):
         """The (unmodified) instance of a package or other class used as a namespace."""
-        inst = self._packages.get(ref.full_name)
-        if inst is None:
-            from .instance import ClassInstance
-
-            inst = ClassInstance.create(ref, EMPTY, path=None, owner=None, global_env=self)
-            self._packages[ref.full_name] = inst
-        return inst
+        return self.packages.package(ref)
 
     def library_children(self, full_name: str) -> list[tuple[str, Callable[[], A.ClassDef]]]:
         """Classes of a directory package that live in their own files (lazily loaded)."""
@@ -279,7 +251,7 @@ class Found:
     is_iterator: bool = False
 
 
-def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False,
+def lookup_first(name: str, env: Env | LookupScope, *, skip_instance: bool = False,
                  span: Span | None = None) -> Found | None:
     """Resolve the first part of a name (spec 5.3.1). `skip_instance` looks only at the
     code's own local classes (for the names in extends clauses, spec 7.1.4)."""
@@ -300,7 +272,7 @@ def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False
         if imported is not None:
             return imported
         if env.code.encapsulated:
-            g = env.global_env
+            g = env.scope
             builtin = g.lookup(name) if name in BUILTIN_TYPES or name in BUILTIN_ENUMS else None
             return Found(cls=builtin) if builtin else None
         env = env.parent
@@ -312,7 +284,7 @@ def lookup_first(name: str, env: Env | GlobalEnv, *, skip_instance: bool = False
             # answers found while no instance is being expanded are kept: an element table
             # still being filled (a plug-compatibility check, a local base class) may not
             # hold the name yet, and its answer must not outlive the expansion.
-            g = env.global_env
+            g = env.scope
             key = (id(env), name)
             hit = g.enclosing_lookups.get(key)
             if hit is None or hit[0] is not env:
@@ -336,7 +308,7 @@ def _local_class(env: Env, name: str) -> ClassRef | None:
     return None
 
 
-def _imports(code: A.ClassDef, g: GlobalEnv) -> tuple[A.ImportClause, ...]:
+def _imports(code: A.ClassDef, g: LookupScope) -> tuple[A.ImportClause, ...]:
     """The import clauses of a class definition (not inherited, spec 13.2.1), remembered
     per definition: every name looked up in its code passes here."""
     hit = g.imports.get(id(code))
@@ -347,7 +319,7 @@ def _imports(code: A.ClassDef, g: GlobalEnv) -> tuple[A.ImportClause, ...]:
 
 
 def _lookup_import(name: str, env: Env, span: Span | None = None) -> Found | None:
-    g = env.global_env
+    g = env.scope
     imports = _imports(env.code, g)
     if not imports:
         return None
@@ -379,7 +351,7 @@ def _lookup_import(name: str, env: Env, span: Span | None = None) -> Found | Non
     return hits[0][2] if hits else None
 
 
-def _import_target(parts: tuple[str, ...], g: GlobalEnv, span: Span) -> Found:
+def _import_target(parts: tuple[str, ...], g: LookupScope, span: Span) -> Found:
     """An imported name may denote a class or a (constant) component of a package."""
     pkg = resolve_global(parts[:-1], g, span) if len(parts) > 1 else None
     if pkg is not None:
@@ -390,7 +362,7 @@ def _import_target(parts: tuple[str, ...], g: GlobalEnv, span: Span) -> Found:
     return Found(cls=resolve_global(parts, g, span))
 
 
-def resolve_global(parts: tuple[str, ...], g: GlobalEnv, span: Span | None) -> ClassRef:
+def resolve_global(parts: tuple[str, ...], g: LookupScope, span: Span | None) -> ClassRef:
     """A class by its full name, from the top level (imports and `.A.B` names)."""
     ref = g.lookup(parts[0])
     if ref is None:
@@ -400,7 +372,7 @@ def resolve_global(parts: tuple[str, ...], g: GlobalEnv, span: Span | None) -> C
     return ref
 
 
-def member_class(ref: ClassRef, name: str, g: GlobalEnv, span: Span | None,
+def member_class(ref: ClassRef, name: str, g: LookupScope, span: Span | None,
                  shown: str | None = None) -> ClassRef:
     """The class `name` inside the class `ref` (among its local and inherited elements)."""
     if ref.is_builtin:
@@ -428,7 +400,7 @@ def _unknown(name: str, candidates: list[str], span: Span | None, where: str) ->
     return LookupError_("L210", f"unknown name '{name}' {where}", span, hint=hint)
 
 
-def visible_names(env: Env | GlobalEnv) -> list[str]:
+def visible_names(env: Env | LookupScope) -> list[str]:
     """Every name visible from `env` (for did-you-mean lists)."""
     names: list[str] = []
     while isinstance(env, Env):
@@ -445,15 +417,15 @@ def visible_names(env: Env | GlobalEnv) -> list[str]:
         if env.code.encapsulated:
             break
         env = env.parent
-    if isinstance(env, GlobalEnv):
+    if isinstance(env, LookupScope):
         names.extend(env.top_names())
-    names.extend(BUILTIN_FUNCTIONS)
+    names.extend(BUILTINS)
     return names
 
 
-def lookup_class(name: A.Name, env: Env | GlobalEnv) -> ClassRef:
+def lookup_class(name: A.Name, env: Env | LookupScope) -> ClassRef:
     """The class a type name denotes (for declarations, extends and function calls)."""
-    g = env.global_env if isinstance(env, Env) else env
+    g = env.scope if isinstance(env, Env) else env
     if name.is_global:
         return resolve_global(name.parts, g, name.span)
     first = lookup_first(name.parts[0], env, span=name.span)
@@ -470,7 +442,7 @@ def lookup_class(name: A.Name, env: Env | GlobalEnv) -> ClassRef:
 
 def lookup_extends_base(name: A.Name, env: Env) -> ClassRef:
     """The base class of an extends clause: looked up without inherited elements."""
-    g = env.global_env
+    g = env.scope
     if name.is_global:
         return resolve_global(name.parts, g, name.span)
     first = lookup_first(name.parts[0], env, skip_instance=True, span=name.span)
@@ -510,7 +482,7 @@ class ResolvedType:
     base: ClassRef  # the long class / predefined type / enumeration at the end
     named: ClassRef  # the class as named in the declaration
     mod: Mod
-    dims: tuple[tuple[A.Subscript, Env | GlobalEnv], ...] = ()
+    dims: tuple[tuple[A.Subscript, Env | LookupScope], ...] = ()
     causality: A.Causality = A.Causality.NONE
 
     @property
@@ -521,7 +493,7 @@ class ResolvedType:
 def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
     """Follow `type X = Y(mod)` chains to the class that has a body."""
     mod = ref.mod
-    dims: list[tuple[A.Subscript, Env | GlobalEnv]] = []
+    dims: list[tuple[A.Subscript, Env | LookupScope]] = []
     causality = A.Causality.NONE
     named = ref
     seen: set[int] = set()
@@ -553,7 +525,7 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
 
 __all__ = [
     "LookupError_", "ClassRef", "ClassElement", "ComponentElement", "Element", "Env",
-    "GlobalEnv", "Found", "lookup_first", "lookup_class", "lookup_extends_base",
+    "LookupScope", "Found", "lookup_first", "lookup_class", "lookup_extends_base",
     "resolve_global", "member_class", "resolve_type", "ResolvedType", "visible_names",
     "Note",
 ]

@@ -1,4 +1,5 @@
-"""Lowering of algorithm statements (models' algorithm sections and function bodies).
+"""Lowering of algorithm statements (models' algorithm sections and function bodies),
+and `Lowering`, the whole lowering: expressions, calls and statements.
 
 Consumes `syntax.ast` statements and their `Env`; produces `flat.ir` statements. Targets
 must be scalar variables (array targets are split elementwise); for-loops with ranges
@@ -9,18 +10,10 @@ from __future__ import annotations
 
 from ..flat import ir as F
 from ..syntax import ast as A
-from .evaluate import iterator_values
-from .lower import FlattenError, lower
-from .modifiers import InstantiationError
+from .calls import CallLowering
+from .errors import FlattenError, InstantiationError
 from .scope import Env
 from .values import ArrayVal, InstRef, RecordVal, Value
-
-
-def lower_statements(stmts, env: Env) -> tuple[F.Statement, ...]:
-    out: list[F.Statement] = []
-    for st in stmts:
-        out.extend(_statement(st, env))
-    return tuple(out)
 
 
 def _targets(v, span) -> list[F.Expr]:
@@ -72,98 +65,107 @@ def _is_value(v: Value) -> bool:
     return isinstance(v, (F.Lit, F.EnumLit))
 
 
-def _statement(st, env: Env) -> list[F.Statement]:
-    match st:
-        case A.Assignment(target=target, value=value):
-            return assignments(lower(target, env), lower(value, env), st.span)
-        case A.TupleAssignment(targets=outs, value=call):
-            from .calls import lower_outputs
+class Lowering(CallLowering):
+    """The lowering of expressions, calls and statements, for one flattening."""
 
-            values = lower_outputs(call, env, len(outs.targets))
-            return [a for t, v in zip(outs.targets, values) if t is not None
-                    for a in assignments(lower(t, env), v, st.span)]
-        case A.CallStatement(call=call):
-            name = call.func.dotted
-            if name in ("assert", "terminate"):
-                return [F.FlatCallStatement(lower_assert_like(call, env), st.span)]
-            if name == "reinit":
-                return [F.FlatCallStatement(F.Call("reinit", (lower(call.args[0], env),
-                                                              lower(call.args[1], env))),
-                                            st.span)]
-            value = lower(call, env)
-            return [F.FlatCallStatement(value if isinstance(value, F.Call) else
-                                        F.Call("noop", ()), st.span)]
-        case A.IfStatement(branches=branches, else_body=else_body):
-            bs = tuple((lower(c, env), lower_statements(b, env)) for c, b in branches)
-            return [F.FlatIfStatement(bs, lower_statements(else_body, env), st.span)]
-        case A.ForStatement(indices=indices, body=body):
-            return _for(indices, body, env)
-        case A.WhileStatement(condition=cond, body=body):
-            return [F.FlatWhileStatement(lower(cond, env), lower_statements(body, env), st.span)]
-        case A.WhenStatement(branches=branches):
-            bs = tuple((lower(c, env), lower_statements(b, env)) for c, b in branches)
-            return [F.FlatWhenStatement(bs, st.span)]
-        case A.BreakStatement():
-            return [F.FlatBreak(st.span)]
-        case A.ReturnStatement():
-            return [F.FlatReturn(st.span)]
-    raise FlattenError("F409", f"{type(st).__name__} is outside the subset", st.span)
+    def lower_statements(self, stmts, env: Env) -> tuple[F.Statement, ...]:
+        out: list[F.Statement] = []
+        for st in stmts:
+            out.extend(self._statement(st, env))
+        return tuple(out)
 
-
-def _for(indices, body, env: Env) -> list[F.Statement]:
-    it = indices[0]
-    out: list[F.Statement] = []
-    try:
-        values = iterator_values(it, env)
-    except InstantiationError as e:
-        if e.code != "I306" or not isinstance(it.range, A.Range) or len(indices) > 1:
-            raise
-        return [_kept_loop(it, body, env)]
-    for v in values:
-        inner = env.with_iterator(it.name, v)
-        if len(indices) > 1:
-            out.extend(_for(indices[1:], body, inner))
-        else:
-            for st in body:
-                if isinstance(st, (A.BreakStatement,)):
-                    raise FlattenError("F409", "'break' in an unrolled for-loop is outside the "
-                                               "subset", st.span)
-                out.extend(_statement(st, inner))
-    return out
+    def _statement(self, st, env: Env) -> list[F.Statement]:
+        match st:
+            case A.Assignment(target=target, value=value):
+                return assignments(self.lower(target, env), self.lower(value, env), st.span)
+            case A.TupleAssignment(targets=outs, value=call):
+                values = self.lower_outputs(call, env, len(outs.targets))
+                return [a for t, v in zip(outs.targets, values) if t is not None
+                        for a in assignments(self.lower(t, env), v, st.span)]
+            case A.CallStatement(call=call):
+                name = call.func.dotted
+                if name in ("assert", "terminate"):
+                    return [F.FlatCallStatement(self.lower_assert_like(call, env), st.span)]
+                if name == "reinit":
+                    return [F.FlatCallStatement(F.Call("reinit", (self.lower(call.args[0], env),
+                                                                  self.lower(call.args[1], env))),
+                                                st.span)]
+                value = self.lower(call, env)
+                return [F.FlatCallStatement(value if isinstance(value, F.Call) else
+                                            F.Call("noop", ()), st.span)]
+            case A.IfStatement(branches=branches, else_body=else_body):
+                bs = tuple((self.lower(c, env), self.lower_statements(b, env)) for c, b in branches)
+                return [F.FlatIfStatement(bs, self.lower_statements(else_body, env), st.span)]
+            case A.ForStatement(indices=indices, body=body):
+                return self._for(indices, body, env)
+            case A.WhileStatement(condition=cond, body=body):
+                return [F.FlatWhileStatement(self.lower(cond, env),
+                                             self.lower_statements(body, env), st.span)]
+            case A.WhenStatement(branches=branches):
+                bs = tuple((self.lower(c, env), self.lower_statements(b, env)) for c, b in branches)
+                return [F.FlatWhenStatement(bs, st.span)]
+            case A.BreakStatement():
+                return [F.FlatBreak(st.span)]
+            case A.ReturnStatement():
+                return [F.FlatReturn(st.span)]
+        raise FlattenError("F409", f"{type(st).__name__} is outside the subset", st.span)
 
 
-def _kept_loop(it: A.ForIndex, body, env: Env) -> F.FlatForStatement:
-    """A for-loop whose range is known only at run time (it depends on a function input):
-    kept as a loop, `range` as the call ':'(start, [step,] stop)."""
-    r = it.range
-    parts = [lower(r.start, env)] + ([lower(r.step, env)] if r.step is not None else []) + \
-        [lower(r.stop, env)]
-    inner = env.with_iterator(it.name, F.Var(it.name))
-    stmts = lower_statements(body, inner)
-    return F.FlatForStatement(it.name, F.Call(":", tuple(parts)), stmts, it.span)
+    def _for(self, indices, body, env: Env) -> list[F.Statement]:
+        it = indices[0]
+        out: list[F.Statement] = []
+        try:
+            values = self.iterator_values(it, env)
+        except InstantiationError as e:
+            if e.code != "I306" or not isinstance(it.range, A.Range) or len(indices) > 1:
+                raise
+            return [self._kept_loop(it, body, env)]
+        for v in values:
+            inner = env.with_iterator(it.name, v)
+            if len(indices) > 1:
+                out.extend(self._for(indices[1:], body, inner))
+            else:
+                for st in body:
+                    if isinstance(st, (A.BreakStatement,)):
+                        raise FlattenError("F409", "'break' in an unrolled for-loop is outside the "
+                                                   "subset", st.span)
+                    out.extend(self._statement(st, inner))
+        return out
 
 
-def lower_assert_like(call: A.Call, env: Env) -> F.Call:
-    name = call.func.dotted
-    if name == "terminate":
-        if len(call.args) != 1:
-            raise FlattenError("F404", "terminate(message) takes one argument", call.span)
-        return F.Call("terminate", (lower(call.args[0], env),))
-    args = list(call.args)
-    level = None
-    for na in call.named:
-        if na.name == "level":
-            level = na.value
-        elif na.name in ("condition", "message"):
-            args.insert(0 if na.name == "condition" else 1, na.value)
-        else:
-            raise FlattenError("F404", f"assert has no argument '{na.name}'", na.span)
-    if len(args) == 3:
-        level = args.pop()
-    if len(args) != 2:
-        raise FlattenError("F404", "assert(condition, message [, level]) takes two or three "
-                                   "arguments", call.span)
-    cond = lower(args[0], env)
-    msg = lower(args[1], env)
-    lv = lower(level, env) if level is not None else F.EnumLit("AssertionLevel", "error", 2)
-    return F.Call("assert", (cond, msg, lv))
+    def _kept_loop(self, it: A.ForIndex, body, env: Env) -> F.FlatForStatement:
+        """A for-loop whose range is known only at run time (it depends on a function input):
+        kept as a loop, `range` as the call ':'(start, [step,] stop)."""
+        r = it.range
+        bounds = (r.start, r.step, r.stop) if r.step is not None else (r.start, r.stop)
+        parts = [self.lower(b, env) for b in bounds]
+        inner = env.with_iterator(it.name, F.Var(it.name))
+        stmts = self.lower_statements(body, inner)
+        return F.FlatForStatement(it.name, F.Call(":", tuple(parts)), stmts, it.span)
+
+
+    def lower_assert_like(self, call: A.Call, env: Env) -> F.Call:
+        name = call.func.dotted
+        if name == "terminate":
+            if len(call.args) != 1:
+                raise FlattenError("F404", "terminate(message) takes one argument", call.span)
+            return F.Call("terminate", (self.lower(call.args[0], env),))
+        args = list(call.args)
+        level = None
+        for na in call.named:
+            if na.name == "level":
+                level = na.value
+            elif na.name in ("condition", "message"):
+                args.insert(0 if na.name == "condition" else 1, na.value)
+            else:
+                raise FlattenError("F404", f"assert has no argument '{na.name}'", na.span)
+        if len(args) == 3:
+            level = args.pop()
+        if len(args) != 2:
+            raise FlattenError("F404", "assert(condition, message [, level]) takes two or three "
+                                       "arguments", call.span)
+        cond = self.lower(args[0], env)
+        msg = self.lower(args[1], env)
+        lv = self.lower(level, env) if level is not None else \
+            F.EnumLit("AssertionLevel", "error", 2)
+        return F.Call("assert", (cond, msg, lv))

@@ -120,15 +120,16 @@ def as_python(v: Value):
         out = [as_python(x) for x in v.items]
         if any(x is None for x in out):
             return None
-        return _nest(out, v.shape)
+        return nest(out, v.shape)
     return None
 
 
-def _nest(items: list, shape: tuple[int, ...]):
+def nest(items: list, shape: tuple[int, ...]) -> list:
+    """Row-major `items` as nested lists of the given shape."""
     if len(shape) <= 1:
         return items
     step = len(items) // shape[0]
-    return [_nest(items[i * step:(i + 1) * step], shape[1:]) for i in range(shape[0])]
+    return [nest(items[i * step:(i + 1) * step], shape[1:]) for i in range(shape[0])]
 
 
 def from_python(x) -> Value:

@@ -69,7 +69,7 @@ def _flat_text(tmp_path, names: dict[str, str]) -> str:
     d.mkdir(parents=True, exist_ok=True)
     (d / f"{names['Pkg']}.nmo").write_text(TEMPLATE.format(**names), encoding="utf-8")
     lib = Library(search_path([d], cwd=d), ParseCache(None))
-    return print_flat(flatten(lib, f"{names['Pkg']}.{names['Top']}"))
+    return print_flat(flatten(lib, f"{names['Pkg']}.{names['Top']}").model)
 
 
 def _back(text: str, names: dict[str, str]) -> str:

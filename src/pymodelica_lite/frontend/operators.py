@@ -1,0 +1,104 @@
+"""Scalar operators on flat expressions, with constant folding.
+
+Consumes flat IR expressions; produces flat IR expressions. `binary`/`unary` build one
+operation and fold it when both operands are literals; `fold_binary` is the operation on
+Python values (None where it is undefined: division by zero, a complex power);
+`sum_tree`/`product_tree` join many terms into one expression that stays shallow.
+"""
+
+from __future__ import annotations
+
+from ..flat import ir as F
+
+
+def binary(op: str, a: F.Expr, b: F.Expr) -> F.Expr:
+    if isinstance(a, F.Lit) and isinstance(b, F.Lit):
+        folded = fold_binary(op, a.value, b.value)
+        if folded is not None:
+            return F.Lit(folded)
+    return F.Binary(op, a, b)
+
+
+def unary(op: str, a: F.Expr) -> F.Expr:
+    if isinstance(a, F.Lit) and not isinstance(a.value, str):
+        if op == "-":
+            return F.Lit(-a.value)
+        if op == "not":
+            return F.Lit(not a.value)
+    return F.Unary(op, a)
+
+
+def fold_binary(op: str, x, y):
+    """`x op y` on Python values, or None where it is undefined (or not a number)."""
+    if isinstance(x, str) or isinstance(y, str):
+        return x + y if op == "+" and isinstance(x, str) and isinstance(y, str) else None
+    try:
+        match op:
+            case "+":
+                return x + y
+            case "-":
+                return x - y
+            case "*":
+                return x * y
+            case "/":
+                return None if y == 0 else x / y
+            case "^":
+                r = x ** y
+                return None if isinstance(r, complex) else r
+            case "<":
+                return x < y
+            case "<=":
+                return x <= y
+            case ">":
+                return x > y
+            case ">=":
+                return x >= y
+            case "==":
+                return x == y
+            case "<>":
+                return x != y
+            case "and":
+                return bool(x) and bool(y)
+            case "or":
+                return bool(x) or bool(y)
+    except (TypeError, OverflowError, ValueError, ZeroDivisionError):
+        return None
+    return None
+
+
+_LINEAR = 32  # up to this many terms are joined left to right, as written
+
+
+def _tree(op: str, items: list[F.Expr], empty: int, join) -> F.Expr:
+    """items joined by `op`: left to right up to a few dozen terms (as written), else as a
+    balanced tree (depth log n, so that no walker of the expression recurses deeply)."""
+    if not items:
+        return F.Lit(empty)
+    if len(items) <= _LINEAR:
+        acc = items[0]
+        for x in items[1:]:
+            acc = join(op, acc, x)
+        return acc
+    mid = len(items) // 2
+    return join(op, _tree(op, items[:mid], empty, join), _tree(op, items[mid:], empty, join))
+
+
+def sum_tree(items: list[F.Expr]) -> F.Expr:
+    """The sum of `items` (0 if there are none), folded where terms are literals."""
+    return _tree("+", items, 0, binary)
+
+
+def product_tree(items: list[F.Expr]) -> F.Expr:
+    return _tree("*", items, 1, binary)
+
+
+def _add_signed(op: str, a: F.Expr, b: F.Expr) -> F.Expr:
+    if isinstance(b, F.Unary) and b.op == "-":
+        return F.Binary("-", a, b.operand)
+    return F.Binary("+", a, b)
+
+
+def signed_sum(terms: list[F.Expr]) -> F.Expr:
+    """a + b - c + ... of terms that are variables or negated variables, without folding:
+    `a + (-c)` is written `a - c` (a connection set's flow sum)."""
+    return _tree("+", terms, 0, _add_signed)
