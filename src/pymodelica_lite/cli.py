@@ -141,22 +141,27 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     except _UsageError as e:
         print(f"pml simulate: error: {e}", file=sys.stderr)
         return EXIT_USAGE
-    model = api.compile(args.model, args.path, file=args.file, cache=not args.no_cache)
-    e = model.experiment
-    t0 = args.start_time if args.start_time is not None else (e.start_time or 0.0)
-    t1 = args.stop_time if args.stop_time is not None else (e.stop_time or 1.0)
-    show, done = _progress_printer(t0, t1)
     import warnings
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
+        done = None
         try:
+            # the overrides also shape the compile (numeric choices, parameters that have
+            # no value in the model)
+            model = api.compile(args.model, args.path, file=args.file, cache=not args.no_cache,
+                                parameters=overrides or None)
+            e = model.experiment
+            t0 = args.start_time if args.start_time is not None else (e.start_time or 0.0)
+            t1 = args.stop_time if args.stop_time is not None else (e.stop_time or 1.0)
+            show, done = _progress_printer(t0, t1)
             res = model.simulate(start_time=args.start_time, stop_time=args.stop_time,
                                  tolerance=args.tolerance, interval=args.interval,
                                  intervals=args.intervals, parameters=overrides or None,
                                  progress=show)
         finally:
-            done()
+            if done is not None:
+                done()
             for w in caught:
                 print(f"warning: {w.message}", file=sys.stderr)
     names = res.select(args.vars)

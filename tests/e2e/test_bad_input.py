@@ -166,3 +166,33 @@ def test_a_component_simulated_on_its_own_names_its_loose_connectors():
     d = info.value.diagnostics[0]
     assert d.code == "S501"
     assert "'flange_a', 'flange_b' are not connected" in d.hint
+
+
+# ---------------------------------------------------------------- parameters without value
+
+_NO_VALUE = """
+model NoValue
+  parameter Real k;
+  parameter Real a(start = 2.5);
+  Real x(start = 1, fixed = true);
+equation
+  der(x) = -k*a*x;
+end NoValue;
+"""
+
+
+def test_a_parameter_with_neither_binding_nor_start_is_an_error_naming_it():
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("NoValue", source=_NO_VALUE).simulate(stop_time=1.0)
+    d = info.value.diagnostics[0]
+    assert d.code == "R701" and "'k' has no value" in d.message
+    assert d.span is not None and d.span.line == 3  # the declaration of k
+    assert "--override k=" in (d.hint or "")
+
+
+def test_a_parameter_with_only_a_start_value_takes_it_with_a_warning():
+    with pytest.warns(UserWarning, match="'a' has no value; using its start value 2.5"):
+        model = pml.compile("NoValue", source=_NO_VALUE, parameters={"k": 0.4})
+        res = model.simulate(stop_time=1.0, tolerance=1e-9)
+    # x' = -k a x with k a = 1: x(1) = exp(-1)
+    assert abs(res["x"][-1] - 0.36787944117144233) < 1e-6

@@ -3,9 +3,9 @@
 Consumes a `FlatModel` and overrides; produces `{name: value}` for every parameter and
 constant: bindings are evaluated in dependency order (a parameter bound to an expression
 of others follows them, unless it is overridden itself). Parameters without a binding
-take their start value (spec 4.9.4: the default of a parameter without value), with a
-warning; `fixed = false` parameters are computed by initialization and start from their
-start value here.
+take their start value (spec 4.9.4), with a warning; one with neither is an error (R701),
+not an invented 0; `fixed = false` parameters are computed by initialization and start
+from their start value (default 0) here.
 """
 
 from __future__ import annotations
@@ -71,11 +71,18 @@ def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None =
         else:
             start = v.attribute("start")
             fixed = v.attribute("fixed")
-            if start is None:
-                x = 0.0
-            else:
-                x = _eval(start, v)
-            if not (isinstance(fixed, F.Lit) and fixed.value is False):
+            computed = isinstance(fixed, F.Lit) and fixed.value is False
+            if start is None and not computed:
+                raise ParameterError(
+                    "R701", f"the parameter '{name}' has no value: it has neither a binding "
+                            f"nor a start value", v.span,
+                    hint=f"give it a value in its declaration or a modifier, or set it "
+                         f"for a run with --override {name}=...")
+            # a parameter computed by initialization (fixed = false) starts from its start
+            # value, by default 0 (spec 4.9.4); one with only a start value takes it, with a
+            # warning, as Modelica tools do
+            x = _eval(start, v) if start is not None else 0.0
+            if not computed:
                 warnings.warn(f"parameter '{name}' has no value; using its start value {x}",
                               stacklevel=3)
         values[name] = x

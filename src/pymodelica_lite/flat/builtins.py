@@ -241,10 +241,12 @@ _ENTRIES = (
     # derivative and special-purpose operators (3.7.4, 3.7.5)
     _operator("der", 1, 1, "3.7.4", elementwise=True, dynamic=True),
     _operator("pre", 1, 1, "3.7.5", elementwise=True, dynamic=True),
+    # edge and change need pre() inside when-conditions, which the back end does not give
+    # yet (a condition reads pre(b) as b): refused until it does, not silently false
     Builtin("edge", 1, 1, Kind.EXPANDED, "3.7.5", elementwise=True, dynamic=True,
-            expand=_edge),
+            expand=_edge, runs=False),
     Builtin("change", 1, 1, Kind.EXPANDED, "3.7.5", elementwise=True, dynamic=True,
-            expand=_change),
+            expand=_change, runs=False),
     _operator("initial", 0, 0, "3.7.5", dynamic=True),
     _operator("terminal", 0, 0, "3.7.5", dynamic=True),
     _operator("noEvent", 1, 1, "3.7.5", elementwise=True),
@@ -253,6 +255,8 @@ _ENTRIES = (
     _operator("sample", 2, 2, "3.7.5", dynamic=True, runs=False),
     _operator("delay", 2, 3, "3.7.4", dynamic=True, runs=False),
     _operator("cardinality", 1, 1, "3.7.4", runs=False),
+    _operator("inStream", 1, 1, "15.2", elementwise=True, runs=False),
+    _operator("actualStream", 1, 1, "15.3", elementwise=True, runs=False),
     Builtin("reinit", 2, 2, Kind.STATEMENT, "8.3.6"),
     Builtin("assert", 2, 3, Kind.STATEMENT, "8.3.7"),
     Builtin("terminate", 1, 1, Kind.STATEMENT, "8.3.8"),

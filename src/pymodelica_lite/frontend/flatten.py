@@ -205,6 +205,8 @@ class _Flattener:
         )
 
     def _variables(self, comp: InstComponent, p: _Prefix) -> None:
+        if p.stream:
+            _refuse_stream(comp)
         base = comp.type.base.definition
         if isinstance(base, EnumerationType):
             btype, enum_name = F.BaseType.ENUMERATION, base.name
@@ -441,6 +443,18 @@ def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
         elif comp.prefix.connector is A.Connector.NONE and comp.causality is A.Causality.NONE:
             potentials += [el.name] * n
     return flows, potentials
+
+
+def _refuse_stream(comp: InstComponent) -> None:
+    """Stream variables need the stream operators and their connection equations (spec
+    15): until those exist, treating them as potentials would be silently wrong."""
+    owner = comp.owner.owner
+    notes = [Note(f"in the connector '{owner.path}'", owner.span)] if owner is not None else []
+    raise FlattenError(
+        "F409", f"'{comp.path}' is a stream variable; stream connectors (inStream, "
+                f"actualStream, spec 15) are outside the subset", comp.span,
+        hint="model the transported quantity with potential and flow variables, or leave "
+             "the fluid part out", notes=notes)
 
 
 def _connector_span(comp: InstComponent) -> Span:
