@@ -226,3 +226,30 @@ end NoValue;
     err = capsys.readouterr().err
     assert "warning: parameter 'k' has no value; using its start value 2" in err
     assert "UserWarning" not in err and ".py:" not in err
+
+
+def test_explain_prints_phase_and_meaning(capsys) -> None:
+    from pymodelica_lite.errors import CODES
+
+    assert cli.main(["explain", "F411"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out == [f"F411: {CODES['F411'].meaning}",
+                   "  phase: flattening and connections (F4xx); reported as: error"]
+    assert cli.main(["explain", "i314"]) == 0  # any case
+    out = capsys.readouterr().out
+    assert out.startswith("I314: outer component without a matching inner")
+    assert "reported as: error or warning" in out
+
+
+@pytest.mark.parametrize("code", ["F499", "X101", "P1", "help"])
+def test_explain_unknown_code_exits_2(code, capsys) -> None:
+    assert cli.main(["explain", code]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.startswith(f"pml explain: error: '{code}' is not a pml diagnostic code")
+    assert "docs/error-codes.md" in captured.err
+
+
+def test_explain_without_a_code_is_bad_usage(capsys) -> None:
+    assert cli.main(["explain"]) == 2
+    assert "usage: pml explain" in capsys.readouterr().err

@@ -85,6 +85,11 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("--vars", metavar="REGEX", help="variables to show and write")
     sim.add_argument("--plot", metavar="FILE.png", help="plot the selected variables")
     _add_path_option(sim)
+
+    explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
+                             description="Print the phase and the meaning of a diagnostic "
+                                         "code such as P102 or F411.")
+    explain.add_argument("code", metavar="CODE")
     return ap
 
 
@@ -236,8 +241,22 @@ def _cmd_parse(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_explain(args: argparse.Namespace) -> int:
+    from .errors import lookup
+
+    entry = lookup(args.code)
+    if entry is None:
+        print(f"pml explain: error: '{args.code}' is not a pml diagnostic code (codes look "
+              f"like P102 or F411; the list is in docs/error-codes.md)", file=sys.stderr)
+        return EXIT_USAGE
+    kinds = " or ".join(s.value for s in entry.severities)
+    print(f"{entry.code}: {entry.meaning}")
+    print(f"  phase: {entry.phase.title} ({entry.phase.range}); reported as: {kinds}")
+    return EXIT_OK
+
+
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
-             "simulate": _cmd_simulate, "dump": _cmd_dump}
+             "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
