@@ -66,7 +66,7 @@ def test_check_syntax_error(tmp_path, capsys) -> None:
     assert cli.main(["check", str(f)]) == 1
     captured = capsys.readouterr()
     lines = captured.err.splitlines()
-    assert re.match(rf"{re.escape(str(f))}:2:9: error\[P1\d\d\]: ", lines[0]), lines[0]
+    assert lines[0].startswith(f"{f}:2:9: error[P102]: expected ';'"), lines[0]
     assert " 2 |   Real x" in lines
     caret = lines[lines.index(" 2 |   Real x") + 1]
     assert re.fullmatch(r" +\| {9}\^+", caret), caret  # the caret under column 9
@@ -126,7 +126,7 @@ def test_parse_syntax_error_exits_1(tmp_path, capsys) -> None:
     f = _write(tmp_path / "bad.mo", BAD)
     assert cli.main(["parse", str(f), "--dump"]) == 1
     captured = capsys.readouterr()
-    assert f"{f}:2:9: error[P1" in captured.err
+    assert f"{f}:2:9: error[P102]: " in captured.err
     assert captured.out == ""
 
 

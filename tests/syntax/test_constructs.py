@@ -170,12 +170,13 @@ def expr(text: str) -> A.Expr:
     return eq.rhs
 
 
-def rejects(text: str) -> ParseError:
+def rejects(text: str, code: str) -> ParseError:
+    """The ParseError that `text` raises, which must have exactly `code`."""
     with pytest.raises(ParseError) as info:
         parse_text(text)
     err = info.value
     assert isinstance(err, PmlError)
-    assert err.code.startswith("P1")
+    assert err.code == code, err.render()
     assert err.span is not None and err.span.file == "t.mo"
     return err
 
@@ -273,15 +274,13 @@ def test_end_name_is_recorded() -> None:
 
 
 def test_end_name_must_match() -> None:
-    err = rejects("model Foo\n  Real x;\nend Bar;\n")
-    assert err.code == "P110"
+    err = rejects("model Foo\n  Real x;\nend Bar;\n", "P110")
     assert "Foo" in err.message and "Bar" in err.message
     assert (err.span.line, err.span.col) == (3, 5)
 
 
 def test_nested_class_end_name_must_match() -> None:
-    err = rejects("package P\n  model A\n  end B;\nend P;\n")
-    assert err.code == "P110"
+    err = rejects("package P\n  model A\n  end B;\nend P;\n", "P110")
     assert err.span.line == 3
 
 
@@ -981,13 +980,11 @@ def test_string_escapes(source: str, raw: str, value: str) -> None:
 
 
 def test_invalid_escape_is_rejected() -> None:
-    err = rejects('model M equation x = "a\\qb"; end M;')
-    assert err.code == "P113"
+    rejects('model M equation x = "a\\qb"; end M;', "P113")
 
 
 def test_unterminated_string_is_rejected_at_its_start() -> None:
-    err = rejects('model M\n  Real x = "abc;\nend M;\n')
-    assert err.code == "P106"
+    err = rejects('model M\n  Real x = "abc;\nend M;\n', "P106")
     assert (err.span.line, err.span.col) == (2, 12)
 
 
@@ -1016,8 +1013,7 @@ def test_comment_markers_inside_a_block_comment() -> None:
 
 
 def test_unterminated_block_comment_reported_at_its_start() -> None:
-    err = rejects("model M\n  Real x; /* never\n closed\nend M;\n")
-    assert err.code == "P107"
+    err = rejects("model M\n  Real x; /* never\n closed\nend M;\n", "P107")
     assert (err.span.line, err.span.col) == (2, 11)
 
 
@@ -1034,79 +1030,90 @@ def test_identifier_forms(ident: str) -> None:
 # ================================================================== must reject
 
 
-@pytest.mark.parametrize("text", [
-    "a * -b",
-    "a + -b",
-    "a ^ -b",
-    "- -a",
-    "a^b^c",
-    "a .^ b ^ c",
-    "not not a",
-    "a < b < c",
-    "a == b <> c",
-    "a:b:c:d",
-    "f(k = 1, 2)",
-    "f(a)[1]",
-    "a +",
-    "(a",
-    "{}",
-    "[a, b; ]",
+@pytest.mark.parametrize(("text", "code", "col"), [
+    ("a * -b", "P101", 11),       # a sign cannot follow a binary operator
+    ("a + -b", "P101", 11),
+    ("a ^ -b", "P101", 11),
+    ("- -a", "P101", 9),
+    ("a^b^c", "P101", 10),        # '^' is not associative
+    ("a .^ b ^ c", "P101", 14),
+    ("not not a", "P101", 11),
+    ("a < b < c", "P101", 13),    # comparisons do not chain
+    ("a == b <> c", "P101", 14),
+    ("a:b:c:d", "P102", 12),      # a range has at most three parts: the equation ends
+    ("f(k = 1, 2)", "P101", 16),  # a positional argument after a named one
+    ("f(a)[1]", "P102", 11),      # a call's result cannot be subscripted
+    ("a +", "P101", 10),
+    ("(a", "P101", 9),
+    ("{}", "P101", 8),
+    ("[a, b; ]", "P101", 14),
 ])
-def test_rejected_expressions(text: str) -> None:
-    err = rejects(f"model M\nequation\n  x = {text};\nend M;\n")
-    assert err.span.line == 3
+def test_rejected_expressions(text: str, code: str, col: int) -> None:
+    err = rejects(f"model M\nequation\n  x = {text};\nend M;\n", code)
+    assert (err.span.line, err.span.col) == (3, col)
 
 
 def test_sign_after_operator_message() -> None:
-    err = rejects("model M equation x = a * -b; end M;")
-    assert err.code == "P101"
+    err = rejects("model M equation x = a * -b; end M;", "P101")
     assert (err.span.line, err.span.col) == (1, 26)
 
 
 def test_equation_outside_an_equation_section() -> None:
-    err = rejects("model M\n  Real x;\n  x = 1;\nend M;\n")
-    assert err.span.line == 3
+    # `x = 1` among the declarations reads as a declaration of type x that lacks its name
+    err = rejects("model M\n  Real x;\n  x = 1;\nend M;\n", "P101")
+    assert (err.span.line, err.span.col) == (3, 5)
+    assert err.message == "expected a name or '[', found '='"
 
 
 def test_assignment_in_an_equation_section() -> None:
-    rejects("model M\nequation\n  x := 1;\nend M;\n")
+    err = rejects("model M\nequation\n  x := 1;\nend M;\n", "P101")
+    assert (err.span.line, err.span.col) == (3, 5)
+    assert "':=' assigns in algorithm sections" in err.hint
 
 
 def test_equation_in_an_algorithm_section() -> None:
-    rejects("model M\nalgorithm\n  x = 1;\nend M;\n")
+    err = rejects("model M\nalgorithm\n  x = 1;\nend M;\n", "P101")
+    assert (err.span.line, err.span.col) == (3, 5)
+    assert "algorithm sections assign with ':='" in err.hint
 
 
 def test_connect_in_an_algorithm_section() -> None:
-    rejects("model M\nalgorithm\n  connect(a, b);\nend M;\n")
+    err = rejects("model M\nalgorithm\n  connect(a, b);\nend M;\n", "P101")
+    assert (err.span.line, err.span.col) == (3, 3)
+    assert err.message == "'connect' is allowed only in equation sections"
 
 
 def test_equation_without_equals() -> None:
-    err = rejects("model M\nequation\n  x + 1;\nend M;\n")
-    assert err.code == "P111"
+    rejects("model M\nequation\n  x + 1;\nend M;\n", "P111")
 
 
-@pytest.mark.parametrize("text", [
-    "partial encapsulated model M end M;",    # encapsulated comes first
-    "model M final redeclare Real x; end M;",  # element prefixes are ordered
-    "model M Real x; end M",                   # missing final ';'
-    "model M end M; model",
-    "model M = ;",
-    "type E = enumeration(a, );",
-    "model M import A.*.B; end M;",
-    "model M equation for i in 1:n loop x = 1; end when; end M;",
-    "model M equation if a then x = 1; end if end M;",
+@pytest.mark.parametrize(("text", "code", "col"), [
+    ("partial encapsulated model M end M;", "P101", 9),    # encapsulated comes first
+    pytest.param("model M final redeclare Real x; end M;", "P101", 15,  # prefixes are ordered
+                 marks=pytest.mark.xfail(strict=True, reason=(
+                     "reported: P108 'redeclare is a reserved keyword and cannot be used as "
+                     "a name'; the keyword is misplaced, not used as a name"))),
+    ("model M Real x; end M", "P102", 22),                  # missing final ';'
+    ("model M end M; model", "P103", 21),
+    ("model M = ;", "P101", 11),
+    ("type E = enumeration(a, );", "P101", 25),
+    ("model M import A.*.B; end M;", "P102", 19),
+    ("model M equation for i in 1:n loop x = 1; end when; end M;", "P101", 47),
+    ("model M equation if a then x = 1; end if end M;", "P102", 41),
 ])
-def test_rejected_structures(text: str) -> None:
-    rejects(text)
+def test_rejected_structures(text: str, code: str, col: int) -> None:
+    err = rejects(text, code)
+    assert (err.span.line, err.span.col) == (1, col)
 
 
 # Modelica 3.6, section 2.3.1: Q-IDENT = "'" (Q-CHAR | S-ESCAPE) {Q-CHAR | S-ESCAPE} "'",
 # where Q-CHAR is a printable character (no line break, no tab) and S-ESCAPE one of
 # \' \" \? \\ \a \b \f \n \r \t \v.
-@pytest.mark.parametrize("ident", ["''", "'a\nb'", "'a\tb'", "'a\\qb'"],
-                         ids=["empty", "newline", "tab", "bad-escape"])
-def test_invalid_quoted_identifier_is_rejected(ident: str) -> None:
-    rejects(f"model M\n  Real {ident};\nend M;\n")
+@pytest.mark.parametrize(("ident", "code"), [
+    ("''", "P109"), ("'a\nb'", "P109"), ("'a\tb'", "P104"), ("'a\\qb'", "P113")],
+    ids=["empty", "newline", "tab", "bad-escape"])
+def test_invalid_quoted_identifier_is_rejected(ident: str, code: str) -> None:
+    rejects(f"model M\n  Real {ident};\nend M;\n", code)
 
 
 @pytest.mark.parametrize(("ident", "code", "col", "message"), [
@@ -1119,8 +1126,8 @@ def test_invalid_quoted_identifier_is_rejected(ident: str) -> None:
 ], ids=["empty", "newline", "backslash-newline", "tab", "control", "bad-escape"])
 def test_invalid_quoted_identifier_diagnostic(ident: str, code: str, col: int,
                                               message: str) -> None:
-    err = rejects(f"model M\n  Real {ident};\nend M;\n")
-    assert (err.code, err.span.line, err.span.col) == (code, 2, col), err.render()
+    err = rejects(f"model M\n  Real {ident};\nend M;\n", code)
+    assert (err.span.line, err.span.col) == (2, col), err.render()
     assert message in err.message
 
 

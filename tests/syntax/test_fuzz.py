@@ -193,25 +193,27 @@ def test_mutated_library_files_raise_only_pml_errors(case: Case) -> None:
 # ---------------------------------------------------------- fixed cases; the checker can fail
 
 
-@pytest.mark.parametrize("text", [
-    'model M\n  Real x = "abc;\nend M;\n',     # unterminated string
-    "model M\n  Real x; /* open\nend M;\n",    # unterminated comment
-    "model M\n  Real x = 1.2.3;\nend M;\n",    # malformed number
-    "model M\n  Real \u00e9;\nend M;\n",       # non-ASCII name
-    "model M\n  Real x\x00;\nend M;\n",        # NUL character
-    "model M\n  Real @x;\nend M;\n",           # stray character
-    "model M\n  Real 'x;\nend M;\n",           # unterminated quoted name
-    "model M\n  Real x;\n",                    # missing end
-    "model M\n  Real x;\nend N;\n",            # mismatched end name
-    "",                                        # empty is fine
-    "\ufeffmodel M end M;",                    # BOM is blank
+@pytest.mark.parametrize(("text", "code"), [
+    ('model M\n  Real x = "abc;\nend M;\n', "P106"),   # unterminated string
+    ("model M\n  Real x; /* open\nend M;\n", "P107"),  # unterminated comment
+    ("model M\n  Real x = 1.2.3;\nend M;\n", "P105"),  # malformed number
+    ("model M\n  Real \u00e9;\nend M;\n", "P104"),     # non-ASCII name
+    ("model M\n  Real x\x00;\nend M;\n", "P104"),      # NUL character
+    ("model M\n  Real @x;\nend M;\n", "P104"),         # stray character
+    ("model M\n  Real 'x;\nend M;\n", "P109"),         # unterminated quoted name
+    ("model M\n  Real x;\n", "P103"),                  # missing end
+    ("model M\n  Real x;\nend N;\n", "P110"),          # mismatched end name
+    ("", None),                                       # empty is fine
+    ("\ufeffmodel M end M;", None),                   # BOM is blank
 ])
-def test_fixed_examples(text: str) -> None:
+def test_fixed_examples(text: str, code: str | None) -> None:
     try:
         tree = parse(text, "fixed.nmo")
     except PmlError as err:
         check_error(err, text, "fixed.nmo")
+        assert err.code == code, err.render()
     else:
+        assert code is None
         assert isinstance(tree, A.StoredDefinition)
 
 

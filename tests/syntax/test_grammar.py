@@ -96,22 +96,61 @@ POSITIONS = {
 }
 
 
+# A keyword where only a name can stand is P108 ("keyword used as a name"). Where the
+# keyword begins another construct, the error is that construct's: (position, keyword) ->
+# code for those cases. In the type position (`model M {kw} x; end M;`) most keywords begin
+# something else (a prefix, a nested class, a section), so there P101 is the rule and P108
+# the exception.
+_BEGINS_A_CONSTRUCT = {
+    ("short-class", "extends"): "P101",  # `type extends ...`: the long `extends` class form
+    ("type", "end"): "P110",             # `model M end x;` closes M with the wrong name
+    ("type", "equation"): "P111",        # `equation x;` is an equation without '='
+    ("type", "external"): "P112",
+    **{("modifier", kw): "P101" for kw in ("each", "final", "redeclare", "replaceable")},
+    **{("named-arg", kw): "P101" for kw in (
+        "der", "else", "elseif", "elsewhen", "end", "false", "for", "if", "not", "pure",
+        "true")},
+    **{("expression", kw): "P101" for kw in (
+        "der", "else", "elseif", "elsewhen", "end", "if", "not", "pure")},
+}
+_NAME_ONLY_IN_TYPE_POSITION = {
+    "and", "break", "connect", "constrainedby", "der", "each", "else", "elseif", "elsewhen",
+    "enumeration", "false", "for", "if", "in", "loop", "not", "or", "return", "then", "true",
+    "when", "while", "within"}
+
+
+def _expected_code(position: str, kw: str) -> str:
+    if (position, kw) in _BEGINS_A_CONSTRUCT:
+        return _BEGINS_A_CONSTRUCT[position, kw]
+    if position == "type":
+        return "P108" if kw in _NAME_ONLY_IN_TYPE_POSITION else "P101"
+    return "P108"
+
+
 def _cases():
     for pos_name, (template, legal) in POSITIONS.items():
         for kw in KEYWORD_LIST:
-            yield pytest.param(template.format(kw=kw), kw in legal, id=f"{pos_name}-{kw}")
+            code = None if kw in legal else _expected_code(pos_name, kw)
+            yield pytest.param(template.format(kw=kw), code, id=f"{pos_name}-{kw}")
 
 
-@pytest.mark.parametrize(("text", "legal"), list(_cases()))
-def test_keyword_as_name(text: str, legal: bool) -> None:
-    if legal:
+@pytest.mark.parametrize(("text", "code"), list(_cases()))
+def test_keyword_as_name(text: str, code: str | None) -> None:
+    if code is None:
         assert isinstance(parse(text, "kw.nmo"), A.StoredDefinition)
     else:
         with pytest.raises(ParseError) as info:
             parse(text, "kw.nmo")
-        assert info.value.code.startswith("P1")
+        assert info.value.code == code, info.value.render()
         assert info.value.span is not None and info.value.span.line == 1
         info.value.render()
+
+
+def test_every_exception_of_the_keyword_table_is_a_real_case() -> None:
+    # the table names only keywords and positions that exist and are not legal there
+    for pos, kw in _BEGINS_A_CONSTRUCT:
+        assert kw in KEYWORDS and kw not in POSITIONS[pos][1], (pos, kw)
+    assert _NAME_ONLY_IN_TYPE_POSITION <= KEYWORDS - POSITIONS["type"][1]
 
 
 @pytest.mark.parametrize("kw", KEYWORD_LIST)
