@@ -66,7 +66,7 @@ def test_check_syntax_error(tmp_path, capsys) -> None:
     assert cli.main(["check", str(f)]) == 1
     captured = capsys.readouterr()
     lines = captured.err.splitlines()
-    assert re.match(rf"{re.escape(str(f))}:2:9: error\[P1\d\d\]: ", lines[0]), lines[0]
+    assert lines[0].startswith(f"{f}:2:9: error[P102]: expected ';'"), lines[0]
     assert " 2 |   Real x" in lines
     caret = lines[lines.index(" 2 |   Real x") + 1]
     assert re.fullmatch(r" +\| {9}\^+", caret), caret  # the caret under column 9
@@ -126,7 +126,7 @@ def test_parse_syntax_error_exits_1(tmp_path, capsys) -> None:
     f = _write(tmp_path / "bad.mo", BAD)
     assert cli.main(["parse", str(f), "--dump"]) == 1
     captured = capsys.readouterr()
-    assert f"{f}:2:9: error[P1" in captured.err
+    assert f"{f}:2:9: error[P102]: " in captured.err
     assert captured.out == ""
 
 
@@ -226,3 +226,30 @@ end NoValue;
     err = capsys.readouterr().err
     assert "warning: parameter 'k' has no value; using its start value 2" in err
     assert "UserWarning" not in err and ".py:" not in err
+
+
+def test_explain_prints_phase_and_meaning(capsys) -> None:
+    from pymodelica_lite.errors import CODES
+
+    assert cli.main(["explain", "F411"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out == [f"F411: {CODES['F411'].meaning}",
+                   "  phase: flattening and connections (F4xx); reported as: error"]
+    assert cli.main(["explain", "i314"]) == 0  # any case
+    out = capsys.readouterr().out
+    assert out.startswith("I314: outer component without a matching inner")
+    assert "reported as: error or warning" in out
+
+
+@pytest.mark.parametrize("code", ["F499", "X101", "P1", "help"])
+def test_explain_unknown_code_exits_2(code, capsys) -> None:
+    assert cli.main(["explain", code]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.startswith(f"pml explain: error: '{code}' is not a pml diagnostic code")
+    assert "docs/error-codes.md" in captured.err
+
+
+def test_explain_without_a_code_is_bad_usage(capsys) -> None:
+    assert cli.main(["explain"]) == 2
+    assert "usage: pml explain" in capsys.readouterr().err
