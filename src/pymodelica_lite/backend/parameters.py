@@ -2,7 +2,9 @@
 
 Consumes a `FlatModel` and overrides; produces `{name: value}` for every parameter and
 constant: bindings are evaluated in dependency order (a parameter bound to an expression
-of others follows them, unless it is overridden itself). Parameters without a binding
+of others follows them, unless it is overridden itself), by the evaluator of flat
+expressions that the front end uses too (`flat.evaluate`); a binding that calls a
+Modelica function is evaluated through its CasADi form. Parameters without a binding
 take their start value (spec 4.9.4), with a warning; one with neither is an error (R701),
 not an invented 0; `fixed = false` parameters are computed by initialization and start
 from their start value (default 0) here.
@@ -17,6 +19,8 @@ import casadi as ca
 
 from ..diagnostics import Note, PmlError
 from ..flat import ir as F
+from ..flat.evaluate import Undefined, evaluate
+from .symbolic import SymbolContext, to_sx
 
 
 class ParameterError(PmlError):
@@ -41,8 +45,6 @@ def _py(value) -> float:
 def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None = None,
                         functions=None) -> dict[str, float]:
     """Numeric values (floats; Booleans 0/1, enumerations their index)."""
-    from .symbolic import SymbolContext, to_sx
-
     overrides = dict(overrides or {})
     params = {v.name: v for v in model.variables
               if v.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT)}
@@ -90,22 +92,20 @@ def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None =
         return x
 
     def _eval(e: F.Expr, v: F.FlatVar) -> float:
-        deps = sorted(_names(e))
-        symbols = {}
-        for d in deps:
-            if d in params:
-                symbols[d] = ca.SX(value_of(d))
-            else:
+        def variable(d: str) -> float:
+            if d not in params:
                 raise ParameterError(
                     "R701", f"the binding of parameter '{v.name}' uses '{d}', which is not a "
                             f"parameter", v.span, notes=[Note("declared here", v.span)])
-        ctx = SymbolContext(symbols, fn_table, events=False)
-        sx = to_sx(e, ctx, v.span)
+            return value_of(d)
+
         try:
-            x = float(ca.evalf(sx))
-        except Exception as exc:  # noqa: BLE001 - casadi raises RuntimeError variants
-            raise ParameterError("R701", f"cannot evaluate the value of '{v.name}': {exc}",
-                                 v.span) from None
+            x = _py(evaluate(e, variable))
+        except Undefined as exc:
+            if not _calls_a_function(e, fn_table):
+                raise ParameterError("R701", f"cannot evaluate the value of '{v.name}': {exc}",
+                                     v.span) from None
+            x = _eval_through_functions(e, v, variable, fn_table)
         if math.isnan(x):
             raise ParameterError("R701", f"the value of parameter '{v.name}' is not a number",
                                  v.span)
@@ -116,5 +116,23 @@ def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None =
     return values
 
 
-def _names(e: F.Expr) -> set[str]:
-    return F.variable_names(e)
+def _calls_a_function(e: F.Expr, fn_table) -> bool:
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, F.Call) and x.func in fn_table:
+            return True
+        stack.extend(F.subexpressions(x))
+    return False
+
+
+def _eval_through_functions(e: F.Expr, v: F.FlatVar, variable, fn_table) -> float:
+    """A binding that calls Modelica functions: their bodies run as the model's equations
+    do, symbolically (backend/functions.py), then the expression is evaluated."""
+    symbols = {d: ca.SX(variable(d)) for d in sorted(F.variable_names(e))}
+    sx = to_sx(e, SymbolContext(symbols, fn_table, events=False), v.span)
+    try:
+        return float(ca.evalf(sx))
+    except Exception as exc:  # noqa: BLE001 - casadi raises RuntimeError variants
+        raise ParameterError("R701", f"cannot evaluate the value of '{v.name}': {exc}",
+                             v.span) from None

@@ -1,19 +1,20 @@
 """Scalar operators on flat expressions, with constant folding.
 
 Consumes flat IR expressions; produces flat IR expressions. `binary`/`unary` build one
-operation and fold it when both operands are literals; `fold_binary` is the operation on
-Python values (None where it is undefined: division by zero, a complex power);
-`sum_tree`/`product_tree` join many terms into one expression that stays shallow.
+operation and fold it when its operands are literals (by `flat.evaluate.binary_value`,
+the operation on Python values); `sum_tree`/`product_tree` join many terms into one
+expression that stays shallow.
 """
 
 from __future__ import annotations
 
 from ..flat import ir as F
+from ..flat.evaluate import binary_value
 
 
 def binary(op: str, a: F.Expr, b: F.Expr) -> F.Expr:
     if isinstance(a, F.Lit) and isinstance(b, F.Lit):
-        folded = fold_binary(op, a.value, b.value)
+        folded = binary_value(op, a.value, b.value)
         if folded is not None:
             return F.Lit(folded)
     return F.Binary(op, a, b)
@@ -26,44 +27,6 @@ def unary(op: str, a: F.Expr) -> F.Expr:
         if op == "not":
             return F.Lit(not a.value)
     return F.Unary(op, a)
-
-
-def fold_binary(op: str, x, y):
-    """`x op y` on Python values, or None where it is undefined (or not a number)."""
-    if isinstance(x, str) or isinstance(y, str):
-        return x + y if op == "+" and isinstance(x, str) and isinstance(y, str) else None
-    try:
-        match op:
-            case "+":
-                return x + y
-            case "-":
-                return x - y
-            case "*":
-                return x * y
-            case "/":
-                return None if y == 0 else x / y
-            case "^":
-                r = x ** y
-                return None if isinstance(r, complex) else r
-            case "<":
-                return x < y
-            case "<=":
-                return x <= y
-            case ">":
-                return x > y
-            case ">=":
-                return x >= y
-            case "==":
-                return x == y
-            case "<>":
-                return x != y
-            case "and":
-                return bool(x) and bool(y)
-            case "or":
-                return bool(x) or bool(y)
-    except (TypeError, OverflowError, ValueError, ZeroDivisionError):
-        return None
-    return None
 
 
 _LINEAR = 32  # up to this many terms are joined left to right, as written
