@@ -100,11 +100,12 @@ _TABLE: tuple[tuple, ...] = (
     ("I309", "partial class instantiated"),
     ("I310", "redeclared element is not replaceable"),
     ("I311", "redeclaration not plug-compatible with the constraining class"),
-    ("I312", "extends cycle: a class defined in terms of itself"),
+    ("I312", "extends cycle: a class defined in terms of itself, or needed to build itself"),
     ("I313", "conflicting inherited elements: one name with two different declarations"),
     ("I314", ("outer component without a matching inner (a warning when a component model "
               "is checked on its own)"), _ERROR_OR_WARNING),
     ("I315", "invalid redeclaration, or a class form outside the subset ('model extends')"),
+    ("I317", "a class that contains an instance of itself (without end)"),
     ("F401", "array size mismatch"),
     ("F402", "wrong use of an array or record (a scalar expected, a field of a non-record)"),
     ("F403", "subscript out of range, not an Integer, or one too many"),

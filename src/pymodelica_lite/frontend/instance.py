@@ -46,6 +46,8 @@ from .scope import (
     resolve_type,
 )
 
+_MAX_NESTING = 64  # the same declaration nested deeper than this is a cycle
+
 _KINDS_WITH_INSTANCES = {
     A.Restriction.MODEL, A.Restriction.BLOCK, A.Restriction.CONNECTOR,
     A.Restriction.EXPANDABLE_CONNECTOR, A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD,
@@ -69,13 +71,26 @@ class InstanceContext:
         self.auto_inners: dict[tuple[str, str], InstComponent] = {}
         self.warnings: list[Diagnostic] = []
         self._packages: dict[str, ClassInstance] = {}
+        self._creating: list[str] = []  # package instances being built (cycle detection)
         scope.packages = self
 
-    def package(self, ref: ClassRef) -> ClassInstance:
-        """The (unmodified) instance of a package or other class used as a namespace."""
+    def package(self, ref: ClassRef, span: Span | None = None) -> ClassInstance:
+        """The (unmodified) instance of a package or other class used as a namespace
+        (`span`: where it is needed, for the error of a class needed to build itself)."""
         inst = self._packages.get(ref.full_name)
         if inst is None:
-            inst = ClassInstance.create(ref, EMPTY, path=None, owner=None, ctx=self)
+            if ref.full_name in self._creating:
+                chain = self._creating[self._creating.index(ref.full_name):]
+                raise InstantiationError(
+                    "I312", f"'{ref.full_name}' is needed to build itself: "
+                            f"{' -> '.join((*chain, ref.full_name))}", span or ref.span,
+                    hint="a name in an extends clause or a declaration of this class "
+                         "refers to the class itself (or to a class that depends on it)")
+            self._creating.append(ref.full_name)
+            try:
+                inst = ClassInstance.create(ref, EMPTY, path=None, owner=None, ctx=self)
+            finally:
+                self._creating.pop()
             self._packages[ref.full_name] = inst
         return inst
 
@@ -701,6 +716,7 @@ class InstComponent:
         if inst is None:
             if self.is_builtin:
                 raise InstantiationError("I305", f"'{self.path}' has a predefined type", self.span)
+            self._check_not_recursive()
             mod = split_mod(self.element.mod, index)
             path = self.path + (_subscript_text(index) if index else "")
             inst = ClassInstance.create(self.type.named, mod, path=path, owner=self,
@@ -708,6 +724,25 @@ class InstComponent:
                                         span=self.element.clause.type_name.span)
             self._instances[index] = inst
         return inst
+
+    def _check_not_recursive(self) -> None:
+        """A class cannot contain an instance of itself (it would be infinite): the same
+        declaration met again among the enclosing components is a cycle at once when it
+        is neither conditional nor an array (nothing can end it), and else after
+        _MAX_NESTING repetitions (a condition or size on a parameter that decreases)."""
+        decl, seen = self.element.decl, 0
+        bounded = decl.condition is not None or bool(self.element.subscripts())
+        comp = self.owner.owner
+        while comp is not None:
+            if comp.element.decl is decl:
+                seen += 1
+                if not bounded or seen >= _MAX_NESTING:
+                    raise InstantiationError(
+                        "I317", f"'{self.type.base.full_name}' contains an instance of itself "
+                                f"(at '{self.path}'), without end", self.span,
+                        hint="a class cannot contain a component of its own type (directly or "
+                             "through other components)")
+            comp = comp.owner.owner
 
     @property
     def outer_target(self) -> InstComponent | None:

@@ -170,8 +170,9 @@ class Packages(Protocol):
     """Where lookup gets the element table of a class used as a namespace (a package, or
     any class whose members are named): the instance layer, passed in."""
 
-    def package(self, ref: ClassRef) -> Any:
-        """The unmodified instance of `ref` (a `frontend.instance.ClassInstance`)."""
+    def package(self, ref: ClassRef, span: Span | None = None) -> Any:
+        """The unmodified instance of `ref` (a `frontend.instance.ClassInstance`); `span`
+        is where it is needed."""
 
 
 class LookupScope:
@@ -201,9 +202,9 @@ class LookupScope:
     def top_names(self) -> list[str]:
         return [*self.library.top_level_names(), *BUILTIN_TYPES, *BUILTIN_ENUMS]
 
-    def package_instance(self, ref: ClassRef):
+    def package_instance(self, ref: ClassRef, span: Span | None = None):
         """The (unmodified) instance of a package or other class used as a namespace."""
-        return self.packages.package(ref)
+        return self.packages.package(ref, span)
 
     def library_children(self, full_name: str) -> list[tuple[str, Callable[[], A.ClassDef]]]:
         """Classes of a directory package that live in their own files (lazily loaded)."""
@@ -378,7 +379,7 @@ def member_class(ref: ClassRef, name: str, g: LookupScope, span: Span | None,
     if ref.is_builtin:
         raise LookupError_("L211", f"'{ref.full_name}' is a predefined type and has no "
                                    f"member '{name}'", span)
-    inst = g.package_instance(ref)
+    inst = g.package_instance(ref, span)
     el = inst.element(name)
     if isinstance(el, ClassElement):
         return el.ref()
