@@ -22,7 +22,7 @@ from ..syntax import ast as A
 from . import arrays
 from .constant import Evaluator, fold
 from .errors import FlattenError, InstantiationError, LookupError_
-from .operators import binary, unary
+from .operators import binary, product_tree, sum_tree, unary
 from .scope import (
     ClassElement,
     ClassRef,
@@ -61,6 +61,16 @@ _RELATIONAL = {A.BinaryOperator.LT: "<", A.BinaryOperator.LE: "<=", A.BinaryOper
 
 END_MARK = "__end__"  # the iterator name that `end` in a subscript reads
 
+# expressions nested deeper than this are refused (every walker of the flat model, and
+# CasADi's, recurses on nesting): compute parts in intermediate variables
+MAX_NESTING = 1000
+_LINEAR_CHAIN = 32  # longer sums and products of scalars become balanced trees
+# operators that chain left to right without parentheses, by precedence group
+_CHAIN = {A.BinaryOperator.ADD: "+", A.BinaryOperator.SUB: "+", A.BinaryOperator.MUL: "*",
+          A.BinaryOperator.DIV: "*", A.BinaryOperator.EADD: ".+", A.BinaryOperator.ESUB: ".+",
+          A.BinaryOperator.EMUL: ".*", A.BinaryOperator.EDIV: ".*",
+          A.BinaryOperator.AND: "and", A.BinaryOperator.OR: "or"}
+
 
 # ---------------------------------------------------------------------------------------
 # The lowering
@@ -73,9 +83,22 @@ class ExpressionLowering:
 
     def __init__(self, ev: Evaluator) -> None:
         self.ev = ev
+        self._depth = 0  # nesting of the expression being lowered
 
     def lower(self, expr: A.Expr, env: Env) -> Value:
         """The value of `expr` in `env` (see the module docstring)."""
+        self._depth += 1
+        try:
+            if self._depth > MAX_NESTING:
+                raise FlattenError(
+                    "F409", f"this expression is nested more than {MAX_NESTING} levels deep, "
+                            f"more than pml handles", getattr(expr, "span", None),
+                    hint="compute parts of it in intermediate variables")
+            return self._lower(expr, env)
+        finally:
+            self._depth -= 1
+
+    def _lower(self, expr: A.Expr, env: Env) -> Value:
         match expr:
             case A.IntegerLit(value=v):
                 return F.Lit(v)
@@ -148,8 +171,39 @@ class ExpressionLowering:
 
     # ------------------------------------------------------------------ operators
     def _binary(self, expr: A.BinaryOp, env: Env) -> Value:
-        a = self.lower(expr.left, env)
-        b = self.lower(expr.right, env)
+        # a chain written without parentheses, a + b - c + ..., is a left-deep tree: its
+        # spine is walked here, not recursed into (a 10,000-term sum), and a long sum or
+        # product of scalars becomes a balanced tree (no walker of it recurses deeply)
+        group = _CHAIN.get(expr.op)
+        chain = [expr]
+        while group is not None and isinstance(chain[-1].left, A.BinaryOp) and \
+                _CHAIN.get(chain[-1].left.op) == group:
+            chain.append(chain[-1].left)
+        if len(chain) == 1:
+            return self._apply(expr, self.lower(expr.left, env), self.lower(expr.right, env))
+        chain.reverse()
+        first = self.lower(chain[0].left, env)
+        rights = [self.lower(node.right, env) for node in chain]
+        if len(chain) > _LINEAR_CHAIN and not shape_of(first) and \
+                not any(shape_of(r) for r in rights):
+            ops = {node.op for node in chain}
+            if ops <= {A.BinaryOperator.ADD, A.BinaryOperator.SUB}:
+                return sum_tree([_scalar(first, expr.span)] + [
+                    _scalar(r, node.span) if node.op is A.BinaryOperator.ADD
+                    else unary("-", _scalar(r, node.span)) for node, r in zip(chain, rights)])
+            if ops == {A.BinaryOperator.MUL}:
+                return product_tree([_scalar(x, expr.span) for x in (first, *rights)])
+        if len(chain) > MAX_NESTING:
+            raise FlattenError("F409", f"this expression is a chain of {len(chain)} operations "
+                                       f"that pml cannot regroup (more than {MAX_NESTING})",
+                               expr.span, hint="compute parts of it in intermediate variables")
+        acc = first
+        for node, r in zip(chain, rights):
+            acc = self._apply(node, acc, r)
+        return acc
+
+    def _apply(self, expr: A.BinaryOp, a: Value, b: Value) -> Value:
+        """`a op b` for the lowered operands of the binary operation `expr`."""
         op = expr.op
         if op in _ELEMENTWISE or op in _RELATIONAL:
             word = _ELEMENTWISE.get(op) or _RELATIONAL[op]
