@@ -11,8 +11,8 @@ are then solved only to the integration tolerance; the models here have a state
 algebraic variables explicitly (`backend/explicit.py`) and they can be compared tightly.
 
 The known failures are separate strict-xfail tests with the correct expectation, each
-with its reason: edge()/change() in when-conditions, der() of an expression, String() in
-an assert message, and the events of floor, ceil, integer, div, mod and rem.
+with its reason: String() in an assert message, named arguments of built-ins, and the
+events of floor, ceil, integer, div, mod and rem.
 """
 
 from __future__ import annotations
@@ -636,6 +636,24 @@ equation
   y = delay(sin(time), 0.1);
 end M;
 """,
+    "inStream": """
+model M
+  Real clock(start = 0, fixed = true);
+  Real y;
+equation
+  der(clock) = 1;
+  y = inStream(clock);
+end M;
+""",
+    "actualStream": """
+model M
+  Real clock(start = 0, fixed = true);
+  Real y;
+equation
+  der(clock) = 1;
+  y = actualStream(clock);
+end M;
+""",
     "cardinality": """
 model M
   connector Pin
@@ -774,10 +792,6 @@ end M;
 _EDGE_COUNTS = {"edge": RISE, "change": np.sort(np.r_[RISE, FALL])}
 
 
-@pytest.mark.xfail(reason="edge()/change() in a when-condition never fire: the condition is "
-                          "compiled without pre-values (backend/simulate.py _compile_whens), "
-                          "and pre(b) there is b itself (backend/symbolic.py _call)",
-                   strict=True)
 @pytest.mark.parametrize("op", ["edge", "change"])
 def test_edge_and_change_of_a_variable_in_a_when_condition(op: str):
     r = _run(pml.compile("M", source=_EDGE_WHEN.replace("{op}", op)))
@@ -801,10 +815,6 @@ end M;
 """
 
 
-@pytest.mark.xfail(reason="edge()/change() of an expression run as false: pre() of an "
-                          "expression is compiled as the expression itself (a silent wrong "
-                          "result; spec 3.7.5 asks for a variable, so a refusal would do)",
-                   strict=True)
 @pytest.mark.parametrize("op", ["edge", "change"])
 def test_edge_and_change_of_an_expression_count_or_are_refused(op: str):
     source = _EDGE_EXPR.replace("{op}", op)
@@ -829,9 +839,6 @@ end M;
 """
 
 
-@pytest.mark.xfail(reason="der() of an expression fails at compile with C603 'der(None) is "
-                          "not a variable of the compiled model' (spec 3.7.4 allows der(expr); "
-                          "issue 8: refuse at flatten, never at compile)", strict=True)
 def test_der_of_an_expression_is_its_derivative_or_refused():
     try:
         model = pml.compile("M", source=_DER_EXPR)

@@ -91,7 +91,12 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
                                initial=ctx.initial, terminal=ctx.terminal,
                                pre=lambda n: pre_p[index_of[n]] if n in index_of
                                else symbols[n])
-    whens = _compile_whens(system.when_equations, ctx, action_ctx,
+    # when-conditions read pre(v) too (edge(b) = b and not pre(b)); their relations are
+    # the model's (one condition symbol per relation)
+    cond_ctx = SymbolContext(symbols, ctx.functions, relations=ctx.relations,
+                             initial=ctx.initial, terminal=ctx.terminal, pre=action_ctx.pre,
+                             _rel_memo=ctx._rel_memo)
+    whens = _compile_whens(system.when_equations, cond_ctx, action_ctx,
                            [names[j] for j in states], p_names)
     asserts = _compile_asserts(system.assertions, ctx)
     inits = _initial_conditions(model, ctx, names)

@@ -547,7 +547,7 @@ class _Run:
         p1 = self.p.copy()
         p1[m._initial_index] = 1.0
         p0 = self.p
-        if self._fire_whens(p0, self.c, p1, self.c):
+        if self._fire_whens((p0, self.c, p0), (p1, self.c, p0)):
             self.p[m._initial_index] = 0.0  # initial() holds only during initialization
             self._resolve_algebraics()
             self._apply_event()  # the relations and clauses that depend on what it set
@@ -561,7 +561,7 @@ class _Run:
             return
         p1 = self.p.copy()
         p1[m._terminal_index] = 1.0
-        self._fire_whens(self.p, self.c, p1, self.c)
+        self._fire_whens((self.p, self.c, self.p), (p1, self.c, self.p))
         self.p[m._terminal_index] = 1.0
         self._resolve_algebraics()
         self._apply_event()
@@ -906,12 +906,19 @@ class _Run:
         self.stats.event_times.append(best_t)
 
     def _apply_event(self) -> None:
-        m = self.m
+        """The event iteration (spec 8.6): each step evaluates the when-conditions on the
+        discrete values and relations at its start, with pre(v) the values at the start of
+        the step before (so that edge(b) and a condition on a variable assigned at this
+        event are seen), acts on those that rose since the step before, and goes on until
+        nothing fires and no relation changes."""
+        before = (self.p.copy(), self.c, self.p.copy())  # (values, relations, pre-values)
         for _ in range(50):
             c_new = self._conditions_at_state()
             changed = not np.array_equal(c_new, self.c)
-            c_old, self.c = self.c, c_new
-            fired = self._apply_whens(c_old)
+            self.c = c_new
+            now = (self.p.copy(), self.c, before[0])
+            fired = self._fire_whens(before, now)
+            before = now
             if fired or changed:
                 self._resolve_algebraics()
             if not changed and not fired:
@@ -938,36 +945,35 @@ class _Run:
             out.append(relation_value(r.op, gi))
         return np.array(out)
 
-    def _apply_whens(self, c_old) -> bool:
-        return self._fire_whens(self.p, c_old, self.p, self.c)
-
-    def _fire_whens(self, p_before, c_before, p_after, c_after) -> bool:
-        """Act on the when-clauses whose condition rises from (p_before, c_before) to
-        (p_after, c_after) at the current state: assignments to discrete variables,
-        reinit of states and terminate. The conditions are those of the state before the
-        event; the actions are applied clause by clause, so that a clause reads what an
-        earlier one assigned (`b = a` after `a = pre(a) + 1`), while pre(v) is v before the
-        event (`a = pre(b); b = pre(a)` swaps). Of the branches of one when/elsewhen, the
-        first whose condition rises acts. `self.p` becomes `p_after` with the
-        assignments. True if a clause acted."""
+    def _fire_whens(self, before, after) -> bool:
+        """Act on the when-clauses whose condition rises from `before` to `after`, each a
+        (discrete values, relations, pre-values) at the current state: assignments to
+        discrete variables, reinit of states and terminate. The actions are applied
+        clause by clause, so that a clause reads what an earlier one assigned (`b = a`
+        after `a = pre(a) + 1`), while pre(v) is v before this step (`a = pre(b); b =
+        pre(a)` swaps). Of the branches of one when/elsewhen, the first whose condition
+        rises acts. `self.p` becomes the values of `after` with the assignments. True if
+        a clause acted."""
         x0 = self.x
         fired = False
         acted: set[int] = set()  # when-equations one of whose branches acted
-        pre = np.array(p_before, dtype=float)
-        new_x, new_p = self.x.copy(), np.array(p_after, dtype=float)
+        pre = np.array(after[0], dtype=float)
+        new_x, new_p = self.x.copy(), np.array(after[0], dtype=float)
         for clause in self.m._whens:
             if clause.group in acted:
                 continue  # an earlier branch of the same when/elsewhen acted
-            before = float(clause.condition(x0, self.xd, self.z, p_before, c_before, self.t))
-            after = float(clause.condition(x0, self.xd, self.z, p_after, c_after, self.t))
-            if after and not before:
+            was = float(clause.condition(x0, self.xd, self.z, before[0], before[1], self.t,
+                                         before[2]))
+            now = float(clause.condition(x0, self.xd, self.z, after[0], after[1], self.t,
+                                         after[2]))
+            if now and not was:
                 fired = True
                 acted.add(clause.group)
                 for kind, index, fn in clause.actions:
                     if kind == "terminate":
                         self.terminated = fn
                         continue
-                    value = float(fn(new_x, self.xd, self.z, new_p, c_after, self.t, pre))
+                    value = float(fn(new_x, self.xd, self.z, new_p, after[1], self.t, pre))
                     if kind == "reinit":
                         new_x[index] = value
                     else:
@@ -1107,7 +1113,7 @@ def _locate(g, a, b, ga, gb, tol) -> float:
 
 @dataclass(frozen=True, slots=True)
 class _WhenClause:
-    condition: ca.Function
+    condition: ca.Function  # of (x, xd, z, p, c, t, pre(p))
     actions: tuple  # (kind, index, ca.Function of (x, xd, z, p, c, t, pre(p)))
     group: int  # its when-equation: one branch of a when/elsewhen acts per event
 
@@ -1117,7 +1123,7 @@ def _compile_whens(d: DaeSystem) -> list[_WhenClause]:
     pre = d.pre_p_sym if d.pre_p_sym is not None else ca.SX.sym("pre", d.p_sym.shape[0])
     out = []
     for k, (cond, actions, group) in enumerate(d.whens):
-        cf = ca.Function(f"when{k}", args, [cond])
+        cf = ca.Function(f"when{k}", [*args, pre], [cond])
         acts = tuple((kind, index, value if kind == "terminate" else
                       ca.Function(f"when{k}_{i}", [*args, pre], [value]))
                      for i, (kind, index, value) in enumerate(actions))

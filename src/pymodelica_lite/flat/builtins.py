@@ -241,12 +241,10 @@ _ENTRIES = (
     # derivative and special-purpose operators (3.7.4, 3.7.5)
     _operator("der", 1, 1, "3.7.4", elementwise=True, dynamic=True),
     _operator("pre", 1, 1, "3.7.5", elementwise=True, dynamic=True),
-    # edge and change need pre() inside when-conditions, which the back end does not give
-    # yet (a condition reads pre(b) as b): refused until it does, not silently false
     Builtin("edge", 1, 1, Kind.EXPANDED, "3.7.5", elementwise=True, dynamic=True,
-            expand=_edge, runs=False),
+            expand=_edge),
     Builtin("change", 1, 1, Kind.EXPANDED, "3.7.5", elementwise=True, dynamic=True,
-            expand=_change, runs=False),
+            expand=_change),
     _operator("initial", 0, 0, "3.7.5", dynamic=True),
     _operator("terminal", 0, 0, "3.7.5", dynamic=True),
     _operator("noEvent", 1, 1, "3.7.5", elementwise=True),

@@ -89,6 +89,8 @@ class CallLowering(ExpressionLowering):
             return _conversion(name, args)
         if b.elementwise and name in REDUCTIONS and len(args) == 1:
             return arrays.reduce(name, args[0], call.span)  # min(v), max(v)
+        if name in _OF_A_VARIABLE:
+            _check_variables(name, args[0], call)
         if b.elementwise:
             return array_map(lambda *xs: _fold_call(name, xs), *args)
         return F.Call(name, tuple(_as_arg(a) for a in args))
@@ -298,6 +300,25 @@ class CallLowering(ExpressionLowering):
 
 # ---------------------------------------------------------------------------------------
 # Helpers
+
+
+# operators whose argument must be a variable (spec 3.7.4, 3.7.5: pre, edge and change
+# name a variable's value before an event; der of an expression is outside the subset)
+_OF_A_VARIABLE = frozenset({"der", "pre", "edge", "change"})
+
+
+def _check_variables(name: str, v: Value, call: A.Call) -> None:
+    items = v.items if isinstance(v, ArrayVal) else (v,)
+    for x in items:
+        if isinstance(x, F.Var) and x.name != "time":
+            continue
+        if name == "der":
+            raise FlattenError("F409", "der() of an expression is outside the subset", call.span,
+                               hint="introduce a variable for the expression (Real y = ...;) "
+                                    "and write der(y)")
+        raise FlattenError("F404", f"the argument of {name}() must be a variable (spec 3.7.5)",
+                           call.span, hint=f"{name}() names the value of a variable before an "
+                                           f"event; give the expression a variable")
 
 
 def _conversion(name: str, args: list[Value]) -> Value:
