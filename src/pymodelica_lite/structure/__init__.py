@@ -17,7 +17,13 @@ index-level exceptions of `errors` (`StructurallySingular`, `StateSelectionError
 caller names. Iterative throughout (no recursion), so 1e5-equation graphs are fine.
 """
 
-from .errors import SelectionFailure, StateSelectionError, StructuralError, StructurallySingular
+from .errors import (
+    SelectionFailure,
+    SingularityTest,
+    StateSelectionError,
+    StructuralError,
+    StructurallySingular,
+)
 from .graph import (
     Block,
     DummyLevel,
@@ -36,6 +42,7 @@ __all__ = [
     "IndexReduction",
     "Matching",
     "SelectionFailure",
+    "SingularityTest",
     "StateSelect",
     "StateSelection",
     "StateSelectionError",

@@ -16,6 +16,8 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass, field
 
+from ..diagnostics import InternalError
+
 
 class StateSelect(enum.IntEnum):
     """Modelica's `stateSelect` attribute (spec 4.9.3) as the integer priority stored in
@@ -69,6 +71,64 @@ class IncidenceGraph:
     def priority(self, j: int) -> int:
         """The state priority of variable j (`StateSelect.DEFAULT` when none is stored)."""
         return self.state_priority[j] if self.state_priority else int(StateSelect.DEFAULT)
+
+
+def derivative_chains(to_next: tuple[int | None, ...] | list[int | None]
+                      ) -> tuple[list[int], list[int]]:
+    """For links i -> to_next[i] (a variable to its derivative, an equation to the one
+    differentiated from it), each node's root (the undifferentiated variable or the
+    original equation) and its depth below it. A cycle is a caller bug."""
+    n = len(to_next)
+    has_prev = [False] * n
+    for k in to_next:
+        if k is not None:
+            has_prev[k] = True
+    root, depth = list(range(n)), [0] * n
+    seen = 0
+    for r in range(n):
+        if has_prev[r]:
+            continue
+        k, d = r, 0
+        while k is not None:
+            root[k], depth[k] = r, d
+            seen += 1
+            k, d = to_next[k], d + 1
+            if d > n:
+                raise InternalError("cyclic derivative links")
+    if seen != n:
+        raise InternalError("cyclic derivative links")
+    return root, depth
+
+
+@dataclass(frozen=True, slots=True)
+class LumpedGraph:
+    """A graph in which each variable stands for itself and all its derivatives (the
+    structural solvability test of Pantelides 1988 and Pryce 2001, and the balance
+    diagnosis): row t is equation `eqs[t]` of the source graph over the base variables;
+    `base[j]` is the undifferentiated variable of source variable j. Only base variables
+    occur (`allowed`); there are no derivative links."""
+
+    graph: IncidenceGraph
+    base: tuple[int, ...]
+    eqs: tuple[int, ...]
+
+    @property
+    def allowed(self) -> list[int]:
+        """The base variables, sorted: the unknowns of the lumped system."""
+        return sorted(set(self.base))
+
+
+def lump_derivatives(graph: IncidenceGraph, eqs: list[int] | None = None) -> LumpedGraph:
+    """`graph` with every variable merged with its derivatives (through whole chains:
+    der(der(x)) is x too), restricted to the equations `eqs` (default all)."""
+    base, _ = derivative_chains(graph.var_to_der)
+    rows = list(range(graph.n_eqs)) if eqs is None else list(eqs)
+    lumped = IncidenceGraph(
+        eq_vars=tuple(tuple(sorted({base[j] for j in graph.eq_vars[i]})) for i in rows),
+        n_vars=graph.n_vars,
+        var_to_der=(None,) * graph.n_vars,
+    )
+    return LumpedGraph(graph=lumped, base=tuple(base), eqs=tuple(rows))
 
 
 @dataclass(frozen=True, slots=True)

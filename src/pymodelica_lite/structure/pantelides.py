@@ -30,8 +30,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..diagnostics import InternalError
-from .errors import StructurallySingular
-from .graph import IncidenceGraph, IndexReduction, Matching, StateSelect
+from .errors import SingularityTest, StructurallySingular
+from .graph import (
+    IncidenceGraph,
+    IndexReduction,
+    Matching,
+    StateSelect,
+    derivative_chains,
+    lump_derivatives,
+)
 from .matching import diagnose, match
 
 __all__ = ["reduce_index"]
@@ -58,7 +65,7 @@ def reduce_index(graph: IncidenceGraph) -> tuple[IndexReduction, Matching]:
                 raise StructurallySingular(
                     tuple(sorted({st.eq_origin[e] for e in st.col_eqs})),
                     tuple(sorted({st.var_base[v] for v in st.col_vars})),
-                    f"no consistent assignment after {bound} differentiations",
+                    SingularityTest.DIFFERENTIATION_BOUND, bound,
                 )
             _differentiate(st)
             i = st.eq_to_diff[i]
@@ -94,8 +101,8 @@ class _State:
         if len(graph.var_to_der) != m or graph.eq_to_diff and len(graph.eq_to_diff) != n:
             raise InternalError("var_to_der / eq_to_diff do not match the graph's size")
         eq_to_diff = list(graph.eq_to_diff) if graph.eq_to_diff else [None] * n
-        var_base, var_order = _chains(list(graph.var_to_der), m)
-        eq_origin, eq_level = _chains(eq_to_diff, n)
+        var_base, var_order = derivative_chains(graph.var_to_der)
+        eq_origin, eq_level = derivative_chains(eq_to_diff)
         return _State(
             eq_vars=[sorted(set(vs)) for vs in graph.eq_vars],
             var_to_der=list(graph.var_to_der),
@@ -136,46 +143,18 @@ class _State:
         return red, Matching(var_of_eq=var_of_eq, eq_of_var=eq_of_var)
 
 
-def _chains(to_next: list[int | None], n: int) -> tuple[list[int], list[int]]:
-    """For links i → to_next[i] (derivatives), each node's root and its depth below it."""
-    has_prev = [False] * n
-    for k in to_next:
-        if k is not None:
-            has_prev[k] = True
-    root, depth = list(range(n)), [0] * n
-    seen = 0
-    for r in range(n):
-        if has_prev[r]:
-            continue
-        k, d = r, 0
-        while k is not None:
-            root[k], depth[k] = r, d
-            seen += 1
-            k, d = to_next[k], d + 1
-            if d > n:
-                raise InternalError("cyclic derivative links")
-    if seen != n:
-        raise InternalError("cyclic derivative links")
-    return root, depth
-
-
 def _check_solvable(graph: IncidenceGraph, st: _State) -> None:
     """Raise `StructurallySingular` unless the top equations can be matched when each
     variable and all its derivatives count as one unknown (Pantelides 1988; Pryce 2001)."""
     tops = [i for i in range(graph.n_eqs) if st.eq_to_diff[i] is None]
-    lumped = IncidenceGraph(
-        eq_vars=tuple(tuple({st.var_base[j] for j in st.eq_vars[i]}) for i in tops),
-        n_vars=graph.n_vars,
-        var_to_der=(None,) * graph.n_vars,
-    )
+    lumped = lump_derivatives(graph, tops).graph
     m = match(lumped)
     if all(j is not None for j in m.var_of_eq):
         return
     over, _ = diagnose(lumped, m)
     raise StructurallySingular(
         tuple(sorted({st.eq_origin[tops[t]] for t in over.eqs})), over.vars,
-        "more equations than unknowns in this part, counting each variable with its "
-        "derivatives once",
+        SingularityTest.LUMPED_MATCHING,
     )
 
 
