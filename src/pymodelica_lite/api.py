@@ -259,6 +259,7 @@ class Model:
                  progress=None):
         """Run the model; command-line style precedence: arguments > the model's
         `experiment` annotation > defaults (0 to 1 s, 500 intervals, tolerance 1e-6)."""
+        from .backend.run import simulate as run
         from .backend.simulate import SimOptions
 
         e = self.flat.experiment
@@ -276,8 +277,8 @@ class Model:
             # a parameter that shapes the model (a size, a condition): flatten again
             other = {k: v for k, v in parameters.items() if k not in structural}
             model = self._recompiled({**self._modifiers, **structural})
-            return model.compiled.simulate(options, other or None, progress)
-        return self.compiled.simulate(options, parameters, progress)
+            return run(model.compiled, options, other or None, progress)
+        return run(self.compiled, options, parameters, progress)
 
     _modifiers: dict = {}
 
@@ -341,7 +342,7 @@ def _diagnose_balance(model):
     """Notes naming the under- or over-determined variables of an unbalanced model, from
     a maximum matching of its equations to its unknowns (Dulmage-Mendelsohn)."""
     from .diagnostics import Note
-    from .structure.graph import IncidenceGraph
+    from .structure.graph import lump_derivatives
     from .structure.incidence import build_system
     from .structure.matching import diagnose, match
 
@@ -349,14 +350,8 @@ def _diagnose_balance(model):
         system = build_system(model)
     except Exception:  # noqa: BLE001 - the balance message stands without the details
         return [], None
-    g = system.graph
-    base = list(range(g.n_vars))  # a variable and its derivative are one unknown here
-    for j, k in enumerate(g.var_to_der):
-        if k is not None:
-            base[k] = j
-    merged = IncidenceGraph(tuple(tuple(sorted({base[j] for j in vs})) for vs in g.eq_vars),
-                            g.n_vars, tuple([None] * g.n_vars))
-    allowed = sorted(set(base))
+    lumped = lump_derivatives(system.graph)  # a variable and its derivatives: one unknown
+    merged, allowed = lumped.graph, lumped.allowed
     m = match(merged, allowed_vars=allowed)
     over, under = diagnose(merged, m, allowed_vars=allowed)
     notes = []

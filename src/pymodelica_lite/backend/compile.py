@@ -3,7 +3,8 @@
 alias elimination -> continuous system and incidence -> matching / balance diagnosis ->
 Pantelides index reduction -> dummy-derivative state selection -> symbolic reassembly
 (CasADi) -> CasADi functions. Each phase is a pure function of the previous result;
-`CompileTrace` keeps them all for `pml dump --stage=...` and the notebook.
+`CompileTrace` keeps them all for `pml dump --stage=...` and the notebook. The result, a
+`CompiledModel` (`backend.model`), is built whole at the end, trace included.
 """
 
 from __future__ import annotations
@@ -15,13 +16,17 @@ from ..diagnostics import Note
 from ..flat import ir as F
 from ..structure.algorithms import algorithms_as_equations
 from ..structure.alias import AliasResult, StructureError, eliminate_aliases
+from ..structure.dummy_derivatives import select_states
 from ..structure.errors import StateSelectionError, StructuralError
-from ..structure.graph import IndexReduction, Matching, StateSelection
+from ..structure.graph import IndexReduction, Matching, StateSelection, lump_derivatives
 from ..structure.incidence import ContinuousSystem, build_system, state_priorities
+from ..structure.matching import diagnose, match
+from ..structure.pantelides import reduce_index
 from .dae import DaeSystem
+from .dynamic_states import StateSelector
+from .model import CompiledModel, build_variant
 from .parameters import evaluate_parameters
 from .reassemble import reassemble
-from .simulate import CompiledModel
 
 
 @dataclass(slots=True)
@@ -38,13 +43,9 @@ class CompileTrace:
     timings: dict[str, float] = field(default_factory=dict)
 
 
-def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
-                 trace: CompileTrace | None = None) -> CompiledModel:
+def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) -> CompiledModel:
     """Compile a flat model for simulation (parameters stay inputs of the functions)."""
-    from ..structure.dummy_derivatives import select_states
-    from ..structure.pantelides import reduce_index
-
-    tr = trace if trace is not None else CompileTrace(flat)
+    tr = CompileTrace(flat)
     t = time.perf_counter()
 
     def lap(name):
@@ -62,6 +63,25 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
     model = tr.aliases.model
     tr.system = build_system(model, state_priorities(model, _enum_values(flat, values)))
     lap("incidence")
+    _reduce(tr, flat, values, lap)
+    tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
+    lap("reassembly")
+    selector = _selector(tr)
+    system, reduction, aliases = tr.system, tr.reduction, tr.aliases.aliases
+
+    def rebuild(selection):
+        return reassemble(system, reduction, selection, aliases, flat, values)
+
+    default = build_variant(tr.dae)
+    lap("casadi functions")
+    return CompiledModel(default=default, default_dummies=tuple(tr.selection.dummies),
+                         parameters=dict(values), overrides=dict(parameters or {}), flat=flat,
+                         selector=selector, builder=rebuild, trace=tr)
+
+
+def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) -> None:
+    """Index reduction and state selection into `tr`; their failures named (S504, S505),
+    a structurally singular system with the user's equations as written (S501)."""
     try:
         tr.reduction, tr.matching = reduce_index(tr.system.graph)
         lap("index reduction")
@@ -74,28 +94,16 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None,
         # (before alias elimination rewrote them)
         _check_structure(build_system(flat, state_priorities(flat, _enum_values(flat, values))))
         raise _named(e, tr.system, "S504", "index reduction failed") from None
-    tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
-    lap("reassembly")
-    selector = None
-    if any(len(lv.candidates) > len(lv.dummies) for lv in tr.selection.levels):
-        from .dynamic_states import StateSelector
 
-        d = tr.dae
-        selector = StateSelector(tr.reduction.graph, tr.selection, d.residual,
-                                 [d.graph_syms[i] for i in range(d.graph_syms.shape[0])],
-                                 d.p_sym, d.c_sym, d.t)
-    system, reduction, aliases = tr.system, tr.reduction, tr.aliases.aliases
 
-    def build_variant(selection):
-        return reassemble(system, reduction, selection, aliases, flat, values)
-
-    compiled = CompiledModel(tr.dae, values, selector=selector, builder=build_variant,
-                             dummies=tuple(tr.selection.dummies))
-    compiled.flat = flat
-    compiled.overrides = dict(parameters or {})
-    lap("casadi functions")
-    compiled.trace = tr
-    return compiled
+def _selector(tr: CompileTrace) -> StateSelector | None:
+    """The run-time state selection, where some level has a choice of dummies."""
+    if not any(len(lv.candidates) > len(lv.dummies) for lv in tr.selection.levels):
+        return None
+    d = tr.dae
+    return StateSelector(tr.reduction.graph, tr.selection, d.residual,
+                         [d.graph_syms[i] for i in range(d.graph_syms.shape[0])],
+                         d.p_sym, d.c_sym, d.t)
 
 
 def _enum_values(flat: F.FlatModel, values: dict[str, float]) -> dict[str, object]:
@@ -114,23 +122,9 @@ def _enum_values(flat: F.FlatModel, values: dict[str, float]) -> dict[str, objec
 
 def _check_structure(system: ContinuousSystem) -> None:
     """A structurally singular system is reported with the user's names (S501)."""
-    from ..structure.matching import diagnose, match
-
-    g = system.graph
-    # a variable and its derivative are one unknown for this check: merge them
-    base = list(range(g.n_vars))
-    for j, k in enumerate(g.var_to_der):
-        if k is not None:
-            base[k] = base[j]
-    for k in range(g.n_vars):
-        while base[base[k]] != base[k]:
-            base[k] = base[base[k]]
-    from ..structure.graph import IncidenceGraph
-
-    merged = IncidenceGraph(tuple(tuple(sorted({base[j] for j in vs})) for vs in g.eq_vars),
-                            g.n_vars, tuple([None] * g.n_vars))
-    allowed = sorted(set(base))
-    g = merged
+    # a variable and its derivatives are one unknown for this check
+    lumped = lump_derivatives(system.graph)
+    g, allowed = lumped.graph, lumped.allowed
     m = match(g, allowed_vars=allowed)
     unmatched_eqs = [i for i, v in enumerate(m.var_of_eq) if v is None]
     unmatched_vars = [j for j in allowed if m.eq_of_var[j] is None]
@@ -170,6 +164,8 @@ def _check_structure(system: ContinuousSystem) -> None:
 
 
 def _named(e: StructuralError, system: ContinuousSystem, code: str, what: str) -> StructureError:
+    """The index-level error `e` as a user diagnostic: its summary, and its equations and
+    variables by name."""
     notes = []
     for i in e.eqs[:8]:
         if i < len(system.equations):
@@ -178,4 +174,4 @@ def _named(e: StructuralError, system: ContinuousSystem, code: str, what: str) -
     for j in e.vars[:8]:
         if j < system.graph.n_vars:
             notes.append(Note(f"variable: {system.var_name(j)}", None))
-    return StructureError(code, f"{what}: {e.args[0].split(' (equations')[0]}", None, notes=notes)
+    return StructureError(code, f"{what}: {e.summary()}", None, notes=notes)

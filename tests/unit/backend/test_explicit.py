@@ -7,12 +7,16 @@ unknowns must make F(x, w) = 0 at random points."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import casadi as ca
 import numpy as np
 import pytest
 
 import pymodelica_lite as pml
 from pymodelica_lite.backend import explicit as E
+from pymodelica_lite.backend import run
+from pymodelica_lite.backend.simulate import SimOptions
 
 CHAIN = """
 model Chain
@@ -107,16 +111,11 @@ def test_simulation_with_explicit_solution_matches_idas(name, source):
     v = model.compiled.default
     assert v.solver == "cvodes"
     cv = model.simulate(stop_time=1, intervals=20, tolerance=1e-10)
-    saved = v.explicit_w
-    v.explicit_w = None
-    v.solver = "idas"
-    v._integrators.clear()
-    try:
-        ida = model.simulate(stop_time=1, intervals=20, tolerance=1e-9)
-        first_steps = {key[3] for key in v._integrators}  # (windows, tol, steps, step0)
-    finally:
-        v.explicit_w, v.solver = saved, "cvodes"
-        v._integrators.clear()
+    # the same compiled model with the explicit solution disabled (fresh integrators)
+    idas = dataclasses.replace(v, explicit_w=None, solver="idas")
+    ida = run.simulate(dataclasses.replace(model.compiled, default=idas),
+                       SimOptions(stop_time=1, intervals=20, tolerance=1e-9))
+    first_steps = {key[3] for key in idas.built.integrators}  # (windows, tol, steps, step0)
     assert ida.stats.solver == "idas" and cv.stats.solver == "cvodes"
     if name == "Chain":  # IDAS's own first step failed here: the retry's step was used
         assert first_steps - {None}, first_steps

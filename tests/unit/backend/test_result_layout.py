@@ -1,5 +1,5 @@
-"""The compact result layout and the direct initialization (backend/simulate.py,
-backend/results.py).
+"""The compact result layout and the direct initialization (backend/record.py,
+backend/initialize.py, backend/results.py).
 
 A result whose variables are all stored variables, signed aliases or constants keeps the
 distinct rows only (`SimResult(compact=...)`); every name must read what the dense layout
@@ -10,12 +10,15 @@ trajectories must match the analytic solution."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 import pymodelica_lite as pml
+from pymodelica_lite.backend import run
 from pymodelica_lite.backend.results import SimResult
-from pymodelica_lite.backend.simulate import _Run
+from pymodelica_lite.backend.simulate import SimOptions
 
 SOURCE = """
 model Aliased "a damped oscillator with aliases, negated aliases and a constant"
@@ -51,12 +54,12 @@ def test_compact_rows_equal_the_evaluated_outputs(model, monkeypatch):
     compact = {n: res[n].copy() for n in names}
     dense_values = res.values  # built from the compact rows
     # the same run with the index path switched off evaluates every output per point
-    original = _Run.output_matrix
+    original = run.output_matrix
 
-    def evaluated(self, compact=True):
-        return original(self, compact=False)
+    def evaluated(recording, n_outputs, compact=True):
+        return original(recording, n_outputs, compact=False)
 
-    monkeypatch.setattr(_Run, "output_matrix", evaluated)
+    monkeypatch.setattr(run, "output_matrix", evaluated)
     ref = model.simulate(stop_time=2, intervals=40, tolerance=1e-9)
     assert ref._compact is None
     for i, n in enumerate(names):
@@ -77,15 +80,15 @@ def test_compact_rows_equal_the_evaluated_outputs(model, monkeypatch):
 
 def test_direct_initialization_matches_newton_and_the_analytic_solution(model):
     v = model.compiled.default
-    assert v._direct_init is not None, "each initial condition fixes one state"
+    assert v.init.direct is not None, "each initial condition fixes one state"
     res = model.simulate(stop_time=2, intervals=40, tolerance=1e-10,
                          parameters={"x0": 0.7})
-    saved, v._direct_init = v._direct_init, None  # the Newton solve instead
-    try:
-        newton = model.simulate(stop_time=2, intervals=40, tolerance=1e-10,
-                                parameters={"x0": 0.7})
-    finally:
-        v._direct_init = saved
+    # the same compiled model without the direct initialization: the Newton solve instead
+    newton_model = dataclasses.replace(
+        model.compiled, default=dataclasses.replace(v, init=dataclasses.replace(v.init,
+                                                                                direct=None)))
+    newton = run.simulate(newton_model, SimOptions(stop_time=2, intervals=40, tolerance=1e-10),
+                          {"x0": 0.7})
     for n in ("x", "v", "a", "der(x)", "der(v)"):
         np.testing.assert_allclose(res[n][0], newton[n][0], rtol=0, atol=1e-9, err_msg=n)
     assert res["x"][0] == 0.7 and res["a"][0] == pytest.approx(-4 * 0.7)
@@ -109,7 +112,7 @@ def test_no_direct_initialization_when_a_condition_involves_a_derivative():
     end Steady;
     """
     m = pml.compile("Steady", source=src)
-    assert m.compiled.default._direct_init is None
+    assert m.compiled.default.init.direct is None
     res = m.simulate(stop_time=1, intervals=10)
     np.testing.assert_allclose(res["x"], 2.0, atol=1e-8)  # starts (and stays) at steady state
 

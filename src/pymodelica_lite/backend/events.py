@@ -1,0 +1,234 @@
+"""Events of a run: crossings, when-clauses, the event iteration (R705, R707).
+
+Consumes a `RunState` and its variant's indicator, when-clause and residual functions;
+updates the state. Events are driven here, not by CasADi's event support
+(notes/casadi-3.8.md lists the cases where it fails): relations are held constant during
+a window; after each window the indicators are checked at every output point
+(`first_event`); at a sign change the crossing is located by an Illinois-type secant
+search on re-integrations over the last interval (`handle_event`), the state is taken at
+the left limit, conditions are updated, when-clauses applied (reinit, discrete
+assignments, terminate), the event iteration repeated until no condition changes, the
+algebraic variables re-solved, and the run continues. `when initial()` clauses act at
+initialization (`initial_whens`), `when terminal()` ones at the end (`finish`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .integrate import state_at
+from .model import call
+from .record import record_point
+from .simulate import RunState, SimulationError
+from .symbolic import relation_value
+
+
+def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | None) -> np.ndarray:
+    """The relations at w = (x, xd, z, ...) and t, evaluated with conditions `c_old`."""
+    v = st.variant
+    if v.nc == 0:
+        return np.zeros(0)
+    nx, nz = v.nx, v.nz
+    c = c_old if c_old is not None else np.zeros(v.nc)
+    g = np.array(v.f_ind(w[:nx], w[nx:2 * nx], w[2 * nx:2 * nx + nz], st.p, c, t)).ravel()
+    return np.array([relation_value(r.op, gi) for r, gi in zip(v.dae.relations, g)])
+
+
+def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None:
+    """The first of the window's n output points where a relation differs from c."""
+    v = st.variant
+    if v.nc == 0:
+        return None
+    nx = v.nx
+    for i in range(n):
+        t = t0 + h * (i + 1) / n
+        g = np.array(v.f_ind(xs[:, i], zs[:nx, i], zs[nx:, i], st.p, st.c, t)).ravel()
+        now = np.array([relation_value(r.op, gi) for r, gi in zip(v.dae.relations, g)])
+        if not np.array_equal(now, st.c):
+            return i
+    return None
+
+
+def handle_event(st: RunState, t_a: float, t_b: float) -> None:
+    """Locate the first crossing in (t_a, t_b], then apply the event."""
+    v = st.variant
+    x_a, xd_a, z_a = st.x, st.xd, st.z
+
+    def indicator_values(t):
+        x, xd, z = state_at(st, t_a, x_a, xd_a, z_a, t)
+        return np.array(v.f_ind(x, xd, z, st.p, st.c, t)).ravel()
+
+    g_a = np.array(v.f_ind(x_a, xd_a, z_a, st.p, st.c, t_a)).ravel()
+    g_b = indicator_values(t_b)
+    flipped = [i for i, r in enumerate(v.dae.relations)
+               if relation_value(r.op, g_b[i]) != st.c[i]]
+    # locate each flipped indicator's crossing; the earliest one is the event
+    best_t = t_b
+    for i in flipped:
+        t_i = _locate(lambda t, i=i: indicator_values(t)[i], t_a, t_b, g_a[i], g_b[i])
+        best_t = min(best_t, t_i)
+    st.x, st.xd, st.z = state_at(st, t_a, x_a, xd_a, z_a, best_t)
+    st.t = best_t
+    times = st.recording.times
+    if not (times and best_t - times[-1] <= 1e-14 * max(1.0, abs(best_t))):
+        record_point(st)  # left limit (an event at an output point has it already)
+    apply_event(st)
+    record_point(st)  # right limit
+    st.stats.events += 1
+    st.stats.event_times.append(best_t)
+
+
+def apply_event(st: RunState) -> None:
+    """The event iteration at the current instant: conditions updated and when-clauses
+    applied until nothing changes (R707 after 50 rounds)."""
+    for _ in range(50):
+        c_new = _conditions_at_state(st)
+        changed = not np.array_equal(c_new, st.c)
+        c_old, st.c = st.c, c_new
+        fired = fire_whens(st, st.p, c_old, st.p, st.c)
+        if fired or changed:
+            resolve_algebraics(st)
+        if not changed and not fired:
+            return
+        if not fired and np.array_equal(_conditions_at_state(st), st.c):
+            return
+    raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not converge",
+                          None, time=st.t)
+
+
+def _conditions_at_state(st: RunState) -> np.ndarray:
+    """The relations just after the current instant: an indicator that is zero up to
+    the root-finding accuracy takes the side it is moving to (else a bouncing ball
+    would see a second event right after the first, when h leaves zero again)."""
+    v = st.variant
+    if v.nc == 0:
+        return np.zeros(0)
+    args = (st.x, st.xd, st.z, st.p, st.c, st.t)
+    g = np.array(v.f_ind(*args)).ravel()
+    dg = np.array(v.f_dind(*args)).ravel()
+    out = []
+    for r, gi, di in zip(v.dae.relations, g, dg):
+        if abs(gi) <= 1e-9 * (1.0 + abs(di)) and di != 0.0 and np.isfinite(di):
+            gi = di
+        out.append(relation_value(r.op, gi))
+    return np.array(out)
+
+
+def fire_whens(st: RunState, p_before, c_before, p_after, c_after) -> bool:
+    """Act on the when-clauses whose condition rises from (p_before, c_before) to
+    (p_after, c_after) at the current state: assignments to discrete variables,
+    reinit of states and terminate. The conditions are those of the state before the
+    event; the actions are applied clause by clause, so that a clause reads what an
+    earlier one assigned (`b = a` after `a = pre(a) + 1`), while pre(v) is v before the
+    event (`a = pre(b); b = pre(a)` swaps). Of the branches of one when/elsewhen, the
+    first whose condition rises acts. `st.p` becomes `p_after` with the
+    assignments. True if a clause acted."""
+    x0, t = st.x, st.t
+    fired = False
+    acted: set[int] = set()  # when-equations one of whose branches acted
+    pre = np.array(p_before, dtype=float)
+    new_x, new_p = st.x.copy(), np.array(p_after, dtype=float)
+    for clause in st.variant.whens:
+        if clause.group in acted:
+            continue  # an earlier branch of the same when/elsewhen acted
+        before = float(clause.condition(x0, st.xd, st.z, p_before, c_before, t))
+        after = float(clause.condition(x0, st.xd, st.z, p_after, c_after, t))
+        if after and not before:
+            fired = True
+            acted.add(clause.group)
+            for kind, index, fn in clause.actions:
+                if kind == "terminate":
+                    st.terminated = fn
+                    continue
+                value = float(fn(new_x, st.xd, st.z, new_p, c_after, t, pre))
+                if kind == "reinit":
+                    new_x[index] = value
+                else:
+                    new_p[index] = value
+    if fired:
+        st.x, st.p = new_x, new_p
+    return fired
+
+
+def resolve_algebraics(st: RunState) -> None:
+    """(xd, z) consistent with the current x, p, c and t: evaluated for an ODE after
+    block solution, else solved by Newton (R705 when F = 0 has no solution)."""
+    v = st.variant
+    if v.explicit_w is not None:  # an ODE after block solution: evaluate, don't solve
+        w = call(v.f_w, st.x, st.p, st.c, np.array([st.t]))
+    elif v.alg_solver() is None:
+        return
+    else:
+        w0 = np.concatenate([st.xd, st.z])
+        par = np.concatenate([st.x, st.p, st.c, [st.t]])
+        w = np.array(v.alg_solver()(w0, par)).ravel()
+    r = np.array(v.f_res(st.x, w[:v.nx], w[v.nx:], st.p, st.c, st.t)).ravel()
+    if not np.all(np.isfinite(r)) or np.max(np.abs(r), initial=0.0) > 1e-6:
+        worst = int(np.argmax(np.abs(np.nan_to_num(r, nan=np.inf))))
+        row = v.dae.rows[worst]
+        raise SimulationError(
+            "R705", f"after the event at t = {st.t:.6g} the equation '{row.text}' has no "
+                    f"solution", row.span, time=st.t, variables=[row.text])
+    st.xd, st.z = w[:v.nx], w[v.nx:]
+
+
+def initial_whens(st: RunState) -> None:
+    """`when initial()` clauses act once, at initialization (their condition is true
+    with initial() = 1 and false with initial() = 0)."""
+    v = st.variant
+    if v.initial_index is None or not v.whens:
+        return
+    p1 = st.p.copy()
+    p1[v.initial_index] = 1.0
+    if fire_whens(st, st.p, st.c, p1, st.c):
+        st.p[v.initial_index] = 0.0  # initial() holds only during initialization
+        resolve_algebraics(st)
+        apply_event(st)  # the relations and clauses that depend on what it set
+
+
+def finish(st: RunState) -> None:
+    """terminal() becomes true at the end of the run (the stop time, or terminate()):
+    `when terminal()` clauses act, the event iteration settles the relations, and the
+    point is recorded again (as an event's right limit), for models that use it."""
+    v = st.variant
+    if v.terminal_index is None:
+        return
+    p1 = st.p.copy()
+    p1[v.terminal_index] = 1.0
+    fire_whens(st, st.p, st.c, p1, st.c)
+    st.p[v.terminal_index] = 1.0
+    resolve_algebraics(st)
+    apply_event(st)
+    record_point(st)
+
+
+def _locate(g, a, b, ga, gb) -> float:
+    """The crossing of g in (a, b]: Illinois variant of regula falsi, to ~1e-12 in time."""
+    fa, fb = ga, gb
+    if fa == 0:
+        return a
+    if fb == 0 or math.copysign(1, fa) == math.copysign(1, fb):
+        return b
+    side = 0
+    for _ in range(100):
+        if abs(b - a) <= 1e-12 * max(1.0, abs(b)):
+            break
+        c = b - fb * (b - a) / (fb - fa)
+        if not (a < c < b):
+            c = 0.5 * (a + b)
+        fc = g(c)
+        if fc == 0:
+            return c
+        if math.copysign(1, fc) == math.copysign(1, fb):
+            b, fb = c, fc
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            a, fa = c, fc
+            if side == 1:
+                fb *= 0.5
+            side = 1
+    return b

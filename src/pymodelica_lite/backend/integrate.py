@@ -1,0 +1,233 @@
+"""Integration of a run between events, and the run-time choice of states (R706).
+
+Consumes a `RunState` and the integrators of its variant (`Variant.integrator`); produces
+the solution over one window of output points (`window`) or at one time (`state_at`),
+with the conditions c held constant, and raises `SimulationError` R706 with a time and the
+states' values when the integration fails (`locate_failure` narrows the failure down to
+one output interval first). CVODES integrates x' = xd(x) for an ODE after block
+solution, else IDAS the semi-explicit form `x' = xd, 0 = F(...)`, in scaled time
+`t = t0 + tau*h` so that one integrator serves any window. `switch_states` moves the
+run to a better-conditioned choice of states (Mattsson & Söderlind's dummy derivatives
+chosen numerically) when the current one degrades.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import sys
+
+import numpy as np
+
+from .model import call_mapped
+from .simulate import RunState, SimulationError
+
+SWITCH_BELOW = 0.5  # consider switching when the current choice's pivot quality is below
+
+
+def window(st: RunState, t0: float, h: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """The states (nx, n) and (xd, z) (nx + nz, n) at the n output points of (t0, t0 + h]
+    from the current point."""
+    v = st.variant
+    f = v.integrator(n, st.options.tolerance, st.options.max_steps, st.idas_step0)
+    z0 = np.concatenate([st.xd, st.z])
+    x0 = st.x if v.nx else np.zeros(1)
+    par = np.concatenate([st.p, st.c, [t0, h]])
+    # through a CasADi function buffer: the results land in numpy arrays directly
+    # (converting the DM results cost as much as the integration itself)
+    buf, trigger = f.buffer()
+    x0 = np.ascontiguousarray(x0, dtype=float)
+    par = np.ascontiguousarray(par, dtype=float)
+    z0 = np.ascontiguousarray(z0, dtype=float)
+    xf = np.zeros(len(x0) * n)
+    buf.set_arg(f.index_in("x0"), memoryview(x0))
+    buf.set_arg(f.index_in("p"), memoryview(par))
+    buf.set_res(f.index_out("xf"), memoryview(xf))
+    zf = None
+    if v.explicit_w is None:
+        zf = np.zeros(len(z0) * n)
+        buf.set_arg(f.index_in("z0"), memoryview(z0))
+        buf.set_res(f.index_out("zf"), memoryview(zf))
+    try:
+        with _quiet():
+            trigger()
+    except RuntimeError as e:
+        _integration_failed(st, t0, h, str(e))
+    st.stats.integrator_calls += 1
+    st.stats.solver = v.solver
+    st.stats.steps += int(buf.stats().get("nsteps", 0) or 0)
+    xs = xf.reshape(n, -1).T if v.nx else np.zeros((0, n))
+    return xs, _algebraics(st, xs, zf, t0, h, n)
+
+
+def _algebraics(st: RunState, xs: np.ndarray, zf, t0: float, h: float, n: int) -> np.ndarray:
+    """(xd, z) at the window's points: from IDAS, or the explicit solution at the states."""
+    v = st.variant
+    if v.explicit_w is None:
+        return zf.reshape(n, -1).T
+    ts = t0 + h * np.arange(1, n + 1) / n
+    return call_mapped(v.w_map(n), [xs, np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
+                                    ts.reshape(1, -1)], v.nx + v.nz, n)
+
+
+def state_at(st: RunState, t_a: float, x, xd, z, t: float):
+    """Integrate from (t_a, state) to t with the current conditions: (x, xd, z) at t."""
+    if t <= t_a:
+        return x, xd, z
+    v = st.variant
+    f = v.integrator(1, st.options.tolerance, st.options.max_steps, st.idas_step0)
+    par = np.concatenate([st.p, st.c, [t_a, t - t_a]])
+    x0 = x if v.nx else np.zeros(1)
+    try:
+        with _quiet():
+            if v.explicit_w is not None:
+                out = f(x0=x0, p=par)
+                xf = np.array(out["xf"]).ravel()
+                zf = np.array(v.f_w(xf, st.p, st.c, t)).ravel()
+            else:
+                out = f(x0=x0, z0=np.concatenate([xd, z]), p=par)
+                zf = np.array(out["zf"]).ravel()
+                xf = np.array(out["xf"]).ravel() if v.nx else np.zeros(0)
+    except RuntimeError as e:
+        _integration_failed(st, t_a, t - t_a, str(e))
+    st.stats.integrator_calls += 1
+    return xf, zf[:v.nx], zf[v.nx:]
+
+
+def locate_failure(st: RunState, t_a: float, h: float, err: SimulationError) -> None:
+    """Narrow the failure down inside one output interval (bisection on how far the
+    integration gets), then raise with that time and the state values there."""
+    good, bad = t_a, t_a + h
+    x, xd, z = st.x, st.xd, st.z
+    for _ in range(30):
+        mid = 0.5 * (good + bad)
+        try:
+            x1, xd1, z1 = state_at(st, good, x, xd, z, mid)
+        except SimulationError:
+            bad = mid
+            continue
+        if not (np.all(np.isfinite(x1)) and np.all(np.isfinite(z1))):
+            bad = mid
+            continue
+        good, x, xd, z = mid, x1, xd1, z1
+        if bad - good <= 1e-9 * max(1.0, abs(bad)):
+            break
+    d = st.variant.dae
+    order = np.argsort(-np.abs(x)) if len(x) else []
+    shown = [f"{d.x[i]} = {x[i]:.4g}" for i in list(order)[:6]]
+    step = max(bad - good, 0.0)
+    raise SimulationError(
+        "R706", f"the integration failed at t = {good:.6g}: {err.message.split(': ', 1)[-1]} "
+                f"(the step size fell below {step:.2g} s)", None,
+        hint="the solution may grow without bound or the equations become singular "
+             "there; the states are " + ", ".join(shown) if shown else
+             "the equations may become singular there",
+        time=good, variables=[d.x[i] for i in list(order)[:6]])
+
+
+def _integration_failed(st: RunState, t0: float, h: float, message: str):
+    """Raise R706 for a SUNDIALS failure, at the time its message names (scaled)."""
+    detail = message.splitlines()[-1] if message else ""
+    t_fail = t0
+    # SUNDIALS' own text is the only place that says where it stopped
+    mt = re.search(r"t = ([0-9.eE+-]+)", message)
+    if mt:
+        try:
+            t_fail = t0 + float(mt.group(1)) * h
+        except ValueError:
+            pass
+    names = list(st.variant.dae.x[:8])
+    raise SimulationError(
+        "R706", f"the integrator failed near t = {t_fail:.6g}: {_solver_words(detail)}",
+        None,
+        hint="the model may be singular or stiff there (check the equations of "
+             + ", ".join(names) + "); try a smaller tolerance or output interval",
+        time=t_fail, variables=names)
+
+
+_SOLVER_FLAGS = [
+    ("TOO_MUCH_WORK", "too many steps: the solution changes very fast there"),
+    ("ERR_FAIL", "the error test failed repeatedly: the solution changes very fast or is not "
+                 "smooth there"),
+    ("ERR_FAILURE", "the error test failed repeatedly: the solution changes very fast or is "
+                    "not smooth there"),
+    ("RHSFUNC", "the equations could not be evaluated: a value became infinite or not a number"),
+    ("RES_ERR", "the equations could not be evaluated: a value became infinite or not a number"),
+    ("LSETUP", "the Jacobian became singular"),
+    ("LSOLVE", "the Jacobian became singular"),
+    ("CONV_FAIL", "the corrector iteration did not converge"),
+    ("CONV_FAILURE", "the corrector iteration did not converge"),
+    ("LINESEARCH", "the consistent initial values could not be found"),
+]
+
+
+def _solver_words(message: str) -> str:
+    """A SUNDIALS failure in words (the message itself names C++ files)."""
+    for flag, words in _SOLVER_FLAGS:
+        if flag in message:
+            return words
+    return "the solver stopped"
+
+
+class _quiet:  # noqa: N801 - a context manager used like a function
+    """Silence what SUNDIALS prints on the C level (its messages name scaled window time
+    and internal step data; pml reports failures itself, in the model's terms)."""
+
+    def __enter__(self):
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            self.saved = (os.dup(1), os.dup(2))
+            self.null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(self.null, 1)
+            os.dup2(self.null, 2)
+        except (OSError, ValueError, AttributeError):  # no real file descriptors (embedded)
+            self.saved = None
+        return self
+
+    def __exit__(self, *exc):
+        if self.saved is not None:
+            os.dup2(self.saved[0], 1)
+            os.dup2(self.saved[1], 2)
+            for fd in (*self.saved, self.null):
+                os.close(fd)
+        return False
+
+
+# ---------------------------------------------------------------------------- state selection
+
+
+def _graph_values(st: RunState) -> np.ndarray:
+    d = st.variant.dae
+    vals = dict(zip(d.x, st.x))
+    vals.update(zip(d.xd, st.xd))
+    vals.update(zip(d.z, st.z))
+    return np.array([vals[n] for n in d.graph_names])
+
+
+def switch_states(st: RunState, *, initial: bool = False, force: bool = False) -> bool:
+    """Switch to the best-conditioned choice of states if the current one is poor
+    (Mattsson & Söderlind's dummy derivatives chosen numerically); True if switched."""
+    sel = st.model.selector
+    if sel is None:
+        return False
+    vals = _graph_values(st)
+    current = sel.quality_of(st.dummies, vals, st.p, st.c, st.t)
+    if not force and not initial and current >= SWITCH_BELOW:
+        return False
+    best, quality = sel.choose(vals, st.p, st.c, st.t)
+    if best == st.dummies or not sel.valid(best):
+        return False
+    if not force and quality <= 1.5 * current:
+        return False  # hysteresis: switch only for a clearly better choice
+    v = st.model.variant(best)
+    if v is None:
+        return False
+    by_name = dict(zip(st.variant.dae.graph_names, vals))
+    d = v.dae
+    st.variant, st.dummies = v, best
+    st.x = np.array([by_name[n] for n in d.x])
+    st.xd = np.array([by_name[n] for n in d.xd])
+    st.z = np.array([by_name[n] for n in d.z])
+    st.stats.state_switches.append((st.t, d.x))
+    return True

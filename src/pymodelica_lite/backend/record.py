@@ -1,0 +1,144 @@
+"""Recording the points of a run, checking assertions there, and the output matrix (R708).
+
+Consumes a `RunState`: `record_point` and `record_block` keep the current point or a block
+of integrated points in `RunState.recording` (blocks share a variant, p and c) and check
+the assertions at each of them; a failed error-level assertion is located in time and
+raised as R708, a warning-level one warned about once. `output_matrix` produces the
+outputs of every recorded point at the end of the run, either dense or, when all points
+share one variant, in the compact layout of `SimResult` (the distinct values only):
+evaluating or gathering outputs point by point cost more than the integration.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from .integrate import state_at
+from .model import AssertCheck, call_mapped
+from .simulate import RecordedBlock, Recording, RunState, SimulationError
+
+
+def record_point(st: RunState) -> None:
+    """Keep the current point (a block of one, see `record_block`)."""
+    record_block(st, st.x.reshape(-1, 1).copy(), st.xd.reshape(-1, 1).copy(),
+                 st.z.reshape(-1, 1).copy(), np.array([st.t], dtype=float))
+
+
+def record_block(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
+                 ts: np.ndarray) -> None:
+    """Keep points of the current variant, p and c (one column each); the outputs of
+    all of them are evaluated or gathered at the end, not point by point. Assertions are
+    checked at every point."""
+    v = st.variant
+    block = RecordedBlock(variant=v, xs=xs, xds=xds, zs=zs, p=st.p.copy(), c=st.c.copy(),
+                          times=ts)
+    rec = st.recording
+    rec.times.extend(ts.tolist())
+    rec.blocks.append(block)
+    for j in range(len(ts)) if v.asserts else ():
+        _check_asserts(st, block, j)
+
+
+def _check_asserts(st: RunState, b: RecordedBlock, j: int) -> None:
+    t = float(b.times[j])
+    args = (b.xs[:, j], b.xds[:, j], b.zs[:, j], b.p, b.c, t)
+    for k, a in enumerate(st.variant.asserts):
+        if float(a.condition(*args)) != 0.0:
+            continue
+        if a.level == 2:
+            t = _first_violation(st, a, b, j)
+            raise SimulationError("R708", f"assertion failed at t = {t:.6g}: {a.message}",
+                                  a.span, time=t)
+        if k not in st.recording.warned:
+            st.recording.warned.add(k)
+            warnings.warn(f"assertion (warning level) at t = {t:.6g}: {a.message}",
+                          stacklevel=6)
+
+
+def _first_violation(st: RunState, a: AssertCheck, b: RecordedBlock, j: int) -> float:
+    """When the assertion `a` first fails, between the point before column `j` (of
+    block `b`, or the last recorded one) and column j: bisection on the integrated
+    solution, to the tolerance of time events (assertions make no events of their
+    own, so they are checked at the recorded points and then located)."""
+    blocks = st.recording.blocks
+    if j > 0:
+        t0, x0, xd0, z0 = float(b.times[j - 1]), b.xs[:, j - 1], b.xds[:, j - 1], b.zs[:, j - 1]
+    elif len(blocks) > 1 and blocks[-2].variant is st.variant:
+        prev = blocks[-2]
+        t0, x0, xd0, z0 = (float(prev.times[-1]), prev.xs[:, -1], prev.xds[:, -1],
+                           prev.zs[:, -1])
+    else:
+        return float(b.times[j])
+    good, bad = t0, float(b.times[j])
+    try:
+        for _ in range(60):
+            if bad - good <= 1e-10 * max(1.0, abs(bad)):
+                break
+            mid = 0.5 * (good + bad)
+            x, xd, z = state_at(st, t0, x0, xd0, z0, mid)
+            if float(a.condition(x, xd, z, st.p, st.c, mid)) == 0.0:
+                bad = mid
+            else:
+                good = mid
+    except SimulationError:
+        pass  # the integration itself fails there: report what is known
+    return bad
+
+
+def output_matrix(rec: Recording, n_outputs: int,
+                  compact: bool = True) -> tuple[np.ndarray | None, tuple | None]:
+    """The outputs of every recorded point: (dense outputs x points, None), or, when
+    all points share one variant (every output is a variable, a signed alias or a
+    constant), (None, (data, rows, signs, offsets)) with the distinct values only
+    (see `SimResult`): gathering tens of thousands of alias rows cost more than the
+    integration."""
+    blocks = rec.blocks
+    if not blocks:
+        return np.zeros((n_outputs, 0)), None
+    if compact and all(b.variant is blocks[0].variant for b in blocks):
+        return None, _compact(blocks)
+    cols = []
+    i = 0
+    while i < len(blocks):  # runs of blocks with the same variant, one mapped call each
+        j = i
+        while j < len(blocks) and blocks[j].variant is blocks[i].variant:
+            j += 1
+        cols.append(_evaluated(blocks[i:j]))
+        i = j
+    return np.hstack(cols), None
+
+
+def _compact(blocks: list[RecordedBlock]) -> tuple:
+    """Rows x, xd, z, p, c, t of every point, with the variant's output index."""
+    v = blocks[0].variant
+    idx, coef, const = v.out_index
+    nx, nz = v.nx, v.nz
+    npar, nc = len(blocks[0].p), len(blocks[0].c)
+    total = sum(len(b.times) for b in blocks)
+    data = np.empty((2 * nx + nz + npar + nc + 1, total))
+    col = 0
+    for b in blocks:
+        k = len(b.times)
+        cols = slice(col, col + k)
+        data[:nx, cols] = b.xs
+        data[nx:2 * nx, cols] = b.xds
+        data[2 * nx:2 * nx + nz, cols] = b.zs
+        data[2 * nx + nz:2 * nx + nz + npar, cols] = b.p[:, None]
+        data[2 * nx + nz + npar:-1, cols] = b.c[:, None]
+        data[-1, cols] = b.times
+        col += k
+    return data, idx, coef, const
+
+
+def _evaluated(run: list[RecordedBlock]) -> np.ndarray:
+    """The outputs of blocks of one variant, by one mapped call of its output function."""
+    v = run[0].variant
+    n = sum(len(b.times) for b in run)
+    stack = [np.hstack([b.xs for b in run]), np.hstack([b.xds for b in run]),
+             np.hstack([b.zs for b in run])]
+    stack += [np.hstack([np.repeat(b.p[:, None], len(b.times), axis=1) for b in run]),
+              np.hstack([np.repeat(b.c[:, None], len(b.times), axis=1) for b in run])]
+    ts = np.concatenate([b.times for b in run]).reshape(1, -1)
+    return call_mapped(v.out_map(n), [*stack, ts], len(v.output_names), n)

@@ -1,0 +1,132 @@
+"""The run driver: `CompiledModel` + `SimOptions` -> `SimResult`, as a list of phases.
+
+initialize -> integrate window by window over the output grid (events handled between
+windows, the states switched where their choice degrades) -> finish (`when terminal()`)
+-> the output matrix. Each phase is a function of one `RunState` (`backend.simulate`);
+this module holds the loop over the windows and builds the result.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import numpy as np
+
+from .events import finish, first_event, handle_event
+from .initialize import initialize
+from .integrate import locate_failure, switch_states, window
+from .model import CompiledModel
+from .record import output_matrix, record_block, record_point
+from .results import SimResult
+from .simulate import RunState, SimOptions, SimulationError
+
+
+def simulate(model: CompiledModel, options: SimOptions,
+             parameters: dict[str, float] | None = None, progress=None) -> SimResult:
+    """One run of `model` with `options`, and parameter values other than the compiled
+    ones where `parameters` gives them; `progress(t)` is called after each window."""
+    t_start = time.perf_counter()
+    st = RunState(model=model, options=options, variant=model.default,
+                  dummies=model.default_dummies, p=model.parameter_values(parameters),
+                  progress=progress)
+    initialize(st)
+    _integrate(st, np.linspace(options.start_time, options.stop_time,
+                               max(options.intervals, 1) + 1))
+    finish(st)
+    values, compact = output_matrix(st.recording, len(st.variant.output_names))
+    names, rows, index = model.result_layout()
+    params = dict(zip(names, st.p[rows].tolist()))
+    stats = st.stats
+    stats.wall_time = time.perf_counter() - t_start
+    d = model.dae
+    return SimResult(d.name, np.array(st.recording.times), model.output_names, values,
+                     units=d.units, descriptions=d.descriptions, parameters=params,
+                     stats=stats, index=index, compact=compact)
+
+
+def _integrate(st: RunState, grid: np.ndarray) -> None:
+    """From the initial point to the end of `grid` (or to a terminate())."""
+    if st.terminated is not None:  # terminate() in a when initial()
+        warnings.warn(f"terminate at t = {st.t:.6g}: {st.terminated}", stacklevel=3)
+        return
+    k = 0  # index of the last grid point reached
+    short = 0  # after a failure: windows of at most this many intervals
+    while k < len(grid) - 1:
+        t_a = st.t
+        n, h = _window_size(st, grid, k, short)
+        try:
+            xs, zs = window(st, t_a, h, n)
+        except SimulationError as err:
+            short = _after_failure(st, err, t_a, h, n, short)
+            continue
+        event_at = first_event(st, xs, zs, t_a, h, n)
+        kept, switched = _keep(st, xs, zs, t_a, h, n, n if event_at is None else event_at)
+        k += kept
+        if st.progress is not None:
+            st.progress(st.t)
+        if switched or event_at is None:
+            continue  # after a switch, the window is restarted from the switch point
+        left_t = t_a + h * event_at / n if event_at else t_a
+        handle_event(st, left_t, t_a + h * (event_at + 1) / n)
+        if st.terminated is not None:
+            warnings.warn(f"terminate at t = {st.t:.6g}: {st.terminated}", stacklevel=3)
+            return
+        if abs(st.t - grid[k + 1] if k + 1 < len(grid) else 0) < 1e-14:
+            k += 1
+
+
+def _window_size(st: RunState, grid: np.ndarray, k: int, short: int) -> tuple[int, float]:
+    """(output intervals, length) of the next window from grid point k: the rest of the
+    grid, at most `short` intervals after a failure, one after an event inside an interval
+    (that interval is finished first)."""
+    t_a = st.t
+    remaining = grid[k + 1:]
+    n = len(remaining)
+    if short:
+        n = min(n, short)
+    h = remaining[n - 1] - t_a
+    if abs(t_a - grid[k]) > 1e-14 * max(1.0, abs(t_a)):
+        n, h = 1, grid[k + 1] - t_a
+    return n, h
+
+
+def _after_failure(st: RunState, err: SimulationError, t_a: float, h: float, n: int,
+                   short: int) -> int:
+    """What to try after a failed window: IDAS with a small first step, then shorter
+    windows (the current states may have become singular inside the window, or the
+    solution fails somewhere in it), down to one output interval, then other states
+    where the choice degrades; else the failure is located and raised. Returns the new
+    window limit."""
+    if st.step0 is None and st.variant.solver == "idas":
+        st.step0 = min(1e-6, max(1e-12, 10 * st.options.tolerance))
+        return short
+    if n > 1:
+        return max(1, n // 8)
+    if st.model.selector is not None and switch_states(st, force=True):
+        return short
+    locate_failure(st, t_a, h, err)
+    return short  # not reached: locate_failure raises
+
+
+def _keep(st: RunState, xs, zs, t_a: float, h: float, n: int, upto: int) -> tuple[int, bool]:
+    """Record the window's first `upto` points and move the run to the last of them:
+    all at once, or, with run-time state selection, point by point up to a switch.
+    Returns (points kept, whether the states switched)."""
+    nx = st.variant.nx
+    if st.model.selector is None:
+        if upto:
+            ts = t_a + h * np.arange(1, upto + 1) / n
+            record_block(st, xs[:, :upto], zs[:nx, :upto], zs[nx:, :upto], ts)
+            st.t = float(ts[-1])
+            st.x = xs[:, upto - 1].copy()
+            st.xd, st.z = zs[:nx, upto - 1].copy(), zs[nx:, upto - 1].copy()
+        return upto, False
+    for i in range(upto):
+        st.t = t_a + h * (i + 1) / n
+        st.x = xs[:, i]
+        st.xd, st.z = zs[:nx, i], zs[nx:, i]
+        record_point(st)
+        if switch_states(st):
+            return i + 1, True
+    return upto, False
