@@ -13,10 +13,7 @@ from .compile import CompileTrace
 def dump_structure(tr: CompileTrace) -> str:
     sysm, red, sel = tr.system, tr.reduction, tr.selection
     g = red.graph
-    der_to_var = g.der_to_var()
-    names: list[str] = []
-    for j in range(g.n_vars):
-        names.append(sysm.var_name(j) if j < sysm.graph.n_vars else f"der({names[der_to_var[j]]})")
+    names = sysm.graph_names(g)
     out = [f"structure of {tr.flat.name}",
            f"  {len(tr.flat.variables)} flat variables, {len(tr.aliases.aliases)} eliminated as "
            f"aliases, {len(sysm.unknowns)} continuous unknowns, {len(sysm.equations)} equations",

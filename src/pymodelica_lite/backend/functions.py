@@ -8,14 +8,13 @@ inside branches need run-time control flow and are reported (C602).
 
 from __future__ import annotations
 
-import itertools
 from collections import ChainMap
 from dataclasses import replace
 
 import casadi as ca
 
 from ..flat import ir as F
-from ..structure.algorithms import ALGORITHM_PREFIX
+from ..flat import names as N
 from .symbolic import CompileError, SymbolContext, to_sx
 
 
@@ -36,14 +35,12 @@ def inline_call(fn: F.FlatFunction, args: list, ctx: SymbolContext, span, index:
 
 def _what(fn: F.FlatFunction) -> str:
     """The function in words: a model's algorithm section is not a function to its user."""
-    return "an algorithm section" if fn.name.startswith(ALGORITHM_PREFIX) else f"'{fn.name}'"
+    return "an algorithm section" if fn.kind is F.FunctionKind.ALGORITHM else f"'{fn.name}'"
 
 
 def _names(p: F.FunctionParam) -> list[str]:
-    if not p.dims:
-        return [p.name]
-    return [f"{p.name}[{','.join(map(str, i))}]"
-            for i in itertools.product(*(range(1, n + 1) for n in p.dims))]
+    """The local names of a parameter: itself, or each element of an array."""
+    return N.elements(p.name, p.dims) if p.dims else [p.name]
 
 
 def _execute(fn: F.FlatFunction, args: list, ctx: SymbolContext, span) -> dict[str, ca.SX]:
@@ -77,7 +74,7 @@ def _local_ctx(local: dict, ctx: SymbolContext, fn: F.FlatFunction | None = None
     symbols. Relations in a function make no events (spec 8.5); those of a model's
     algorithm section (structure/algorithms.py) do, as in its equations."""
     symbols = ChainMap(local, ctx.symbols)  # no copy of a large model's symbol table
-    if fn is not None and fn.name.startswith(ALGORITHM_PREFIX):
+    if fn is not None and fn.kind is F.FunctionKind.ALGORITHM:
         return SymbolContext(symbols, ctx.functions, events=ctx.events,
                              relations=ctx.relations, pre=ctx.pre, initial=ctx.initial,
                              terminal=ctx.terminal, _calls=ctx._calls, versions=ctx.versions)

@@ -14,6 +14,7 @@ import casadi as ca
 import numpy as np
 
 from ..flat import ir as F
+from ..flat import names as N
 from ..structure.graph import IndexReduction, StateSelection
 from ..structure.incidence import ContinuousSystem
 from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition, Row
@@ -23,13 +24,7 @@ from .symbolic import CompileError, SymbolContext, to_sx
 def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelection,
                aliases: dict, original: F.FlatModel, params: dict[str, float]) -> DaeSystem:
     g = red.graph
-    der_to_var = g.der_to_var()
-    names: list[str] = []
-    for j in range(g.n_vars):
-        if j < system.graph.n_vars:
-            names.append(system.var_name(j))
-        else:
-            names.append(f"der({names[der_to_var[j]]})")
+    names = system.graph_names(g)
     syms = [ca.SX.sym(n) for n in names]
     t = ca.SX.sym("time")
     model = system.model
@@ -108,8 +103,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
     outputs = _outputs(original, aliases, symbols)
     # the derivatives the model writes (der(x) of its states), as other tools record them
-    outputs += [(names[j], (names[j], 1.0, 0.0))
-                for j in range(system.graph.n_vars) if names[j].startswith("der(")]
+    outputs += [(names[j], (names[j], 1.0, 0.0)) for j in system.derivative_vars()]
     units = {v.name: _unit(v) for v in original.variables if _unit(v)}
     descriptions = {v.name: v.description for v in original.variables if v.description}
     return DaeSystem(

@@ -288,9 +288,16 @@ class FunctionParam:
     default: Expr | None = None
 
 
+class FunctionKind(enum.Enum):
+    FUNCTION = "function"  # a Modelica function
+    ALGORITHM = "algorithm"  # a model's algorithm section as a function (structure/algorithms.py)
+
+
 @_node
 class FlatFunction:
-    """A Modelica function, by full name, kept as a call target (not inlined)."""
+    """A Modelica function, by full name, kept as a call target (not inlined); or, with
+    `kind` ALGORITHM, an algorithm section of the model made into one (its relations make
+    events, and messages call it an algorithm section)."""
 
     name: str
     inputs: tuple[FunctionParam, ...]
@@ -298,6 +305,7 @@ class FlatFunction:
     protected: tuple[FunctionParam, ...]
     algorithm: tuple[Statement, ...]
     span: Span = field(compare=False, hash=False, repr=False)
+    kind: FunctionKind = FunctionKind.FUNCTION
 
 
 # ---------------------------------------------------------------------------------------

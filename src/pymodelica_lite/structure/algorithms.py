@@ -2,7 +2,8 @@
 
 Consumes a `FlatModel`; produces the same model with each algorithm section replaced by
 one equation per variable it assigns (an initial algorithm section by initial equations),
-`v_k = $algorithm<i>(u...)[k]`, where `$algorithm<i>` is a function made of the section:
+`v_k = $algorithm<i>(u...)[k]`, where `$algorithm<i>` is a function made of the section
+(`FlatFunction.kind` ALGORITHM; the name only has to differ from the model's functions):
 its inputs are the variables the section reads and does not assign (and the derivatives it
 reads), its outputs the variables it assigns. As the specification says, an assigned
 variable starts each execution at its start value, so the function begins with `v_k :=
@@ -20,11 +21,12 @@ from __future__ import annotations
 import dataclasses
 
 from ..flat import ir as F
+from ..flat import names as N
 from .alias import StructureError
 
-__all__ = ["algorithms_as_equations", "ALGORITHM_PREFIX"]
+__all__ = ["algorithms_as_equations"]
 
-ALGORITHM_PREFIX = "$algorithm"
+_NAME = "$algorithm"  # the generated functions' names: `$` keeps them apart from Modelica's
 
 
 def algorithms_as_equations(model: F.FlatModel) -> F.FlatModel:
@@ -45,7 +47,7 @@ def algorithms_as_equations(model: F.FlatModel) -> F.FlatModel:
                 alg = dataclasses.replace(alg, statements=rest)
                 if not rest:
                     continue
-            fn, eqs = _as_function(alg, f"{ALGORITHM_PREFIX}{tag}{i}", variables)
+            fn, eqs = _as_function(alg, f"{_NAME}{tag}{i}", variables)
             functions.append(fn)
             target.extend(eqs)
     return dataclasses.replace(model, equations=tuple(equations),
@@ -58,7 +60,7 @@ def _whens(alg: F.FlatAlgorithm, variables: dict):
     discrete variables (or reinit states, or terminate) as when-equations, and the other
     statements. A when-statement acts at its events only, on discrete variables, so it
     does not depend on the rest of the section, and its assignments run in order, as a
-    when-equation's actions do (backend/simulate.py)."""
+    when-equation's actions do (backend/events.py)."""
     whens, rest = [], []
     origin = F.EquationOrigin(F.OriginKind.DECLARED, "algorithm")
     for st in alg.statements:
@@ -108,7 +110,7 @@ def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
     fn = F.FlatFunction(
         name, tuple(F.FunctionParam(_input_name(e), F.BaseType.REAL) for e in inputs),
         tuple(F.FunctionParam(n, F.BaseType.REAL) for n in assigned), (),
-        (*start, *alg.statements), alg.span)
+        (*start, *alg.statements), alg.span, kind=F.FunctionKind.ALGORITHM)
     origin = F.EquationOrigin(F.OriginKind.DECLARED, "algorithm")
     eqs = [F.FlatEquation(F.Var(n), F.Call(name, tuple(inputs), k), origin, alg.span)
            for k, n in enumerate(assigned, 1)]
@@ -116,7 +118,7 @@ def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
 
 
 def _input_name(e: F.Expr) -> str:
-    return e.name if isinstance(e, F.Var) else f"der({e.args[0].name})"
+    return e.name if isinstance(e, F.Var) else N.derivative(e.args[0].name)
 
 
 def _start(v: F.FlatVar) -> F.Expr:

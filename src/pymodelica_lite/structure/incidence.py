@@ -14,7 +14,8 @@ from dataclasses import dataclass
 
 from ..diagnostics import Span
 from ..flat import ir as F
-from .algorithms import ALGORITHM_PREFIX, algorithms_as_equations
+from ..flat import names as N
+from .algorithms import algorithms_as_equations
 from .alias import StructureError
 from .graph import IncidenceGraph
 
@@ -41,8 +42,23 @@ class ContinuousSystem:
     discrete: tuple[str, ...]  # discrete-time unknowns (changed only at events)
 
     def var_name(self, j: int) -> str:
+        """The name of graph variable j: an unknown, or `der(x)` of one."""
         n = len(self.unknowns)
-        return self.unknowns[j] if j < n else f"der({self.derivatives[j - n]})"
+        return self.unknowns[j] if j < n else N.derivative(self.derivatives[j - n])
+
+    def derivative_vars(self) -> range:
+        """The graph variables that are derivatives (`der(x)` as the model writes it)."""
+        return range(len(self.unknowns), self.graph.n_vars)
+
+    def graph_names(self, graph: IncidenceGraph) -> list[str]:
+        """The names of the variables of `graph`, this system's graph extended by index
+        reduction: the new variables are derivatives of earlier ones."""
+        der_to_var = graph.der_to_var()
+        names: list[str] = []
+        for j in range(graph.n_vars):
+            names.append(self.var_name(j) if j < self.graph.n_vars
+                         else N.derivative(names[der_to_var[j]]))
+        return names
 
 
 _PRIORITY = {"never": 0, "avoid": 1, "default": 2, "prefer": 3, "always": 4}
@@ -63,7 +79,7 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
 
     def add(eq):
         match eq:
-            case F.FlatEquation(lhs=l, rhs=F.Call(func=f) as r) if f.startswith(ALGORITHM_PREFIX):
+            case F.FlatEquation(lhs=l, rhs=F.Call(func=f) as r) if f in algorithms:
                 equations.append(ScalarEquation(_residual(l, r), eq.origin, eq.span,
                                                 f"{show(l)} := ... (the algorithm section)"))
             case F.FlatEquation(lhs=l, rhs=r):
@@ -78,6 +94,7 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
                 asserts.append(eq)
 
     model = algorithms_as_equations(model)
+    algorithms = {f.name for f in model.functions if f.kind is F.FunctionKind.ALGORITHM}
     for eq in model.equations:
         add(eq)
     derivs: list[str] = []
