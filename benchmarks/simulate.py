@@ -75,7 +75,7 @@ from pathlib import Path
 STOP_TIME = 1.0
 INTERVALS = 100
 TOLERANCE = 1e-6
-ABSTOL_FACTOR = 0.1  # pml's back end: abstol = tol * 0.1 (backend/simulate.py, _integrator)
+ABSTOL_FACTOR = 0.1  # pml's back end: abstol = tol * 0.1 (backend/model.py, _integrator)
 MAX_STEPS = 100000
 DEFAULT_EXT_PYTHON = "/tmp/benchvenv/bin/python"
 

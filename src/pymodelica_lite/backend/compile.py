@@ -147,20 +147,23 @@ def _check_structure(system: ContinuousSystem) -> None:
     else:
         msg = "the model is structurally singular: some equations determine the same " \
               "variables while others are determined by none"
-    hint = ("the equations named 'over-determined' constrain variables that other equations "
-            "already determine; the 'under-determined' variables need an equation")
-    # the usual cause for a newcomer: a component model simulated on its own, whose
-    # unconnected connectors get zero flows (spec 9.2)
-    loose = sorted({system.equations[i].origin.detail.rsplit(".", 1)[0]
-                    for i in (over.eqs or unmatched_eqs)
-                    if system.equations[i].origin.kind is F.OriginKind.UNCONNECTED_FLOW})
-    if loose:
-        hint = (f"the connectors {', '.join(repr(c) for c in loose[:6])} are not connected, so "
-                f"their flow variables are zero; a component model is simulated inside a model "
-                f"that connects it (or connect them to sources and a fixed support)")
     raise StructureError(
         "S501", msg, system.equations[unmatched_eqs[0]].span if unmatched_eqs else None,
-        hint=hint, notes=notes)
+        hint=_singular_hint(system, over.eqs or unmatched_eqs), notes=notes)
+
+
+def _singular_hint(system: ContinuousSystem, eqs) -> str:
+    """What to do about an S501 whose over-determined part is the equations `eqs`."""
+    # the usual cause for a newcomer: a component model simulated on its own, whose
+    # unconnected connectors get zero flows (spec 9.2)
+    loose = sorted({system.equations[i].origin.detail.rsplit(".", 1)[0] for i in eqs
+                    if system.equations[i].origin.kind is F.OriginKind.UNCONNECTED_FLOW})
+    if loose:
+        return (f"the connectors {', '.join(repr(c) for c in loose[:6])} are not connected, so "
+                f"their flow variables are zero; a component model is simulated inside a model "
+                f"that connects it (or connect them to sources and a fixed support)")
+    return ("the equations named 'over-determined' constrain variables that other equations "
+            "already determine; the 'under-determined' variables need an equation")
 
 
 def _named(e: StructuralError, system: ContinuousSystem, code: str, what: str) -> StructureError:
