@@ -10,7 +10,8 @@ is an ODE after block solution, the initial system, when-clauses, assertions); t
 rootfinders and the integrators (per output-window length) are made on first use and kept.
 Parameters are inputs of every function, so changing a parameter rebuilds nothing.
 
-Both types are frozen and pickle like any Python object (process pools for sweeps): CasADi
+Both types are frozen, compared by identity (they hold CasADi functions and numpy arrays),
+and pickle like any Python object (process pools for sweeps): CasADi
 symbols pickle only inside a CasADi pickling context, so `CompiledModel` wraps its state in
 one. `call` and `call_mapped` evaluate a function at numpy arguments for the run modules.
 """
@@ -100,7 +101,7 @@ class _Built:
         self.solvers = state["solvers"]
 
 
-@dataclass(frozen=True, slots=True, kw_only=True)
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
 class Variant:
     """The CasADi functions of one DAE, i.e. of one choice of states (see `build_variant`).
 
@@ -382,7 +383,7 @@ def _compile_whens(d: DaeSystem) -> tuple[WhenClause, ...]:
     return tuple(out)
 
 
-@dataclass(frozen=True, slots=True, kw_only=True)
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
 class CompiledModel:
     """A model ready to simulate many times (`backend.run.simulate`), as `compile_flat`
     builds it: the variant of the structural state selection (`default`, with its dummy
