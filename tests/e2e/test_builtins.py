@@ -11,8 +11,7 @@ are then solved only to the integration tolerance; the models here have a state
 algebraic variables explicitly (`backend/explicit.py`) and they can be compared tightly.
 
 The known failures are separate strict-xfail tests with the correct expectation, each
-with its reason: String() in an assert message, named arguments of built-ins, and the
-events of floor, ceil, integer, div, mod and rem.
+with its reason: String() in an assert message and named arguments of built-ins.
 """
 
 from __future__ import annotations
@@ -757,8 +756,6 @@ def test_event_function_values_and_integral(name: str):
     _close(r, "x", _piecewise_integral(formula, jumps, r.time), STATE)
 
 
-@pytest.mark.xfail(reason="events of floor/integer... not generated yet (issue 8 §2)",
-                   strict=True)
 @pytest.mark.parametrize("name", sorted(EVENT_CASES))
 def test_event_function_makes_events(name: str):
     r, jumps, _ = _event_run(name)

@@ -22,7 +22,7 @@ from .integrate import state_at
 from .model import call
 from .record import record_point
 from .simulate import RunState, SimulationError
-from .symbolic import relation_value
+from .symbolic import crossing_offset, relation_value, value_after
 
 
 def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | None) -> np.ndarray:
@@ -67,7 +67,11 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
     # locate each flipped indicator's crossing; the earliest one is the event
     best_t = t_b
     for i in flipped:
-        t_i = _locate(lambda t, i=i: indicator_values(t)[i], t_a, t_b, g_a[i], g_b[i])
+        # a relation switches where its indicator crosses 0, a held step (floor, ...)
+        # where its argument crosses the bound of its interval
+        k = crossing_offset(v.dae.relations[i].op, st.c[i], g_b[i])
+        t_i = _locate(lambda t, i=i, k=k: indicator_values(t)[i] - k, t_a, t_b,
+                      g_a[i] - k, g_b[i] - k)
         best_t = min(best_t, t_i)
     st.x, st.xd, st.z = state_at(st, t_a, x_a, xd_a, z_a, best_t)
     st.t = best_t
@@ -81,13 +85,19 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
 
 
 def apply_event(st: RunState) -> None:
-    """The event iteration at the current instant: conditions updated and when-clauses
-    applied until nothing changes (R707 after 50 rounds)."""
+    """The event iteration at the current instant (spec 8.6): each step evaluates the
+    when-conditions on the discrete values and relations at its start, with pre(v) the
+    values at the start of the step before (so that edge(b), and a condition on a
+    variable assigned at this event, are seen), acts on those that rose since the step
+    before, and goes on until nothing fires and no relation changes (R707 after 50)."""
+    before = (st.p.copy(), st.c, st.p.copy())  # (values, relations, pre-values)
     for _ in range(50):
         c_new = _conditions_at_state(st)
         changed = not np.array_equal(c_new, st.c)
-        c_old, st.c = st.c, c_new
-        fired = fire_whens(st, st.p, c_old, st.p, st.c)
+        st.c = c_new
+        now = (st.p.copy(), st.c, before[0])
+        fired = fire_whens(st, before, now)
+        before = now
         if fired or changed:
             resolve_algebraics(st)
         if not changed and not fired:
@@ -108,41 +118,35 @@ def _conditions_at_state(st: RunState) -> np.ndarray:
     args = (st.x, st.xd, st.z, st.p, st.c, st.t)
     g = np.array(v.f_ind(*args)).ravel()
     dg = np.array(v.f_dind(*args)).ravel()
-    out = []
-    for r, gi, di in zip(v.dae.relations, g, dg):
-        if abs(gi) <= 1e-9 * (1.0 + abs(di)) and di != 0.0 and np.isfinite(di):
-            gi = di
-        out.append(relation_value(r.op, gi))
-    return np.array(out)
+    return np.array([value_after(r.op, gi, di) for r, gi, di in zip(v.dae.relations, g, dg)])
 
 
-def fire_whens(st: RunState, p_before, c_before, p_after, c_after) -> bool:
-    """Act on the when-clauses whose condition rises from (p_before, c_before) to
-    (p_after, c_after) at the current state: assignments to discrete variables,
-    reinit of states and terminate. The conditions are those of the state before the
-    event; the actions are applied clause by clause, so that a clause reads what an
-    earlier one assigned (`b = a` after `a = pre(a) + 1`), while pre(v) is v before the
-    event (`a = pre(b); b = pre(a)` swaps). Of the branches of one when/elsewhen, the
-    first whose condition rises acts. `st.p` becomes `p_after` with the
-    assignments. True if a clause acted."""
+def fire_whens(st: RunState, before, after) -> bool:
+    """Act on the when-clauses whose condition rises from `before` to `after`, each a
+    (discrete values, relations, pre-values) at the current state: assignments to
+    discrete variables, reinit of states and terminate. The actions are applied clause
+    by clause, so that a clause reads what an earlier one assigned (`b = a` after `a =
+    pre(a) + 1`), while pre(v) is v before this step (`a = pre(b); b = pre(a)` swaps).
+    Of the branches of one when/elsewhen, the first whose condition rises acts. `st.p`
+    becomes the values of `after` with the assignments. True if a clause acted."""
     x0, t = st.x, st.t
     fired = False
     acted: set[int] = set()  # when-equations one of whose branches acted
-    pre = np.array(p_before, dtype=float)
-    new_x, new_p = st.x.copy(), np.array(p_after, dtype=float)
+    pre = np.array(after[0], dtype=float)
+    new_x, new_p = st.x.copy(), np.array(after[0], dtype=float)
     for clause in st.variant.whens:
         if clause.group in acted:
             continue  # an earlier branch of the same when/elsewhen acted
-        before = float(clause.condition(x0, st.xd, st.z, p_before, c_before, t))
-        after = float(clause.condition(x0, st.xd, st.z, p_after, c_after, t))
-        if after and not before:
+        was = float(clause.condition(x0, st.xd, st.z, before[0], before[1], t, before[2]))
+        now = float(clause.condition(x0, st.xd, st.z, after[0], after[1], t, after[2]))
+        if now and not was:
             fired = True
             acted.add(clause.group)
             for kind, index, fn in clause.actions:
                 if kind == "terminate":
                     st.terminated = fn
                     continue
-                value = float(fn(new_x, st.xd, st.z, new_p, c_after, t, pre))
+                value = float(fn(new_x, st.xd, st.z, new_p, after[1], t, pre))
                 if kind == "reinit":
                     new_x[index] = value
                 else:
@@ -180,9 +184,9 @@ def initial_whens(st: RunState) -> None:
     v = st.variant
     if v.initial_index is None or not v.whens:
         return
-    p1 = st.p.copy()
+    p0, p1 = st.p, st.p.copy()
     p1[v.initial_index] = 1.0
-    if fire_whens(st, st.p, st.c, p1, st.c):
+    if fire_whens(st, (p0, st.c, p0), (p1, st.c, p0)):
         st.p[v.initial_index] = 0.0  # initial() holds only during initialization
         resolve_algebraics(st)
         apply_event(st)  # the relations and clauses that depend on what it set
@@ -195,9 +199,9 @@ def finish(st: RunState) -> None:
     v = st.variant
     if v.terminal_index is None:
         return
-    p1 = st.p.copy()
+    p0, p1 = st.p, st.p.copy()
     p1[v.terminal_index] = 1.0
-    fire_whens(st, st.p, st.c, p1, st.c)
+    fire_whens(st, (p0, st.c, p0), (p1, st.c, p0))
     st.p[v.terminal_index] = 1.0
     resolve_algebraics(st)
     apply_event(st)

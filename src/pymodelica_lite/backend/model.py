@@ -42,8 +42,8 @@ __all__ = ["CompiledModel", "Variant", "InitialSystem", "WhenClause", "AssertChe
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class WhenClause:
-    """One branch of a when-equation: its condition and actions, as functions of
-    (x, xd, z, p, c, t); an action is (kind, index, function of (x, xd, z, p, c, t, pre(p)))
+    """One branch of a when-equation: its condition, a function of (x, xd, z, p, c, t,
+    pre(p)), and its actions; an action is (kind, index, function of (x, xd, z, p, c, t, pre(p)))
     with kind "reinit" (index into x) or "assign" (into p), or ("terminate", -1, message)."""
 
     condition: ca.Function
@@ -378,7 +378,8 @@ def _compile_whens(d: DaeSystem) -> tuple[WhenClause, ...]:
         acts = tuple((kind, index, value if kind == "terminate" else
                       ca.Function(f"when{k}_{i}", [*args, pre], [value]))
                      for i, (kind, index, value) in enumerate(actions))
-        out.append(WhenClause(condition=ca.Function(f"when{k}", args, [cond]), actions=acts,
+        out.append(WhenClause(condition=ca.Function(f"when{k}", [*args, pre], [cond]),
+                              actions=acts,
                               group=group))
     return tuple(out)
 

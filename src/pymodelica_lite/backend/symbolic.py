@@ -11,6 +11,7 @@ execution of their algorithm (`functions`).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
@@ -18,7 +19,7 @@ import casadi as ca
 
 from ..diagnostics import PmlError, Span
 from ..flat import ir as F
-from ..flat.builtins import BUILTINS
+from ..flat.builtins import BUILTINS, step_bounds, step_value
 
 
 class CompileError(PmlError):
@@ -139,9 +140,56 @@ def _relation(e: F.Binary, ctx: SymbolContext, span):
     return sym
 
 
+def _hold(e: F.Call, ctx: SymbolContext, span):
+    """The `hold` of an event-generating built-in: floor(u), ceil(u) or trunc(u) as a
+    condition symbol, constant between events (spec 3.7.2), with u as its indicator."""
+    def hold(kind: str, u):
+        key = (kind, e)
+        hit = ctx._rel_memo.get(key)
+        if hit is not None:
+            return hit
+        from ..flat.printer import expr as show
+
+        sym = ca.SX.sym(f"rel{len(ctx.relations)}")
+        ctx.relations.append(Relation(sym, kind, u, show(e)))
+        ctx._rel_memo[key] = sym
+        return sym
+    return hold
+
+
+_STEPS = ("floor", "ceil", "trunc")
+
+
 def relation_value(op: str, g: float) -> float:
-    """The value of a relation given its indicator g = lhs - rhs."""
+    """The value of a relation given its indicator g = lhs - rhs, or of a held step
+    (floor, ceil, trunc) given its argument g."""
+    if op in _STEPS:
+        return step_value(op, g)
     return float({"<": g < 0, "<=": g <= 0, ">": g > 0, ">=": g >= 0}[op])
+
+
+def value_after(op: str, g: float, dg: float) -> float:
+    """The value just after the current instant, where g is at a switching point up to
+    the root-finding accuracy: the side g is moving to (dg its rate)."""
+    if dg == 0.0 or not math.isfinite(dg):
+        return relation_value(op, g)
+    if op in _STEPS:
+        k = round(g)
+        if abs(g - k) <= 1e-9 * (1.0 + abs(dg) + abs(k)):
+            return step_value(op, k + math.copysign(0.5, dg))
+        return step_value(op, g)
+    if abs(g) <= 1e-9 * (1.0 + abs(dg)):
+        g = dg
+    return relation_value(op, g)
+
+
+def crossing_offset(op: str, held: float, g: float) -> float:
+    """What g crosses on its way from the held value to the value at g: 0 for a
+    relation; for a step, the bound of the held value's interval on g's side."""
+    if op not in _STEPS:
+        return 0.0
+    lo, hi = step_bounds(op, held)
+    return hi if g >= hi else lo
 
 
 def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
@@ -171,6 +219,8 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
         return to_sx(builtin.expand(*args), ctx, span, no_event=no_event)
     xs = [to_sx(a, ctx, span, no_event=no_event) for a in args]
     if builtin is not None and builtin.casadi is not None:
+        if builtin.events and ctx.events and not no_event:
+            return builtin.casadi(ca, *xs, hold=_hold(e, ctx, span))
         return builtin.casadi(ca, *xs)
     fn = ctx.functions.get(f)
     if fn is not None:

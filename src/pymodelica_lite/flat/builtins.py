@@ -105,7 +105,10 @@ class Builtin:
     dynamic: bool = False  # its value depends on the simulation (time, pre-values, events)
     events: bool = False  # makes events where it is discontinuous, unless in noEvent
     fold: Callable[..., object] | None = None  # the value on literal (Python) arguments
-    casadi: Callable[..., object] | None = None  # (casadi, *SX arguments) -> SX
+    # (casadi, *SX arguments) -> SX; an event-generating one also takes `hold`, which the
+    # back end passes where events are made: hold(kind, u) is the value of floor(u),
+    # ceil(u) or trunc(u) (kind "floor", "ceil", "trunc") held constant between events
+    casadi: Callable[..., object] | None = None
     expand: Callable[..., object] | None = None  # (*flat arguments) -> an equivalent flat
     #                                              expression of other built-ins
     runs: bool = True  # False: outside the subset; refused when flattening
@@ -163,17 +166,59 @@ def _rem(x, y):
     return x - math.trunc(x / y) * y
 
 
+def _step(ca, kind: str, u, hold):
+    """floor/ceil/trunc of u: held between events (`hold`), or the continuous operation."""
+    if hold is not None:
+        return hold(kind, u)
+    if kind == "floor":
+        return ca.floor(u)
+    if kind == "ceil":
+        return ca.ceil(u)
+    return ca.sign(u) * ca.floor(ca.fabs(u))
+
+
+def _ca_floor(ca, x, hold=None):
+    return _step(ca, "floor", x, hold)
+
+
+def _ca_ceil(ca, x, hold=None):
+    return _step(ca, "ceil", x, hold)
+
+
 def _ca_log10(ca, x):
     return ca.SX.binary(ca.OP_DIV, ca.SX.unary(ca.OP_LOG, x), ca.SX(math.log(10.0)))
 
 
-def _ca_mod(ca, x, y):
-    return x - ca.floor(x / y) * y
+def _ca_mod(ca, x, y, hold=None):
+    return x - _step(ca, "floor", x / y, hold) * y
 
 
-def _ca_div(ca, x, y):
-    q = x / y
-    return ca.sign(q) * ca.floor(ca.fabs(q))
+def _ca_rem(ca, x, y, hold=None):
+    return x - _step(ca, "trunc", x / y, hold) * y
+
+
+def _ca_div(ca, x, y, hold=None):
+    return _step(ca, "trunc", x / y, hold)
+
+
+def step_value(kind: str, u: float) -> float:
+    """floor, ceil or trunc of a number (the value a held step takes at an event)."""
+    return float(math.floor(u) if kind == "floor" else math.ceil(u) if kind == "ceil"
+                 else math.trunc(u))
+
+
+def step_bounds(kind: str, k: float) -> tuple[float, float]:
+    """The interval of u on which the step `kind` keeps the value k: [lo, hi) for floor,
+    (lo, hi] for ceil, and for trunc [k, k+1) above zero, (k-1, k] below, (-1, 1) at 0."""
+    if kind == "floor":
+        return k, k + 1.0
+    if kind == "ceil":
+        return k - 1.0, k
+    if k > 0:
+        return k, k + 1.0
+    if k < 0:
+        return k - 1.0, k
+    return -1.0, 1.0
 
 
 def _ca_semilinear(ca, x, k_pos, k_neg):
@@ -231,12 +276,12 @@ _ENTRIES = (
     Builtin("min", 1, 2, Kind.MATH, "3.7.1", elementwise=True, fold=min, casadi=_bin("OP_FMIN")),
     Builtin("max", 1, 2, Kind.MATH, "3.7.1", elementwise=True, fold=max, casadi=_bin("OP_FMAX")),
     # event-triggering functions (3.7.2): piecewise constant or discontinuous
-    _math("floor", _float_floor, _un("OP_FLOOR"), "3.7.2", events=True),
-    _math("ceil", _float_ceil, _un("OP_CEIL"), "3.7.2", events=True),
-    _math("integer", _integer, _un("OP_FLOOR"), "3.7.2", events=True),
+    _math("floor", _float_floor, _ca_floor, "3.7.2", events=True),
+    _math("ceil", _float_ceil, _ca_ceil, "3.7.2", events=True),
+    _math("integer", _integer, _ca_floor, "3.7.2", events=True),
     _math("div", _div, _ca_div, "3.7.2", n=2, events=True),
     _math("mod", _mod, _ca_mod, "3.7.2", n=2, events=True),
-    _math("rem", _rem, _bin("OP_FMOD"), "3.7.2", n=2, events=True),
+    _math("rem", _rem, _ca_rem, "3.7.2", n=2, events=True),
     Builtin("semiLinear", 3, 3, Kind.MATH, "3.7.4", fold=_semilinear, casadi=_ca_semilinear),
     # derivative and special-purpose operators (3.7.4, 3.7.5)
     _operator("der", 1, 1, "3.7.4", elementwise=True, dynamic=True),
