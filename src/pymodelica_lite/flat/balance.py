@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from ..diagnostics import Note, PmlError
 from . import ir as F
+from .printer import expr
 
 
 class BalanceError(PmlError):
@@ -118,8 +119,6 @@ def check_balance(model: F.FlatModel, diagnose=None) -> BalanceReport:
            f"({abs(n_eq - len(unk))} {more} equation{'s' if abs(n_eq - len(unk)) != 1 else ''} "
            f"than unknowns)")
     notes = [Note(f"'{v.name}' appears in no equation", v.span) for v in unused[:10]]
-    from .printer import expr
-
     notes += [Note(f"this equation mentions no unknown: {expr(e.lhs)} = {expr(e.rhs)}", e.span)
               for e in no_unknown[:10]]
     if model.unbound_inputs and n_eq < len(unk):

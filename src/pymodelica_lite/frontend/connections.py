@@ -143,8 +143,8 @@ def _side(cref: A.ComponentRef, env: Env) -> str:
 def _expand(st: ConnectStatement, lw: Lowering):
     leaves = lw.ev.leaves
     try:
-        va = lw.lower(st.a, st.env)
-        vb = lw.lower(st.b, st.env)
+        va = lw.lower_connector(st.a, st.env)
+        vb = lw.lower_connector(st.b, st.env)
     except FlattenError as e:
         if e.code == "F406":
             return []  # a connect to a disabled conditional component is removed (4.4.5)

@@ -33,6 +33,7 @@ from ..diagnostics import Note, Span
 from ..resources import library_dir
 from ..syntax import ast as A
 from .errors import LoadError
+from ..syntax.parser import parse
 from .parse_cache import ParseCache, nested_class_names, parse_file, read_text
 
 EXTENSIONS = (".nmo", ".mo")
@@ -171,8 +172,6 @@ class Library:
 
     def add_source(self, text: str, filename: str = "<source>") -> list[LibraryClass]:
         """Like `add_file`, for source text that is not in a file."""
-        from ..syntax.parser import parse
-
         sd = parse(text, filename)
         prefix = sd.within.parts if sd.within is not None else ()
         out = []

@@ -84,6 +84,7 @@ class ExpressionLowering:
     def __init__(self, ev: Evaluator) -> None:
         self.ev = ev
         self._depth = 0  # nesting of the expression being lowered
+        self._in_connect = False  # lowering the arguments of a connect equation
 
     def lower(self, expr: A.Expr, env: Env) -> Value:
         """The value of `expr` in `env` (see the module docstring)."""
@@ -275,6 +276,15 @@ class ExpressionLowering:
         return _stack(rows, span)
 
     # ------------------------------------------------------------------ references
+    def lower_connector(self, cref: A.ComponentRef, env: Env) -> Value:
+        """An argument of connect: the one place a conditional component may be named,
+        besides its modifiers (spec 4.4.5)."""
+        self._in_connect = True
+        try:
+            return self.lower_ref(cref, env)
+        finally:
+            self._in_connect = False
+
     def lower_ref(self, cref: A.ComponentRef, env: Env) -> Value:
         parts = cref.parts
         first = parts[0].name
@@ -385,6 +395,11 @@ class ExpressionLowering:
                 "F406", f"'{comp.path}' is a conditional component that is not present "
                         f"(its condition is false)", cref.span,
                 hint="a disabled conditional component may only appear in connect equations")
+        if comp.element.decl.condition is not None and not self._in_connect:
+            raise FlattenError(
+                "F406", f"'{comp.path}' is a conditional component: it may only be modified or "
+                        f"used in connect equations (spec 4.4.5), not in expressions", cref.span,
+                hint="connect it, or declare it without a condition")
         part = parts[i]
         dims = comp.dims
         if not dims and not part.subscripts:  # the common case: a scalar without subscripts

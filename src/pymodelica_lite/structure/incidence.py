@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from ..diagnostics import Span
 from ..flat import ir as F
 from ..flat import names as N
+from ..flat.printer import expr as show
 from .algorithms import algorithms_as_equations
 from .alias import StructureError
 from .graph import IncidenceGraph
@@ -66,8 +67,6 @@ _PRIORITY = {"never": 0, "avoid": 1, "default": 2, "prefer": 3, "always": 4}
 
 def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -> ContinuousSystem:
     """The continuous system of `model` (see the module docstring)."""
-    from ..flat.printer import expr as show
-
     unknowns = [v.name for v in model.variables
                 if v.variability is F.Variability.CONTINUOUS and v.causality is not F.Causality.INPUT]
     discrete = [v.name for v in model.variables
