@@ -117,7 +117,7 @@ def locate_failure(st: RunState, t_a: float, h: float, err: SimulationError) -> 
     shown = [f"{d.x[i]} = {x[i]:.4g}" for i in list(order)[:6]]
     step = max(bad - good, 0.0)
     raise SimulationError(
-        "R706", f"the integration failed at t = {good:.6g}: {err.message.split(': ', 1)[-1]} "
+        "R706", f"the integration failed at t = {good:.6g}: {err.reason} "
                 f"(the step size fell below {step:.2g} s)", None,
         hint="the solution may grow without bound or the equations become singular "
              "there; the states are " + ", ".join(shown) if shown else
@@ -137,12 +137,12 @@ def _integration_failed(st: RunState, t0: float, h: float, message: str):
         except ValueError:
             pass
     names = list(st.variant.dae.x[:8])
+    words = _solver_words(detail)
     raise SimulationError(
-        "R706", f"the integrator failed near t = {t_fail:.6g}: {_solver_words(detail)}",
-        None,
+        "R706", f"the integrator failed near t = {t_fail:.6g}: {words}", None,
         hint="the model may be singular or stiff there (check the equations of "
              + ", ".join(names) + "); try a smaller tolerance or output interval",
-        time=t_fail, variables=names)
+        time=t_fail, variables=names, reason=words)
 
 
 _SOLVER_FLAGS = [

@@ -35,10 +35,11 @@ class SimulationError(PmlError):
     phase = "simulate"
 
     def __init__(self, code, message, span=None, *, hint=None, notes=(), time=None,
-                 variables=()):
+                 variables=(), reason=None):
         super().__init__(code, message, span, hint=hint, notes=notes)
         self.time = time
         self.variables = tuple(variables)
+        self.reason = reason  # R706: the solver's failure in words, without the time
 
 
 @dataclass(frozen=True, slots=True)
