@@ -301,7 +301,7 @@ def test_records_with_constant_fields_come_out_of_functions():
 def test_a_nested_call_runs_once_per_argument_value(monkeypatch):
     """`w := scale(scale(v, 2), 3)` assigns w element by element: the inner and outer calls
     must each run once, not once per element (the symbolic body grew with n^2)."""
-    import pymodelica_lite.backend.functions as BF
+    import pymodelica_lite.backend.symbolic as BF
 
     runs: dict[str, int] = {}
     original = BF._execute

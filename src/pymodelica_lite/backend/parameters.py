@@ -128,7 +128,7 @@ def _calls_a_function(e: F.Expr, fn_table) -> bool:
 
 def _eval_through_functions(e: F.Expr, v: F.FlatVar, variable, fn_table) -> float:
     """A binding that calls Modelica functions: their bodies run as the model's equations
-    do, symbolically (backend/functions.py), then the expression is evaluated."""
+    do, symbolically (backend/symbolic.py, inline_call), then the expression is evaluated."""
     symbols = {d: ca.SX(variable(d)) for d in sorted(F.variable_names(e))}
     sx = to_sx(e, SymbolContext(symbols, fn_table, events=False), v.span)
     try:
