@@ -486,6 +486,14 @@ def _inside_connector(comp: InstComponent) -> bool:
 
 
 def _check_no_each(mod, comp: InstComponent) -> None:
+    """'each' on the modification of a scalar is an error, unless that modification is
+    part of the modification of an enclosing array of components: there 'each' keeps the
+    array's split from reaching the element (spec 7.2.5, `b[3](s(each fixed = true))`)."""
+    owner = comp.owner.owner
+    while owner is not None:
+        if owner.dims:
+            return
+        owner = owner.owner.owner
     for name, sub in mod.subs:
         if sub.each:
             raise InstantiationError(

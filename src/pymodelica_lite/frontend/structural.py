@@ -129,7 +129,8 @@ class StructuralEvaluator:
                 raise InstantiationError(
                     "I304", "the modifier of an array of components must be an array (or use "
                             "'each')", b.span,
-                    hint="write 'each' to give every element the same value")
+                    hint="write 'each' before this modifier (or before the one that "
+                         "encloses it) to give every element the same value")
             rows = v.rows()
             if i > len(rows):
                 raise InstantiationError("I304", f"the array modifier has {len(rows)} "
