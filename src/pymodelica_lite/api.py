@@ -6,25 +6,30 @@ algorithms of its own; later stages (flatten, compile, simulate) join it as they
 
 from __future__ import annotations
 
+import math
+import numbers
 import os
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
+from .diagnostics import PmlError
 from .frontend.library import EXTENSIONS, Library, LibraryClass, search_path
 from .frontend.parse_cache import ParseCache
 from .syntax import ast as A
 from .syntax.parser import parse
 
 __all__ = ["parse", "parse_file", "library", "check", "CheckReport", "Library", "LibraryClass",
-           "flatten", "find_model", "compile", "simulate", "Model"]
+           "flatten", "find_model", "compile", "simulate", "Model", "ArgumentError"]
 
 
 def library(path: Iterable[str | os.PathLike] = (), *, cache: bool = True) -> Library:
     """A lazy view of the classes on the search path (`path` first, then the current
     directory, `PML_PATH` and the bundled library)."""
     pc = ParseCache.default() if cache else ParseCache(None)
-    return Library(search_path(path), pc)
+    return Library(search_path(_search_dirs(path)), pc)
 
 
 def parse_file(file: str | os.PathLike, *, cache: bool = True) -> A.StoredDefinition:
@@ -80,7 +85,6 @@ def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tupl
     """Flatten and balance-check each model; all their errors are reported together. A
     component model is checked on its own: its outers without inners act as their own
     inners, with a warning (returned with the names)."""
-    from .diagnostics import PmlError
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
 
@@ -136,10 +140,9 @@ def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None
         sd = lib.load_file(Path(file))
         prefix = _prefix(sd)
         names = list(_walk_names(sd.classes, prefix))
-        if name:
-            hits = [n for n in names if n == name or n.endswith("." + name)]
-        else:
-            hits = [".".join((*prefix, c.name)) for c in sd.classes]
+        if not name:
+            return _only_model(sd, file)
+        hits = [n for n in names if n == name or n.endswith("." + name)]
         if len(hits) == 1:
             return hits[0]
         if not hits:
@@ -157,6 +160,29 @@ def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None
                         hint="candidates: " + ", ".join(sorted(hits)[:12]))
     lib.find(name)  # raises the usual not-found error with suggestions
     return name
+
+
+def _only_model(sd: A.StoredDefinition, file) -> str:
+    """The model of a file given without a class name: its one top-level class if that is
+    a model, else its only model (non-partial model or block) at any depth; L202 lists
+    them when there are several."""
+    from .frontend.errors import LoadError
+
+    prefix = _prefix(sd)
+    if len(sd.classes) == 1 and _is_model(sd.classes[0]):
+        return ".".join((*prefix, sd.classes[0].name))
+    models = [n for n, cd in _walk_defs(sd.classes, prefix) if _is_model(cd)]
+    if len(models) == 1:
+        return models[0]
+    if not models:
+        raise LoadError("L202", f"{file} defines no model to simulate", None,
+                        hint="it defines: " + ", ".join(list(_walk_names(sd.classes,
+                                                                         prefix))[:12]))
+    shown = ", ".join(models[:12]) + (f" and {len(models) - 12} more" if len(models) > 12
+                                       else "")
+    raise LoadError("L202", f"{file} defines {len(models)} models: {shown}; which one?", None,
+                    hint=f"name it and give the file: 'pml simulate {models[0]} --file "
+                         f"{file}' (in Python: compile('{models[0]}', file=...))")
 
 
 def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
@@ -202,8 +228,6 @@ class _compiling:  # noqa: N801 - a context manager used like a function
 def _all_classes(lib: Library) -> list[str]:
     """Full names of every class on the path that loads; a file that does not load (for
     example an unrelated broken file in the current directory) only hides its own classes."""
-    from .diagnostics import PmlError
-
     out: list[str] = []
 
     def visit(cls: LibraryClass) -> None:
@@ -257,29 +281,48 @@ class Model:
 
     def simulate(self, *, start_time: float | None = None, stop_time: float | None = None,
                  tolerance: float | None = None, intervals: int | None = None,
-                 interval: float | None = None, parameters: dict[str, float] | None = None,
-                 progress=None):
-        """Run the model; command-line style precedence: arguments > the model's
-        `experiment` annotation > defaults (0 to 1 s, 500 intervals, tolerance 1e-6)."""
+                 interval: float | None = None, parameters: Mapping[str, object] | None = None,
+                 progress: Callable[[float], object] | None = None):
+        """Run the model and return its `SimResult`.
+
+        Settings take command-line style precedence: arguments > the model's `experiment`
+        annotation > defaults (0 to 1 s, 500 intervals, tolerance 1e-6). `intervals` (the
+        number of output intervals) and `interval` (their length) exclude each other.
+
+        `parameters` maps flat names to values for this run: numbers for Real
+        parameters, whole numbers for Integer ones, True/False for Boolean ones. A name
+        `x.start` sets the start value of the variable `x` (a guess for initialization,
+        or its initial value if it is `fixed`). Parameters are inputs of the compiled
+        functions; a start value or a structural parameter (an array size, a condition)
+        flattens and compiles again (once per distinct set of values, then cached).
+
+        `progress(t)` is called with the simulated time reached (non-decreasing): the
+        integration pauses at every 5 % of the output grid (or at every output point if
+        there are fewer than 20) and then calls it, but at most once every 0.1 s of wall
+        time; it is always called once at the end with the time the run ended at. With a
+        callback the integrator restarts at those points, which can change results
+        within the tolerance. Every wrong argument raises `ArgumentError` (a `PmlError`,
+        code R709) naming it.
+        """
         from .backend.simulate import SimOptions
 
-        e = self.flat.experiment
-        t0 = start_time if start_time is not None else (e.start_time or 0.0)
-        t1 = stop_time if stop_time is not None else (e.stop_time if e.stop_time is not None
-                                                     else 1.0)
-        tol = tolerance if tolerance is not None else (e.tolerance or 1e-6)
-        if intervals is None:
-            step = interval if interval is not None else e.interval
-            intervals = max(1, int(round((t1 - t0) / step))) if step else 500
-        options = SimOptions(start_time=t0, stop_time=t1, intervals=intervals, tolerance=tol)
-        structural = {k: v for k, v in (parameters or {}).items()
-                      if k in self.flat.structural_parameters}
-        if structural:
-            # a parameter that shapes the model (a size, a condition): flatten again
-            other = {k: v for k, v in parameters.items() if k not in structural}
-            model = self._recompiled({**self._modifiers, **structural})
-            return model.compiled.simulate(options, other or None, progress)
-        return self.compiled.simulate(options, parameters, progress)
+        params, mods = _split_values(self.flat, _mapping("parameters", parameters),
+                                     "parameters")
+        if progress is not None and not callable(progress):
+            raise ArgumentError("progress", f"expected a function of the time, got "
+                                            f"{_shown(progress)}")
+        t0, t1, tol, n = _settings(self.flat.experiment, start_time, stop_time, tolerance,
+                                   intervals, interval)
+        options = SimOptions(start_time=t0, stop_time=t1, intervals=n, tolerance=tol,
+                             max_window=-(-n // _PROGRESS_STEPS) if progress else None)
+        model = self
+        if mods and {**self._modifiers, **mods} != self._modifiers:
+            model = self._recompiled({**self._modifiers, **mods})
+        report = _Progress(progress) if progress is not None else None
+        result = model.compiled.simulate(options, params or None, report)
+        if report is not None:
+            report.finish(float(result.time[-1]))
+        return result
 
     _modifiers: dict = {}
 
@@ -290,6 +333,183 @@ class Model:
             cache[key] = compile(self.name, self._lib_path, file=self._file, source=self._source,
                                  modifiers=modifiers)
         return cache[key]
+
+
+# the progress callback: after every 1/_PROGRESS_STEPS of the output grid, at most once per
+# _PROGRESS_PERIOD s of wall time. Each pause restarts the integrator; 20 restarts changed
+# results by less than the tolerance (x' = -x at 1e-6: 2.8e-6 against 3.4e-6 without), 100
+# made the error 20 times larger.
+_PROGRESS_STEPS = 20
+_PROGRESS_PERIOD = 0.1
+
+
+class _Progress:
+    """The user's progress callback, called at most every `_PROGRESS_PERIOD` s of wall time,
+    and once more at the end if the last call was not there."""
+
+    def __init__(self, callback: Callable[[float], object]) -> None:
+        import time
+
+        self.callback = callback
+        self.clock = time.perf_counter
+        self.last = self.clock()
+        self.reported: float | None = None
+
+    def __call__(self, t: float) -> None:
+        now = self.clock()
+        if now - self.last >= _PROGRESS_PERIOD:
+            self.last = now
+            self.reported = t
+            self.callback(t)
+
+    def finish(self, t: float) -> None:
+        if self.reported != t:
+            self.reported = t
+            self.callback(t)
+
+
+class ArgumentError(PmlError):
+    """A wrong argument of the Python API (R709): a value of the wrong type or out of range.
+
+    `argument` is the keyword (`stop_time`, `parameters`), `name` the parameter or
+    variable concerned (if any), and `detail` what is wrong, without the keyword (so the
+    command line can word it with its own option names)."""
+
+    phase = "simulate"
+
+    def __init__(self, argument: str, detail: str, *, name: str | None = None,
+                 hint: str | None = None) -> None:
+        super().__init__("R709", f"{argument}: {detail}", None, hint=hint)
+        self.argument = argument
+        self.name = name
+        self.detail = detail
+
+
+def _shown(value: object) -> str:
+    """A value as a message shows it: its repr (shortened) and its type."""
+    text = repr(value)
+    if len(text) > 40:
+        text = text[:37] + "..."
+    return f"{text} (of type {type(value).__name__})"
+
+
+def _number(argument: str, value: object) -> float:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ArgumentError(argument, f"expected a number, got {_shown(value)}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise ArgumentError(argument, f"expected a finite number, got {x}")
+    return x
+
+
+def _positive(argument: str, value: object) -> float:
+    x = _number(argument, value)
+    if x <= 0:
+        raise ArgumentError(argument, f"must be positive, got {x:g}")
+    return x
+
+
+def _settings(e, start_time, stop_time, tolerance, intervals, interval):
+    """(start, stop, tolerance, intervals) from the arguments (checked), the experiment
+    annotation `e` and the defaults."""
+    if intervals is not None and interval is not None:
+        raise ArgumentError("intervals", "give either intervals (their number) or interval "
+                                         "(their length), not both")
+    t0 = _number("start_time", start_time) if start_time is not None else (e.start_time or 0.0)
+    t1 = _number("stop_time", stop_time) if stop_time is not None else (
+        e.stop_time if e.stop_time is not None else 1.0)
+    if t1 <= t0:
+        where = "" if stop_time is not None else " (from the experiment annotation)"
+        raise ArgumentError("stop_time", f"the stop time {t1:g}{where} is not after the start "
+                                         f"time {t0:g}")
+    tol = _positive("tolerance", tolerance) if tolerance is not None else (e.tolerance or 1e-6)
+    if tol >= 1:
+        raise ArgumentError("tolerance", f"a relative tolerance below 1 is expected, got {tol:g}")
+    if intervals is not None:
+        if isinstance(intervals, (bool, np.bool_)) or not isinstance(intervals, numbers.Integral):
+            raise ArgumentError("intervals", f"expected a whole number, got {_shown(intervals)}")
+        if intervals < 1:
+            raise ArgumentError("intervals", f"at least 1 output interval, got {intervals}")
+        return t0, t1, tol, int(intervals)
+    step = _positive("interval", interval) if interval is not None else e.interval
+    return t0, t1, tol, max(1, int(round((t1 - t0) / step))) if step else 500
+
+
+def _mapping(argument: str, values: object) -> Mapping:
+    if values is None:
+        return {}
+    if not isinstance(values, Mapping):
+        raise ArgumentError(argument, f"expected a dict of names to values, got {_shown(values)}")
+    for key in values:
+        if not isinstance(key, str):
+            raise ArgumentError(argument, f"names are strings, got {_shown(key)}")
+    return values
+
+
+def _split_values(flat, values: Mapping, argument: str) -> tuple[dict, dict]:
+    """`values` (names to values, from the user) as (parameter values for a run,
+    modifiers that need another flattening: start values and structural parameters),
+    each converted to its variable's type. Unknown names are left in the parameter
+    values, for the parameter evaluation to report with suggestions (R702)."""
+    from .flat import ir as F
+
+    by_name = {v.name: v for v in flat.variables}
+    fixed_kinds = (F.Variability.PARAMETER, F.Variability.CONSTANT)
+    params: dict = {}
+    mods: dict = {}
+    for key, value in values.items():
+        var = by_name.get(key)
+        if var is not None and var.variability in fixed_kinds:
+            typed = _typed(var, key, value, argument)
+            (mods if key in flat.structural_parameters else params)[key] = typed
+            continue
+        if var is not None:
+            raise ArgumentError(argument, f"'{key}' is a variable, not a parameter", name=key,
+                                hint=f"to set its start value, give '{key}.start'")
+        base, dot, attr = key.rpartition(".")
+        if dot and attr == "start" and base in by_name:
+            if "[" in base:
+                raise ArgumentError(
+                    argument, f"'{base}' is an element of an array: its start value cannot "
+                              f"be set on its own", name=key,
+                    hint="set the start values of the whole array in the model (with 'each' "
+                         "for one value for all)")
+            mods[key] = _typed(by_name[base], key, value, argument)
+            continue
+        params[key] = value
+    return params, mods
+
+
+def _typed(var, key: str, value: object, argument: str) -> float | int | bool:
+    """`value` as a value of `var`'s type: a Boolean takes True/False only, an Integer a
+    whole number, a Real any finite number (spec 4.9: no implicit conversion to
+    Boolean or from Real to Integer)."""
+    from .flat import ir as F
+
+    kind = var.type
+    if kind is F.BaseType.BOOLEAN:
+        if isinstance(value, (bool, np.bool_)):
+            return bool(value)
+        raise ArgumentError(argument, f"'{key}' is a Boolean: give true or false, not "
+                                      f"{value!r}", name=key)
+    if kind is F.BaseType.STRING:
+        raise ArgumentError(argument, f"'{key}' is a String; it cannot be set for a run",
+                            name=key)
+    noun = {F.BaseType.INTEGER: "an Integer", F.BaseType.ENUMERATION: "an enumeration"}.get(
+        kind, "a Real")
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ArgumentError(argument, f"'{key}' is {noun}: {_shown(value)} is not a number",
+                            name=key)
+    x = float(value)
+    if not math.isfinite(x):
+        raise ArgumentError(argument, f"'{key}' is {noun}: {x} is not a finite number",
+                            name=key)
+    if kind in (F.BaseType.INTEGER, F.BaseType.ENUMERATION):
+        if not x.is_integer():
+            raise ArgumentError(argument, f"'{key}' is {noun}: {value!r} is not a whole number",
+                                name=key)
+        return int(value) if isinstance(value, numbers.Integral) else int(x)
+    return x
 
 
 def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 - the API verb
@@ -303,14 +523,36 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
 
+    path = _search_dirs(path)
+    parameters = _mapping("parameters", parameters)
     lib, full = _locate(name, path, file, source, cache)
+    mods = dict(modifiers or {})
     with _compiling():
-        flat = _flatten(lib, full, modifiers).model
+        flat = _flatten(lib, full, mods).model
+        values, more = _split_values(flat, parameters, "parameters")
+        if more and {**mods, **more} != mods:
+            # start values and structural parameters are modifiers: flatten with them
+            mods = {**mods, **more}
+            flat = _flatten(lib, full, mods).model
         check_balance(flat, _diagnose_balance)
-        compiled = compile_flat(flat, parameters)
-    model = Model(full, flat, compiled, lib_path=tuple(path), file=file, source=source)
-    model._modifiers = dict(modifiers or {})
+        compiled = compile_flat(flat, values or None)
+    model = Model(full, flat, compiled, lib_path=path, file=file, source=source)
+    model._modifiers = mods
     return model
+
+
+def _search_dirs(path) -> tuple:
+    """The `path` argument as a tuple of directories: one directory may be given alone."""
+    if isinstance(path, (str, os.PathLike)):
+        return (path,)
+    try:
+        dirs = tuple(path)
+    except TypeError:
+        raise ArgumentError("path", f"expected directories, got {_shown(path)}") from None
+    for d in dirs:
+        if not isinstance(d, (str, os.PathLike)):
+            raise ArgumentError("path", f"expected directory names, got {_shown(d)}")
+    return dirs
 
 
 def _locate(name: str, path, file, source, cache: bool) -> tuple[Library, str]:
@@ -332,11 +574,28 @@ def _source_model(name: str, lib: Library) -> str:
     return find_model(name, lib)
 
 
+_COMPILE_KEYS = ("file", "source", "cache")
+_SIMULATE_KEYS = ("start_time", "stop_time", "tolerance", "intervals", "interval",
+                  "parameters", "progress")
+
+
 def simulate(name: str, path: Iterable[str | os.PathLike] = (), **kwargs):
-    """Compile and simulate in one call (see `compile` and `Model.simulate`)."""
-    compile_keys = {"file", "source", "cache"}
-    model = compile(name, path, **{k: v for k, v in kwargs.items() if k in compile_keys})
-    return model.simulate(**{k: v for k, v in kwargs.items() if k not in compile_keys})
+    """Compile and simulate in one call: the keywords of `compile` (`file`, `source`,
+    `cache`) and of `Model.simulate`; an unknown keyword is an `ArgumentError`. The
+    parameters are given to the compile too (they shape it: numeric choices, structural
+    parameters, start values)."""
+    import difflib
+
+    known = (*_COMPILE_KEYS, *_SIMULATE_KEYS)
+    for k in kwargs:
+        if k not in known:
+            close = difflib.get_close_matches(k, known, n=1)
+            raise ArgumentError(k, "not an argument of simulate", hint=(
+                f"did you mean '{close[0]}'?" if close else "the arguments are: " +
+                ", ".join(known)))
+    model = compile(name, path, parameters=kwargs.get("parameters"),
+                    **{k: v for k, v in kwargs.items() if k in _COMPILE_KEYS})
+    return model.simulate(**{k: v for k, v in kwargs.items() if k in _SIMULATE_KEYS})
 
 
 def _diagnose_balance(model):

@@ -136,6 +136,8 @@ _TABLE: tuple[tuple, ...] = (
     ("R706", "the integrator failed"),
     ("R707", "event iteration did not converge"),
     ("R708", "an assertion (level error) failed"),
+    ("R709", ("a simulation argument of the wrong type or out of range (a time, tolerance, "
+              "interval or value)")),
 )
 
 _BY_LETTER = {p.letter: p for p in Phase}

@@ -61,6 +61,9 @@ class SimOptions:
     intervals: int = 500
     tolerance: float = 1e-6
     max_steps: int = 100000
+    # the most output intervals one integrator call covers (None: the whole grid); the
+    # progress callback is called after each call, so this sets how often it is called
+    max_window: int | None = None
 
 
 class _Variant:
@@ -686,6 +689,8 @@ class _Run:
             n = len(remaining)
             if self._short_window:
                 n = min(n, self._short_window)  # after a failure: shorter windows
+            if self.o.max_window:
+                n = min(n, self.o.max_window)
             h = remaining[n - 1] - t_a
             if abs(t_a - grid[k]) > 1e-14 * max(1.0, abs(t_a)):
                 # after an event inside an interval: finish that interval first
