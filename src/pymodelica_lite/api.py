@@ -558,6 +558,10 @@ def _search_dirs(path) -> tuple:
 def _locate(name: str, path, file, source, cache: bool) -> tuple[Library, str]:
     """The library (with `file` or `source` added) and the full name of the model `name`
     (a full name or a unique suffix)."""
+    if not isinstance(name, str):
+        raise ArgumentError("name", f"expected a class name, got {_shown(name)}")
+    if not name and file is None:
+        raise ArgumentError("name", "give the model's name (or a file that defines one model)")
     lib = library(path, cache=cache)
     if file is not None:
         lib.add_file(Path(file))

@@ -8,15 +8,22 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 import traceback
 from collections.abc import Sequence
+from pathlib import Path
 
 from . import api
 from .version import __version__
 from .diagnostics import PmlError
 
 EXIT_OK, EXIT_USER, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+_MODEL_HELP = ("full name or unique suffix of the model, or a .nmo/.mo file that defines "
+               "one model")
+_OUTPUT_FORMATS = (".csv", ".mat")
 
 
 def _add_path_option(p: argparse.ArgumentParser) -> None:
@@ -39,13 +46,14 @@ def _parser() -> argparse.ArgumentParser:
     check = sub.add_parser("check", help="check a file or a class (and all classes inside it)",
                            description="Check a .nmo/.mo file, a package directory, or a class "
                                        "given by its full name (e.g. Modelica.Mechanics).")
-    check.add_argument("target", metavar="FILE-or-CLASS")
+    check.add_argument("target", metavar="FILE-or-CLASS",
+                       help="a .nmo/.mo file, a package directory or a full class name")
     _add_path_option(check)
     check.add_argument("--quiet", "-q", action="store_true", help="print nothing when all is well")
 
     parse = sub.add_parser("parse", help="parse one file; --dump prints its syntax tree",
                            description="Parse one .nmo/.mo file and report syntax errors.")
-    parse.add_argument("file", metavar="FILE")
+    parse.add_argument("file", metavar="FILE", help="the .nmo/.mo file to parse")
     parse.add_argument("--dump", action="store_true", help="print the syntax tree with spans")
     parse.add_argument("--print", dest="print_source", action="store_true",
                        help="print the file back as canonical Modelica text")
@@ -54,7 +62,7 @@ def _parser() -> argparse.ArgumentParser:
     flat = sub.add_parser("flatten", help="print the flat model of a class",
                           description="Instantiate and flatten a model and print the flat "
                                       "model as canonical text.")
-    flat.add_argument("model", metavar="MODEL", help="full name or unique suffix of the model")
+    flat.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
     flat.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
     flat.add_argument("--no-balance-check", action="store_true",
                       help="print the flat model even if it is not balanced")
@@ -64,120 +72,220 @@ def _parser() -> argparse.ArgumentParser:
                           description="Print the flat model, the structural analysis "
                                       "(aliases, incidence, index reduction, states) or the DAE "
                                       "handed to CasADi.")
-    dump.add_argument("model", metavar="MODEL")
-    dump.add_argument("--stage", choices=("flat", "structure", "dae"), default="flat")
-    dump.add_argument("--file", "-f", metavar="FILE")
+    dump.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
+    dump.add_argument("--stage", choices=("flat", "structure", "dae"), default="flat",
+                      help="which form: the flat model (default), the structural analysis "
+                           "(aliases, incidence, differentiated equations, states) or the "
+                           "DAE given to CasADi")
+    dump.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
     _add_path_option(dump)
 
     sim = sub.add_parser("simulate", help="simulate a model and write or plot its results",
                          description="Compile and simulate a model. Settings: command line > "
                                      "the model's experiment annotation > defaults.")
-    sim.add_argument("model", metavar="MODEL", help="full name or unique suffix of the model")
+    sim.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
     sim.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
-    sim.add_argument("--start-time", type=float, metavar="T")
-    sim.add_argument("--stop-time", type=float, metavar="T")
-    sim.add_argument("--tolerance", type=float, metavar="TOL")
+    sim.add_argument("--start-time", type=float, metavar="T",
+                     help="start time in s (default: the experiment annotation, else 0)")
+    sim.add_argument("--stop-time", type=float, metavar="T",
+                     help="stop time in s (default: the experiment annotation, else 1)")
+    sim.add_argument("--tolerance", type=float, metavar="TOL",
+                     help="relative tolerance of the integrator (default: the experiment "
+                          "annotation, else 1e-6)")
     grid = sim.add_mutually_exclusive_group()
-    grid.add_argument("--interval", type=float, metavar="DT", help="output interval")
-    grid.add_argument("--intervals", type=int, metavar="N", help="number of output intervals")
+    grid.add_argument("--interval", type=float, metavar="DT",
+                      help="length of the output intervals in s")
+    grid.add_argument("--intervals", type=int, metavar="N",
+                      help="number of output intervals (default 500)")
     sim.add_argument("--override", action="append", default=[], metavar="P=V[,P=V...]",
-                     help="parameter values for this run")
-    sim.add_argument("-o", "--output", metavar="FILE", help="write results (.csv or .mat)")
-    sim.add_argument("--vars", metavar="REGEX", help="variables to show and write")
-    sim.add_argument("--plot", metavar="FILE.png", help="plot the selected variables")
+                     help="values for this run (repeatable): parameters (p=2.5, n=3, "
+                          "flag=true) and start values (x.start=1)")
+    sim.add_argument("-o", "--output", metavar="FILE",
+                     help="write the results to FILE: " + " or ".join(_OUTPUT_FORMATS))
+    sim.add_argument("--vars", metavar="REGEX",
+                     help="the variables to show and write: those whose name matches REGEX "
+                          "(a Python regular expression, searched anywhere in the name)")
+    sim.add_argument("--plot", metavar="FILE.png",
+                     help="plot the selected variables (the first 12) to an image file")
+    sim.add_argument("--quiet", "-q", action="store_true",
+                     help="print only errors and warnings (no progress bar, no final values)")
     _add_path_option(sim)
 
     explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
                              description="Print the phase and the meaning of a diagnostic "
                                          "code such as P102 or F411.")
-    explain.add_argument("code", metavar="CODE")
+    explain.add_argument("code", metavar="CODE", help="a diagnostic code, e.g. F411")
     return ap
 
 
-def _overrides(items: list[str]) -> dict[str, float]:
-    out: dict[str, float] = {}
+_INTEGER = re.compile(r"[+-]?[0-9]+")
+
+
+def _overrides(items: list[str]) -> dict[str, float | int | bool]:
+    """`--override` values as Python values: true/false are Booleans, whole numbers are
+    ints, others floats; the API checks them against the types of the model's variables."""
+    out: dict[str, float | int | bool] = {}
     for item in items:
         for part in item.split(","):
             if not part.strip():
                 continue
             name, sep, value = part.partition("=")
-            if not sep:
+            if not sep or not name.strip():
                 raise _UsageError(f"--override expects NAME=VALUE, got '{part}'")
             v = value.strip()
-            try:
-                out[name.strip()] = {"true": 1.0, "false": 0.0}.get(v.lower(), None) \
-                    if v.lower() in ("true", "false") else float(v)
-            except ValueError:
-                raise _UsageError(f"--override: '{v}' is not a number (in '{part}')") from None
+            if v.lower() in ("true", "false"):
+                out[name.strip()] = v.lower() == "true"
+            elif _INTEGER.fullmatch(v):
+                out[name.strip()] = int(v)
+            else:
+                try:
+                    out[name.strip()] = float(v)
+                except ValueError:
+                    raise _UsageError(f"--override: '{v}' is not a number, true or false "
+                                      f"(in '{part}')") from None
     return out
 
 
 class _UsageError(Exception):
-    pass
+    """A command-line argument that cannot be used: exit 2, with the message."""
 
 
-def _progress_printer(t0: float, t1: float):
-    import time as _t
+def _pattern(text: str | None) -> re.Pattern | None:
+    if text is None:
+        return None
+    try:
+        return re.compile(text)
+    except re.error as e:
+        raise _UsageError(f"--vars: '{text}' is not a valid regular expression: {e}") from None
 
-    if not sys.stderr.isatty():
-        return None, lambda: None
-    start = _t.perf_counter()
-    shown = [False]
 
-    def show(t: float) -> None:
-        if _t.perf_counter() - start < 1.0 and not shown[0]:
+def _writable(option: str, path: str, formats: Sequence[str]) -> None:
+    """Refuse, before any work, an output file whose format is unknown or whose directory
+    does not exist or cannot be written."""
+    p = Path(path)
+    if p.suffix.lower() not in formats:
+        raise _UsageError(f"{option}: cannot write '{path}': the supported formats are "
+                          + ", ".join(formats))
+    folder = p.parent
+    if not folder.is_dir():
+        raise _UsageError(f"{option}: cannot write '{path}': the directory '{folder}' does "
+                          f"not exist")
+    if not os.access(folder, os.W_OK):
+        raise _UsageError(f"{option}: cannot write '{path}': the directory '{folder}' is not "
+                          f"writable")
+
+
+def _plot_formats() -> tuple[str, ...]:
+    # matplotlib is imported only when --plot is given (it takes about 0.3 s)
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    return tuple(sorted("." + ext for ext in FigureCanvasBase.get_supported_filetypes()))
+
+
+def _model_and_file(args: argparse.Namespace) -> tuple[str, str | None]:
+    """MODEL may be a file (`pml simulate M.nmo`): then its single model is meant."""
+    if api.looks_like_file(args.model):
+        if args.file is not None:
+            raise _UsageError(f"MODEL '{args.model}' is a file, and --file is given too: "
+                              f"give the model's name with --file")
+        return "", args.model
+    return args.model, args.file
+
+
+# the command line's names of the API's arguments, for its messages
+_OPTION_OF = {"start_time": "--start-time", "stop_time": "--stop-time",
+              "tolerance": "--tolerance", "intervals": "--intervals", "interval": "--interval",
+              "parameters": "--override"}
+
+_BAR_DELAY = 1.0  # s: no progress bar on shorter runs
+
+
+def _terminal() -> bool:
+    return sys.stdout.isatty() and sys.stderr.isatty()
+
+
+class _ProgressBar:
+    """The simulated time reached, as a bar on stderr (rich), for runs longer than
+    `_BAR_DELAY`, and only when stdout and stderr are terminals (not in pipes or tests);
+    `enabled=False` keeps it hidden (--quiet)."""
+
+    def __init__(self, t0: float, t1: float, enabled: bool) -> None:
+        import time
+
+        self.t0, self.t1 = t0, t1
+        self.enabled = enabled and _terminal()
+        self.clock = time.perf_counter
+        self.started = self.clock()
+        self.bar = None
+        self.task = None
+
+    def __call__(self, t: float) -> None:
+        if not self.enabled:
             return
-        shown[0] = True
-        frac = 0.0 if t1 == t0 else min(max((t - t0) / (t1 - t0), 0.0), 1.0)
-        bar = "#" * int(30 * frac)
-        sys.stderr.write(f"\r[{bar:<30}] {100 * frac:5.1f}%  t = {t:.4g}")
-        sys.stderr.flush()
+        if self.bar is None:
+            if self.clock() - self.started < _BAR_DELAY:
+                return
+            self._open()
+        self.bar.update(self.task, completed=t - self.t0, t=f"{t:.4g}")
 
-    def done() -> None:
-        if shown[0]:
-            sys.stderr.write("\n")
+    def _open(self) -> None:
+        # rich is imported only when a bar is shown (about 40 ms)
+        from rich.console import Console
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-    return show, done
+        self.bar = Progress(TextColumn("simulating"), BarColumn(),
+                            TextColumn("t = {task.fields[t]} of " + f"{self.t1:.4g} s"),
+                            TimeElapsedColumn(),
+                            console=Console(file=sys.stderr, force_terminal=True),
+                            transient=True)
+        self.bar.start()
+        self.task = self.bar.add_task("simulate", total=max(self.t1 - self.t0, 1e-300),
+                                      t=f"{self.t0:.4g}")
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.stop()
+            self.bar = None
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
-    try:
-        overrides = _overrides(args.override)
-    except _UsageError as e:
-        print(f"pml simulate: error: {e}", file=sys.stderr)
-        return EXIT_USAGE
+    overrides = _overrides(args.override)
+    select = _pattern(args.vars)
+    if args.output:
+        _writable("-o/--output", args.output, _OUTPUT_FORMATS)
+    if args.plot:
+        _writable("--plot", args.plot, _plot_formats())
+    name, file = _model_and_file(args)
     import warnings
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        done = None
+        bar = None
         try:
             # the overrides also shape the compile (numeric choices, parameters that have
-            # no value in the model)
-            model = api.compile(args.model, args.path, file=args.file, cache=not args.no_cache,
+            # no value in the model, structural parameters and start values)
+            model = api.compile(name, args.path, file=file, cache=not args.no_cache,
                                 parameters=overrides or None)
             e = model.experiment
             t0 = args.start_time if args.start_time is not None else (e.start_time or 0.0)
-            t1 = args.stop_time if args.stop_time is not None else (e.stop_time or 1.0)
-            show, done = _progress_printer(t0, t1)
+            t1 = args.stop_time if args.stop_time is not None else (
+                e.stop_time if e.stop_time is not None else 1.0)
+            # the callback is passed even when no bar is shown: the integration then pauses
+            # at the same points in a terminal, a pipe or with --quiet (same results)
+            bar = _ProgressBar(t0, t1, enabled=not args.quiet)
             res = model.simulate(start_time=args.start_time, stop_time=args.stop_time,
                                  tolerance=args.tolerance, interval=args.interval,
                                  intervals=args.intervals, parameters=overrides or None,
-                                 progress=show)
+                                 progress=bar)
         finally:
-            if done is not None:
-                done()
+            if bar is not None:
+                bar.close()
             for w in caught:
                 print(f"warning: {w.message}", file=sys.stderr)
-    names = res.select(args.vars)
-    if args.output:
-        out = args.output
-        if out.endswith(".mat"):
-            res.to_mat(out, names)
-        else:
-            res.to_csv(out, names)
-    if args.plot:
-        res.plot(*names[:12], path=args.plot)
+    names = [n for n in res.names if select.search(n)] if select else list(res.names)
+    _write_results(res, names, args)
+    if args.quiet:
+        return EXIT_OK
     shown = names if args.vars else model.states
     st = res.stats
     print(f"{model.name}: simulated {res.time[0]:g} .. {res.time[-1]:g} s in "
@@ -192,25 +300,43 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _write_results(res, names: list[str], args: argparse.Namespace) -> None:
+    """-o and --plot (each written whole or not at all: the results module writes to a
+    temporary file and renames it)."""
+    try:
+        if args.output:
+            if args.output.lower().endswith(".mat"):
+                res.to_mat(args.output, names)
+            else:
+                res.to_csv(args.output, names)
+        if args.plot:
+            res.plot(*names[:12], path=args.plot)
+    except OSError as e:
+        raise _UsageError(f"cannot write '{e.filename or args.output}': {e.strerror or e}") \
+            from None
+
+
 def _cmd_flatten(args: argparse.Namespace) -> int:
     from .flat.printer import print_flat
 
-    model = api.flatten(args.model, args.path, file=args.file, cache=not args.no_cache,
+    name, file = _model_and_file(args)
+    model = api.flatten(name, args.path, file=file, cache=not args.no_cache,
                         check=not args.no_balance_check)
     sys.stdout.write(print_flat(model))
     return EXIT_OK
 
 
 def _cmd_dump(args: argparse.Namespace) -> int:
+    name, file = _model_and_file(args)
     if args.stage == "flat":
         from .flat.printer import print_flat
 
-        sys.stdout.write(print_flat(api.flatten(args.model, args.path, file=args.file,
+        sys.stdout.write(print_flat(api.flatten(name, args.path, file=file,
                                                 cache=not args.no_cache, check=False)))
         return EXIT_OK
     from .backend.dump import dump_dae, dump_structure
 
-    model = api.compile(args.model, args.path, file=args.file, cache=not args.no_cache)
+    model = api.compile(name, args.path, file=file, cache=not args.no_cache)
     tr = model.compiled.trace
     sys.stdout.write(dump_structure(tr) if args.stage == "structure" else dump_dae(tr))
     return EXIT_OK
@@ -283,6 +409,15 @@ def main(argv: Sequence[str] | None = None) -> int:
                                                             file=sys.stderr)
     try:
         return _COMMANDS[args.command](args)
+    except _UsageError as e:
+        print(f"pml {args.command}: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
+    except api.ArgumentError as e:  # a value from the command line that the model refuses
+        option = _OPTION_OF.get(e.argument, e.argument)
+        print(f"pml {args.command}: error: {option}: {e.detail}", file=sys.stderr)
+        if e.diagnostic.hint:
+            print(f"  hint: {e.diagnostic.hint}", file=sys.stderr)
+        return EXIT_USAGE
     except PmlError as e:
         print(e.render(), file=sys.stderr)
         n = len(e.diagnostics)
