@@ -7,6 +7,7 @@ import argparse
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import pymodelica_lite
@@ -253,3 +254,166 @@ def test_explain_unknown_code_exits_2(code, capsys) -> None:
 def test_explain_without_a_code_is_bad_usage(capsys) -> None:
     assert cli.main(["explain"]) == 2
     assert "usage: pml explain" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------- ordinary mistakes (issue 9, §6)
+DECAY = """model Decay
+  parameter Integer n = 2;
+  parameter Boolean flag = false;
+  parameter Integer N = 3;
+  Real x(start = 1, fixed = true);
+  Real y[N](each start = 0, each fixed = true);
+equation
+  der(x) = -x;
+  for i in 1:N loop
+    der(y[i]) = if flag then 1 else n;
+  end for;
+end Decay;
+"""
+
+
+def _decay(tmp_path: Path) -> list[str]:
+    f = _write(tmp_path / "Decay.nmo", DECAY)
+    return ["simulate", "Decay", "--file", str(f)]
+
+
+def _usage_error(argv, capsys) -> str:
+    """Run `argv`, expect exit 2 with nothing on stdout; the first line of stderr."""
+    assert cli.main(argv) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert "internal error" not in captured.err and "Traceback" not in captured.err
+    return captured.err
+
+
+def test_bad_vars_regex_is_a_usage_error(tmp_path, capsys) -> None:
+    err = _usage_error(_decay(tmp_path) + ["--vars", "("], capsys)
+    assert err == ("pml simulate: error: --vars: '(' is not a valid regular expression: "
+                   "missing ), unterminated subpattern at position 0\n")
+
+
+def test_plot_into_a_missing_directory_writes_nothing(tmp_path, capsys) -> None:
+    out = tmp_path / "res.csv"
+    missing = tmp_path / "missing" / "x.png"
+    err = _usage_error(_decay(tmp_path) + ["-o", str(out), "--plot", str(missing)], capsys)
+    assert err == (f"pml simulate: error: --plot: cannot write '{missing}': the directory "
+                   f"'{missing.parent}' does not exist\n")
+    assert not out.exists() and not missing.parent.exists()
+
+
+def test_plot_format_must_be_known(tmp_path, capsys) -> None:
+    err = _usage_error(_decay(tmp_path) + ["--plot", str(tmp_path / "x.docx")], capsys)
+    assert err.startswith(f"pml simulate: error: --plot: cannot write '{tmp_path / 'x.docx'}': "
+                          f"the supported formats are ")
+    assert ".png" in err and ".svg" in err
+
+
+def test_unknown_output_extension_is_refused_before_simulating(tmp_path, monkeypatch,
+                                                               capsys) -> None:
+    monkeypatch.setattr(api, "compile", _boom)  # refused before any compile
+    out = tmp_path / "out.xlsx"
+    err = _usage_error(_decay(tmp_path) + ["-o", str(out)], capsys)
+    assert err == (f"pml simulate: error: -o/--output: cannot write '{out}': the supported "
+                   f"formats are .csv, .mat\n")
+    assert not out.exists()
+
+
+def test_override_of_an_integer_with_a_fraction_is_refused(tmp_path, capsys) -> None:
+    err = _usage_error(_decay(tmp_path) + ["--override", "n=2.5"], capsys)
+    assert err == "pml simulate: error: --override: 'n' is an Integer: 2.5 is not a whole number\n"
+
+
+def test_override_of_a_boolean_takes_true_or_false(tmp_path, capsys) -> None:
+    err = _usage_error(_decay(tmp_path) + ["--override", "flag=1"], capsys)
+    assert err == ("pml simulate: error: --override: 'flag' is a Boolean: give true or false, "
+                   "not 1\n")
+    assert cli.main(_decay(tmp_path) + ["--override", "flag=true", "--vars", r"y\[1\]"]) == 0
+    assert "  y[1] = 1\n" in capsys.readouterr().out  # der(y) = 1 with flag
+
+
+def test_override_of_a_structural_integer(tmp_path, capsys) -> None:
+    """An array size from the command line is an Integer (it was 50.0 and failed, I308)."""
+    assert cli.main(_decay(tmp_path) + ["--override", "N=50", "--vars", r"^y\[50\]$"]) == 0
+    captured = capsys.readouterr()
+    assert "  y[50] = 2\n" in captured.out
+    assert captured.err == ""
+
+
+def test_override_of_a_start_value(tmp_path, capsys) -> None:
+    """--override x.start=2 on x' = -x (x fixed): x = 2 exp(-t) in the written results."""
+    out = tmp_path / "res.csv"
+    assert cli.main(_decay(tmp_path) + ["--override", "x.start=2", "-o", str(out),
+                                        "--vars", "^x$", "--stop-time", "2"]) == 0
+    data = np.loadtxt(out, delimiter=",", skiprows=1)
+    assert np.allclose(data[:, 1], 2.0 * np.exp(-data[:, 0]), rtol=1e-4, atol=1e-6)
+    assert "  x = 0.2706" in capsys.readouterr().out  # 2 exp(-2) = 0.270671
+
+
+def test_override_of_a_variable_hints_at_start(tmp_path, capsys) -> None:
+    err = _usage_error(_decay(tmp_path) + ["--override", "x=2"], capsys)
+    assert err == ("pml simulate: error: --override: 'x' is a variable, not a parameter\n"
+                   "  hint: to set its start value, give 'x.start'\n")
+
+
+def test_stop_time_before_start_time_is_a_usage_error(tmp_path, capsys) -> None:
+    err = _usage_error(_decay(tmp_path) + ["--stop-time", "-1"], capsys)
+    assert err == "pml simulate: error: --stop-time: the stop time -1 is not after the start time 0\n"
+
+
+def test_a_file_as_model(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "Decay.nmo", DECAY)
+    assert cli.main(["simulate", str(f), "--vars", "^x$"]) == 0
+    assert capsys.readouterr().out.startswith("Decay: simulated 0 .. 1 s")
+    assert cli.main(["flatten", str(f)]) == 0
+    assert capsys.readouterr().out.startswith("class Decay\n")
+
+
+def test_a_file_with_several_models_asks_which(tmp_path, capsys) -> None:
+    f = _write(tmp_path / "Two.nmo", DECAY + GOOD)
+    assert cli.main(["simulate", str(f)]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"error[L202]: {f} defines 2 models: Decay, M; which one?\n")
+    assert f"hint: name it and give the file: 'pml simulate Decay --file {f}'" in err
+    err = _usage_error(["simulate", str(f), "--file", str(f)], capsys)
+    assert err.startswith(f"pml simulate: error: MODEL '{f}' is a file, and --file is given too")
+
+
+def test_quiet_prints_nothing(tmp_path, capsys) -> None:
+    assert cli.main(_decay(tmp_path) + ["-q"]) == 0
+    assert capsys.readouterr() == ("", "")
+
+
+def _every_action():
+    """(command, action) for every argument of every subcommand, and of `pml` itself."""
+    top = cli._parser()
+    (sub,) = [a for a in top._actions if isinstance(a, argparse._SubParsersAction)]
+    yield "pml", top._actions
+    for name, parser in sorted(sub.choices.items()):
+        yield name, parser._actions
+
+
+def test_every_option_has_help() -> None:
+    missing = [f"{cmd} {'/'.join(a.option_strings) or a.dest}"
+               for cmd, actions in _every_action() for a in actions
+               if not isinstance(a, argparse._HelpAction)
+               and (not a.help or a.help == argparse.SUPPRESS)]
+    assert missing == []
+    assert len(list(_every_action())) == len(_subcommands()) + 1
+
+
+def test_no_progress_bar_when_not_a_terminal(tmp_path, monkeypatch, capsys) -> None:
+    monkeypatch.setattr(cli, "_BAR_DELAY", 0.0)
+    assert cli.main(_decay(tmp_path)) == 0
+    assert "simulating" not in capsys.readouterr().err
+
+
+def test_progress_bar_in_a_terminal(tmp_path, monkeypatch, capsys) -> None:
+    """In a terminal (stdout and stderr), a run longer than the delay shows the bar with
+    the simulated time; -q hides it."""
+    monkeypatch.setattr(cli, "_BAR_DELAY", 0.0)
+    monkeypatch.setattr(cli, "_terminal", lambda: True)
+    assert cli.main(_decay(tmp_path) + ["--stop-time", "2"]) == 0
+    err = capsys.readouterr().err
+    assert "simulating" in err and "t = 2 of 2 s" in err
+    assert cli.main(_decay(tmp_path) + ["-q"]) == 0
+    assert capsys.readouterr() == ("", "")

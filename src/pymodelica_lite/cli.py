@@ -41,7 +41,8 @@ def _parser() -> argparse.ArgumentParser:
                     "PML_PATH, then the bundled library.",
     )
     ap.add_argument("--version", action="version", version=f"pml {__version__}")
-    sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND",
+                            help="what to do ('pml COMMAND --help' describes each)")
 
     check = sub.add_parser("check", help="check a file or a class (and all classes inside it)",
                            description="Check a .nmo/.mo file, a package directory, or a class "
