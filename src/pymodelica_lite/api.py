@@ -304,6 +304,7 @@ class Model:
         within the tolerance. Every wrong argument raises `ArgumentError` (a `PmlError`,
         code R709) naming it.
         """
+        from .backend.run import simulate as run
         from .backend.simulate import SimOptions
 
         params, mods = _split_values(self.flat, _mapping("parameters", parameters),
@@ -319,7 +320,7 @@ class Model:
         if mods and {**self._modifiers, **mods} != self._modifiers:
             model = self._recompiled({**self._modifiers, **mods})
         report = _Progress(progress) if progress is not None else None
-        result = model.compiled.simulate(options, params or None, report)
+        result = run(model.compiled, options, params or None, report)
         if report is not None:
             report.finish(float(result.time[-1]))
         return result
@@ -606,7 +607,7 @@ def _diagnose_balance(model):
     """Notes naming the under- or over-determined variables of an unbalanced model, from
     a maximum matching of its equations to its unknowns (Dulmage-Mendelsohn)."""
     from .diagnostics import Note
-    from .structure.graph import IncidenceGraph
+    from .structure.graph import lump_derivatives
     from .structure.incidence import build_system
     from .structure.matching import diagnose, match
 
@@ -614,14 +615,8 @@ def _diagnose_balance(model):
         system = build_system(model)
     except Exception:  # noqa: BLE001 - the balance message stands without the details
         return [], None
-    g = system.graph
-    base = list(range(g.n_vars))  # a variable and its derivative are one unknown here
-    for j, k in enumerate(g.var_to_der):
-        if k is not None:
-            base[k] = j
-    merged = IncidenceGraph(tuple(tuple(sorted({base[j] for j in vs})) for vs in g.eq_vars),
-                            g.n_vars, tuple([None] * g.n_vars))
-    allowed = sorted(set(base))
+    lumped = lump_derivatives(system.graph)  # a variable and its derivatives: one unknown
+    merged, allowed = lumped.graph, lumped.allowed
     m = match(merged, allowed_vars=allowed)
     over, under = diagnose(merged, m, allowed_vars=allowed)
     notes = []
