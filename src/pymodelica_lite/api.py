@@ -2,6 +2,10 @@
 
 `import pymodelica_lite as pml` exposes these. The façade orders the phases and holds no
 algorithms of its own; later stages (flatten, compile, simulate) join it as they land.
+
+Longer than 600 lines because the checks of the arguments (`ArgumentError`, `_settings`,
+`_split_values`, `_typed`) live here with the functions they guard; they are the first
+candidates for a module of their own.
 """
 
 from __future__ import annotations
