@@ -78,13 +78,15 @@ def _integrate(st: RunState, grid: np.ndarray) -> None:
 
 def _window_size(st: RunState, grid: np.ndarray, k: int, short: int) -> tuple[int, float]:
     """(output intervals, length) of the next window from grid point k: the rest of the
-    grid, at most `short` intervals after a failure, one after an event inside an interval
-    (that interval is finished first)."""
+    grid, at most `short` intervals after a failure and `max_window` at all, one after an
+    event inside an interval (that interval is finished first)."""
     t_a = st.t
     remaining = grid[k + 1:]
     n = len(remaining)
     if short:
         n = min(n, short)
+    if st.options.max_window:
+        n = min(n, st.options.max_window)
     h = remaining[n - 1] - t_a
     if abs(t_a - grid[k]) > 1e-14 * max(1.0, abs(t_a)):
         n, h = 1, grid[k + 1] - t_a

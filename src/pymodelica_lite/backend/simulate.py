@@ -49,6 +49,9 @@ class SimOptions:
     intervals: int = 500
     tolerance: float = 1e-6
     max_steps: int = 100000
+    # the most output intervals one integrator call covers (None: the whole grid); the
+    # progress callback is called after each call, so this sets how often it is called
+    max_window: int | None = None
 
 
 @dataclass(frozen=True, slots=True, eq=False)
