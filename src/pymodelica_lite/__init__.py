@@ -6,8 +6,17 @@ sub-packages `syntax`, `frontend`, ...
 """
 
 from .api import (
-    CheckReport, Library, LibraryClass, Model, check, compile, flatten, library, parse,
-    parse_file, simulate,
+    CheckReport,
+    Library,
+    LibraryClass,
+    Model,
+    check,
+    compile,
+    flatten,
+    library,
+    parse,
+    parse_file,
+    simulate,
 )
 from .diagnostics import PmlError
 from .version import __version__

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from .diagnostics import PmlError
+from .errors import ArgumentError
 from .frontend.library import EXTENSIONS, Library, LibraryClass, search_path
 from .frontend.parse_cache import ParseCache
 from .syntax import ast as A
@@ -89,10 +90,10 @@ def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tupl
     """Flatten and balance-check each model; all their errors are reported together. A
     component model is checked on its own: its outers without inners act as their own
     inners, with a warning (returned with the names)."""
+    import dataclasses
+
     from .flat.balance import check_balance
     from .frontend.flatten import flatten as _flatten
-
-    import dataclasses
 
     diagnostics, warnings = [], []
     for name in names:
@@ -138,7 +139,7 @@ def _walk_names(classes: Iterable[A.ClassDef], prefix: tuple[str, ...]) -> Itera
 def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None) -> str:
     """The full name of a model given by full name, by a unique suffix (`Accelerate`), or
     as the only/named class of `file`. Raises `LoadError` L202 listing candidates."""
-    from .frontend.errors import LoadError
+    from .errors import LoadError
 
     if file is not None:
         sd = lib.load_file(Path(file))
@@ -170,7 +171,7 @@ def _only_model(sd: A.StoredDefinition, file) -> str:
     """The model of a file given without a class name: its one top-level class if that is
     a model, else its only model (non-partial model or block) at any depth; L202 lists
     them when there are several."""
-    from .frontend.errors import LoadError
+    from .errors import LoadError
 
     prefix = _prefix(sd)
     if len(sd.classes) == 1 and _is_model(sd.classes[0]):
@@ -371,23 +372,6 @@ class _Progress:
         if self.reported != t:
             self.reported = t
             self.callback(t)
-
-
-class ArgumentError(PmlError):
-    """A wrong argument of the Python API (R709): a value of the wrong type or out of range.
-
-    `argument` is the keyword (`stop_time`, `parameters`), `name` the parameter or
-    variable concerned (if any), and `detail` what is wrong, without the keyword (so the
-    command line can word it with its own option names)."""
-
-    phase = "simulate"
-
-    def __init__(self, argument: str, detail: str, *, name: str | None = None,
-                 hint: str | None = None) -> None:
-        super().__init__("R709", f"{argument}: {detail}", None, hint=hint)
-        self.argument = argument
-        self.name = name
-        self.detail = detail
 
 
 def _shown(value: object) -> str:

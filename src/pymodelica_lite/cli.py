@@ -15,8 +15,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from . import api
-from .version import __version__
 from .diagnostics import PmlError
+from .version import __version__
 
 EXIT_OK, EXIT_USER, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 

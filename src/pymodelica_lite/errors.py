@@ -1,8 +1,9 @@
 """The registry of diagnostic codes: every code pml can emit, its phase and its meaning.
 
-Consumes nothing from the rest of the package but `diagnostics.Severity`. Produces `CODES`
-(code -> `ErrorCode`, read-only), `lookup` (one code, for `pml explain`) and `markdown`
-(the text of `docs/error-codes.md`, one table per phase). This table is the single list of
+Consumes nothing from the rest of the package but `diagnostics`. Produces `CODES`
+(code -> `ErrorCode`, read-only), `lookup` (one code, for `pml explain`), `markdown`
+(the text of `docs/error-codes.md`, one table per phase), and the error classes, one per
+phase (`ParseError` ... `SimulationError`): the one module of error classes. This table is the single list of
 codes: the test `tests/unit/test_error_codes.py` checks that every code literal in the
 source is here, that every code here is raised somewhere, and that the generated reference
 is up to date. Regenerate the reference with
@@ -22,9 +23,12 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 
-from .diagnostics import Severity
+from .diagnostics import PmlError, Severity
 
-__all__ = ["CODES", "ErrorCode", "Phase", "lookup", "main", "markdown"]
+__all__ = ["CODES", "ErrorCode", "Phase", "lookup", "main", "markdown", "ParseError", "LoadError",
+           "LookupError_", "InstantiationError", "FlattenError", "BalanceError",
+           "StructureError", "CompileError", "SimulationError", "ParameterError",
+           "ArgumentError"]
 
 
 class Phase(enum.Enum):
@@ -180,6 +184,99 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     sys.stdout.write(markdown())
     return 0
+
+
+# ---------------------------------------------------------------------------------------
+# The error classes: one per phase (a user's mistake is always one of these; a bug in pml
+# is `diagnostics.InternalError`). Their codes and meanings are the table above.
+
+
+class ParseError(PmlError):
+    """A syntax error in a .nmo/.mo file (P1xx)."""
+
+    phase = "parse"
+
+
+class LoadError(PmlError):
+    """A file or class cannot be found or does not fit the package layout (L201-L209)."""
+
+    phase = "load"
+
+
+class LookupError_(PmlError):
+    # the trailing underscore: Python's own LookupError keeps its name
+    """A name that cannot be found or is the wrong kind of thing (L210-L219)."""
+
+    phase = "lookup"
+
+
+class InstantiationError(PmlError):
+    """Instantiation and modification, and compile-time evaluation (I3xx)."""
+
+    phase = "instantiate"
+
+
+class FlattenError(PmlError):
+    """Flattening expressions, equations and connections (F4xx)."""
+
+    phase = "flatten"
+
+
+class BalanceError(PmlError):
+    """F410: the flat model has more or fewer equations than unknowns."""
+
+    phase = "flatten"
+
+
+class StructureError(PmlError):
+    """Structural analysis (S5xx): singular systems, index reduction, state selection."""
+
+    phase = "structure"
+
+
+class CompileError(PmlError):
+    """Building the CasADi model (C6xx)."""
+
+    phase = "compile"
+
+
+class SimulationError(PmlError):
+    """A failure while initializing or integrating (R7xx), at `time` (None before the
+    run starts), with the `variables` involved; `reason` is the solver's failure in words
+    without the time (R706)."""
+
+    phase = "simulate"
+
+    def __init__(self, code, message, span=None, *, hint=None, notes=(), time=None,
+                 variables=(), reason=None):
+        super().__init__(code, message, span, hint=hint, notes=notes)
+        self.time = time
+        self.variables = tuple(variables)
+        self.reason = reason
+
+
+class ParameterError(PmlError):
+    """A parameter without a value or that cannot be evaluated, an unknown override (R701,
+    R702)."""
+
+    phase = "simulate"
+
+
+class ArgumentError(PmlError):
+    """A wrong argument of the Python API (R709): a value of the wrong type or out of range.
+
+    `argument` is the keyword (`stop_time`, `parameters`), `name` the parameter or
+    variable concerned (if any), and `detail` what is wrong, without the keyword (so the
+    command line can word it with its own option names)."""
+
+    phase = "simulate"
+
+    def __init__(self, argument: str, detail: str, *, name: str | None = None,
+                 hint: str | None = None) -> None:
+        super().__init__("R709", f"{argument}: {detail}", None, hint=hint)
+        self.argument = argument
+        self.name = name
+        self.detail = detail
 
 
 if __name__ == "__main__":

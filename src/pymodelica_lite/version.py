@@ -1,6 +1,7 @@
 """The version of this pml (from the installed distribution's metadata)."""
 
-from importlib.metadata import PackageNotFoundError, version as _version
+from importlib.metadata import PackageNotFoundError
+from importlib.metadata import version as _version
 
 try:
     __version__ = _version("pymodelica_lite")

@@ -6,9 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.optimize import brentq
-
 from e2e_models import compile_model
+from scipy.optimize import brentq
 
 IPH0, I0, NVT, RS, RSH = 5.0, 1e-9, 0.0257*1.3, 0.01, 20.0
 

@@ -7,11 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.linalg
+from e2e_models import compile_model, model_file
 
 from pymodelica_lite import cli
 from pymodelica_lite.compare import read_csv
-
-from e2e_models import compile_model, model_file
 
 
 def test_rc_discharge_matches_exponential():

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import pymodelica_lite as pml
-from pymodelica_lite.backend.simulate import SimulationError
+from pymodelica_lite.errors import SimulationError
 
 HALF = math.log(2.0)
 

@@ -11,12 +11,11 @@ import sys
 import tempfile
 
 import pytest
+from e2e_models import model_file
 
 import pymodelica_lite as pml
 from pymodelica_lite import cli
-from pymodelica_lite.backend.simulate import SimulationError
-
-from e2e_models import model_file
+from pymodelica_lite.errors import SimulationError
 
 _errors: dict[tuple, pml.PmlError] = {}
 _cli_runs: dict[tuple[str, ...], tuple[int, str]] = {}

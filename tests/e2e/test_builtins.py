@@ -27,8 +27,8 @@ import pytest
 
 import pymodelica_lite as pml
 from pymodelica_lite.backend.results import SimResult
-from pymodelica_lite.backend.simulate import SimulationError
 from pymodelica_lite.diagnostics import PmlError
+from pymodelica_lite.errors import SimulationError
 from pymodelica_lite.flat.builtins import BUILTINS
 
 A = 1.7  # the parameter `a` of the models

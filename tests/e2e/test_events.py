@@ -8,7 +8,6 @@ import math
 
 import numpy as np
 import pytest
-
 from e2e_models import compile_model
 
 # ---------------------------------------------------------------- bouncing ball

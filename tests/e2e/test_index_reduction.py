@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
-
 from e2e_models import compile_model
+from scipy.integrate import solve_ivp
 
 L, MASS, G = 1.5, 2.0, 9.81
 

@@ -12,9 +12,9 @@ import math
 
 import numpy as np
 import pytest
+from e2e_models import model_file
 
 import pymodelica_lite as pml
-from e2e_models import model_file
 
 RHO, G, AWP, C, THRUST = 1025.0, 9.81, 0.8, 15.0, 60.0
 HULL, CARGO = 20.0, 5.0

@@ -10,9 +10,9 @@ import pickle
 
 import numpy as np
 import pytest
+from e2e_models import model_file
 
 import pymodelica_lite as pml
-from e2e_models import model_file
 
 
 def _same(a, b) -> None:

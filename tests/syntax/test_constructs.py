@@ -8,8 +8,9 @@ from __future__ import annotations
 import pytest
 
 from pymodelica_lite.diagnostics import PmlError, Span
+from pymodelica_lite.errors import ParseError
 from pymodelica_lite.syntax import ast as A
-from pymodelica_lite.syntax.parser import ParseError, parse
+from pymodelica_lite.syntax.parser import parse
 
 S = Span("t.mo", 1, 1, 1, 1)
 B = A.BinaryOperator

@@ -18,8 +18,9 @@ from hypothesis import HealthCheck, assume, event, given, note, settings
 from hypothesis import strategies as st
 
 from pymodelica_lite.diagnostics import PmlError, Span
+from pymodelica_lite.errors import ParseError
 from pymodelica_lite.syntax import ast as A
-from pymodelica_lite.syntax.parser import ParseError, parse
+from pymodelica_lite.syntax.parser import parse
 
 ROOT = Path(__file__).resolve().parents[2]
 LIBRARY = ROOT / "library"

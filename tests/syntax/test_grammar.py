@@ -12,9 +12,10 @@ import pytest
 from lark import Lark
 from lark.exceptions import GrammarError, LexError
 
+from pymodelica_lite.errors import ParseError
 from pymodelica_lite.syntax import ast as A
 from pymodelica_lite.syntax.grammar import build_parser, grammar_text
-from pymodelica_lite.syntax.parser import KEYWORDS, ParseError, parse
+from pymodelica_lite.syntax.parser import KEYWORDS, parse
 
 # ------------------------------------------------------------------ building
 

@@ -13,10 +13,11 @@ import time
 from dataclasses import dataclass, field
 
 from ..diagnostics import Note
+from ..errors import StructureError
 from ..flat import ir as F
 from ..flat.builtins import BUILTIN_ENUMS
 from ..structure.algorithms import algorithms_as_equations
-from ..structure.alias import AliasResult, StructureError, eliminate_aliases
+from ..structure.alias import AliasResult, eliminate_aliases
 from ..structure.dummy_derivatives import select_states
 from ..structure.errors import StateSelectionError, StructuralError
 from ..structure.graph import IndexReduction, Matching, StateSelection, lump_derivatives

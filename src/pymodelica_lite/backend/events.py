@@ -18,10 +18,11 @@ import math
 
 import numpy as np
 
+from ..errors import SimulationError
 from .integrate import state_at
 from .model import call
 from .record import record_point
-from .simulate import RunState, SimulationError
+from .simulate import RunState
 from .symbolic import crossing_offset, relation_value, value_after
 
 

@@ -17,7 +17,6 @@ from ..structure.graph import IncidenceGraph
 from ..structure.matching import match
 from .dae import DaeSystem
 
-
 _MAX_LINEAR_BLOCK = 12  # larger linear loops stay with IDAS (a dense symbolic solve grows fast)
 
 

@@ -17,11 +17,12 @@ import casadi as ca
 import numpy as np
 
 from ..diagnostics import Note
+from ..errors import SimulationError
 from .events import conditions_from, initial_whens
 from .integrate import switch_states
 from .model import call
 from .record import record_point
-from .simulate import RunState, SimulationError
+from .simulate import RunState
 
 
 def initialize(st: RunState) -> None:

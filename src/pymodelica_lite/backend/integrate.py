@@ -19,8 +19,9 @@ import sys
 
 import numpy as np
 
+from ..errors import SimulationError
 from .model import call_mapped
-from .simulate import RunState, SimulationError
+from .simulate import RunState
 
 SWITCH_BELOW = 0.5  # consider switching when the current choice's pivot quality is below
 

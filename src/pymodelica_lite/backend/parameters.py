@@ -17,16 +17,11 @@ import warnings
 
 import casadi as ca
 
-from ..diagnostics import Note, PmlError
+from ..diagnostics import Note
+from ..errors import ParameterError
 from ..flat import ir as F
 from ..flat.evaluate import Undefined, evaluate
 from .symbolic import SymbolContext, to_sx
-
-
-class ParameterError(PmlError):
-    """R701 a parameter has no value / cannot be evaluated; R702 unknown override."""
-
-    phase = "simulate"
 
 
 def parameter_names(model: F.FlatModel) -> list[str]:

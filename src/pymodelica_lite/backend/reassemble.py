@@ -13,12 +13,12 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
+from ..errors import CompileError
 from ..flat import ir as F
-from ..flat import names as N
 from ..structure.graph import IndexReduction, StateSelection
 from ..structure.incidence import ContinuousSystem
 from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition, Row
-from .symbolic import CompileError, SymbolContext, to_sx
+from .symbolic import SymbolContext, to_sx
 
 
 def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelection,

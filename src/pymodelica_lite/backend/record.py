@@ -15,9 +15,10 @@ import warnings
 
 import numpy as np
 
+from ..errors import SimulationError
 from .integrate import state_at
 from .model import AssertCheck, call_mapped
-from .simulate import RecordedBlock, Recording, RunState, SimulationError
+from .simulate import RecordedBlock, Recording, RunState
 
 
 def record_point(st: RunState) -> None:

@@ -13,13 +13,14 @@ import warnings
 
 import numpy as np
 
+from ..errors import SimulationError
 from .events import finish, first_event, handle_event
 from .initialize import initialize
 from .integrate import locate_failure, switch_states, window
 from .model import CompiledModel
 from .record import output_matrix, record_block, record_point
 from .results import SimResult
-from .simulate import RunState, SimOptions, SimulationError
+from .simulate import RunState, SimOptions
 
 
 def simulate(model: CompiledModel, options: SimOptions,

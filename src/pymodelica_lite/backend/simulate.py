@@ -17,29 +17,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..diagnostics import PmlError
 from .results import SimStats
 
 if TYPE_CHECKING:  # the compiled model is an input of a run, never built here
     from .model import CompiledModel, Variant
-
-
-class SimulationError(PmlError):
-    """A failure while initializing or integrating (R7xx).
-
-    R703 initial system not square     R706 integrator failure
-    R704 initialization did not converge  R707 event iteration did not converge
-    R705 re-initialization after an event failed  R708 assert failed / terminate
-    """
-
-    phase = "simulate"
-
-    def __init__(self, code, message, span=None, *, hint=None, notes=(), time=None,
-                 variables=(), reason=None):
-        super().__init__(code, message, span, hint=hint, notes=notes)
-        self.time = time
-        self.variables = tuple(variables)
-        self.reason = reason  # R706: the solver's failure in words, without the time
 
 
 @dataclass(frozen=True, slots=True)

@@ -18,21 +18,11 @@ from dataclasses import dataclass, field, replace
 
 import casadi as ca
 
-from ..diagnostics import PmlError, Span
+from ..diagnostics import Span
+from ..errors import CompileError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, step_bounds, step_value
-
-
-class CompileError(PmlError):
-    """Errors while building the CasADi model (C6xx).
-
-    C601 unsupported operator or function   C603 unknown variable
-    C602 unsupported function body          C604 type error
-    """
-
-    phase = "compile"
-
 
 _BIN = {"+": ca.OP_ADD, "-": ca.OP_SUB, "*": ca.OP_MUL, "/": ca.OP_DIV, "^": ca.OP_POW,
         "<": ca.OP_LT, "<=": ca.OP_LE, "==": ca.OP_EQ, "<>": ca.OP_NE, "and": ca.OP_AND,

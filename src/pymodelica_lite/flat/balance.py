@@ -11,15 +11,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..diagnostics import Note, PmlError
+from ..diagnostics import Note
+from ..errors import BalanceError
 from . import ir as F
 from .printer import expr
-
-
-class BalanceError(PmlError):
-    """F410: the flat model has more or fewer equations than unknowns."""
-
-    phase = "flatten"
 
 
 @dataclass(frozen=True, slots=True)

@@ -7,8 +7,8 @@ Consumes `Value`s; produces `Value`s. Raises `FlattenError` F401/F404 on size er
 from __future__ import annotations
 
 from ..diagnostics import Span
+from ..errors import FlattenError
 from ..flat import ir as F
-from .errors import FlattenError
 from .operators import binary, product_tree, sum_tree, unary
 from .values import ArrayVal, Value, array_map, from_rows, shape_of
 

@@ -14,11 +14,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..errors import FlattenError
 from ..flat import ir as F
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
 from ..syntax import ast as A
 from . import arrays
-from .errors import FlattenError
 from .lower import ExpressionLowering, lookup_function, subscript_text
 from .operators import binary
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type

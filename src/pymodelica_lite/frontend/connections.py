@@ -18,9 +18,9 @@ from dataclasses import dataclass
 import networkx as nx
 
 from ..diagnostics import Note, Span
+from ..errors import FlattenError
 from ..flat import ir as F
 from ..syntax import ast as A
-from .errors import FlattenError
 from .lower import subscript_text
 from .operators import signed_sum
 from .scope import Env, lookup_first

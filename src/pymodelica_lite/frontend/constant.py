@@ -12,8 +12,8 @@ from __future__ import annotations
 from typing import Any, Protocol
 
 from ..diagnostics import Span
+from ..errors import InstantiationError
 from ..flat.evaluate import Undefined, evaluate
-from .errors import InstantiationError
 from .values import ArrayVal, Value, nest
 
 

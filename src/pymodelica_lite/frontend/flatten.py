@@ -14,11 +14,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..diagnostics import Diagnostic, Note, Span
+from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
 from .connections import ConnectStatement, connection_equations
-from .errors import FlattenError, InstantiationError
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
 from .lower import subscript_text

@@ -15,11 +15,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..errors import FlattenError
 from ..flat import ir as F
 from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
 from .calls import Signature, function_signature, record_fields, record_type, with_locals
-from .errors import FlattenError
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
 from .statements import Lowering, assignments
 from .values import ArrayVal, RecordVal, Value, index_tuples

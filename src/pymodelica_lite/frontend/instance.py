@@ -21,10 +21,10 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 
 from ..diagnostics import Diagnostic, Note, Severity, Span
+from ..errors import InstantiationError
 from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
 from .constant import Evaluator
-from .errors import InstantiationError
 from .modifiers import (
     EMPTY,
     Mod,

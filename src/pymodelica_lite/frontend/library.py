@@ -30,9 +30,9 @@ from dataclasses import FrozenInstanceError
 from pathlib import Path
 
 from ..diagnostics import Note, Span
+from ..errors import LoadError
 from ..resources import library_dir
 from ..syntax import ast as A
-from .errors import LoadError
 from ..syntax.parser import parse
 from .parse_cache import ParseCache, nested_class_names, parse_file, read_text
 

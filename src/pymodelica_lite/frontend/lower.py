@@ -16,12 +16,12 @@ import itertools
 from typing import TYPE_CHECKING
 
 from ..diagnostics import Span
+from ..errors import FlattenError, InstantiationError, LookupError_
 from ..flat import ir as F
 from ..flat.builtins import BUILTINS, BuiltinType, EnumerationType
 from ..syntax import ast as A
 from . import arrays
 from .constant import Evaluator, fold
-from .errors import FlattenError, InstantiationError, LookupError_
 from .operators import binary, product_tree, sum_tree, unary
 from .scope import (
     ClassElement,

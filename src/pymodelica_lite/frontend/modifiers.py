@@ -18,8 +18,8 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from ..diagnostics import Note, Span
+from ..errors import InstantiationError
 from ..syntax import ast as A
-from .errors import InstantiationError
 
 
 @dataclass(frozen=True, slots=True)

@@ -38,12 +38,12 @@ from pathlib import Path
 
 from .. import syntax as syntax_package
 from ..diagnostics import Span
+from ..errors import LoadError
 from ..resources import user_cache_dir
 from ..syntax import ast as A
 from ..syntax.grammar import grammar_text
 from ..syntax.parser import parse
 from ..version import __version__
-from .errors import LoadError
 
 _FORMAT = "pml-ast-2"  # 2: lazy class bodies, CRC-checked head and blobs
 

@@ -26,9 +26,9 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
 from ..diagnostics import Note, Span
+from ..errors import InstantiationError, LoadError, LookupError_
 from ..flat.builtins import BUILTIN_ENUMS, BUILTIN_TYPES, BUILTINS, BuiltinType, EnumerationType
 from ..syntax import ast as A
-from .errors import InstantiationError, LoadError, LookupError_
 from .modifiers import EMPTY, Mod, from_class_modification, merge
 
 if TYPE_CHECKING:

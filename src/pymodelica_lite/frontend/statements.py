@@ -8,10 +8,10 @@ known at compile time are unrolled, so every target has a flat name.
 
 from __future__ import annotations
 
+from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..syntax import ast as A
 from .calls import CallLowering
-from .errors import FlattenError, InstantiationError
 from .scope import Env
 from .values import ArrayVal, InstRef, RecordVal, Value
 

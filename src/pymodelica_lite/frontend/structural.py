@@ -17,11 +17,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..diagnostics import Note, Span
+from ..errors import InstantiationError
 from ..flat import ir as F
 from ..syntax import ast as A
 from .calls import Signature, function_signature
 from .constant import cannot, fold
-from .errors import InstantiationError
 from .functions import FunctionBuilder
 from .modifiers import Binding
 from .scope import ClassRef, Env, LookupScope

@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import dataclasses
 
+from ..errors import StructureError
 from ..flat import ir as F
 from ..flat import names as N
-from .alias import StructureError
 
 __all__ = ["algorithms_as_equations"]
 

@@ -16,20 +16,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from ..diagnostics import Note, PmlError
+from ..diagnostics import Note
+from ..errors import StructureError
 from ..flat import ir as F
-
-
-class StructureError(PmlError):
-    """Structural errors (S5xx).
-
-    S501 structurally singular (over- and under-determined parts named)
-    S502 too many equations          S505 state selection impossible
-    S503 too few equations           S506 conflicting alias start values
-    S504 index reduction failed      S507 inconsistent alias constants
-    """
-
-    phase = "structure"
 
 
 @dataclass(frozen=True, slots=True)

@@ -17,7 +17,6 @@ from ..flat import ir as F
 from ..flat import names as N
 from ..flat.printer import expr as show
 from .algorithms import algorithms_as_equations
-from .alias import StructureError
 from .graph import IncidenceGraph
 
 

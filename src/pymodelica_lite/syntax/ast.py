@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 from ..diagnostics import Span
 
+
 def _span():
     """A span field: required, but left out of equality, hashing and repr."""
     return field(compare=False, hash=False, repr=False)

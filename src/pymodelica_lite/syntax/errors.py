@@ -1,24 +1,10 @@
-"""Parse errors (P1xx). Shared by the transformer and the parser.
-
-Codes
-  P101 unexpected token          P108 keyword used as a name
-  P102 missing ';'               P109 unterminated quoted identifier
-  P103 unexpected end of file    P110 mismatched end name
-  P104 unexpected character      P111 equation without '='
-  P105 malformed number literal  P112 construct outside the .nmo subset
-  P106 unterminated string       P113 invalid escape sequence in a string
-  P107 unterminated comment      P120 file cannot be read (encoding)
-"""
+"""The parse error both the transformer and the parser raise for an `external` clause.
+`ParseError` itself and the meaning of every P1xx code are in `pymodelica_lite.errors`."""
 
 from __future__ import annotations
 
-from ..diagnostics import PmlError, Span
-
-
-class ParseError(PmlError):
-    """A syntax error in a .nmo/.mo file."""
-
-    phase = "parse"
+from ..diagnostics import Span
+from ..errors import ParseError
 
 
 def external_error(span: Span) -> ParseError:

@@ -22,8 +22,9 @@ from lark import Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedToken
 
 from ..diagnostics import Note, Span
+from ..errors import ParseError
 from . import ast as A
-from .errors import ParseError, external_error
+from .errors import external_error
 
 KEYWORDS = frozenset("""
 algorithm and annotation block break class connect connector constant constrainedby der

@@ -19,8 +19,8 @@ from lark import Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ..diagnostics import Span, register_source
+from ..errors import ParseError
 from . import ast as A
-from .errors import ParseError
 from .grammar import build_parser
 from .messages import KEYWORDS, explain_character, explain_token
 

@@ -22,8 +22,9 @@ import re
 from lark import Token, Transformer
 
 from ..diagnostics import Note, Span
+from ..errors import ParseError
 from . import ast as A
-from .errors import ParseError, external_error
+from .errors import external_error
 
 _NUMBER = re.compile(r"[0-9]+(?:\.[0-9]*)?(?:[eE][+-]?[0-9]+)?")
 

@@ -10,9 +10,9 @@ import math
 import casadi as ca
 import pytest
 
+from pymodelica_lite.backend.symbolic import SymbolContext, relation_value, to_sx
 from pymodelica_lite.diagnostics import PmlError
 from pymodelica_lite.flat import ir as F
-from pymodelica_lite.backend.symbolic import SymbolContext, relation_value, to_sx
 
 X, Y = F.Var("x"), F.Var("y")
 NAMES = ("x", "y", "time", "der(x)")

@@ -7,15 +7,19 @@ from __future__ import annotations
 
 import pytest
 
+from pymodelica_lite.errors import InstantiationError
 from pymodelica_lite.flat import ir as F
-from pymodelica_lite.frontend.errors import InstantiationError
 from pymodelica_lite.frontend.flatten import flatten
 from pymodelica_lite.frontend.instance import ClassInstance, InstanceContext
 from pymodelica_lite.frontend.library import Library
 from pymodelica_lite.frontend.modifiers import EMPTY
 from pymodelica_lite.frontend.parse_cache import ParseCache
-from pymodelica_lite.frontend.scope import ClassElement, ComponentElement, LookupScope, \
-    resolve_global
+from pymodelica_lite.frontend.scope import (
+    ClassElement,
+    ComponentElement,
+    LookupScope,
+    resolve_global,
+)
 from pymodelica_lite.frontend.structural import StructuralEvaluator
 
 SOURCE = """

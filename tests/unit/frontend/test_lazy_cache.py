@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 
+from pymodelica_lite.errors import LoadError
 from pymodelica_lite.frontend import parse_cache as pc
-from pymodelica_lite.frontend.errors import LoadError
 from pymodelica_lite.frontend.parse_cache import ParseCache, is_lazy, nested_class_names, parse_file
 from pymodelica_lite.resources import library_dir
 from pymodelica_lite.syntax import ast as A

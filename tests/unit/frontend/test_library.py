@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from pymodelica_lite.frontend.library import Library, LoadError, search_path
+from pymodelica_lite.errors import LoadError
+from pymodelica_lite.frontend.library import Library, search_path
 from pymodelica_lite.frontend.parse_cache import ParseCache
 from pymodelica_lite.resources import library_dir
 from pymodelica_lite.syntax import ast as A

@@ -7,9 +7,9 @@ from __future__ import annotations
 import pytest
 
 from pymodelica_lite.diagnostics import Span
+from pymodelica_lite.errors import InstantiationError, LookupError_
 from pymodelica_lite.flat import ir as F
 from pymodelica_lite.flat.builtins import BuiltinType
-from pymodelica_lite.frontend.errors import InstantiationError, LookupError_
 from pymodelica_lite.frontend.flatten import flatten
 from pymodelica_lite.frontend.instance import ClassInstance, InstanceContext
 from pymodelica_lite.frontend.library import Library

@@ -6,8 +6,7 @@ from __future__ import annotations
 import pytest
 import structure_examples as ex
 
-from pymodelica_lite.structure import IncidenceGraph, StateSelect, StructurallySingular
-from pymodelica_lite.structure import pantelides
+from pymodelica_lite.structure import IncidenceGraph, StateSelect, StructurallySingular, pantelides
 from pymodelica_lite.structure.pantelides import reduce_index
 
 
