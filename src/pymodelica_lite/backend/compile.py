@@ -156,7 +156,7 @@ def _singular_hint(system: ContinuousSystem, eqs) -> str:
     """What to do about an S501 whose over-determined part is the equations `eqs`."""
     # the usual cause for a newcomer: a component model simulated on its own, whose
     # unconnected connectors get zero flows (spec 9.2)
-    loose = sorted({system.equations[i].origin.detail.rsplit(".", 1)[0] for i in eqs
+    loose = sorted({system.equations[i].origin.connector for i in eqs
                     if system.equations[i].origin.kind is F.OriginKind.UNCONNECTED_FLOW})
     if loose:
         return (f"the connectors {', '.join(repr(c) for c in loose[:6])} are not connected, so "

@@ -444,7 +444,8 @@ class CompiledModel:
         if layout is None:
             d = self.dae
             # the parameters; discrete variables and inputs (also in p) are trajectories
-            rows = [i for i, n in enumerate(d.p[:d.n_parameters]) if not n.startswith("$")]
+            rows = [i for i, n in enumerate(d.p[:d.n_parameters])
+                    if n not in (INITIAL_FLAG, TERMINAL_FLAG)]
             layout = self._memo["layout"] = (
                 [d.p[i] for i in rows], np.array(rows, dtype=int),
                 {n: i for i, n in enumerate(self.output_names)})

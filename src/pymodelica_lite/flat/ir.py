@@ -167,6 +167,7 @@ class EquationOrigin:
 
     kind: OriginKind
     detail: str = ""  # e.g. the class it was declared in, or the bound variable
+    connector: str = ""  # an unconnected flow's connector (its flat name)
 
 
 @_node

@@ -16,10 +16,11 @@ from dataclasses import dataclass
 
 from ..errors import FlattenError
 from ..flat import ir as F
+from ..flat import names as N
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
 from ..syntax import ast as A
 from . import arrays
-from .lower import ExpressionLowering, lookup_function, subscript_text
+from .lower import ExpressionLowering, lookup_function
 from .operators import binary
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
 from .values import (
@@ -214,7 +215,7 @@ class CallLowering(ExpressionLowering):
         for k, p in enumerate(sig.outputs, 1):
             if p.dims:
                 for i in index_tuples(p.dims):
-                    where[p.name + subscript_text(i)] = (k, subscript_text(i))
+                    where[N.element(p.name, i)] = (k, N.element("", i))
             else:
                 where[p.name] = (k, "")
         values = [_map_leaves(v, lambda n: F.Call(sig.name, flat_args, *where[n]))

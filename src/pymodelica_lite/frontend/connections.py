@@ -20,8 +20,8 @@ import networkx as nx
 from ..diagnostics import Note, Span
 from ..errors import FlattenError
 from ..flat import ir as F
+from ..flat import names as N
 from ..syntax import ast as A
-from .lower import subscript_text
 from .operators import signed_sum
 from .scope import Env, lookup_first
 from .statements import Lowering
@@ -47,10 +47,11 @@ class _Primitive:
     causality: A.Causality
 
 
-def connection_equations(connects: list[ConnectStatement], flow_vars: dict[str, Span],
+def connection_equations(connects: list[ConnectStatement],
+                         flow_vars: dict[str, tuple[str, Span]],
                          lw: Lowering) -> list[F.FlatEquation]:
     """The equations of the connection sets (see the module docstring); `flow_vars` are
-    the flow variables of the model with the span of their connector."""
+    the flow variables of the model with the flat name and span of their connector."""
     leaves = lw.ev.leaves
     order = {name: i for i, name in enumerate(leaves)}
     graph = nx.Graph()
@@ -81,15 +82,16 @@ def connection_equations(connects: list[ConnectStatement], flow_vars: dict[str, 
     return out
 
 
-def _flow_sum(members, spans, flow_vars: dict[str, Span]) -> F.FlatEquation:
+def _flow_sum(members, spans, flow_vars: dict[str, tuple[str, Span]]) -> F.FlatEquation:
     terms = [F.Var(var) if side == INSIDE else F.Unary("-", F.Var(var))
              for var, side in members]
     expr = signed_sum(terms)
     if len(members) == 1:
         var = members[0][0]
         span = spans.get(members[0])
+        connector, declared = flow_vars[var]
         return F.FlatEquation(F.Var(var), F.Lit(0.0), F.EquationOrigin(
-            F.OriginKind.UNCONNECTED_FLOW, var), span or flow_vars[var])
+            F.OriginKind.UNCONNECTED_FLOW, var, connector), span or declared)
     span = next((spans[m] for m in members if m in spans), None)
     names = ", ".join(v for v, _ in members)
     return F.FlatEquation(expr, F.Lit(0.0), F.EquationOrigin(F.OriginKind.FLOW_SUM, names), span)
@@ -244,7 +246,7 @@ def _primitives(v, rel: str, lw: Lowering) -> list[_Primitive]:
                     A.Variability.PARAMETER, A.Variability.CONSTANT):
                 continue
             for idx in (comp.indices() if comp.dims else [()]):
-                sub = f"{rel}.{el.name}" + (subscript_text(idx) if idx else "")
+                sub = N.element(f"{rel}.{el.name}", idx)
                 out.extend(_primitives(lw.leaf(comp, idx, comp.span), sub, lw))
         return out
     return []

@@ -16,12 +16,12 @@ from dataclasses import dataclass
 from ..diagnostics import Diagnostic, Note, Span
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
+from ..flat import names as N
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
 from .connections import ConnectStatement, connection_equations
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
-from .lower import subscript_text
 from .modifiers import EMPTY, Binding, Mod, merge
 from .printer_util import show_ast
 from .scope import ClassRef, Env, LookupScope, resolve_global, resolve_type
@@ -108,7 +108,8 @@ class _Flattener:
         self.algorithms: list[F.FlatAlgorithm] = []
         self.initial_algorithms: list[F.FlatAlgorithm] = []
         self.connects: list[ConnectStatement] = []
-        self.flow_vars: dict[str, Span] = {}  # flow variable -> the span of its connector
+        # flow variable -> (flat name, span) of its connector
+        self.flow_vars: dict[str, tuple[str, Span]] = {}
         self.checked_connectors: set[str] = set()
         self.unbound_inputs: list[InstComponent] = []
 
@@ -261,7 +262,7 @@ class _Flattener:
                 "F401", f"'{comp.path}' has size {_shape(dims)} but its binding has size "
                         f"{_shape(shape_of(binding))}", mod.binding.span)
         for idx in (index_tuples(dims) if dims else [()]):
-            name = comp.path + (subscript_text(idx) if idx else "")
+            name = N.element(comp.path, idx)
             self.ev.leaves[name] = (comp, idx)
             attrs = tuple((n, _scalar_attr(element_of(v, idx, comp.span, comp.path), n, comp))
                           for n, v in attr_values)
@@ -277,7 +278,7 @@ class _Flattener:
                 protected=p.protected, declared_in=comp.element.env.code.name,
             ))
             if p.flow:
-                self.flow_vars[name] = _connector_span(comp)
+                self.flow_vars[name] = _connector_of(comp)
             if value is not None and not keep_binding:
                 self.equations.append(F.FlatEquation(
                     F.Var(name), value, F.EquationOrigin(F.OriginKind.BINDING, name),
@@ -457,16 +458,16 @@ def _refuse_stream(comp: InstComponent) -> None:
              "the fluid part out", notes=notes)
 
 
-def _connector_span(comp: InstComponent) -> Span:
-    """The declaration of the connector a flow variable belongs to (the outermost
-    connector component around it), or of the variable itself."""
-    span = comp.span
+def _connector_of(comp: InstComponent) -> tuple[str, Span]:
+    """The flat name and declaration of the connector a flow variable belongs to (the
+    outermost connector component around it), or the variable's own."""
+    found = (comp.owner.path or comp.path, comp.span)
     owner = comp.owner.owner
     while owner is not None:
         if owner.is_connector:
-            span = owner.span
+            found = (owner.owner.qualified(owner.name), owner.span)
         owner = owner.owner.owner
-    return span
+    return found
 
 
 def _unbound(comp: InstComponent) -> tuple[str, str, Span]:

@@ -17,12 +17,13 @@ from dataclasses import dataclass
 
 from ..errors import FlattenError
 from ..flat import ir as F
+from ..flat import names as N
 from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
 from .calls import Signature, function_signature, record_fields, record_type, with_locals
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
 from .statements import Lowering, assignments
-from .values import ArrayVal, RecordVal, Value, index_tuples
+from .values import ArrayVal, RecordVal, Value
 
 
 def specialized_name(full_name: str, input_names: list[str],
@@ -113,8 +114,7 @@ class FunctionBuilder:
         rec = record_type(el)
         if rec is None:
             if dims:
-                value = ArrayVal(dims, tuple(F.Var(name + "[" + ",".join(map(str, i)) + "]")
-                                             for i in index_tuples(dims)))
+                value = ArrayVal(dims, tuple(F.Var(n) for n in N.elements(name, dims)))
             else:
                 value = F.Var(name)
             return value, [(name, el, dims)]

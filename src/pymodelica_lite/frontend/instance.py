@@ -22,6 +22,7 @@ from dataclasses import dataclass, field, replace
 
 from ..diagnostics import Diagnostic, Note, Severity, Span
 from ..errors import InstantiationError
+from ..flat import names as N
 from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
 from .constant import Evaluator
@@ -718,7 +719,7 @@ class InstComponent:
                 raise InstantiationError("I305", f"'{self.path}' has a predefined type", self.span)
             self._check_not_recursive()
             mod = split_mod(self.element.mod, index)
-            path = self.path + (_subscript_text(index) if index else "")
+            path = N.element(self.path, index)
             inst = ClassInstance.create(self.type.named, mod, path=path, owner=self,
                                         ctx=self.owner.ctx,
                                         span=self.element.clause.type_name.span)
@@ -772,10 +773,6 @@ def _check_inner_type(inner: InstComponent, outer: InstComponent) -> None:
             hint="; ".join(problems) if problems else
             "declare the inner with a type compatible with the outer one",
             notes=[Note("the outer declaration", _name_span(outer.element.decl))])
-
-
-def _subscript_text(index: tuple[int, ...]) -> str:
-    return "[" + ",".join(str(i) for i in index) + "]"
 
 
 def _find_inner(comp: InstComponent) -> InstComponent:

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 from ..diagnostics import Span
 from ..errors import FlattenError, InstantiationError, LookupError_
 from ..flat import ir as F
+from ..flat import names as N
 from ..flat.builtins import BUILTINS, BuiltinType, EnumerationType
 from ..syntax import ast as A
 from . import arrays
@@ -442,7 +443,7 @@ class ExpressionLowering:
             return InstRef(comp, idx)
         if comp.prefix.variability is A.Variability.CONSTANT or comp.owner.path is None:
             return self.ev.constant_value(comp, idx, span)
-        name = comp.path + (subscript_text(idx) if idx else "")
+        name = N.element(comp.path, idx)
         self.ev.leaves[name] = (comp, idx)
         return F.Var(name)
 
@@ -457,11 +458,6 @@ class ExpressionLowering:
 
 # ---------------------------------------------------------------------------------------
 # Helpers
-
-
-def subscript_text(idx: tuple[int, ...]) -> str:
-    """`[2,1]`: the subscript part of a flat name."""
-    return "[" + ",".join(map(str, idx)) + "]"
 
 
 def _scalar(v: Value, span: Span | None) -> F.Expr:
