@@ -19,12 +19,20 @@ from pathlib import Path
 
 import numpy as np
 
-from .diagnostics import PmlError
-from .errors import ArgumentError
+from .diagnostics import Note, PmlError
+from .errors import ArgumentError, LoadError
+from .flat import ir as F
+from .flat.balance import check_balance
 from .frontend.library import EXTENSIONS, Library, LibraryClass, search_path
 from .frontend.parse_cache import ParseCache
 from .syntax import ast as A
 from .syntax.parser import parse
+
+# _LAZY: flattening (its connections use networkx), the structure passes (networkx) and
+# the back end (CasADi) are imported where first used, so that `import pymodelica_lite`,
+# `pml parse` and `pml --help` start without them (measured: the package imports in
+# 0.18 s, frontend.flatten adds 0.08 s, backend.compile 0.15 s more). The function-local
+# imports marked "lazy: see _LAZY" are these, and no others.
 
 __all__ = ["parse", "parse_file", "library", "check", "CheckReport", "Library", "LibraryClass",
            "flatten", "find_model", "compile", "simulate", "Model", "ArgumentError"]
@@ -92,8 +100,7 @@ def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tupl
     inners, with a warning (returned with the names)."""
     import dataclasses
 
-    from .flat.balance import check_balance
-    from .frontend.flatten import flatten as _flatten
+    from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
     diagnostics, warnings = [], []
     for name in names:
@@ -139,7 +146,6 @@ def _walk_names(classes: Iterable[A.ClassDef], prefix: tuple[str, ...]) -> Itera
 def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None) -> str:
     """The full name of a model given by full name, by a unique suffix (`Accelerate`), or
     as the only/named class of `file`. Raises `LoadError` L202 listing candidates."""
-    from .errors import LoadError
 
     if file is not None:
         sd = lib.load_file(Path(file))
@@ -171,7 +177,6 @@ def _only_model(sd: A.StoredDefinition, file) -> str:
     """The model of a file given without a class name: its one top-level class if that is
     a model, else its only model (non-partial model or block) at any depth; L202 lists
     them when there are several."""
-    from .errors import LoadError
 
     prefix = _prefix(sd)
     if len(sd.classes) == 1 and _is_model(sd.classes[0]):
@@ -195,8 +200,7 @@ def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
             cache: bool = True, check: bool = True):
     """The `FlatModel` of a model (full name or unique suffix; from the library path,
     `file` or `source`, as in `compile`); with `check`, also verify that it is balanced."""
-    from .flat.balance import check_balance
-    from .frontend.flatten import flatten as _flatten
+    from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
     lib, full = _locate(name, path, file, source, cache)
     with _compiling():
@@ -309,8 +313,8 @@ class Model:
         within the tolerance. Every wrong argument raises `ArgumentError` (a `PmlError`,
         code R709) naming it.
         """
-        from .backend.run import simulate as run
-        from .backend.simulate import SimOptions
+        from .backend.run import simulate as run  # lazy: see _LAZY
+        from .backend.simulate import SimOptions  # lazy: see _LAZY
 
         params, mods = _split_values(self.flat, _mapping("parameters", parameters),
                                      "parameters")
@@ -440,7 +444,6 @@ def _split_values(flat, values: Mapping, argument: str) -> tuple[dict, dict]:
     modifiers that need another flattening: start values and structural parameters),
     each converted to its variable's type. Unknown names are left in the parameter
     values, for the parameter evaluation to report with suggestions (R702)."""
-    from .flat import ir as F
 
     by_name = {v.name: v for v in flat.variables}
     fixed_kinds = (F.Variability.PARAMETER, F.Variability.CONSTANT)
@@ -473,7 +476,6 @@ def _typed(var, key: str, value: object, argument: str) -> float | int | bool:
     """`value` as a value of `var`'s type: a Boolean takes True/False only, an Integer a
     whole number, a Real any finite number (spec 4.9: no implicit conversion to
     Boolean or from Real to Integer)."""
-    from .flat import ir as F
 
     kind = var.type
     if kind is F.BaseType.BOOLEAN:
@@ -508,9 +510,8 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     """Flatten and compile a model for simulation. `name` is a full class name or a unique
     suffix; the class may come from the library path, from `file`, or from `source` (the
     text of a .nmo file)."""
-    from .backend.compile import compile_flat
-    from .flat.balance import check_balance
-    from .frontend.flatten import flatten as _flatten
+    from .backend.compile import compile_flat  # lazy: see _LAZY
+    from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
     path = _search_dirs(path)
     parameters = _mapping("parameters", parameters)
@@ -594,10 +595,9 @@ def simulate(name: str, path: Iterable[str | os.PathLike] = (), **kwargs):
 def _diagnose_balance(model):
     """Notes naming the under- or over-determined variables of an unbalanced model, from
     a maximum matching of its equations to its unknowns (Dulmage-Mendelsohn)."""
-    from .diagnostics import Note
-    from .structure.graph import lump_derivatives
-    from .structure.incidence import build_system
-    from .structure.matching import diagnose, match
+    from .structure.graph import lump_derivatives  # lazy: see _LAZY
+    from .structure.incidence import build_system  # lazy: see _LAZY
+    from .structure.matching import diagnose, match  # lazy: see _LAZY
 
     try:
         system = build_system(model)

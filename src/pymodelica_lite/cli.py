@@ -15,7 +15,11 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from . import api
-from .diagnostics import PmlError
+from .diagnostics import PmlError, render
+from .errors import lookup
+from .flat.printer import print_flat
+from .syntax.dump import dump
+from .syntax.printer import print_stored_definition
 from .version import __version__
 
 EXIT_OK, EXIT_USER, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
@@ -318,7 +322,6 @@ def _write_results(res, names: list[str], args: argparse.Namespace) -> None:
 
 
 def _cmd_flatten(args: argparse.Namespace) -> int:
-    from .flat.printer import print_flat
 
     name, file = _model_and_file(args)
     model = api.flatten(name, args.path, file=file, cache=not args.no_cache,
@@ -330,12 +333,11 @@ def _cmd_flatten(args: argparse.Namespace) -> int:
 def _cmd_dump(args: argparse.Namespace) -> int:
     name, file = _model_and_file(args)
     if args.stage == "flat":
-        from .flat.printer import print_flat
 
         sys.stdout.write(print_flat(api.flatten(name, args.path, file=file,
                                                 cache=not args.no_cache, check=False)))
         return EXIT_OK
-    from .backend.dump import dump_dae, dump_structure
+    from .backend.dump import dump_dae, dump_structure  # lazy: CasADi (see api._LAZY)
 
     model = api.compile(name, args.path, file=file, cache=not args.no_cache)
     tr = model.compiled.trace
@@ -345,7 +347,6 @@ def _cmd_dump(args: argparse.Namespace) -> int:
 
 def _cmd_check(args: argparse.Namespace) -> int:
     report = api.check(args.target, args.path, cache=not args.no_cache)
-    from .diagnostics import render
 
     for w in report.warnings:
         print(render(w), file=sys.stderr)
@@ -361,11 +362,9 @@ def _cmd_check(args: argparse.Namespace) -> int:
 def _cmd_parse(args: argparse.Namespace) -> int:
     sd = api.parse_file(args.file, cache=not args.no_cache)
     if args.dump:
-        from .syntax.dump import dump
 
         print(dump(sd))
     if args.print_source:
-        from .syntax.printer import print_stored_definition
 
         sys.stdout.write(print_stored_definition(sd))
     if not (args.dump or args.print_source):
@@ -375,7 +374,6 @@ def _cmd_parse(args: argparse.Namespace) -> int:
 
 
 def _cmd_explain(args: argparse.Namespace) -> int:
-    from .errors import lookup
 
     entry = lookup(args.code)
     if entry is None:

@@ -15,8 +15,9 @@ import numpy as np
 
 from ..errors import CompileError
 from ..flat import ir as F
+from ..flat.printer import expr as show
 from ..structure.graph import IndexReduction, StateSelection
-from ..structure.incidence import ContinuousSystem
+from ..structure.incidence import ContinuousSystem, _if_residuals, _residual
 from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition, Row
 from .symbolic import SymbolContext, to_sx
 
@@ -165,9 +166,6 @@ def _start_values(model: F.FlatModel, params: dict[str, float], ctx) -> dict[str
 
 
 def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[InitialCondition]:
-    from ..flat.printer import expr as show
-    from ..structure.incidence import _if_residuals, _residual
-
     out = []
     for eq in model.initial_equations:
         match eq:
@@ -250,8 +248,6 @@ def _compile_whens(whens, ctx: SymbolContext, action_ctx: SymbolContext,
 
 
 def _message(e: F.Expr) -> str:
-    from ..flat.printer import expr as show
-
     return e.value if isinstance(e, F.Lit) and isinstance(e.value, str) else show(e)
 
 

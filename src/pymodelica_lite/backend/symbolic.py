@@ -23,6 +23,7 @@ from ..errors import CompileError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, step_bounds, step_value
+from ..flat.printer import expr as show
 
 _BIN = {"+": ca.OP_ADD, "-": ca.OP_SUB, "*": ca.OP_MUL, "/": ca.OP_DIV, "^": ca.OP_POW,
         "<": ca.OP_LT, "<=": ca.OP_LE, "==": ca.OP_EQ, "<>": ca.OP_NE, "and": ca.OP_AND,
@@ -122,8 +123,6 @@ def _relation(e: F.Binary, ctx: SymbolContext, span):
     hit = ctx._rel_memo.get(e)
     if hit is not None:
         return hit
-    from ..flat.printer import expr as show
-
     a = to_sx(e.left, ctx, span, no_event=True)
     b = to_sx(e.right, ctx, span, no_event=True)
     sym = ca.SX.sym(f"rel{len(ctx.relations)}")
@@ -140,8 +139,6 @@ def _hold(e: F.Call, ctx: SymbolContext, span):
         hit = ctx._rel_memo.get(key)
         if hit is not None:
             return hit
-        from ..flat.printer import expr as show
-
         sym = ca.SX.sym(f"rel{len(ctx.relations)}")
         ctx.relations.append(Relation(sym, kind, u, show(e)))
         ctx._rel_memo[key] = sym
