@@ -71,6 +71,9 @@ class DaeSystem:
     # clauses before them acted); the last element of a `whens` entry is the index of its
     # when-equation (an elsewhen branch acts only if no earlier branch of it did)
     pre_p_sym: ca.SX | None = None
+    # discrete variables defined by equations outside when, (index into p, value SX): they
+    # are evaluated at every step of the event iteration and at initialization
+    definitions: tuple[tuple[int, ca.SX], ...] = ()
     # assert(condition, message, level) equations: level 1 warning, 2 error
     asserts: tuple[tuple[ca.SX, str, int, Span | None], ...] = ()
     # every variable of the reduced graph, in graph order (names and symbols), for the

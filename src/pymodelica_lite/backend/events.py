@@ -98,6 +98,7 @@ def apply_event(st: RunState) -> None:
         st.c = c_new
         now = (st.p.copy(), st.c, before[0])
         fired = fire_whens(st, before, now)
+        fired = define_discrete(st, st.x, st.xd, st.z, now[0]) or fired
         before = now
         if fired or changed:
             resolve_algebraics(st)
@@ -120,6 +121,21 @@ def _conditions_at_state(st: RunState) -> np.ndarray:
     g = np.array(v.f_ind(*args)).ravel()
     dg = np.array(v.f_dind(*args)).ravel()
     return np.array([value_after(r.op, gi, di) for r, gi, di in zip(v.dae.relations, g, dg)])
+
+
+def define_discrete(st: RunState, x, xd, z, pre) -> bool:
+    """The discrete variables defined by equations outside when take their values at the
+    state (x, xd, z) and the current relations (they change only at events, spec 8.6);
+    `pre` are the pre-values. True if one changed."""
+    v = st.variant
+    if v.f_defs is None:
+        return False
+    values = np.array(v.f_defs(x, xd, z, st.p, st.c, st.t, pre)).ravel()
+    if np.array_equal(values, st.p[v.def_rows]):
+        return False
+    st.p = st.p.copy()
+    st.p[v.def_rows] = values
+    return True
 
 
 def fire_whens(st: RunState, before, after) -> bool:

@@ -18,7 +18,7 @@ import numpy as np
 
 from ..diagnostics import Note
 from ..errors import SimulationError
-from .events import conditions_from, initial_whens
+from .events import conditions_from, define_discrete, initial_whens
 from .integrate import switch_states
 from .model import call
 from .record import record_point
@@ -37,16 +37,20 @@ def initialize(st: RunState) -> None:
                       f"{shown}{more}", stacklevel=4)
     w = np.concatenate([v.start_guess, st.p[list(v.init.param_unknowns)]])
     c = conditions_from(st, w, t0, None)
+    nx, nz = v.nx, v.nz
     for _ in range(20):
         w = _solve(st, w, c, t0)
         c_new = conditions_from(st, w, t0, c)
-        if np.array_equal(c_new, c):
+        # discrete variables defined outside when follow the relations (and may change
+        # what the continuous equations give: solve again until both settle)
+        st.c, st.t = c_new, t0
+        defined = define_discrete(st, w[:nx], w[nx:2 * nx], w[2 * nx:2 * nx + nz], st.p)
+        if np.array_equal(c_new, c) and not defined:
             break
         c = c_new
     else:
         raise SimulationError("R707", "the event iteration at initialization did not "
                                       "converge", None, time=t0)
-    nx, nz = v.nx, v.nz
     st.x, st.xd, st.z = w[:nx], w[nx:2 * nx], w[2 * nx:2 * nx + nz]
     for k, i in enumerate(v.init.param_unknowns):
         st.p[i] = w[2 * nx + nz + k]

@@ -126,6 +126,10 @@ class Variant:
     f_w: ca.Function | None
     solver: str
     whens: tuple[WhenClause, ...]
+    # the discrete variables defined outside when: their rows of p, and their values as
+    # a function of (x, xd, z, p, c, t, pre(p)) (None without any)
+    def_rows: np.ndarray
+    f_defs: ca.Function | None
     asserts: tuple[AssertCheck, ...]
     initial_index: int | None  # the row of p holding initial()
     terminal_index: int | None  # ... terminal(), only for models that use it
@@ -194,12 +198,20 @@ def build_variant(d: DaeSystem) -> Variant:
         output_names=tuple(d.output_names), explicit_w=explicit_w, f_w=f_w,
         solver="cvodes" if explicit_w is not None else "idas",
         whens=_compile_whens(d),
+        def_rows=np.array([k for k, _ in d.definitions], dtype=int),
+        f_defs=ca.Function("definitions", [*args, _pre_symbol(d)],
+                           [ca.vertcat(*[v for _, v in d.definitions])])
+        if d.definitions else None,
         asserts=tuple(AssertCheck(condition=ca.Function(f"assert{k}", args, [c]), message=msg,
                                   level=level, span=span)
                       for k, (c, msg, level, span) in enumerate(d.asserts)),
         initial_index=d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None,
         terminal_index=_terminal_index(d), start_guess=_start_guess(d),
         init=_initial_system(d, explicit_w))
+
+
+def _pre_symbol(d: DaeSystem) -> ca.SX:
+    return d.pre_p_sym if d.pre_p_sym is not None else ca.SX.sym("pre", d.p_sym.shape[0])
 
 
 def _start_guess(d: DaeSystem) -> np.ndarray:

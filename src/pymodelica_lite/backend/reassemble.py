@@ -94,6 +94,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
                              _rel_memo=ctx._rel_memo)
     whens = _compile_whens(system.when_equations, cond_ctx, action_ctx,
                            [names[j] for j in states], p_names)
+    definitions = tuple((p_names.index(d.name), to_sx(d.value, cond_ctx, d.span))
+                        for d in system.definitions)
     asserts = _compile_asserts(system.assertions, ctx)
     inits = _initial_conditions(model, ctx, names)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
@@ -122,6 +124,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         initial_conditions=tuple(inits), start=start,
         output_names=tuple(n for n, _ in outputs),
         when_equations=system.when_equations, whens=tuple(whens), pre_p_sym=pre_p,
+        definitions=definitions,
         asserts=tuple(asserts),
         experiment=model.experiment, units=units,
         descriptions=descriptions, graph_names=tuple(names), graph_syms=ca.vertcat(*syms),

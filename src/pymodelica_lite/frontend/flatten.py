@@ -280,6 +280,7 @@ class _Flattener:
             if p.flow:
                 self.flow_vars[name] = _connector_of(comp)
             if value is not None and not keep_binding:
+                _check_types(F.Var(name), value, mod.binding.span, self.ev.leaves)
                 self.equations.append(F.FlatEquation(
                     F.Var(name), value, F.EquationOrigin(F.OriginKind.BINDING, name),
                     mod.binding.span))
@@ -589,7 +590,48 @@ def _equate(lhs: Value, rhs: Value, origin: F.EquationOrigin, span: Span,
         for (_, a), (_, b) in zip(lf, rf):
             out.extend(_equate(a, b, rec, span, lw))
         return out
+    _check_types(lhs, rhs, span, lw.ev.leaves)
     return [F.FlatEquation(lhs, rhs, origin, span)]
+
+
+_BOOLEAN_OPS = frozenset({"<", "<=", ">", ">=", "==", "<>", "and", "or", "not"})
+_NUMBER_TYPES = (F.BaseType.REAL, F.BaseType.INTEGER)
+
+
+def _kind(e: F.Expr, leaves) -> str | None:
+    """'Boolean', 'String' or 'number' for a scalar flat expression whose type is plain to
+    see (None where it is not: a call of a function, an enumeration)."""
+    match e:
+        case F.Lit(value=v):
+            return "Boolean" if isinstance(v, bool) else "String" if isinstance(v, str) \
+                else "number"
+        case F.Var(name=name):
+            entry = leaves.get(name)
+            if entry is None:
+                return "number" if name == "time" else None
+            base = entry[0].type.base.definition
+            t = getattr(base, "base", None)
+            return "Boolean" if t is F.BaseType.BOOLEAN else "String" if t is \
+                F.BaseType.STRING else "number" if t in _NUMBER_TYPES else None
+        case F.Binary(op=op) | F.Unary(op=op):
+            return "Boolean" if op in _BOOLEAN_OPS else "number"
+        case F.IfExp(then=t):
+            return _kind(t, leaves)
+    return None
+
+
+def _check_types(lhs: F.Expr, rhs: F.Expr, span: Span, leaves) -> None:
+    """The two sides of an equation have one type (spec 8.3.1): a Boolean equated with a
+    number, or a String with anything else, is F405 (it was reported as a structurally
+    singular model)."""
+    kl, kr = _kind(lhs, leaves), _kind(rhs, leaves)
+    if kl is None or kr is None or kl == kr:
+        return
+    raise FlattenError("F405", f"type mismatch: the left side of this equation is a {kl} and "
+                               f"the right side a {kr}", span,
+                       hint="a Boolean is written from a relation (x > 0) or a Boolean "
+                            "expression, a number from numbers; use if-expressions to "
+                            "convert")
 
 
 def _without_constants(fields: list, ref: InstRef) -> list:

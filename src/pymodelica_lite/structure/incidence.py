@@ -31,6 +31,19 @@ class ScalarEquation:
 
 
 @dataclass(frozen=True, slots=True)
+class DiscreteDefinition:
+    """`name = value` outside when, for a discrete variable (Boolean, Integer, enumeration,
+    `discrete Real`): it changes only at events (spec 8.6), so it is evaluated at each
+    step of the event iteration and at initialization, not solved with the continuous
+    equations (where it is known, like a parameter)."""
+
+    name: str
+    value: F.Expr
+    span: Span | None
+    text: str
+
+
+@dataclass(frozen=True, slots=True)
 class ContinuousSystem:
     model: F.FlatModel
     unknowns: tuple[str, ...]  # graph variables 0..n-1
@@ -40,6 +53,7 @@ class ContinuousSystem:
     when_equations: tuple[F.FlatWhenEquation, ...]
     assertions: tuple[F.FlatCallEquation, ...]
     discrete: tuple[str, ...]  # discrete-time unknowns (changed only at events)
+    definitions: tuple[DiscreteDefinition, ...] = ()  # discrete variables defined outside when
 
     def var_name(self, j: int) -> str:
         """The name of graph variable j: an unknown, or `der(x)` of one."""
@@ -93,8 +107,11 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
 
     model = algorithms_as_equations(model)
     algorithms = {f.name for f in model.functions if f.kind is F.FunctionKind.ALGORITHM}
+    definitions = _discrete_definitions(model, set(discrete))
+    defining = {id(eq) for eq, _ in definitions}
     for eq in model.equations:
-        add(eq)
+        if id(eq) not in defining:
+            add(eq)
     derivs: list[str] = []
     der_index: dict[str, int] = {}
     eq_vars: list[tuple[int, ...]] = []
@@ -119,7 +136,30 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
     state_priority = tuple([prio.get(n, 2) for n in unknowns] + [2] * len(derivs))
     graph = IncidenceGraph(tuple(eq_vars), n_vars, tuple(var_to_der), (), state_priority)
     return ContinuousSystem(model, tuple(unknowns), tuple(derivs), tuple(equations), graph,
-                            tuple(whens), tuple(asserts), tuple(discrete))
+                            tuple(whens), tuple(asserts), tuple(discrete),
+                            tuple(d for _, d in definitions))
+
+
+def _discrete_definitions(model: F.FlatModel, discrete: set[str]):
+    """(equation, definition) for each equation outside when that defines a discrete
+    variable explicitly (`v = expr` or `expr = v`, v not in expr), for the discrete
+    variables that no when-equation assigns; one definition per variable, the first."""
+    assigned = {e.lhs.name for w in model.equations if isinstance(w, F.FlatWhenEquation)
+                for _, body in w.branches for e in body
+                if isinstance(e, F.FlatEquation) and isinstance(e.lhs, F.Var)}
+    free = discrete - assigned
+    out, seen = [], set()
+    for eq in model.equations:
+        if not isinstance(eq, F.FlatEquation):
+            continue
+        for target, value in ((eq.lhs, eq.rhs), (eq.rhs, eq.lhs)):
+            if isinstance(target, F.Var) and target.name in free and \
+                    target.name not in seen and target.name not in F.variable_names(value):
+                seen.add(target.name)
+                out.append((eq, DiscreteDefinition(target.name, value, eq.span,
+                                                   f"{show(eq.lhs)} = {show(eq.rhs)}")))
+                break
+    return out
 
 
 def _residual(lhs: F.Expr, rhs: F.Expr) -> F.Expr:

@@ -1,0 +1,114 @@
+"""Discrete variables defined by equations outside when (issue 9 §3): a Boolean, Integer or
+`discrete Real` given by `v = expr` changes only at events (spec 8.6); it is evaluated at
+every step of the event iteration and at initialization, and the continuous equations see
+it as known. Also the type check of equations (a Boolean equated with a number is F405)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import pymodelica_lite as pml
+
+PULSE = """
+model Pulse
+  parameter Real t0 = 0.3;
+  parameter Real w = 0.2;
+  Boolean b = false;
+  Boolean pulse = time >= t0 and time < t0 + w;
+  Integer n = integer(3*time);
+  Integer ci = 2;
+  Real x(start = 0, fixed = true);
+  discrete Integer rises(start = 0, fixed = true);
+equation
+  der(x) = if pulse then ci else 0;
+  when edge(pulse) then
+    rises = pre(rises) + 1;
+  end when;
+end Pulse;
+"""
+
+
+def _away(t: np.ndarray, instants) -> np.ndarray:
+    return np.abs(t[:, None] - np.asarray(instants)[None, :]).min(axis=1) > 1e-6
+
+
+def test_boolean_and_integer_equations_change_at_events():
+    r = pml.compile("Pulse", source=PULSE).simulate(stop_time=1.0, tolerance=1e-9)
+    jumps = [1 / 3, 2 / 3, 1.0, 0.3, 0.5]
+    assert sorted(r.stats.event_times) == pytest.approx(sorted(jumps), abs=1e-9)
+    ok = _away(r.time, jumps)
+    t = r.time[ok]
+    assert np.array_equal(r["n"][ok], np.floor(3 * t))
+    assert np.array_equal(r["pulse"][ok], ((t >= 0.3) & (t < 0.5)).astype(float))
+    assert not r["b"].any()
+    assert r["x"][-1] == pytest.approx(2 * 0.2, abs=1e-9)  # der(x) = 2 during the pulse
+    assert r["rises"][-1] == 1  # edge() of a Boolean defined by an equation
+
+
+RECTIFIER = """
+model Rectifier "a half-wave rectifier: an ideal diode written as the MSL writes it"
+  parameter Real R = 10;
+  parameter Real C = 1e-3;
+  parameter Real Ron = 1e-5;
+  parameter Real Goff = 1e-5;
+  Real vin = 10*sin(2*3.141592653589793*50*time);
+  Real v(start = 0, fixed = true) "capacitor voltage";
+  Real s "the diode's curve parameter";
+  Real ud;
+  Real id;
+  Boolean off = s < 0;
+equation
+  ud = s*(if off then 1 else Ron);
+  id = s*(if off then Goff else 1);
+  vin = ud + v;
+  C*der(v) = id - v/R;
+end Rectifier;
+"""
+
+
+def test_an_ideal_diode_with_a_boolean_equation_rectifies():
+    r = pml.compile("Rectifier", source=RECTIFIER).simulate(stop_time=0.1, intervals=2000,
+                                                             tolerance=1e-8)
+    v, vin, off = r["v"], r["vin"], r["off"]
+    assert r.stats.events >= 9  # the diode switches twice per period, 5 periods
+    on = off == 0
+    assert np.all(np.abs(vin[on] - v[on]) < 1e-3)  # conducting: v follows vin
+    assert np.all(vin[~on] <= v[~on] + 1e-6)  # blocking: the input is below v
+    assert max(v) == pytest.approx(10.0, abs=1e-3)
+    # blocking (Goff negligible): v decays with the time constant R*C
+    t = r.time
+    i = np.flatnonzero(~on[:-1] & ~on[1:] & (np.diff(t) > 0))
+    decay = v[i + 1] / v[i]
+    assert np.allclose(decay, np.exp(-(t[i + 1] - t[i]) / (10 * 1e-3)), rtol=1e-3)
+
+
+def test_a_type_mismatch_is_a_type_error_not_a_singular_model():
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("T", source="model T\n  Real x = time;\n  Boolean b = x + 1;\nend T;\n")
+    d = info.value.diagnostics[0]
+    assert d.code == "F405" and "Boolean" in d.message and d.span.line == 3
+
+
+def test_a_number_equated_with_a_boolean_is_a_type_error():
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("T", source="model T\n  Real x;\nequation\n  x = true;\nend T;\n")
+    assert info.value.diagnostics[0].code == "F405"
+
+
+def test_a_discrete_real_defined_by_an_equation_is_piecewise_constant():
+    src = """
+    model DR
+      discrete Real level = floor(4*time)/4;
+      Real x(start = 0, fixed = true);
+    equation
+      der(x) = level;
+    end DR;
+    """
+    r = pml.compile("DR", source=src).simulate(stop_time=1.0, tolerance=1e-10)
+    # x = integral of floor(4t)/4 over [0, 1] = (0 + 1/4 + 2/4 + 3/4)/4
+    assert r["x"][-1] == pytest.approx(1.5 / 4, abs=1e-8)
+    assert r.stats.event_times == pytest.approx([0.25, 0.5, 0.75, 1.0], abs=1e-9)
+    assert math.isclose(r["level"][-2], 0.75) and r["level"][-1] == 1.0  # left, right limit
