@@ -161,6 +161,7 @@ class FunctionBuilder:
             if isinstance(section.node, A.AlgorithmSection):
                 statements.extend(lw.lower_statements(section.node.statements,
                                                       with_locals(section.env, local_env)))
+        _check_no_input_assigned(statements, spec)
         ins = tuple(F.FunctionParam(p.name, p.type, p.dims, defaults.get(p.name))
                     for p in spec.inputs)
         ref = spec.ref
@@ -207,6 +208,28 @@ class FunctionBuilder:
         for n in sorted(callees):
             if n not in state:
                 visit(n)
+
+
+def _check_no_input_assigned(statements, spec: _Specialization) -> None:
+    """An input of a function cannot be assigned in its body (spec 12.2)."""
+    inputs = {n for p in spec.inputs for n in (N.elements(p.name, p.dims) if p.dims
+                                                 else [p.name])}
+    stack = list(statements)
+    while stack:
+        st = stack.pop()
+        match st:
+            case F.FlatAssign(target=F.Var(name=n)) if n in inputs:
+                raise FlattenError("F412", f"'{n}' is an input of the function "
+                                           f"'{spec.ref.full_name}' and cannot be assigned "
+                                           f"(spec 12.2)", st.span,
+                                   hint="assign a protected variable initialized from it")
+            case F.FlatIfStatement(branches=bs, else_body=eb):
+                stack.extend(x for _, body in bs for x in body)
+                stack.extend(eb)
+            case F.FlatForStatement(body=body) | F.FlatWhileStatement(body=body):
+                stack.extend(body)
+            case F.FlatWhenStatement(branches=bs):
+                stack.extend(x for _, body in bs for x in body)
 
 
 def _scope_of(ref: ClassRef) -> LookupScope:

@@ -15,7 +15,7 @@ import difflib
 import itertools
 from typing import TYPE_CHECKING
 
-from ..diagnostics import Span
+from ..diagnostics import Note, Span
 from ..errors import FlattenError, InstantiationError, LookupError_
 from ..flat import ir as F
 from ..flat import names as N
@@ -343,6 +343,8 @@ class ExpressionLowering:
                 i += 1
                 continue
             if isinstance(el, ComponentElement):
+                if el.protected:
+                    raise _protected(name, rt.base.full_name, parts[i].span, el)
                 return self.navigate(inst.component(name), parts, i, cref, env)
             raise LookupError_("L211", f"'{name}' is not an element of '{rt.base.full_name}'",
                                parts[i].span, hint=did_you_mean(name, inst.element_names()))
@@ -433,7 +435,10 @@ class ExpressionLowering:
             raise LookupError_(
                 "L211", f"'{nxt}' is not a component of '{comp.path}' "
                         f"(of type {inst.full_name})", parts[i + 1].span,
-                hint=did_you_mean(nxt, [e.name for e in inst.component_elements()]))
+                hint=did_you_mean(nxt, [e.name for e in inst.component_elements()
+                                        if not e.protected]))
+        if el.protected:
+            raise _protected(nxt, inst.full_name, parts[i + 1].span, el)
         return self.navigate(inst.component(nxt), parts, i + 1, cref, env)
 
     def leaf(self, comp: InstComponent, idx: tuple[int, ...], span: Span | None) -> Value:
@@ -458,6 +463,13 @@ class ExpressionLowering:
 
 # ---------------------------------------------------------------------------------------
 # Helpers
+
+
+def _protected(name: str, owner: str, span: Span | None, el: ComponentElement) -> LookupError_:
+    return LookupError_("L216", f"'{name}' is protected in '{owner}': it cannot be used from "
+                                f"outside the class (spec 4.1)", span,
+                        hint="use a public element, or declare it public",
+                        notes=[Note("declared protected here", el.span)])
 
 
 def _scalar(v: Value, span: Span | None) -> F.Expr:

@@ -246,12 +246,14 @@ class _Interpreter:
 
     def __init__(self, lw: Lowering) -> None:
         self.lw = lw
+        self._inputs: set[str] = set()
 
     def call(self, ref: ClassRef, args: list[Value], evaluating: set) -> Value | None:
         key = ("call", ref.full_name)
         if key in evaluating:
             return None  # recursion: leave it to run time
         ins, outs = function_signature(ref)
+        self._inputs = {p.name for p in ins}
         inst = (ref.env.scope if isinstance(ref.env, Env) else ref.env).package_instance(ref)
         local: dict[str, Value] = {p.name: a for p, a in zip(ins, args)}
         env = inst.env
@@ -291,8 +293,9 @@ class _Interpreter:
         for st in stmts:
             match st:
                 case A.Assignment(target=target, value=value):
-                    if len(target.parts) != 1 or target.parts[0].subscripts:
-                        raise _NotRunnable()
+                    if len(target.parts) != 1 or target.parts[0].subscripts or \
+                            target.parts[0].name in self._inputs:
+                        raise _NotRunnable()  # an input assigned: F412 when its body is built
                     local[target.parts[0].name] = self._literal(self._lower(value, env, local))
                 case A.IfStatement(branches=branches, else_body=else_body):
                     for cond, body in branches:
