@@ -124,3 +124,27 @@ def test_relations_are_settled_after_terminal_acts():
     assert res.time[-1] == res.time[-2] == 1.0
     assert (res["x"][-2], res["x"][-1]) == (pytest.approx(math.exp(-1), rel=1e-5), 5.0)
     assert (res["y"][-2], res["y"][-1]) == (0.0, 1.0)
+
+
+def test_an_assert_in_a_model_algorithm_section_is_checked_where_it_stands():
+    """spec 11.1.2: assert in an algorithm section of a model (it was S509). The assert is
+    reached only after t = 0.2 and fails where y = 2 exp(-t) drops below 1.5."""
+    src = """
+    model AA
+      Real x(start = 1, fixed = true);
+      Real y;
+    algorithm
+      y := 2*x;
+      if time > 0.2 then
+        assert(y > 1.5, "y dropped below 1.5");
+      end if;
+    equation
+      der(x) = -x;
+    end AA;
+    """
+    with pytest.raises(SimulationError) as info:
+        pml.compile("AA", source=src).simulate(stop_time=1.0)
+    e = info.value
+    assert e.code == "R708" and "y dropped below 1.5" in e.diagnostics[0].message
+    assert abs(e.time - math.log(4 / 3)) < 1e-5
+    assert e.diagnostics[0].span.line == 8

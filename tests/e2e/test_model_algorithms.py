@@ -121,9 +121,8 @@ def test_an_assigned_variable_that_is_also_an_alias(eq, sign):
     np.testing.assert_allclose(r["z"], sign * r["y"], rtol=1e-12)
 
 
-@pytest.mark.parametrize("stmt", ['assert(y < 1, "y too big");',
-                                  'if x > 0.25 then terminate("stop"); end if;'])
-def test_assert_and_terminate_in_an_algorithm_are_refused_not_ignored(stmt):
+@pytest.mark.parametrize("stmt", ['if x > 0.25 then terminate("stop"); end if;'])
+def test_terminate_in_an_algorithm_is_refused_not_ignored(stmt):
     src = f"""
     model B
       Real x(start = 0, fixed = true);
@@ -139,6 +138,26 @@ def test_assert_and_terminate_in_an_algorithm_are_refused_not_ignored(stmt):
         pml.compile("B", source=src)
     assert info.value.diagnostics[0].code == "S509"
     assert info.value.diagnostics[0].span is not None
+
+
+def test_an_assert_in_an_algorithm_is_checked_not_ignored():
+    """assert in an algorithm is checked now (tests/e2e/test_assert_terminate.py has its
+    time); here: y = 2t exceeds 1 at t = 0.5."""
+    src = """
+    model B
+      Real x(start = 0, fixed = true);
+      Real y;
+    equation
+      der(x) = 1;
+    algorithm
+      y := 2*x;
+      assert(y < 1, "y too big");
+    end B;
+    """
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("B", source=src).simulate(stop_time=1.0)
+    assert info.value.diagnostics[0].code == "R708"
+    assert abs(info.value.time - 0.5) < 1e-5
 
 
 def test_an_initial_algorithm_sets_the_initial_state():

@@ -11,9 +11,11 @@ start`. Matching and BLT see an algorithm as a block whose equations each involv
 inputs and outputs; the back end inlines the function.
 
 A section's top-level when-statements that assign discrete variables become when-equations
-(their assignments run in order at the event). Other assignments to discrete variables,
-and reinit, pre, assert or terminate outside such a when-statement, need event semantics
-that equations do not give them here: S509 names them.
+(their assignments run in order at the event). An assert in a section becomes an output of
+its function, the value of its condition where it stands (true where it is not reached),
+checked by an assert equation. Other assignments to discrete variables, and reinit, pre
+or terminate outside such a when-statement, need event semantics that equations do not
+give them here: S509 names them.
 """
 
 from __future__ import annotations
@@ -91,9 +93,13 @@ def _whens(alg: F.FlatAlgorithm, variables: dict):
 def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
     assigned: dict[str, object] = {}  # name -> span of its first assignment
     read: list[F.Expr] = []
-    _scan(alg.statements, assigned, read, alg.span)
+    asserts: dict[str, F.FlatCallStatement] = {}  # the output standing for each assert
+    statements = _lift_asserts(alg.statements, asserts)
+    _scan(statements, assigned, read, alg.span)
     for n, where in assigned.items():
         v = variables.get(n)
+        if n in asserts:
+            continue
         if v is None or v.variability is not F.Variability.CONTINUOUS:
             raise StructureError(
                 "S509", f"the algorithm assigns '{n}', which is not a continuous variable; "
@@ -106,15 +112,46 @@ def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
         if key not in seen and not (isinstance(e, F.Var) and e.name in assigned):
             seen.add(key)
             inputs.append(e)
-    start = [F.FlatAssign(F.Var(n), _start(variables[n]), alg.span) for n in assigned]
+    start = [F.FlatAssign(F.Var(n), F.Lit(True) if n in asserts else _start(variables[n]),
+                          alg.span) for n in assigned]
     fn = F.FlatFunction(
         name, tuple(F.FunctionParam(_input_name(e), F.BaseType.REAL) for e in inputs),
-        tuple(F.FunctionParam(n, F.BaseType.REAL) for n in assigned), (),
-        (*start, *alg.statements), alg.span, kind=F.FunctionKind.ALGORITHM)
+        tuple(F.FunctionParam(n, F.BaseType.BOOLEAN if n in asserts else F.BaseType.REAL)
+              for n in assigned), (),
+        (*start, *statements), alg.span, kind=F.FunctionKind.ALGORITHM)
     origin = F.EquationOrigin(F.OriginKind.DECLARED, "algorithm")
-    eqs = [F.FlatEquation(F.Var(n), F.Call(name, tuple(inputs), k), origin, alg.span)
-           for k, n in enumerate(assigned, 1)]
+    eqs: list = []
+    for k, n in enumerate(assigned, 1):
+        value = F.Call(name, tuple(inputs), k)
+        if n in asserts:  # assert(cond, ...) of the section: its condition is an output
+            st = asserts[n]
+            eqs.append(F.FlatCallEquation(F.Call("assert", (value, *st.call.args[1:])),
+                                          origin, st.span))
+        else:
+            eqs.append(F.FlatEquation(F.Var(n), value, origin, alg.span))
     return fn, eqs
+
+
+def _lift_asserts(stmts, found: dict) -> tuple:
+    """`stmts` with each assert(condition, message, level) replaced by the assignment of
+    its condition to a new output `$assert<k>` (true where the assert is not reached), so
+    that the model checks it as an assert equation on the section's result."""
+    out = []
+    for st in stmts:
+        match st:
+            case F.FlatCallStatement(call=F.Call(func="assert", args=(cond, *_))):
+                n = f"$assert{len(found)}"
+                found[n] = st
+                out.append(F.FlatAssign(F.Var(n), cond, st.span))
+            case F.FlatIfStatement(branches=bs, else_body=eb):
+                out.append(dataclasses.replace(
+                    st, branches=tuple((c, _lift_asserts(b, found)) for c, b in bs),
+                    else_body=_lift_asserts(eb, found)))
+            case F.FlatForStatement(body=body) | F.FlatWhileStatement(body=body):
+                out.append(dataclasses.replace(st, body=_lift_asserts(body, found)))
+            case _:
+                out.append(st)
+    return tuple(out)
 
 
 def _input_name(e: F.Expr) -> str:
@@ -141,12 +178,12 @@ def _scan(stmts, assigned: dict, read: list[F.Expr], span) -> None:
                 _reads(c, read, st.span)
                 _scan(body, assigned, read, span)
             case F.FlatWhenStatement() | F.FlatCallStatement(
-                    call=F.Call(func="reinit" | "assert" | "terminate")):
-                raise StructureError("S509", "when-statements, reinit, assert and terminate in "
-                                             "algorithm sections are not yet supported by the "
-                                             "simulator", st.span or span,
-                                     hint="write them as equations (when-equations, assert(...) "
-                                          "in an equation section)")
+                    call=F.Call(func="reinit" | "terminate")):
+                raise StructureError("S509", "when-statements inside other statements, reinit "
+                                             "and terminate in algorithm sections are not yet "
+                                             "supported by the simulator", st.span or span,
+                                     hint="write them as equations (when-equations in an "
+                                          "equation section)")
             case _:
                 raise StructureError("S509", f"{type(st).__name__} in an algorithm section is "
                                              f"not yet supported by the simulator",
