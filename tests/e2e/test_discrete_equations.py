@@ -112,3 +112,24 @@ def test_a_discrete_real_defined_by_an_equation_is_piecewise_constant():
     assert r["x"][-1] == pytest.approx(1.5 / 4, abs=1e-8)
     assert r.stats.event_times == pytest.approx([0.25, 0.5, 0.75, 1.0], abs=1e-9)
     assert math.isclose(r["level"][-2], 0.75) and r["level"][-1] == 1.0  # left, right limit
+
+
+def test_discrete_variables_assigned_in_an_algorithm_change_at_events():
+    """An algorithm section assigning discrete variables outside a when-statement (it was
+    S509): each is defined by the section and changes only at events."""
+    src = """
+    model AD
+      Integer n;
+      Boolean late;
+      Real x(start = 0, fixed = true);
+    algorithm
+      n := integer(4*time);
+      late := time > 0.6;
+    equation
+      der(x) = n + (if late then 10 else 0);
+    end AD;
+    """
+    r = pml.compile("AD", source=src).simulate(stop_time=1.0, tolerance=1e-10)
+    # x(1) = integral of floor(4t) over [0, 1] + 10*0.4 = 1.5 + 4
+    assert r["x"][-1] == pytest.approx(5.5, abs=1e-8)
+    assert r.stats.event_times == pytest.approx([0.25, 0.5, 0.6, 0.75, 1.0], abs=1e-9)

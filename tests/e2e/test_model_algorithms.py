@@ -84,7 +84,7 @@ def test_an_algorithm_inside_an_algebraic_loop():
     np.testing.assert_allclose(r["b"], 3 - r["a"], rtol=1e-12)
 
 
-def test_an_algorithm_that_assigns_a_discrete_variable_outside_a_when_is_a_clear_error():
+def test_an_algorithm_that_assigns_a_discrete_variable_outside_a_when_defines_it():
     src = """
     model D
       Real x(start = 0, fixed = true);
@@ -95,10 +95,8 @@ def test_an_algorithm_that_assigns_a_discrete_variable_outside_a_when_is_a_clear
       n := 2;
     end D;
     """
-    with pytest.raises(pml.PmlError) as info:
-        pml.compile("D", source=src)
-    assert info.value.diagnostics[0].code == "S509"
-    assert "'n'" in str(info.value) and info.value.diagnostics[0].span.line == 8
+    r = pml.compile("D", source=src).simulate(stop_time=1.0)
+    assert np.all(r["n"] == 2)  # the section defines n (it was S509)
 
 
 @pytest.mark.parametrize("eq,sign", [("z = y", 1.0), ("z = -y", -1.0)])

@@ -13,8 +13,10 @@ inputs and outputs; the back end inlines the function.
 A section's top-level when-statements that assign discrete variables become when-equations
 (their assignments run in order at the event). An assert in a section becomes an output of
 its function, the value of its condition where it stands (true where it is not reached),
-checked by an assert equation. Other assignments to discrete variables, and reinit, pre
-or terminate outside such a when-statement, need event semantics that equations do not
+checked by an assert equation. A discrete variable assigned by a section (outside a
+when-statement) is defined by its equation, `d = $algorithm<i>(...)[k]`, which is
+evaluated at events (structure/incidence.py, discrete definitions). reinit, pre or
+terminate outside a top-level when-statement need event semantics that equations do not
 give them here: S509 names them.
 """
 
@@ -100,11 +102,12 @@ def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
         v = variables.get(n)
         if n in asserts:
             continue
-        if v is None or v.variability is not F.Variability.CONTINUOUS:
+        if v is None or v.variability not in (F.Variability.CONTINUOUS,
+                                              F.Variability.DISCRETE):
             raise StructureError(
-                "S509", f"the algorithm assigns '{n}', which is not a continuous variable; "
-                        f"algorithms with discrete variables are not yet supported by the "
-                        f"simulator", where or alg.span, hint="write this part as equations")
+                "S509", f"the algorithm assigns '{n}', which is not a variable of the model "
+                        f"that an algorithm can compute", where or alg.span,
+                hint="parameters and constants get their values from bindings")
     inputs: list[F.Expr] = []
     seen: set[str] = set()
     for e in read:
