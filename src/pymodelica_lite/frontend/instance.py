@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import difflib
 import itertools
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 
 from ..diagnostics import Diagnostic, Note, Severity, Span
@@ -72,26 +72,26 @@ class InstanceContext:
         self.auto_inners: dict[tuple[str, str], InstComponent] = {}
         self.warnings: list[Diagnostic] = []
         self._packages: dict[str, ClassInstance] = {}
-        self._creating: list[str] = []  # package instances being built (cycle detection)
+        self._creating: dict[str, ClassInstance] = {}  # package instances being built
         scope.packages = self
 
     def package(self, ref: ClassRef, span: Span | None = None) -> ClassInstance:
-        """The (unmodified) instance of a package or other class used as a namespace
-        (`span`: where it is needed, for the error of a class needed to build itself)."""
+        """The (unmodified) instance of a package or other class used as a namespace.
+        While it is being built, the instance as built so far: a name in its own extends
+        clause may go through it (the MSL's `package Modelica extends
+        Modelica.Icons.Package`); its local classes and library children are in its
+        table before its extends clauses are expanded (spec 5.6.1, 7.1.4)."""
         inst = self._packages.get(ref.full_name)
         if inst is None:
-            if ref.full_name in self._creating:
-                chain = self._creating[self._creating.index(ref.full_name):]
-                raise InstantiationError(
-                    "I312", f"'{ref.full_name}' is needed to build itself: "
-                            f"{' -> '.join((*chain, ref.full_name))}", span or ref.span,
-                    hint="a name in an extends clause or a declaration of this class "
-                         "refers to the class itself (or to a class that depends on it)")
-            self._creating.append(ref.full_name)
+            inst = self._creating.get(ref.full_name)
+            if inst is not None:
+                return inst
             try:
-                inst = ClassInstance.create(ref, EMPTY, path=None, owner=None, ctx=self)
+                inst = ClassInstance.create(
+                    ref, EMPTY, path=None, owner=None, ctx=self,
+                    created=lambda i: self._creating.__setitem__(ref.full_name, i))
             finally:
-                self._creating.pop()
+                self._creating.pop(ref.full_name, None)
             self._packages[ref.full_name] = inst
         return inst
 
@@ -131,7 +131,10 @@ class ClassInstance:
     # ------------------------------------------------------------------ construction
     @classmethod
     def create(cls, ref: ClassRef, mod: Mod, *, path: str | None, owner: InstComponent | None,
-               ctx: InstanceContext, span: Span | None = None) -> ClassInstance:
+               ctx: InstanceContext, span: Span | None = None,
+               created: Callable[[ClassInstance], None] | None = None) -> ClassInstance:
+        """The instance of `ref` with `mod`; `created` is told of the instance before its
+        elements are expanded."""
         rtype = resolve_type(ref, span)
         base = rtype.base
         if not isinstance(base.definition, A.ClassDef):
@@ -139,6 +142,8 @@ class ClassInstance:
                                              f"class with elements", span)
         _check_final_class(ref, mod)
         inst = cls(ref, rtype, merge(mod, rtype.mod), path, owner, ctx)
+        if created is not None:
+            created(inst)
         inst._expand(base.definition, base.env, inst.mod, chain=(base.full_name,))
         inst._check_modified_names(inst.mod, span)
         return inst
