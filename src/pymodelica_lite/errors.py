@@ -105,7 +105,7 @@ _TABLE: tuple[tuple, ...] = (
     ("I309", "partial class instantiated"),
     ("I310", "redeclared element is not replaceable"),
     ("I311", "redeclaration not plug-compatible with the constraining class"),
-    ("I312", "extends cycle: a class defined in terms of itself, or needed to build itself"),
+    ("I312", "extends cycle: a class defined in terms of itself"),
     ("I313", "conflicting inherited elements: one name with two different declarations"),
     ("I314", ("outer component without a matching inner (a warning when a component model "
               "is checked on its own)"), _ERROR_OR_WARNING),
