@@ -6,21 +6,17 @@ parameters, through `InstanceContext` with a `StructuralEvaluator` (as
 from __future__ import annotations
 
 import pytest
+from frontend_setup import FrontEndSetup
 
 from pymodelica_lite.errors import InstantiationError
 from pymodelica_lite.flat import ir as F
 from pymodelica_lite.frontend.flatten import flatten
-from pymodelica_lite.frontend.instance import ClassInstance, InstanceContext
 from pymodelica_lite.frontend.library import Library
-from pymodelica_lite.frontend.modifiers import EMPTY
 from pymodelica_lite.frontend.parse_cache import ParseCache
 from pymodelica_lite.frontend.scope import (
     ClassElement,
     ComponentElement,
-    LookupScope,
-    resolve_global,
 )
-from pymodelica_lite.frontend.structural import StructuralEvaluator
 
 SOURCE = """
 package P
@@ -87,18 +83,11 @@ end P;
 """
 
 
-class Setup:
+class Setup(FrontEndSetup):
     """A library holding SOURCE and the objects `flatten` builds for one flattening."""
 
     def __init__(self, source: str = SOURCE) -> None:
-        self.library = Library((), ParseCache(None))
-        self.library.add_source(source, "P.mo")
-        self.scope = LookupScope(self.library)
-        self.ctx = InstanceContext(self.scope, StructuralEvaluator(self.scope))
-
-    def instance(self, name: str) -> ClassInstance:
-        ref = resolve_global(tuple(name.split(".")), self.scope, None)
-        return ClassInstance.create(ref, EMPTY, path="", owner=None, ctx=self.ctx)
+        super().__init__(source)
 
 
 def _flat(name: str, modifiers=None, source: str = SOURCE) -> F.FlatModel:

@@ -5,16 +5,13 @@ sets them up (a `LookupScope`, a `StructuralEvaluator`, an `InstanceContext`).""
 from __future__ import annotations
 
 import pytest
+from frontend_setup import FrontEndSetup
 
 from pymodelica_lite.diagnostics import Span
 from pymodelica_lite.errors import InstantiationError, LookupError_
 from pymodelica_lite.flat import ir as F
 from pymodelica_lite.flat.builtins import BuiltinType
 from pymodelica_lite.frontend.flatten import flatten
-from pymodelica_lite.frontend.instance import ClassInstance, InstanceContext
-from pymodelica_lite.frontend.library import Library
-from pymodelica_lite.frontend.modifiers import EMPTY
-from pymodelica_lite.frontend.parse_cache import ParseCache
 from pymodelica_lite.frontend.scope import (
     Env,
     LookupScope,
@@ -24,7 +21,6 @@ from pymodelica_lite.frontend.scope import (
     resolve_global,
     resolve_type,
 )
-from pymodelica_lite.frontend.structural import StructuralEvaluator
 from pymodelica_lite.syntax import ast as A
 
 SOURCE = """
@@ -89,18 +85,11 @@ end P;
 """
 
 
-class Setup:
-    """A library holding SOURCE and the objects `flatten` builds to look names up."""
+class Setup(FrontEndSetup):
+    """A library holding SOURCE and the objects `flatten` builds for one flattening."""
 
     def __init__(self, source: str = SOURCE) -> None:
-        self.library = Library((), ParseCache(None))
-        self.library.add_source(source, "P.mo")
-        self.scope = LookupScope(self.library)
-        self.ctx = InstanceContext(self.scope, StructuralEvaluator(self.scope))
-
-    def instance(self, name: str) -> ClassInstance:
-        ref = resolve_global(tuple(name.split(".")), self.scope, None)
-        return ClassInstance.create(ref, EMPTY, path="", owner=None, ctx=self.ctx)
+        super().__init__(source)
 
     def env(self, name: str) -> Env:
         return self.instance(name).env
