@@ -7,6 +7,8 @@ order (inherited elements first): every component of a predefined type becomes s
 variables, bindings of non-parameters become equations, equation sections are lowered
 (for-equations unrolled, if-equations on parameters resolved, array and record equations
 split elementwise), connect-equations are handed to `frontend.connections`.
+Over 600 lines: the walk and the helpers it alone uses (record equations, the type check
+of equations, connector counts) stay together.
 """
 
 from __future__ import annotations

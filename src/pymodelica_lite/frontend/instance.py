@@ -11,6 +11,8 @@ first use, because structural parameters (array sizes, conditions) must be evalu
 demand, in any order, with cycle detection. It is a working structure of the front end;
 the frozen IR it leads to is `flat.ir.FlatModel`. (STYLE.md asks for a frozen instance
 tree; on-demand evaluation is why this stage is lazy instead — see the closing note.)
+Over 600 lines: a class instance, its components and their redeclarations are one
+mutually recursive structure; plug compatibility is apart, in `frontend.compatibility`.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from ..errors import InstantiationError
 from ..flat import names as N
 from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
+from .compatibility import check_class_plug_compatible, check_plug_compatible, interface_problems
 from .constant import Evaluator
 from .modifiers import (
     EMPTY,
@@ -319,7 +322,7 @@ class ClassInstance:
             constraining=red.constraining or el.constraining or _implied_constraint(el),
             constraining_env=red.env if red.constraining else el.constraining_env, original=el,
         )
-        _check_plug_compatible(new, el, self.ctx.scope)
+        check_plug_compatible(new, el, self.ctx.scope)
         return new
 
     def _redeclare_class(self, el: ClassElement, outer: Mod) -> ClassElement:
@@ -350,7 +353,7 @@ class ClassInstance:
             protected=el.protected, redeclared=True, _definition=red.element,
             inner_mod=carried,
         )
-        _check_class_plug_compatible(new, el, self.ctx.scope, red.span)
+        check_class_plug_compatible(new, el, self.ctx.scope, red.span)
         return new
 
     def _check_default_compatible(self, el: ComponentElement) -> None:
@@ -360,7 +363,7 @@ class ClassInstance:
             own = lookup_class(el.clause.type_name, el.env)
         except Exception:  # noqa: BLE001 - unknown names are reported when instantiating
             return
-        problems = _interface_problems(own, cons, self.ctx.scope)
+        problems = interface_problems(own, cons, self.ctx.scope)
         if problems:
             raise InstantiationError(
                 "I311", f"the default class '{resolve_type(own).base.full_name}' of the "
@@ -381,7 +384,7 @@ class ClassInstance:
         el.redeclared, el.original = True, old
         el.clause = _inherit_prefixes(el.clause, old.clause)
         el.constraining = el.constraining or old.constraining or _implied_constraint(old)
-        _check_plug_compatible(el, old, self.ctx.scope)
+        check_plug_compatible(el, old, self.ctx.scope)
         return el
 
     def _local_class_redeclare(self, el: ClassElement) -> ClassElement:
@@ -522,108 +525,6 @@ def _element_span(el) -> Span | None:
 
 
 # ---------------------------------------------------------------------------------------
-# Plug compatibility (spec 7.3.2, 6.4): every public element of the constraint exists in
-# the replacement with the same kind, variability, causality and flow/stream prefix.
-
-
-def _component_signature(el: ComponentElement) -> tuple:
-    tp = el.clause.type_prefix
-    return (tp.variability, tp.causality, tp.connector)
-
-
-def _interface(ref: ClassRef, g: LookupScope, depth: int = 0) -> dict[str, tuple]:
-    rt = resolve_type(ref)
-    if not isinstance(rt.base.definition, A.ClassDef):
-        return {}
-    inst = g.package_instance(rt.base)
-    out: dict[str, tuple] = {}
-    for el in inst.elements():
-        if isinstance(el, ComponentElement) and not el.protected:
-            try:
-                tref = lookup_class(el.clause.type_name, el.env)
-                trt = resolve_type(tref)
-                base = trt.base.definition
-                kind = base.base.value if isinstance(base, BuiltinType) else (
-                    "enumeration" if isinstance(base, EnumerationType) else
-                    "class " + trt.base.full_name)
-            except Exception:  # noqa: BLE001 - an unresolvable type is reported elsewhere
-                kind = "?"
-            out[el.name] = ("component", kind, *_component_signature(el))
-    return out
-
-
-def _describe(sig: tuple) -> str:
-    _, kind, var, caus, conn = sig
-    words = [w.value for w in (conn, var, caus) if w.value]
-    return " ".join([*words, kind.removeprefix("class ")])
-
-
-def _compatible(have: tuple, want: tuple) -> bool:
-    # two class-typed components are compared by their prefixes here, not recursively
-    if have[1].startswith("class ") and want[1].startswith("class "):
-        return have[2:] == want[2:]
-    return have == want
-
-
-def _interface_problems(new_ref: ClassRef, cons_ref: ClassRef, g: LookupScope) -> list[str]:
-    want = _interface(cons_ref, g)
-    have = _interface(new_ref, g)
-    problems = []
-    for name, sig in want.items():
-        if name not in have:
-            problems.append(f"'{name}' ({_describe(sig)}) is missing")
-        elif not _compatible(have[name], sig):
-            problems.append(f"'{name}' is {_describe(have[name])} but must be {_describe(sig)}")
-    return problems
-
-
-def _check_plug_compatible(new: ComponentElement, old: ComponentElement, g: LookupScope) -> None:
-    cons = new.constraining
-    cons_env = new.constraining_env or old.env
-    try:
-        cons_ref = lookup_class(cons.name, cons_env)
-        new_ref = lookup_class(new.clause.type_name, new.env)
-    except Exception:  # noqa: BLE001 - unknown names are reported when instantiating
-        return
-    _compare_interfaces(new_ref, cons_ref, g, new.decl.span, f"component '{new.name}'",
-                        old.decl.span)
-
-
-def _check_class_plug_compatible(new: ClassElement, old: ClassElement, g: LookupScope,
-                                 span: Span) -> None:
-    cons_env = new.constraining_env or old.env
-    try:
-        cons_ref = lookup_class(new.constraining.name, cons_env) if new.constraining else old.ref()
-        new_ref = new.ref()
-    except Exception:  # noqa: BLE001
-        return
-    _compare_interfaces(new_ref, cons_ref, g, span, f"class '{new.name}'",
-                        old.definition.name_span)
-
-
-def _compare_interfaces(new_ref: ClassRef, cons_ref: ClassRef, g: LookupScope, span: Span,
-                        what: str, decl_span: Span | None) -> None:
-    if new_ref.is_builtin or cons_ref.is_builtin:
-        nb, cb = resolve_type(new_ref).base, resolve_type(cons_ref).base
-        if nb.full_name != cb.full_name and (nb.is_builtin or cb.is_builtin):
-            raise InstantiationError(
-                "I311", f"the redeclared {what} of type '{new_ref.full_name}' is not "
-                        f"compatible with '{cons_ref.full_name}'", span)
-        return
-    problems = _interface_problems(new_ref, cons_ref, g)
-    if problems:
-        new_name = resolve_type(new_ref).base.full_name
-        cons_name = resolve_type(cons_ref).base.full_name
-        raise InstantiationError(
-            "I311", f"'{new_name}' cannot replace the {what}: it is not "
-                    f"plug-compatible with '{cons_name}'", span,
-            hint="; ".join(problems),
-            notes=[Note("the constraint comes from this declaration", decl_span)]
-            if decl_span else [],
-        )
-
-
-# ---------------------------------------------------------------------------------------
 # Components
 
 
@@ -688,9 +589,9 @@ class InstComponent:
 
     @property
     def is_connector(self) -> bool:
-        return self.type.restriction in (A.Restriction.CONNECTOR, A.Restriction.EXPANDABLE_CONNECTOR) \
-            or (not self.is_builtin and self.type.base.restriction in (
-                A.Restriction.CONNECTOR, A.Restriction.EXPANDABLE_CONNECTOR))
+        connectors = (A.Restriction.CONNECTOR, A.Restriction.EXPANDABLE_CONNECTOR)
+        return self.type.restriction in connectors \
+            or (not self.is_builtin and self.type.base.restriction in connectors)
 
     @property
     def dims(self) -> tuple[int, ...]:
@@ -767,7 +668,7 @@ def _check_inner_type(inner: InstComponent, outer: InstComponent) -> None:
         ok = ib.full_name == ob.full_name
         problems = []
     else:
-        problems = _interface_problems(inner.type.named, outer.type.named,
+        problems = interface_problems(inner.type.named, outer.type.named,
                                        inner.owner.ctx.scope)
         ok = not problems
     if not ok:
