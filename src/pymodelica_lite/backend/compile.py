@@ -103,9 +103,10 @@ def _selector(tr: CompileTrace) -> StateSelector | None:
     if not any(len(lv.candidates) > len(lv.dummies) for lv in tr.selection.levels):
         return None
     d = tr.dae
-    return StateSelector(tr.reduction.graph, tr.selection, d.residual,
-                         [d.graph_syms[i] for i in range(d.graph_syms.shape[0])],
-                         d.p_sym, d.c_sym, d.t)
+    selector = StateSelector(tr.reduction.graph, tr.selection, d.residual,
+                             [d.graph_syms[i] for i in range(d.graph_syms.shape[0])],
+                             d.p_sym, d.c_sym, d.t, d.n_parameters)
+    return selector if selector.switchable else None
 
 
 def _enum_values(flat: F.FlatModel, values: dict[str, float]) -> dict[str, object]:

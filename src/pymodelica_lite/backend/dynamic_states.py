@@ -2,42 +2,134 @@
 
 Consumes the structural state selection (`StateSelection.levels`: for each level of
 differentiated equations, the candidate derivatives and the structural choice) and the
-residuals as CasADi expressions of every graph variable; produces, at a given point of
-the solution, the dummy derivatives whose Jacobian block is best conditioned.
+residuals as CasADi expressions of every graph variable; produces, at a point of the
+solution (or at many points at once), the dummy derivatives whose Jacobian blocks are best
+conditioned, and the quality of a given choice.
 
 Mattsson & Söderlind (1993) choose the dummies of each level as columns of the Jacobian
 of that level's equations with respect to its candidates that form a nonsingular block;
 this is done here by pivoted Gram–Schmidt (largest remaining column first), column norms
 scaled by stateSelect (a `prefer` variable is kept as a state unless the alternative is
-much better conditioned; `always` never becomes a dummy). The simulator asks for the best
-choice after initialization and along the solution, and switches the state set when the
-current one degrades (as for the pendulum, whose good states change along a swing).
+much better conditioned; `always` never becomes a dummy).
+
+The choice is made per independent block, as the dynamic-dummy-derivative methods of
+Mattsson, Olsson & Elmqvist (2000, "Dynamic selection of states in Dymola") do: the
+equations and candidates of all levels fall apart into the connected components of their
+incidence (a level's equation is joined to the candidates in it, to the equation it was
+differentiated from one level down, and a candidate to its integral one level down).
+A chain of N relative-state dampers is N blocks of one constraint, not one of N. A block
+whose Jacobian entries depend on parameters only is *static*: its choice is made once,
+after initialization, and never revisited. Only the *dynamic* blocks (entries that depend
+on the unknowns, discrete values, conditions or time, as the pendulum's `2x, 2y`) are
+checked along the solution, each on its own few nonzeros, many points per CasADi call;
+the Jacobian of the whole model is never formed.
 """
 
 from __future__ import annotations
 
+import heapq
+from dataclasses import dataclass
+
 import casadi as ca
 import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components, maximum_bipartite_matching
 
 from ..structure.graph import DummyLevel, IncidenceGraph, StateSelection
 
 _WEIGHT = {0: 1e6, 1: 10.0, 2: 1.0, 3: 0.1, 4: 0.0}  # by StateSelect: never .. always
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class SelectionBlock:
+    """One independent part of the choice: its levels (equations, candidates and the
+    structural dummies that belong to it, highest level first), the candidates' weights
+    per level, whether its Jacobian entries depend on parameters only (`static`), and per
+    level where each entry sits in the selector's vector of Jacobian nonzeros: entry
+    (rows[k], cols[k]) of the level's (equations x candidates) block is value nz[k]."""
+
+    levels: tuple[DummyLevel, ...]
+    weights: tuple[np.ndarray, ...]
+    static: bool
+    entries: tuple[tuple[np.ndarray, np.ndarray, np.ndarray], ...]
+
+
 class StateSelector:
+    """The numeric choice of dummies, block by block (see the module docstring)."""
+
     def __init__(self, graph: IncidenceGraph, selection: StateSelection, residual: ca.SX,
-                 var_syms: list, p_sym: ca.SX, c_sym: ca.SX, t: ca.SX) -> None:
+                 var_syms: list, p_sym: ca.SX, c_sym: ca.SX, t: ca.SX,
+                 n_parameters: int) -> None:
         self.graph = graph
         self.structural = selection
         self.levels = selection.levels
-        v = ca.vertcat(*var_syms)
-        self.f_jac = ca.Function("selection_jacobian", [v, p_sym, c_sym, t],
-                                 [ca.jacobian(residual, v)])
         self.der_to_var = graph.der_to_var()
+        self.n_vars = len(var_syms)
+        groups = _components(graph, self.levels, self.der_to_var)
+        rows = sorted({i for lv in self.levels for i in lv.eqs})
+        cols = sorted({d for lv in self.levels for d in lv.candidates})
+        v = ca.vertcat(*var_syms)
+        # only the level equations' rows, only the candidates' columns: sparse and small
+        jac = ca.jacobian(residual[rows], v[cols]) if rows else ca.SX(0, 0)
+        jr, jc = jac.sparsity().get_triplet() if rows else ([], [])
+        nz = jac.nz[:] if rows else ca.SX(0, 1)
+        # entries that vary along a run: through the unknowns, the discrete values (the
+        # rows of p after the parameters), the conditions or time
+        varying = ca.vertcat(v, p_sym[n_parameters:], c_sym, t)
+        moving = np.zeros(len(jr), dtype=bool)
+        if len(jr):
+            dep = ca.jacobian_sparsity(nz, varying)
+            moving[sorted(set(dep.get_triplet()[0]))] = True
+        nz_of: dict[int, list[tuple[int, int]]] = {}  # equation -> (candidate, nonzero)
+        for k, (r, c) in enumerate(zip(jr, jc)):
+            nz_of.setdefault(rows[r], []).append((cols[c], k))
+        var_eqs = graph.var_eqs()
+        blocks = []
+        for levels in groups:
+            static = not any(moving[k] for lv in levels for i in lv.eqs
+                             for _, k in nz_of.get(i, ()))
+            if static and len(levels) == 1 and len(levels[0].eqs) > 1:
+                # a static level splits further, into the diagonal blocks of its BLT form
+                blocks += [self._block([lv], nz_of, static)
+                           for lv in _triangular_blocks(levels[0], var_eqs)]
+            else:
+                blocks.append(self._block(levels, nz_of, static))
+        self.blocks = tuple(b for b in blocks if b is not None)
+        self.nz_static = np.array(sorted({int(k) for b in self.blocks if b.static
+                                          for e in b.entries for k in e[2]}), dtype=int)
+        self.nz_dynamic = np.array(sorted({int(k) for b in self.blocks if not b.static
+                                           for e in b.entries for k in e[2]}), dtype=int)
+        args = [v, p_sym, c_sym, t]
+        self.f_static = ca.Function("selection_static", args, [nz[self.nz_static.tolist()]]) \
+            if len(self.nz_static) else None
+        self.f_dynamic = ca.Function("selection_dynamic", args,
+                                     [nz[self.nz_dynamic.tolist()]]) \
+            if len(self.nz_dynamic) else None
+        self.n_nz = len(jr)
+        self._maps: dict[int, ca.Function] = {}
+        self._perm: dict[tuple[str, ...], np.ndarray] = {}
 
-    @property
-    def switchable(self) -> bool:
-        return any(len(lv.candidates) > len(lv.dummies) for lv in self.levels)
+    # ------------------------------------------------------------------ construction
+
+    def _block(self, levels: list[DummyLevel], nz_of: dict, static: bool):
+        """The SelectionBlock of one component (None when it has no choice to make)."""
+        if not any(len(lv.candidates) > len(lv.dummies) for lv in levels):
+            return None
+        entries, weights = [], []
+        for lv in levels:
+            r, c, k = [], [], []
+            at = {d: b for b, d in enumerate(lv.candidates)}
+            for a, i in enumerate(lv.eqs):
+                for d, q in nz_of.get(i, ()):
+                    if d in at:
+                        r.append(a)
+                        c.append(at[d])
+                        k.append(q)
+            entries.append((np.array(r, dtype=int), np.array(c, dtype=int),
+                            np.array(k, dtype=int)))
+            weights.append(np.array([self._weight(d) for d in lv.candidates]))
+        return SelectionBlock(levels=tuple(levels), weights=tuple(weights), static=static,
+                              entries=tuple(entries))
 
     def _weight(self, d: int) -> float:
         """How much a candidate derivative d should become a dummy (the variable whose
@@ -51,47 +143,92 @@ class StateSelector:
             w *= 10.0
         return w
 
+    # ------------------------------------------------------------------ queries
+
+    @property
+    def switchable(self) -> bool:
+        return bool(self.blocks)
+
+    @property
+    def dynamic(self) -> bool:
+        """Whether some block's choice can change along a run."""
+        return any(not b.static for b in self.blocks)
+
     def valid(self, dummies: tuple[int, ...]) -> bool:
         """States must be variables of the model, not derivatives of them: the integrator
         form x' = xd cannot have der(x) both as a state and as x's derivative."""
         return all(self.der_to_var[j] is None for j in self.selection(dummies).states)
 
-    def choose(self, values: np.ndarray, p, c, t) -> tuple[tuple[int, ...], float]:
-        """The best dummies at this point and the worst pivot ratio of that choice."""
-        jac = np.array(self.f_jac(values, p, c, t).full())
-        chosen_levels: list[tuple[int, ...]] = []
-        quality = 1.0
-        prev: tuple[int, ...] | None = None
-        for lv in self.levels:
-            if prev is None:
-                cands = list(lv.candidates)
-            else:
-                # the candidates of a lower level: the integrals of the chosen dummies above
-                cands = [self.der_to_var[d] for d in prev if self.der_to_var[d] is not None]
-                cands = [c_ for c_ in cands if c_ in lv.candidates] or list(lv.candidates)
-            block = jac[np.ix_(list(lv.eqs), cands)]
-            picked, q = _pivoted(block, [self._weight(d) for d in cands], len(lv.dummies))
-            chosen = tuple(sorted(cands[k] for k in picked))
-            chosen_levels.append(chosen)
-            quality = min(quality, q)
-            prev = chosen
-        return tuple(sorted(d for lv in chosen_levels for d in lv)), quality
+    def graph_values(self, names: tuple[str, ...], x_names, xd_names, z_names,
+                     w: np.ndarray) -> np.ndarray:
+        """The graph variables' values from w = (x, xd, z) stacked (one column per point),
+        for a variant with these names (the permutation is kept per variant)."""
+        key = (x_names, z_names)  # the graph order is the same in every variant
+        perm = self._perm.get(key)
+        if perm is None:
+            at = {n: k for k, n in enumerate((*x_names, *xd_names, *z_names))}
+            perm = self._perm[key] = np.array([at[n] for n in names], dtype=int)
+        return w[perm]
 
-    def quality_of(self, dummies: tuple[int, ...], values, p, c, t) -> float:
-        """The pivot quality (0: singular, 1: orthogonal) of a given choice."""
-        jac = np.array(self.f_jac(values, p, c, t).full())
-        q = 1.0
+    def improve(self, dummies: tuple[int, ...], values: np.ndarray, p, c, t, *,
+                dynamic_only: bool, initial: bool, force: bool,
+                below: float) -> tuple[tuple[int, ...], int]:
+        """The dummies with each block's choice replaced by that block's best one where
+        the current choice is poor (quality below `below`, or always when `initial` or
+        `force`) and the best is clearly better (hysteresis: 1.5 times, unless `force`).
+        Returns the dummies and the number of Jacobian entries evaluated."""
+        blocks = [b for b in self.blocks if not (dynamic_only and b.static)]
+        if not blocks:
+            return dummies, 0
+        nz, count = self._values_at(values, p, c, t, static=not dynamic_only)
         ds = set(dummies)
-        for lv in self.levels:
-            cols = [d for d in lv.candidates if d in ds]
-            if len(cols) != len(lv.eqs):
-                return 0.0
-            cands = list(lv.candidates)
-            block = jac[np.ix_(list(lv.eqs), cands)]
-            _, qq = _pivoted(block, [1.0] * len(cands), len(cols),
-                             forced=[cands.index(d) for d in cols])
-            q = min(q, qq)
-        return q
+        for b in blocks:
+            current = _block_quality(b, ds, nz[:, None])[0]
+            if not (force or initial) and current >= below:
+                continue
+            best, quality = _block_choice(b, ds, nz, self.der_to_var)
+            own = {d for lv in b.levels for d in lv.candidates}
+            if best == ds & own or (not force and quality <= 1.5 * current):
+                continue
+            ds = (ds - own) | best
+        out = tuple(sorted(ds))
+        return (out if out == dummies or self.valid(out) else dummies), count
+
+    def wanted(self, dummies: tuple[int, ...], values: np.ndarray, p, c,
+               ts: np.ndarray, below: float) -> np.ndarray:
+        """The indices of the points (values: one column per point, at times ts) where
+        `improve` would switch some dynamic block: its current choice's quality is below
+        `below` and its best choice differs and is more than 1.5 times better. One mapped
+        evaluation of the dynamic entries, the pivoting vectorized over the points."""
+        n = values.shape[1]
+        f = self._maps.get(n)
+        if f is None:
+            f = self._maps[n] = self.f_dynamic.map(n)
+        nz = np.zeros((self.n_nz, n))
+        out = f(values, np.tile(p, (n, 1)).T, np.tile(c, (n, 1)).T, ts.reshape(1, -1))
+        nz[self.nz_dynamic] = np.array(out)
+        ds = set(dummies)
+        want = np.zeros(n, dtype=bool)
+        for b in self.blocks:
+            if b.static:
+                continue
+            current = _block_quality(b, ds, nz)
+            poor = current < below
+            if not poor.any():
+                continue
+            same, quality = _batch_choice(b, ds, nz[:, poor], self.der_to_var)
+            want[np.flatnonzero(poor)[~same & (quality > 1.5 * current[poor])]] = True
+        return np.flatnonzero(want)
+
+    def _values_at(self, values, p, c, t, *, static: bool) -> tuple[np.ndarray, int]:
+        nz = np.zeros(self.n_nz)
+        count = 0
+        for f, idx in ((self.f_dynamic, self.nz_dynamic),
+                       (self.f_static if static else None, self.nz_static)):
+            if f is not None:
+                nz[idx] = np.array(f(values, p, c, t)).ravel()
+                count += len(idx)
+        return nz, count
 
     def selection(self, dummies: tuple[int, ...]) -> StateSelection:
         """The StateSelection with these dummies (states follow from them)."""
@@ -107,12 +244,262 @@ class StateSelector:
         return StateSelection(states=states, dummies=tuple(sorted(dummies)), levels=levels)
 
 
-def _pivoted(block: np.ndarray, weights: list[float], k: int,
-             forced: list[int] | None = None) -> tuple[list[int], float]:
-    """Pick k columns of `block` by pivoted Gram-Schmidt on the weighted columns (or take
-    the `forced` ones in order); the quality is the smallest pivot norm of a pick relative
-    to the largest remaining column at that step: 1 when each pick was the best available,
-    near 0 when a pick is nearly dependent on the earlier ones while another was not."""
+# --------------------------------------------------------------------------- blocks
+
+
+def _components(graph: IncidenceGraph, levels, der_to_var) -> list[list[DummyLevel]]:
+    """The levels split into connected components (union-find over equations and
+    candidates): each component as its levels, restricted to it, highest first."""
+    parent: dict[tuple[str, int], tuple[str, int]] = {}
+
+    def find(a):
+        while parent.setdefault(a, a) != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    def union(a, b):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+
+    var_eqs = graph.var_eqs()
+    diff_to_eq = graph.diff_to_eq()
+    for lv in levels:
+        eqs = set(lv.eqs)
+        for d in lv.candidates:
+            find(("v", d))
+            for i in var_eqs[d]:
+                if i in eqs:
+                    union(("v", d), ("e", i))
+            if der_to_var[d] is not None:
+                union(("v", d), ("v", der_to_var[d]))
+        for i in lv.eqs:
+            find(("e", i))
+            if diff_to_eq[i] is not None:
+                union(("e", i), ("e", diff_to_eq[i]))
+    comps: dict[tuple[str, int], list[DummyLevel]] = {}
+    for lv in levels:
+        eqs_of: dict[tuple[str, int], list[int]] = {}
+        cands_of: dict[tuple[str, int], list[int]] = {}
+        for i in lv.eqs:
+            eqs_of.setdefault(find(("e", i)), []).append(i)
+        for d in lv.candidates:
+            cands_of.setdefault(find(("v", d)), []).append(d)
+        dummies = set(lv.dummies)
+        for r, eqs in eqs_of.items():
+            cands = tuple(cands_of.get(r, ()))
+            comps.setdefault(r, []).append(DummyLevel(
+                eqs=tuple(eqs), candidates=cands,
+                dummies=tuple(d for d in cands if d in dummies)))
+    return [comps[r] for r in sorted(comps)]
+
+
+def _triangular_blocks(lv: DummyLevel, var_eqs) -> list[DummyLevel]:
+    """One level split into the diagonal blocks of its block-lower-triangular form with
+    respect to its structural dummies (Tarjan's strongly connected components of the
+    equations, an equation depending on the one its dummies are matched to), in order;
+    each block's candidates are those of its equations that occur in no earlier block.
+    Any choice that is nonsingular on every diagonal block leaves the level's matrix
+    block triangular with those diagonal blocks, hence nonsingular: the blocks choose
+    independently. (A chain of relative-state dampers: N blocks of one constraint, each
+    choosing between der(s_rel) and one absolute derivative.) Unsplit when the
+    structural dummies cannot be matched to the equations one to one."""
+    eqs, dummies = list(lv.eqs), list(lv.dummies)
+    d_pos = {d: b for b, d in enumerate(dummies)}
+    eq_pos = {i: a for a, i in enumerate(eqs)}
+    cands_of: list[list[int]] = [[] for _ in eqs]
+    for d in lv.candidates:  # in candidate order
+        for i in var_eqs[d]:
+            if i in eq_pos:
+                cands_of[eq_pos[i]].append(d)
+    rows, cols = [], []
+    for a, cs in enumerate(cands_of):
+        for d in cs:
+            if d in d_pos:
+                rows.append(a)
+                cols.append(d_pos[d])
+    n = len(eqs)
+    inc = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
+    match = maximum_bipartite_matching(inc, perm_type="column")  # eq -> dummy position
+    if np.any(match < 0):
+        return [lv]
+    eq_of_dummy = np.empty(n, dtype=int)
+    eq_of_dummy[match] = np.arange(n)
+    dep_r = [a for a, b in zip(rows, cols) if eq_of_dummy[b] != a]
+    dep_c = [eq_of_dummy[b] for a, b in zip(rows, cols) if eq_of_dummy[b] != a]
+    graph = csr_matrix((np.ones(len(dep_r)), (dep_r, dep_c)), shape=(n, n))
+    k, label = connected_components(graph, directed=True, connection="strong")
+    order = _topological(k, label, dep_r, dep_c)
+    members: list[list[int]] = [[] for _ in range(k)]
+    for a in range(n):
+        members[label[a]].append(a)
+    seen: set[int] = set()
+    out = []
+    for comp in order:
+        block_eqs = tuple(eqs[a] for a in members[comp])
+        own = {d for a in members[comp] for d in cands_of[a]}
+        cands = tuple(d for d in sorted(own) if d not in seen)
+        seen |= own
+        free = set(cands)
+        out.append(DummyLevel(eqs=block_eqs, candidates=cands,
+                              dummies=tuple(d for d in lv.dummies if d in free)))
+    return out
+
+
+def _topological(k: int, label: np.ndarray, dep_r: list[int], dep_c: list[int]) -> list[int]:
+    """The k components in an order where a component comes after those its equations
+    depend on (Kahn's algorithm on the condensation; ties by number)."""
+    after: list[set[int]] = [set() for _ in range(k)]
+    indeg = [0] * k
+    for a, b in zip(dep_r, dep_c):
+        ca_, cb = int(label[a]), int(label[b])
+        if ca_ != cb and ca_ not in after[cb]:
+            after[cb].add(ca_)
+            indeg[ca_] += 1
+    ready = [c for c in range(k) if indeg[c] == 0]
+    heapq.heapify(ready)
+    order = []
+    while ready:
+        c = heapq.heappop(ready)
+        order.append(c)
+        for e in sorted(after[c]):
+            indeg[e] -= 1
+            if indeg[e] == 0:
+                heapq.heappush(ready, e)
+    return order
+
+
+def _dense(b: SelectionBlock, k: int, nz: np.ndarray) -> np.ndarray:
+    """Level k of block b as (points, equations, candidates) from nz (entries, points)."""
+    lv = b.levels[k]
+    rows, cols, idx = b.entries[k]
+    a = np.zeros((nz.shape[1], len(lv.eqs), len(lv.candidates)))
+    a[:, rows, cols] = nz[idx].T
+    return a
+
+
+def _block_quality(b: SelectionBlock, ds: set[int], nz: np.ndarray) -> np.ndarray:
+    """The pivot quality (0: singular, 1: orthogonal) of the dummies `ds` in block b, at
+    each point (column) of nz: the worst over its levels."""
+    q = np.ones(nz.shape[1])
+    for k, lv in enumerate(b.levels):
+        forced = [a for a, d in enumerate(lv.candidates) if d in ds]
+        if len(forced) != len(lv.eqs):
+            return np.zeros(nz.shape[1])
+        q = np.minimum(q, _forced_quality(_dense(b, k, nz), forced))
+    return q
+
+
+def _block_choice(b: SelectionBlock, ds: set[int], nz: np.ndarray,
+                  der_to_var) -> tuple[set[int], float]:
+    """Block b's best dummies at the point nz (a vector), level by level: a lower level
+    chooses among the integrals of the dummies chosen above (Mattsson & Söderlind 1993:
+    a dummy's integral is a dummy one level down)."""
+    chosen: set[int] = set()
+    quality = 1.0
+    prev: list[int] | None = None
+    for k, lv in enumerate(b.levels):
+        allc = list(lv.candidates)
+        cands = allc
+        if prev is not None:
+            ints = [der_to_var[d] for d in prev if der_to_var[d] is not None]
+            cands = [d for d in ints if d in set(allc)] or allc
+        full = _dense(b, k, nz[:, None])[0]
+        cols = [allc.index(d) for d in cands]
+        w = b.weights[k][cols]
+        picked, q = _pivoted(full[:, cols], w, len(lv.dummies))
+        prev = sorted(cands[j] for j in picked)
+        chosen.update(prev)
+        quality = min(quality, q)
+    return chosen, quality
+
+
+def _batch_choice(b: SelectionBlock, ds: set[int], nz: np.ndarray,
+                  der_to_var) -> tuple[np.ndarray, np.ndarray]:
+    """`_block_choice` at every point (column) of nz at once: whether the best choice
+    equals the current dummies `ds`, and its quality. A lower level's columns outside the
+    integrals of the dummies picked above are zeroed, which is `_block_choice`'s
+    restriction to them (a zero column is never picked while another is not)."""
+    pts = nz.shape[1]
+    ar = np.arange(pts)
+    same = np.ones(pts, dtype=bool)
+    quality = np.ones(pts)
+    prev: list[np.ndarray] = []  # per pick of the level above: the candidate picked
+    prev_cands: list[int] = []
+    for k, lv in enumerate(b.levels):
+        a = _dense(b, k, nz)
+        cands = list(lv.candidates)
+        if prev:
+            allowed = np.zeros((pts, len(cands)), dtype=bool)
+            at = {d: c for c, d in enumerate(cands)}
+            for pick in prev:
+                for c_above, d in enumerate(prev_cands):
+                    j = der_to_var[d]
+                    if j is not None and j in at:
+                        allowed[pick == c_above, at[j]] = True
+            allowed[~allowed.any(axis=1)] = True  # none of them here: all candidates
+            a = a * allowed[:, None, :]
+        picks, q = _pivoted_batch(a, b.weights[k], len(lv.dummies))
+        chosen = np.zeros((pts, len(cands)), dtype=bool)
+        for pick in picks:
+            chosen[ar, pick] = True
+        current = np.array([d in ds for d in cands])
+        same &= np.all(chosen == current, axis=1)
+        quality = np.minimum(quality, q)
+        prev, prev_cands = picks, cands
+    return same, quality
+
+
+def _pivoted_batch(a: np.ndarray, weights: np.ndarray, k: int):
+    """`_pivoted` on a batch of blocks a (points, rows, cols): the k picks (each an
+    array over the points) and the quality per point."""
+    pts = a.shape[0]
+    ar = np.arange(pts)
+    r = a.copy()
+    q = np.ones(pts)
+    taken = np.zeros((pts, a.shape[2]), dtype=bool)
+    picks = []
+    for _ in range(k):
+        norms = np.linalg.norm(r, axis=1)
+        best = np.where(taken, -1.0, norms).max(axis=1)
+        score = norms * weights
+        score[taken] = -1.0
+        score[:, weights == 0.0] = -0.5  # 'always': only if nothing else is left
+        j = np.argmax(score, axis=1)
+        nj = norms[ar, j]
+        ok = (nj > 1e-300) & (best > 1e-300)
+        q = np.where(ok, np.minimum(q, nj / np.where(ok, best, 1.0)), 0.0)
+        u = r[ar, :, j] / np.where(ok, nj, 1.0)[:, None]
+        r = r - u[:, :, None] * np.einsum("pm,pmk->pk", u, r)[:, None, :]
+        taken[ar, j] = True
+        picks.append(j)
+    return picks, q
+
+
+def _forced_quality(a: np.ndarray, forced: list[int]) -> np.ndarray:
+    """`_pivoted`'s quality of the columns `forced` (in order) for a batch of blocks
+    a (points, rows, cols), vectorized over the points."""
+    r = a.copy()
+    q = np.ones(a.shape[0])
+    for step, j in enumerate(forced):
+        norms = np.linalg.norm(r, axis=1)
+        avail = norms.copy()
+        avail[:, forced[:step]] = -1.0
+        best = avail.max(axis=1)
+        nj = norms[:, j]
+        ok = (nj > 1e-300) & (best > 1e-300)
+        q = np.where(ok, np.minimum(q, nj / np.where(ok, best, 1.0)), 0.0)
+        u = r[:, :, j] / np.where(ok, nj, 1.0)[:, None]
+        r = r - u[:, :, None] * np.einsum("pm,pmk->pk", u, r)[:, None, :]
+    return q
+
+
+def _pivoted(block: np.ndarray, weights, k: int) -> tuple[list[int], float]:
+    """Pick k columns of `block` by pivoted Gram-Schmidt on the weighted columns; the
+    quality is the smallest pivot norm of a pick relative to the largest remaining column
+    at that step: 1 when each pick was the best available, near 0 when a pick is nearly
+    dependent on the earlier ones while another was not."""
     a = np.array(block, dtype=float)
     if a.size == 0 or k == 0:
         return [], 1.0
@@ -120,18 +507,15 @@ def _pivoted(block: np.ndarray, weights: list[float], k: int,
     picked: list[int] = []
     quality = 1.0
     r = a.copy()
-    for step in range(k):
+    for _ in range(k):
         norms = np.linalg.norm(r, axis=0)
         avail = norms.copy()
         avail[picked] = -1.0
         best = float(avail.max()) if avail.size else 0.0
-        if forced is not None:
-            j = forced[step]
-        else:
-            score = norms * w
-            score[picked] = -1.0
-            score[w == 0.0] = -0.5  # 'always': only if nothing else is left
-            j = int(np.argmax(score))
+        score = norms * w
+        score[picked] = -1.0
+        score[w == 0.0] = -0.5  # 'always': only if nothing else is left
+        j = int(np.argmax(score))
         if norms[j] <= 1e-300 or best <= 1e-300:
             return picked + [j], 0.0
         quality = min(quality, norms[j] / best)

@@ -200,27 +200,28 @@ class _quiet:  # noqa: N801 - a context manager used like a function
 
 def _graph_values(st: RunState) -> np.ndarray:
     d = st.variant.dae
-    vals = dict(zip(d.x, st.x))
-    vals.update(zip(d.xd, st.xd))
-    vals.update(zip(d.z, st.z))
-    return np.array([vals[n] for n in d.graph_names])
+    return st.model.selector.graph_values(d.graph_names, d.x, d.xd, d.z,
+                                          np.concatenate([st.x, st.xd, st.z]))
 
 
 def switch_states(st: RunState, *, initial: bool = False, force: bool = False) -> bool:
-    """Switch to the best-conditioned choice of states if the current one is poor
-    (Mattsson & Söderlind's dummy derivatives chosen numerically); True if switched."""
+    """Switch to a better-conditioned choice of states where the current one is poor
+    (Mattsson & Söderlind's dummy derivatives chosen numerically, block by block); True
+    if switched. After initialization (`initial`) every block chooses, the static ones
+    (Jacobian entries depending on parameters only) for the whole run; later only the
+    dynamic blocks are looked at, and only they are re-chosen when `force`d (after a
+    failed integration)."""
     sel = st.model.selector
     if sel is None:
         return False
     vals = _graph_values(st)
-    current = sel.quality_of(st.dummies, vals, st.p, st.c, st.t)
-    if not force and not initial and current >= SWITCH_BELOW:
+    best, count = sel.improve(st.dummies, vals, st.p, st.c, st.t, dynamic_only=not initial,
+                              initial=initial, force=force, below=SWITCH_BELOW)
+    if count:
+        st.stats.selection_jacobians += 1
+        st.stats.selection_entries += count
+    if best == st.dummies:
         return False
-    best, quality = sel.choose(vals, st.p, st.c, st.t)
-    if best == st.dummies or not sel.valid(best):
-        return False
-    if not force and quality <= 1.5 * current:
-        return False  # hysteresis: switch only for a clearly better choice
     v = st.model.variant(best)
     if v is None:
         return False
@@ -232,3 +233,17 @@ def switch_states(st: RunState, *, initial: bool = False, force: bool = False) -
     st.z = np.array([by_name[n] for n in d.z])
     st.stats.state_switches.append((st.t, d.x))
     return True
+
+
+def switch_points(st: RunState, xs: np.ndarray, zs: np.ndarray, ts: np.ndarray) -> np.ndarray:
+    """The points of a window (states xs, (xd, z) zs, times ts) where `switch_states`
+    would switch: a dynamic block's current choice has degraded below SWITCH_BELOW and a
+    clearly better one exists. One mapped evaluation of the dynamic blocks' Jacobian
+    entries over all the points, the pivoting vectorized: no Python loop over them."""
+    sel = st.model.selector
+    d = st.variant.dae
+    n = len(ts)
+    vals = sel.graph_values(d.graph_names, d.x, d.xd, d.z, np.vstack([xs, zs]))
+    st.stats.selection_jacobians += n
+    st.stats.selection_entries += n * len(sel.nz_dynamic)
+    return sel.wanted(st.dummies, vals, st.p, st.c, ts, SWITCH_BELOW)

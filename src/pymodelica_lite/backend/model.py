@@ -85,20 +85,22 @@ class _Built:
     """What a `Variant` makes on first use. The integrators and mapped functions are
     rebuilt after unpickling; the rootfinders are kept."""
 
-    __slots__ = ("integrators", "w_maps", "out_maps", "solvers")
+    __slots__ = ("integrators", "w_maps", "out_maps", "solvers", "linear_solver")
 
     def __init__(self) -> None:
         self.integrators: dict[tuple, ca.Function] = {}  # (windows, tol, steps, step0)
         self.w_maps: dict[int, ca.Function] = {}
         self.out_maps: dict[int, ca.Function] = {}
         self.solvers: dict[str, ca.Function | None] = {}
+        self.linear_solver: str | None = None  # the integrators' (`_linear_solver`)
 
     def __getstate__(self):
-        return {"solvers": self.solvers}
+        return {"solvers": self.solvers, "linear_solver": self.linear_solver}
 
     def __setstate__(self, state) -> None:
         self.__init__()
         self.solvers = state["solvers"]
+        self.linear_solver = state.get("linear_solver")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True, eq=False)
@@ -346,8 +348,10 @@ def _integrator(v: Variant, m: int, tol: float, max_steps: int,
     x = ca.SX.sym("_clock") if extra_state else d.x_sym
     grid = [k / m for k in range(1, m + 1)]
     par = ca.vertcat(d.p_sym, d.c_sym, t0, h)
+    if v.built.linear_solver is None:
+        v.built.linear_solver = _linear_solver(v)
     opts = {"reltol": tol, "abstol": tol * 1e-1, "max_num_steps": max_steps,
-            "linear_solver": "csparse",
+            "linear_solver": v.built.linear_solver,
             # failures are reported by pml with names and times, not by SUNDIALS' prints
             "disable_internal_warnings": True, "show_eval_warnings": False}
     if step0 is not None:
@@ -368,6 +372,33 @@ def _integrator(v: Variant, m: int, tol: float, max_steps: int,
     return ca.integrator(f"idas{m}", "idas",
                          {"x": x, "z": z, "p": par, "t": tau, "ode": ode, "alg": alg},
                          0.0, grid, opts)
+
+
+_FILL_LIMIT = 20  # natural-order factor fill, in multiples of the pattern, that csparse bears
+
+
+def _linear_solver(v: Variant) -> str:
+    """csparse (the fastest on chains in their natural order, notes/casadi-3.8.md), unless
+    the state order makes its factorization fill in: csparse's LU keeps the natural order,
+    and a chain whose states are velocities first, then relative positions (what the
+    selection of relative states gives) fills the Schur complement of the velocity block
+    completely (measured: 1000 masses, 28 s against 30 ms with 'qr', whose sparse QR
+    orders the columns by AMD). The fill is estimated by the symbolic Cholesky factor of
+    the symmetrized pattern in natural order, an upper bound of LU's without pivoting."""
+    d = v.dae
+    if v.explicit_w is not None and v.nx:
+        sp = ca.jacobian(v.explicit_w[:v.nx], d.x_sym).sparsity()
+    else:
+        w = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym)
+        sp = ca.jacobian(ca.vertcat(d.xd_sym, d.residual), w).sparsity() \
+            if w.shape[0] == d.residual.shape[0] + d.x_sym.shape[0] else None
+    # (above some 10^4 unknowns the symbolic factor of a bad order would itself take
+    # gigabytes: those stay with csparse, as before)
+    if sp is None or not 64 <= sp.size1() <= 12000 or sp.size1() != sp.size2():
+        return "csparse"
+    sym = sp + sp.T + ca.Sparsity.diag(sp.size1())
+    factor, _ = sym.ldl(False)
+    return "qr" if factor.nnz() > _FILL_LIMIT * sym.nnz() else "csparse"
 
 
 def _compile_whens(d: DaeSystem) -> tuple[WhenClause, ...]:

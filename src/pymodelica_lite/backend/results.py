@@ -27,6 +27,10 @@ class SimStats:
     integrator_calls: int = 0
     solver: str = ""
     state_switches: list[tuple[float, tuple[str, ...]]] = field(default_factory=list)
+    # the numeric state selection's cost: at how many points a selection Jacobian was
+    # evaluated, and how many of its entries in all (only the blocks that need it)
+    selection_jacobians: int = 0
+    selection_entries: int = 0
 
 
 class SimResult:

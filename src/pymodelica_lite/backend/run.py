@@ -16,9 +16,9 @@ import numpy as np
 from ..errors import SimulationError
 from .events import finish, first_event, handle_event
 from .initialize import initialize
-from .integrate import locate_failure, switch_states, window
+from .integrate import locate_failure, switch_points, switch_states, window
 from .model import CompiledModel
-from .record import output_matrix, record_block, record_point
+from .record import output_matrix, record_block
 from .results import SimResult
 from .simulate import RunState, SimOptions
 
@@ -73,6 +73,8 @@ def _integrate(st: RunState, grid: np.ndarray) -> None:
         if st.terminated is not None:
             warnings.warn(f"terminate at t = {st.t:.6g}: {st.terminated}", stacklevel=3)
             return
+        if st.model.selector is not None:
+            switch_states(st)  # the choice of states is checked at events too
         if abs(st.t - grid[k + 1] if k + 1 < len(grid) else 0) < 1e-14:
             k += 1
 
@@ -113,23 +115,30 @@ def _after_failure(st: RunState, err: SimulationError, t_a: float, h: float, n: 
 
 
 def _keep(st: RunState, xs, zs, t_a: float, h: float, n: int, upto: int) -> tuple[int, bool]:
-    """Record the window's first `upto` points and move the run to the last of them:
-    all at once, or, with run-time state selection, point by point up to a switch.
+    """Record the window's first `upto` points and move the run to the last of them; with
+    dynamic state selection, only up to the first point where the choice of states has
+    degraded and a better one was switched to (all points checked at once).
     Returns (points kept, whether the states switched)."""
-    nx = st.variant.nx
-    if st.model.selector is None:
-        if upto:
-            ts = t_a + h * np.arange(1, upto + 1) / n
-            record_block(st, xs[:, :upto], zs[:nx, :upto], zs[nx:, :upto], ts)
-            st.t = float(ts[-1])
-            st.x = xs[:, upto - 1].copy()
-            st.xd, st.z = zs[:nx, upto - 1].copy(), zs[nx:, upto - 1].copy()
-        return upto, False
-    for i in range(upto):
-        st.t = t_a + h * (i + 1) / n
-        st.x = xs[:, i]
-        st.xd, st.z = zs[:nx, i], zs[nx:, i]
-        record_point(st)
-        if switch_states(st):
-            return i + 1, True
+    if not upto:
+        return 0, False
+    ts = t_a + h * np.arange(1, upto + 1) / n
+    sel = st.model.selector
+    start = 0
+    if sel is not None and sel.dynamic:
+        for i in switch_points(st, xs[:, :upto], zs[:, :upto], ts):
+            _advance(st, xs, zs, ts, start, i + 1)
+            start = i + 1
+            if switch_states(st):
+                return i + 1, True
+    if start < upto:
+        _advance(st, xs, zs, ts, start, upto)
     return upto, False
+
+
+def _advance(st: RunState, xs, zs, ts, a: int, b: int) -> None:
+    """Record the points a..b-1 of a window and move the run to point b-1."""
+    nx = st.variant.nx
+    record_block(st, xs[:, a:b], zs[:nx, a:b], zs[nx:, a:b], ts[a:b])
+    st.t = float(ts[b - 1])
+    st.x = xs[:, b - 1].copy()
+    st.xd, st.z = zs[:nx, b - 1].copy(), zs[nx:, b - 1].copy()
