@@ -246,10 +246,11 @@ def measure(label: str, model, intervals: int, args, baseline=None, probes=()):
         for which, fn in fns.items():
             row[f"base_{which}"], xs = timed(fn, args.runs, args.slow)
             if which == "cvodes":
-                diff = 0.0
+                diff, scale = 0.0, 0.0
                 for k, name in probes:
                     diff = max(diff, float(np.max(np.abs(np.asarray(r[name])[1:] - xs[k]))))
-                row["diff"] = diff
+                    scale = max(scale, float(np.max(np.abs(xs[k]))))
+                row["diff"], row["scale"] = diff, scale
     return row, r
 
 
@@ -305,7 +306,9 @@ def row_text(r: dict) -> str:
     return (f"compile {fmt(med(r['compile']))}  sim {fmt(med(r['sim']))} (sim1 "
             f"{fmt(r['sim1'])}, n={len(r['sim'])})  base {r['solver']} {fmt(same)}  "
             f"ratio {ratio}  steps {r['steps']}  switches {r['switches']}  selection "
-            f"points {r['sel_points']}  |diff| {r.get('diff', float('nan')):.1e}")
+            f"points {r['sel_points']}  |diff| {r.get('diff', float('nan')):.1e}"
+            + (f" (scale {r['scale']:.3g}, rel {r['diff'] / r['scale']:.1e})"
+               if r.get("scale") else ""))
 
 
 def targets(rows: list[dict]) -> None:
@@ -319,8 +322,10 @@ def targets(rows: list[dict]) -> None:
               f"{'PASS' if ratio <= 1.5 else 'FAIL'} (<= 1.5x)")
         c = med(r["compile"])
         print(f"  relchain N=1000 compile {c:.2f} s  {'PASS' if c < 2 else 'FAIL'} (< 2 s)")
-        print(f"  relchain N=1000 |pml - hand| {r['diff']:.1e}  "
-              f"{'PASS' if r['diff'] <= 1e-6 else 'FAIL'} (<= 1e-6)")
+        rel = r["diff"] / r["scale"]
+        print(f"  relchain N=1000 |pml - hand| {r['diff']:.1e} absolute, {rel:.1e} relative "
+              f"to the largest position {r['scale']:.3g}  "
+              f"{'PASS' if r['diff'] <= 1e-6 else 'FAIL'} (<= 1e-6 absolute)")
     a, b = by.get("pendulum 500"), by.get("pendulum 10000")
     if a and b:
         q = med(b["sim"]) / med(a["sim"])
