@@ -287,7 +287,8 @@ class Model:
     def simulate(self, *, start_time: float | None = None, stop_time: float | None = None,
                  tolerance: float | None = None, intervals: int | None = None,
                  interval: float | None = None, parameters: Mapping[str, object] | None = None,
-                 progress: Callable[[float], object] | None = None):
+                 progress: Callable[[float], object] | None = None,
+                 stop_on_chattering: bool = False):
         """Run the model and return its `SimResult`.
 
         Settings take command-line style precedence: arguments > the model's `experiment`
@@ -308,6 +309,10 @@ class Model:
         callback the integrator restarts at those points, which can change results
         within the tolerance. Every wrong argument raises `ArgumentError` (a `PmlError`,
         code R709) naming it.
+
+        A when-condition still true right after its reinit (a bouncing ball at rest) is
+        a warning (R712) and the run goes on, as the Modelica semantics say;
+        `stop_on_chattering=True` ends the run there instead (like terminate()).
         """
         from .backend.run import simulate as run
         from .backend.simulate import SimOptions
@@ -320,7 +325,8 @@ class Model:
         t0, t1, tol, n = _settings(self.flat.experiment, start_time, stop_time, tolerance,
                                    intervals, interval)
         options = SimOptions(start_time=t0, stop_time=t1, intervals=n, tolerance=tol,
-                             max_window=-(-n // _PROGRESS_STEPS) if progress else None)
+                             max_window=-(-n // _PROGRESS_STEPS) if progress else None,
+                             stop_on_chattering=bool(stop_on_chattering))
         model = self
         if mods and {**self._modifiers, **mods} != self._modifiers:
             model = self._recompiled({**self._modifiers, **mods})

@@ -110,6 +110,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="plot the selected variables (the first 12) to an image file")
     sim.add_argument("--quiet", "-q", action="store_true",
                      help="print only errors and warnings (no progress bar, no final values)")
+    sim.add_argument("--verbose", "-v", action="store_true",
+                     help="after an error, also print what the numerical solvers (CasADi, "
+                          "SUNDIALS) printed, whole")
     _add_path_option(sim)
 
     explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
@@ -282,7 +285,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             if bar is not None:
                 bar.close()
             for w in caught:
-                print(f"warning: {w.message}", file=sys.stderr)
+                print(_warning_text(w.message), file=sys.stderr)
     names = [n for n in res.names if select.search(n)] if select else list(res.names)
     _write_results(res, names, args)
     if args.quiet:
@@ -392,6 +395,13 @@ _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
              "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain}
 
 
+def _warning_text(message) -> str:
+    """'warning[R713]: ...' for a warning with a code (`SimulationWarning`), else
+    'warning: ...'."""
+    code = getattr(message, "code", None)
+    return f"warning[{code}]: {message}" if code else f"warning: {message}"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run `pml` with `argv` (default: sys.argv[1:]) and return the exit code."""
     ap = _parser()
@@ -406,7 +416,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     shown = warnings.showwarning
     # warnings (e.g. a parameter without a value) in words, not with pml's source lines
-    warnings.showwarning = lambda message, *_a, **_k: print(f"warning: {message}",
+    warnings.showwarning = lambda message, *_a, **_k: print(_warning_text(message),
                                                             file=sys.stderr)
     try:
         return _COMMANDS[args.command](args)
@@ -421,6 +431,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except PmlError as e:
         print(e.render(), file=sys.stderr)
+        output = getattr(e, "solver_output", ())
+        if output and getattr(args, "verbose", False):
+            print(f"--- what the numerical solvers printed ({len(output):,} lines) ---",
+                  file=sys.stderr)
+            print("\n".join(output), file=sys.stderr)
         n = len(e.diagnostics)
         if n > 1:
             print(f"{n} errors", file=sys.stderr)

@@ -25,7 +25,7 @@ from types import MappingProxyType
 
 from .diagnostics import PmlError, Severity
 
-__all__ = ["CODES", "ErrorCode", "Phase", "lookup", "main", "markdown", "ParseError", "LoadError",
+__all__ = ["CODES", "ErrorCode", "SimulationWarning", "Phase", "lookup", "main", "markdown", "ParseError", "LoadError",
            "LookupError_", "InstantiationError", "FlattenError", "BalanceError",
            "StructureError", "CompileError", "SimulationError", "ParameterError",
            "ArgumentError"]
@@ -143,6 +143,13 @@ _TABLE: tuple[tuple, ...] = (
     ("R708", "an assertion (level error) failed"),
     ("R709", ("a simulation argument of the wrong type or out of range (a time, tolerance, "
               "interval or value)")),
+    ("R710", "a variable became not-a-number or infinite (named with its equation and the time)"),
+    ("R711", "the solution diverges: values beyond the divergence bound (1e15 by default)"),
+    ("R712", ("a when-condition still true right after its reinit (a ball at rest): it will "
+              "not act again"), (Severity.WARNING,)),
+    ("R713", "a value outside its min/max attributes at an output point", (Severity.WARNING,)),
+    ("R714", "initialization converged far from the start values (perhaps another solution)",
+     (Severity.WARNING,)),
 )
 
 _BY_LETTER = {p.letter: p for p in Phase}
@@ -253,6 +260,19 @@ class SimulationError(PmlError):
         self.time = time
         self.variables = tuple(variables)
         self.reason = reason
+        # what CasADi and SUNDIALS printed during the run, one string per line (the
+        # message only counts them; `pml simulate -v` prints them)
+        self.solver_output: tuple[str, ...] = ()
+
+
+class SimulationWarning(UserWarning):
+    """A warning of a run (R712-R714) with its code: `warnings.warn(SimulationWarning(
+    code, message))`; str() is the message, the command line prints the code with it."""
+
+    def __init__(self, code: str, message: str) -> None:
+        super().__init__(message)
+        self.code = code
+        self.message = message
 
 
 class ParameterError(PmlError):

@@ -165,7 +165,10 @@ def test_every_phase_has_codes_and_every_meaning_is_one_line() -> None:
     for e in CODES.values():
         assert e.meaning and "\n" not in e.meaning and len(e.meaning) <= 110, e
         assert e.meaning == e.meaning.strip() and not e.meaning.endswith("."), e
-        assert e.severities and Severity.ERROR in e.severities, e
+        # the run's warnings (R712-R714: chattering, min/max, far from the guesses)
+        # are never errors
+        assert e.severities and (Severity.ERROR in e.severities
+                                 or e.code in WARNING_ONLY), e
 
 
 def test_codes_are_listed_in_order() -> None:
@@ -179,9 +182,14 @@ def test_the_registry_is_read_only() -> None:
         CODES["P101"].meaning = "changed"  # type: ignore[misc]
 
 
+WARNING_ONLY = {"R712", "R713", "R714"}
+
+
 def test_the_outer_without_inner_code_is_also_a_warning() -> None:
     assert CODES["I314"].severities == (Severity.ERROR, Severity.WARNING)
-    assert sum(Severity.WARNING in e.severities for e in CODES.values()) == 1
+    assert {e.code for e in CODES.values() if Severity.WARNING in e.severities} \
+        == {"I314"} | WARNING_ONLY
+    assert all(CODES[c].severities == (Severity.WARNING,) for c in WARNING_ONLY)
 
 
 def test_lookup() -> None:

@@ -60,6 +60,10 @@ class DaeSystem:
     initial_unknowns: tuple[str, ...]  # fixed = false parameters (solved at initialization)
     initial_conditions: tuple[InitialCondition, ...]
     start: dict[str, float] = field(default_factory=dict)  # start values (guesses)
+    # the same as expressions of p_sym (a start given by parameters follows their values)
+    start_sym: dict[str, ca.SX] = field(default_factory=dict)
+    # (name, min, max) of the variables with min/max attributes (SX of p, or None)
+    bounds: tuple[tuple[str, ca.SX | None, ca.SX | None], ...] = ()
     # every result variable, in result order; its value is given by `output_sources`
     output_names: tuple[str, ...] = ()
     when_equations: tuple[F.FlatWhenEquation, ...] = ()

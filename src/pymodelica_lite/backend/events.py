@@ -15,10 +15,12 @@ initialization (`initial_whens`), `when terminal()` ones at the end (`finish`).
 from __future__ import annotations
 
 import math
+import warnings
 
+import casadi as ca
 import numpy as np
 
-from ..errors import SimulationError
+from ..errors import SimulationError, SimulationWarning
 from .integrate import state_at
 from .model import call
 from .record import record_point
@@ -68,32 +70,115 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
     # locate each flipped indicator's crossing; the earliest one is the event
     best_t = t_b
     for i in flipped:
-        # a relation switches where its indicator crosses 0, a held step (floor, ...)
-        # where its argument crosses the bound of its interval
-        k = crossing_offset(v.dae.relations[i].op, st.c[i], g_b[i])
-        t_i = _locate(lambda t, i=i, k=k: indicator_values(t)[i] - k, t_a, t_b,
-                      g_a[i] - k, g_b[i] - k)
-        best_t = min(best_t, t_i)
+        best_t = min(best_t, _crossing(st, i, indicator_values, t_a, t_b, g_a[i], g_b[i]))
     st.x, st.xd, st.z = state_at(st, t_a, x_a, xd_a, z_a, best_t)
     st.t = best_t
     times = st.recording.times
     if not (times and best_t - times[-1] <= 1e-14 * max(1.0, abs(best_t))):
         record_point(st)  # left limit (an event at an output point has it already)
-    apply_event(st)
+    # a flipped relation whose indicator is at zero with zero rate (a ball dropped from
+    # h = 0 at rest) takes the side it was seen on at t_b: else nothing would change at
+    # this instant and the run would find the same event again, for ever
+    # (at the left point itself, whatever its rate: it did not leave the switching point)
+    ahead = ({i: relation_value(v.dae.relations[i].op, g_b[i]) for i in flipped},
+             best_t <= t_a)
+    left = (st.p.copy(), st.c.copy())
+    apply_event(st, ahead)
+    _check_chattering(st, left)
     record_point(st)  # right limit
     st.stats.events += 1
     st.stats.event_times.append(best_t)
 
 
-def apply_event(st: RunState) -> None:
+def _crossing(st: RunState, i: int, indicator_values, t_a: float, t_b: float,
+              g_a: float, g_b: float) -> float:
+    """The crossing of relation i in (t_a, t_b]. When the left point already lies on the
+    far side up to rounding (an event's restart just below a switching point: the ball
+    leaves h = -1e-13 upwards), the interval is sampled for a point on the held side
+    first, else the secant would 'find' the crossing at t_b (0.02 s late, measured)."""
+    v = st.variant
+    op, held = v.dae.relations[i].op, st.c[i]
+    k = crossing_offset(op, held, g_b)
+    if relation_value(op, g_a) != held:
+        # from just after t_a (where g has moved twice its distance from zero at its
+        # rate) in doubling steps, to a point on the held side, then on to the far side
+        dg = float(np.array(v.f_dind(st.x, st.xd, st.z, st.p, st.c, t_a)).ravel()[i])
+        step = 2 * abs(g_a) / abs(dg) if dg else 0.0
+        step = max(step, 1e-12 * max(1.0, abs(t_a)))
+        prev, g_prev, seen_held = t_a, g_a, False
+        while True:
+            t = min(t_a + step, t_b)
+            g = indicator_values(t)[i] if t < t_b else g_b
+            if relation_value(op, g) == held:
+                seen_held = True
+            elif seen_held:
+                return _locate(lambda s: indicator_values(s)[i] - k, prev, t,
+                               g_prev - k, g - k)
+            else:
+                return t_a  # it never left the switching point: the event is now
+            if t >= t_b:
+                return t_b
+            prev, g_prev, step = t, g, 2 * step
+    return _locate(lambda t: indicator_values(t)[i] - k, t_a, t_b, g_a - k, g_b - k)
+
+
+def _check_chattering(st: RunState, left: tuple) -> None:
+    """R712: a when-clause that acted at this event with a reinit of a state its
+    condition reacts to, and whose condition is still true right after (the ball at
+    rest: h < 0 stays true, so no new edge, and the ball falls through the floor). By
+    the Modelica semantics the run goes on (a warning); `stop_on_chattering` ends it
+    here instead, like terminate()."""
+    v = st.variant
+    for k, clause in enumerate(v.whens):
+        reinits = [index for kind, index, _ in clause.actions if kind == "reinit"]
+        if not reinits:
+            continue
+        args = (st.xd, st.z)
+        was = float(clause.condition(st.x, *args, left[0], left[1], st.t, left[0]))
+        now = float(clause.condition(st.x, *args, st.p, st.c, st.t, st.p))
+        if was or not now or not _reacts_to(v, k, reinits):
+            continue
+        text = v.dae.when_equations[clause.group]
+        where = f" ({text.span})" if text.span else ""
+        message = (f"the when-condition{where} is still true right after its reinit at "
+                   f"t = {st.t:.6g}: it cannot become true again, so it will not act again "
+                   f"(a bouncing ball at rest falls through the floor from here)")
+        if st.options.stop_on_chattering:
+            st.terminated = message + "; the run stops here (stop_on_chattering)"
+        warnings.warn(SimulationWarning("R712", message), stacklevel=5)
+
+
+def _reacts_to(v, k: int, states: list[int]) -> bool:
+    """Whether clause k's condition depends on one of `states` through the indicators
+    of its relations or their rates (h < 0 reacts to v: der(h) = v): a condition like
+    `time > 1` that stays true after its reinit is not chattering."""
+    d = v.dae
+    cond = d.whens[k][0]
+    rels = [i for i in range(d.c_sym.shape[0]) if ca.depends_on(cond, d.c_sym[i])]
+    names = set()
+    for i in rels:
+        names |= {s.name() for s in ca.symvar(d.relations[i].indicator)}
+    # one step through the equations: the derivatives of the states named, and what
+    # the equations that contain those derivatives use
+    ders = {d.xd[j] for j, n in enumerate(d.x) if n in names}
+    for row in range(d.residual.shape[0]):
+        used = {s.name() for s in ca.symvar(d.residual[row])}
+        if used & ders:
+            names |= used
+    return any(d.x[j] in names for j in states)
+
+
+def apply_event(st: RunState, ahead: tuple[dict[int, float], bool] | None = None) -> None:
     """The event iteration at the current instant (spec 8.6): each step evaluates the
     when-conditions on the discrete values and relations at its start, with pre(v) the
     values at the start of the step before (so that edge(b), and a condition on a
     variable assigned at this event, are seen), acts on those that rose since the step
-    before, and goes on until nothing fires and no relation changes (R707 after 50)."""
+    before, and goes on until nothing fires and no relation changes (R707 after 50).
+    `ahead`: (values of relations, whatever their rate) for relations at zero that take
+    the side they were seen on (see handle_event)."""
     before = (st.p.copy(), st.c, st.p.copy())  # (values, relations, pre-values)
     for _ in range(50):
-        c_new = _conditions_at_state(st)
+        c_new = _conditions_at_state(st, ahead)
         changed = not np.array_equal(c_new, st.c)
         st.c = c_new
         now = (st.p.copy(), st.c, before[0])
@@ -103,23 +188,31 @@ def apply_event(st: RunState) -> None:
             resolve_algebraics(st)
         if not changed and not fired:
             return
-        if not fired and np.array_equal(_conditions_at_state(st), st.c):
+        if not fired and np.array_equal(_conditions_at_state(st, ahead), st.c):
             return
     raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not converge",
                           None, time=st.t)
 
 
-def _conditions_at_state(st: RunState) -> np.ndarray:
+def _conditions_at_state(st: RunState,
+                         ahead: tuple[dict[int, float], bool] | None = None) -> np.ndarray:
     """The relations just after the current instant: an indicator that is zero up to
     the root-finding accuracy takes the side it is moving to (else a bouncing ball
-    would see a second event right after the first, when h leaves zero again)."""
+    would see a second event right after the first, when h leaves zero again); one of
+    `ahead` = (values, any rate) that is at zero with zero rate (or any rate) takes the
+    value given there."""
     v = st.variant
     if v.nc == 0:
         return np.zeros(0)
     args = (st.x, st.xd, st.z, st.p, st.c, st.t)
     g = np.array(v.f_ind(*args)).ravel()
     dg = np.array(v.f_dind(*args)).ravel()
-    return np.array([value_after(r.op, gi, di) for r, gi, di in zip(v.dae.relations, g, dg)])
+    out = np.array([value_after(r.op, gi, di) for r, gi, di in zip(v.dae.relations, g, dg)])
+    values, any_rate = ahead if ahead is not None else ({}, False)
+    for i, value in values.items():
+        if abs(g[i]) <= 1e-9 * (1.0 + abs(dg[i])) and (any_rate or abs(dg[i]) <= 1e-9):
+            out[i] = value
+    return out
 
 
 def fire_whens(st: RunState, before, after) -> bool:

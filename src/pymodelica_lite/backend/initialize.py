@@ -17,12 +17,12 @@ import casadi as ca
 import numpy as np
 
 from ..diagnostics import Note
-from ..errors import SimulationError
+from ..errors import SimulationError, SimulationWarning
 from .events import conditions_from, initial_whens
 from .integrate import switch_states
 from .model import call
 from .record import record_point
-from .simulate import RunState
+from .simulate import RunState, raise_not_finite
 
 
 def initialize(st: RunState) -> None:
@@ -35,7 +35,8 @@ def initialize(st: RunState) -> None:
         more = f" and {len(extra) - 6} more" if len(extra) > 6 else ""
         warnings.warn(f"states without initial condition start from their start values: "
                       f"{shown}{more}", stacklevel=4)
-    w = np.concatenate([v.start_guess, st.p[list(v.init.param_unknowns)]])
+    guess = np.concatenate([call(v.start_guess, st.p), st.p[list(v.init.param_unknowns)]])
+    w = guess
     c = conditions_from(st, w, t0, None)
     for _ in range(20):
         w = _solve(st, w, c, t0)
@@ -46,6 +47,8 @@ def initialize(st: RunState) -> None:
     else:
         raise SimulationError("R707", "the event iteration at initialization did not "
                                       "converge", None, time=t0)
+    if v.init.direct is None:
+        _warn_far_from_guess(st, guess, w)
     nx, nz = v.nx, v.nz
     st.x, st.xd, st.z = w[:nx], w[nx:2 * nx], w[2 * nx:2 * nx + nz]
     for k, i in enumerate(v.init.param_unknowns):
@@ -54,6 +57,44 @@ def initialize(st: RunState) -> None:
     initial_whens(st)
     switch_states(st, initial=True)
     record_point(st)
+
+
+# a guess is "far" from the solution when they differ by more than this fraction of the
+# larger of the two (a change of sign always is): the pendulum given y(start = -0.5) for
+# an angle of 2.5 rad (y = +0.80) converged to y = -0.80, the other branch (0.375)
+FAR_FROM_GUESS = 0.25
+
+
+def _init_names(st: RunState) -> list[str]:
+    d, init = st.variant.dae, st.variant.init
+    return [*d.x, *d.xd, *d.z, *(d.p[i] for i in init.param_unknowns)]
+
+
+def _warn_far_from_guess(st: RunState, guess: np.ndarray, w: np.ndarray) -> None:
+    """R714: the iteration variables of the initial system (the unknowns of its nonlinear
+    blocks, whose start values are guesses) that ended far from a nonzero start value
+    the model gives (a zero start says 'no idea'); the ones that moved most first."""
+    plan = st.variant.init_plan()
+    if plan is None:
+        return
+    d, names = st.variant.dae, _init_names(st)
+    far = []
+    for j in plan.iteration:
+        s, x = guess[j], w[j]
+        if names[j] not in d.start or s == 0.0 or abs(x - s) <= 1e-8:
+            continue
+        moved = abs(x - s) / max(abs(s), abs(x))
+        if moved > FAR_FROM_GUESS:
+            far.append((moved, names[j], s, x))
+    if not far:
+        return
+    far.sort(key=lambda f: (-f[0], f[1]))
+    shown = ", ".join(f"{n} from {s:.4g} to {x:.4g}" for _, n, s, x in far[:6])
+    more = f" and {len(far) - 6} more" if len(far) > 6 else ""
+    warnings.warn(SimulationWarning(
+        "R714", f"initialization converged far from the start values (guesses): {shown}"
+                f"{more}; this may be another solution than the one meant (give start "
+                f"values closer to it)"), stacklevel=4)
 
 
 def _check_square(st: RunState) -> None:
@@ -74,36 +115,94 @@ def _check_square(st: RunState) -> None:
 
 
 def _solve(st: RunState, w: np.ndarray, c: np.ndarray, t: float) -> np.ndarray:
-    """The solution of the initial system from the guess w, with conditions c."""
+    """The solution of the initial system from the guess w, with conditions c: the
+    explicit equations evaluated in BLT order first (an equation affine in its unknown
+    needs no iteration, and a Newton step from zero guesses can leave the domain of the
+    next one: `u = 1 - time; y = sqrt(u)`), then Newton on the whole system from there."""
     v = st.variant
     init = v.init
     par = np.concatenate([st.p, c, [t]])
     if not init.w.shape[0]:
         return w
-    if init.direct is not None:
-        x0 = call(init.direct, par)
-        sol = np.concatenate([x0, call(v.f_w, x0, st.p, c, np.array([t]))])
-    else:
-        sol = np.array(v.init_solver()(w, par)).ravel()
-    res = call(init.residual, sol, par)
-    if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6:
-        sol = _fallback(init.residual, w, par)
-        res = np.array(init.residual(sol, par)).ravel()
-    if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6:
+    with st.log.capture():
+        if init.direct is not None:
+            x0 = call(init.direct, par)
+            sol = np.concatenate([x0, call(v.f_w, x0, st.p, c, np.array([t]))])
+            w = sol
+        else:
+            w = _explicit_guess(st, w, par)
+            solver = v.init_solver()
+            if solver is None:
+                _singular(st, t)
+            sol = np.array(solver(w, par)).ravel()
+        res = call(init.residual, sol, par)
+        if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6:
+            sol = _fallback(init.residual, w, par)
+            res = np.array(init.residual(sol, par)).ravel()
+    if not np.all(np.isfinite(res)) or np.max(np.abs(res), initial=0.0) > 1e-6 \
+            or not np.all(np.isfinite(sol)):
+        _not_finite(st, w, par, t)
         _failed(st, res, t)
     return sol
 
 
+def _explicit_guess(st: RunState, w: np.ndarray, par: np.ndarray) -> np.ndarray:
+    """w with its explicit unknowns computed in BLT order; where that gives a value that
+    is not finite (from the guess of an iteration variable), the guess is kept."""
+    plan = st.variant.init_plan()
+    if plan is None:
+        return w
+    better = call(plan.explicit, w, par)
+    return np.where(np.isfinite(better), better, w)
+
+
+def _not_finite(st: RunState, w: np.ndarray, par: np.ndarray, t: float) -> None:
+    """R710 when the explicit equations, evaluated in BLT order from w, give a value that
+    is not finite: the first one in that order (the others follow from it)."""
+    plan = st.variant.init_plan()
+    if plan is None:
+        return
+    values = call(plan.explicit, w, par)
+    bad = [j for j in plan.order if not np.isfinite(values[j])]
+    if bad:
+        raise_not_finite(st, _init_names(st)[bad[0]], values[bad[0]],
+                         _equation(st, plan.row_of[bad[0]]), t, "at initialization")
+
+
+def _equation(st: RunState, row: int) -> tuple[str, object]:
+    """(text, span) of row `row` of the initial system: F, then the initial conditions."""
+    rows, ics = st.variant.dae.rows, st.variant.init.conditions
+    if row < len(rows):
+        return rows[row].text, rows[row].span
+    k = row - len(rows)
+    if k < len(ics):
+        return ics[k].text, ics[k].span
+    extra = st.variant.init.start_value_states
+    return (extra[k - len(ics)], None) if k - len(ics) < len(extra) else ("", None)
+
+
+def _singular(st: RunState, t: float) -> None:
+    """R704 for a structurally singular initial system: the first equation that does
+    not depend on any unknown (`y = y + 1`), else the first one."""
+    init = st.variant.init
+    sp = ca.jacobian(init.g, init.w).sparsity()
+    counts = np.bincount(np.array(sp.row(), dtype=int), minlength=init.g.shape[0])
+    empty = [i for i in range(init.g.shape[0]) if counts[i] == 0]
+    text, span = _equation(st, empty[0] if empty else 0)
+    raise SimulationError(
+        "R704", f"initialization failed: the initial system is singular; the equation "
+                f"'{text}' determines no unknown", span,
+        hint="an equation that cancels to a constant, or two equations for the same "
+             "unknowns", time=t, variables=[text])
+
+
 def _failed(st: RunState, res: np.ndarray, t: float) -> None:
     """R704, naming the equation or initial condition with the largest residual."""
-    rows, ics = st.variant.dae.rows, st.variant.init.conditions
     worst = int(np.argmax(np.abs(np.nan_to_num(res, nan=np.inf))))
-    where = rows[worst] if worst < len(rows) else None
-    text = where.text if where else (ics[worst - len(rows)].text
-                                     if worst - len(rows) < len(ics) else "")
+    text, span = _equation(st, worst)
     raise SimulationError(
         "R704", f"initialization failed: the equation '{text}' cannot be satisfied "
-                f"(residual {res[worst]:.3g})", where.span if where else None,
+                f"(residual {res[worst]:.3g})", span,
         hint="check start values, 'fixed = true' settings and initial equations for "
              "conflicts", time=t, variables=[text])
 

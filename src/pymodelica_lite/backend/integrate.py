@@ -20,8 +20,8 @@ import sys
 import numpy as np
 
 from ..errors import SimulationError
-from .model import call_mapped
-from .simulate import RunState
+from .model import call, call_mapped
+from .simulate import RunState, raise_not_finite
 
 SWITCH_BELOW = 0.5  # consider switching when the current choice's pivot quality is below
 
@@ -117,13 +117,39 @@ def locate_failure(st: RunState, t_a: float, h: float, err: SimulationError) -> 
     order = np.argsort(-np.abs(x)) if len(x) else []
     shown = [f"{d.x[i]} = {x[i]:.4g}" for i in list(order)[:6]]
     step = max(bad - good, 0.0)
+    largest, span = _largest_value(st, x, xd, z, bad)
     raise SimulationError(
         "R706", f"the integration failed at t = {good:.6g}: {err.reason} "
-                f"(the step size fell below {step:.2g} s)", None,
+                f"(the step size fell below {step:.2g} s){largest}", span,
         hint="the solution may grow without bound or the equations become singular "
              "there; the states are " + ", ".join(shown) if shown else
              "the equations may become singular there",
         time=good, variables=[d.x[i] for i in list(order)[:6]])
+
+
+def _largest_value(st: RunState, x, xd, z, t: float) -> tuple[str, object]:
+    """Where the integration stopped: the unknowns recomputed in BLT order at time t
+    from the last good point. One that is not finite is R710 (with its equation);
+    else the largest in magnitude and its equation, as (text for the message, span)."""
+    plan = st.variant.dae_plan()
+    if plan is None or not np.all(np.isfinite(x)):
+        return "", None
+    d = st.variant.dae
+    with st.log.capture():
+        values = call(plan.explicit, np.concatenate([xd, z]),
+                      np.concatenate([x, st.p, st.c, [t]]))
+    names = [*d.xd, *d.z]
+    bad = [j for j in plan.order if not np.isfinite(values[j])]
+    if bad:
+        row = d.rows[plan.row_of[bad[0]]]
+        raise_not_finite(st, names[bad[0]], values[bad[0]], (row.text, row.span), t,
+                         "where the integration stopped")
+    if not len(values):
+        return "", None
+    j = int(np.argmax(np.abs(values)))
+    row = d.rows[plan.row_of[j]]
+    return (f"; there {names[j]} = {values[j]:.4g}, from the equation '{row.text}'",
+            row.span)
 
 
 def _integration_failed(st: RunState, t0: float, h: float, message: str):

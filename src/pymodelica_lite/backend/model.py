@@ -28,6 +28,9 @@ import numpy as np
 
 from ..diagnostics import Span
 from ..flat import ir as F
+from ..structure.blt import sort_blt
+from ..structure.graph import IncidenceGraph
+from ..structure.matching import match
 from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition
 from .dynamic_states import StateSelector
 from .explicit import explicit_solution
@@ -36,7 +39,7 @@ from .parameters import evaluate_parameters
 if TYPE_CHECKING:  # the trace type lives with the driver that builds it
     from .compile import CompileTrace
 
-__all__ = ["CompiledModel", "Variant", "InitialSystem", "WhenClause", "AssertCheck",
+__all__ = ["CompiledModel", "Variant", "InitialSystem", "BltPlan", "blt_plan", "WhenClause", "AssertCheck",
            "build_variant", "call", "call_mapped"]
 
 
@@ -129,7 +132,7 @@ class Variant:
     asserts: tuple[AssertCheck, ...]
     initial_index: int | None  # the row of p holding initial()
     terminal_index: int | None  # ... terminal(), only for models that use it
-    start_guess: np.ndarray  # (x, xd, z) from their start values (xd from 0)
+    start_guess: ca.Function  # (x, xd, z) of p from their start values (xd from 0)
     init: InitialSystem
     built: _Built = field(default_factory=_Built, init=False, repr=False, compare=False)
 
@@ -145,10 +148,33 @@ class Variant:
         """The Newton solve of the initial system (built on first use)."""
         if "init" not in self.built.solvers:
             s = self.init
-            self.built.solvers["init"] = None if not (s.ok and s.w.shape[0]) else \
-                ca.rootfinder("init", "newton", {"x": s.w, "p": s.par, "g": s.g},
-                              {"abstol": 1e-10, "max_iter": 100, "error_on_fail": False})
+            solver = None
+            if s.ok and s.w.shape[0]:
+                try:
+                    solver = ca.rootfinder("init", "newton", {"x": s.w, "p": s.par, "g": s.g},
+                                           {"abstol": 1e-10, "max_iter": 100,
+                                            "error_on_fail": False})
+                except RuntimeError:  # structurally singular: the run names the equation
+                    solver = None
+            self.built.solvers["init"] = solver
         return self.built.solvers["init"]
+
+    def init_plan(self) -> BltPlan | None:
+        """The BLT of the initial system (built on first use; see `blt_plan`)."""
+        if "plan" not in self.built.solvers:
+            s = self.init
+            self.built.solvers["plan"] = blt_plan(s.g, s.w, s.par) if s.ok else None
+        return self.built.solvers["plan"]
+
+    def dae_plan(self) -> BltPlan | None:
+        """The BLT of F = 0 in (xd, z) with x known, for naming the equation that made a
+        value not finite (built on the first such failure)."""
+        if "dae_plan" not in self.built.solvers:
+            d = self.dae
+            w = ca.vertcat(d.xd_sym, d.z_sym)
+            par = ca.vertcat(d.x_sym, d.p_sym, d.c_sym, d.t)
+            self.built.solvers["dae_plan"] = blt_plan(d.residual, w, par)
+        return self.built.solvers["dae_plan"]
 
     def integrator(self, m: int, tol: float, max_steps: int,
                    step0: float | None = None) -> ca.Function:
@@ -202,9 +228,71 @@ def build_variant(d: DaeSystem) -> Variant:
         init=_initial_system(d, explicit_w))
 
 
-def _start_guess(d: DaeSystem) -> np.ndarray:
-    return np.array([*(d.start.get(n, 0.0) for n in d.x), *([0.0] * len(d.x)),
-                     *(d.start.get(n, 0.0) for n in d.z)], dtype=float)
+def _start_guess(d: DaeSystem) -> ca.Function:
+    """(x, xd, z) from their start values as a function of p: a start given by
+    parameters (`y(start = -L*cos(theta0))`) follows the run's parameter values."""
+    def start(n: str) -> ca.SX:
+        return d.start_sym.get(n, ca.SX(d.start.get(n, 0.0)))
+
+    guess = [start(n) for n in d.x] + [ca.SX(0.0)] * len(d.x) + [start(n) for n in d.z]
+    return ca.Function("start_guess", [d.p_sym],
+                       [ca.vertcat(*guess) if guess else ca.SX(0, 1)])
+
+
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
+class BltPlan:
+    """A square system g(w, par) = 0 in BLT order (Duff & Reid's block triangular form):
+    `explicit(w, par)` recomputes, in that order, every unknown whose block is one
+    equation affine in it from the values before it (the other unknowns keep the values
+    given: they are the iteration variables, `iteration`); `order` lists the unknowns in
+    BLT order and `row_of[j]` the equation matched to unknown j."""
+
+    explicit: ca.Function
+    iteration: tuple[int, ...]
+    order: tuple[int, ...]
+    row_of: tuple[int, ...]
+
+
+def blt_plan(g: ca.SX, w: ca.SX, par: ca.SX) -> BltPlan | None:
+    """The BLT of g = 0 in w (see `BltPlan`); None when g is structurally singular in w.
+    The definitions are chained by `substitute_inplace` (linear, as in `explicit.py`)."""
+    n = w.shape[0]
+    if g.shape[0] != n:
+        return None
+    jac = ca.jacobian(g, w)
+    sp = jac.sparsity()
+    rows: list[list[int]] = [[] for _ in range(n)]
+    colind, row = sp.colind(), sp.row()
+    for j in range(n):
+        for k in range(colind[j], colind[j + 1]):
+            rows[row[k]].append(j)
+    graph = IncidenceGraph(tuple(tuple(sorted(r)) for r in rows), n, tuple([None] * n))
+    m = match(graph)
+    if any(v is None for v in m.var_of_eq):
+        return None
+    blocks = sort_blt(graph, m)
+    solved, defs, iteration, order = [], [], [], []
+    row_of = [0] * n
+    for b in blocks:
+        for i, j in zip(b.eqs, b.vars):
+            row_of[j] = i
+        order.extend(b.vars)
+        if len(b.eqs) == 1:
+            i, j = b.eqs[0], b.vars[0]
+            a = jac[i, j]
+            if not ca.depends_on(a, w[j]):  # affine in its own unknown: one exact step
+                solved.append(j)
+                defs.append(-ca.substitute(g[i], w[j], ca.SX(0)) / a)
+                continue
+        iteration.extend(b.vars)
+    out = [w[j] for j in range(n)]
+    if solved:
+        vdef, _ = ca.substitute_inplace([w[j] for j in solved], defs, [], False)
+        for j, e in zip(solved, vdef):
+            out[j] = e
+    return BltPlan(explicit=ca.Function("blt_explicit", [w, par],
+                                        [ca.vertcat(*out) if out else ca.SX(0, 1)]),
+                   iteration=tuple(iteration), order=tuple(order), row_of=tuple(row_of))
 
 
 def _terminal_index(d: DaeSystem) -> int | None:
@@ -307,8 +395,9 @@ def _start_value_conditions(d: DaeSystem, missing: int) -> list[tuple[ca.SX, str
         if len(out) >= missing:
             break
         if name not in mentioned:
-            value = d.start.get(name, 0.0)
-            out.append((d.x_sym[i] - value, f"{name} = {value} (start value)"))
+            value = d.start_sym.get(name, ca.SX(d.start.get(name, 0.0)))
+            out.append((d.x_sym[i] - value,
+                        f"{name} = {d.start.get(name, 0.0)} (start value)"))
     return out
 
 

@@ -97,7 +97,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     inits = _initial_conditions(model, ctx, names)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
-    start = _start_values(model, params, ctx)
+    start, start_sym = _start_values(model, params, ctx)
+    bounds = _bounds(original, ctx)
     p_values = []
     for n in p_names:
         p_values.append(float(params.get(n, 0.0)))
@@ -118,7 +119,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         p_sym=ca.vertcat(*p_syms) if p_syms else ca.SX(0, 1), p_values=tuple(p_values),
         residual=ca.vertcat(*residuals) if residuals else ca.SX(0, 1), rows=tuple(rows),
         relations=tuple(ctx.relations), c_sym=c_sym, initial_unknowns=tuple(fixed_false),
-        initial_conditions=tuple(inits), start=start,
+        initial_conditions=tuple(inits), start=start, start_sym=start_sym, bounds=bounds,
         output_names=tuple(n for n, _ in outputs),
         when_equations=system.when_equations, whens=tuple(whens), pre_p_sym=pre_p,
         asserts=tuple(asserts),
@@ -133,12 +134,16 @@ def _unit(v: F.FlatVar) -> str:
     return u.value if isinstance(u, F.Lit) and isinstance(u.value, str) else ""
 
 
-def _start_values(model: F.FlatModel, params: dict[str, float], ctx) -> dict[str, float]:
-    """Start values as numbers, evaluated all at once (one CasADi function for all of
-    them; a start value that depends on unknowns is skipped: it is only a guess)."""
+def _start_values(model: F.FlatModel, params: dict[str, float],
+                  ctx) -> tuple[dict[str, float], dict[str, ca.SX]]:
+    """Start values (a) as numbers at the compiled parameter values, evaluated all at once
+    (one CasADi function for all of them), and (b) as expressions of the parameters, so
+    that a run with other parameter values guesses from them (`y(start = -L*cos(theta0))`).
+    A start value that depends on unknowns or time is skipped: it is only a guess."""
     usable = [n for n in params if n in ctx.symbols]
     psyms = [ctx.symbols[n] for n in usable]
-    pset = {id(s) for s in psyms}
+    # symbols are compared by name: ca.symvar returns new Python objects for them
+    pnames = {s.name() for s in psyms}
     nctx = SymbolContext(ctx.symbols, ctx.functions, events=False)
     names, exprs = [], []
     for v in model.variables:
@@ -153,15 +158,36 @@ def _start_values(model: F.FlatModel, params: dict[str, float], ctx) -> dict[str
             sx = to_sx(s, nctx)
         except Exception:  # noqa: BLE001 - an odd start value is only a guess
             continue
-        if all(id(x) in pset for x in ca.symvar(sx)) or not ca.symvar(sx):
+        if all(x.name() in pnames for x in ca.symvar(sx)):
             names.append(v.name)
             exprs.append(sx)
     if not exprs:
-        return {}
+        return {}, {}
     f = ca.Function("starts", [ca.vertcat(*psyms) if psyms else ca.SX(0, 1)],
                     [ca.vertcat(*exprs)])
     values = np.array(f(ca.DM([params[n] for n in usable]))).ravel()
-    return {n: float(x) for n, x in zip(names, values) if np.isfinite(x)}
+    ok = [k for k, x in enumerate(values) if np.isfinite(x)]
+    return ({names[k]: float(values[k]) for k in ok}, {names[k]: exprs[k] for k in ok})
+
+
+def _bounds(original: F.FlatModel, ctx) -> tuple:
+    """(name, min, max) of the continuous and discrete variables that have min or max
+    attributes, each an SX of the parameters or None (checked at output points)."""
+    out = []
+    nctx = SymbolContext(ctx.symbols, ctx.functions, events=False)
+    for v in original.variables:
+        if v.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT) \
+                or v.type is F.BaseType.STRING:
+            continue
+        lo, hi = v.attribute("min"), v.attribute("max")
+        if lo is None and hi is None:
+            continue
+        try:
+            pair = [None if b is None else to_sx(b, nctx) for b in (lo, hi)]
+        except Exception:  # noqa: BLE001 - a bound that cannot be built is not checked
+            continue
+        out.append((v.name, *pair))
+    return tuple(out)
 
 
 def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[InitialCondition]:

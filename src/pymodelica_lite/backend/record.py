@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import SimulationError
 from .integrate import state_at
 from .model import AssertCheck, call_mapped
-from .simulate import RecordedBlock, Recording, RunState
+from .simulate import RecordedBlock, Recording, RunState, raise_not_finite
 
 
 def record_point(st: RunState) -> None:
@@ -33,6 +33,7 @@ def record_block(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
     all of them are evaluated or gathered at the end, not point by point. Assertions are
     checked at every point."""
     v = st.variant
+    _check_values(st, xs, xds, zs, ts)
     block = RecordedBlock(variant=v, xs=xs, xds=xds, zs=zs, p=st.p.copy(), c=st.c.copy(),
                           times=ts)
     rec = st.recording
@@ -40,6 +41,63 @@ def record_block(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
     rec.blocks.append(block)
     for j in range(len(ts)) if v.asserts else ():
         _check_asserts(st, block, j)
+
+
+def _check_values(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
+                  ts: np.ndarray) -> None:
+    """Stop at the first point with a value that is not finite (R710) or beyond the
+    divergence bound (R711): one vectorised test over the block, details only then."""
+    bound = st.options.divergence_bound
+    if not all(np.all(np.isfinite(a)) for a in (xs, xds, zs)):
+        _not_finite_at(st, xs, xds, zs, ts)
+    big = [np.max(np.abs(a), initial=0.0) for a in (xs, xds, zs)]
+    if max(big) > bound:
+        _diverged(st, np.vstack([xs, xds, zs]), ts, bound)
+
+
+def _not_finite_at(st: RunState, xs, xds, zs, ts) -> None:
+    """R710 at the first column with a value that is not finite: the first such
+    unknown in the BLT order of F = 0 (the others follow from it), with its equation."""
+    ok = np.all(np.isfinite(xs), axis=0) & np.all(np.isfinite(xds), axis=0) \
+        & np.all(np.isfinite(zs), axis=0)
+    k = int(np.argmin(ok))
+    v, t = st.variant, float(ts[k])
+    d = v.dae
+    x, w = xs[:, k], np.concatenate([xds[:, k], zs[:, k]])
+    names = [*d.xd, *d.z]
+    plan = v.dae_plan()
+    if plan is not None and np.all(np.isfinite(x)):
+        # in BLT order, what an unknown depends on comes before it: the first one that
+        # is not finite is where it started
+        bad = [j for j in plan.order if not np.isfinite(w[j])]
+        if bad:
+            row = d.rows[plan.row_of[bad[0]]]
+            raise_not_finite(st, names[bad[0]], w[bad[0]], (row.text, row.span), t,
+                             "during the integration")
+    i = int(np.argmin(np.isfinite(x))) if not np.all(np.isfinite(x)) else None
+    if i is not None and plan is not None:  # a state: the equation of its derivative
+        row = d.rows[plan.row_of[i]]
+        raise_not_finite(st, d.x[i], x[i], (row.text, row.span), t, "during the integration")
+    j = int(np.argmin(np.isfinite(w)))
+    raise_not_finite(st, names[j], w[j], ("", None), t, "during the integration")
+
+
+def _diverged(st: RunState, values: np.ndarray, ts: np.ndarray, bound: float) -> None:
+    """R711 at the first column with a value beyond `bound`, naming those variables."""
+    d = st.variant.dae
+    names = [*d.x, *d.xd, *d.z]
+    k = int(np.argmax(np.max(np.abs(values), axis=0) > bound))
+    col = values[:, k]
+    rows = [i for i in np.argsort(-np.abs(col)) if abs(col[i]) > bound]
+    shown = ", ".join(f"{names[i]} = {col[i]:.4g}" for i in rows[:6])
+    more = f" and {len(rows) - 6} more" if len(rows) > 6 else ""
+    t = float(ts[k])
+    raise SimulationError(
+        "R711", f"the solution diverges at t = {t:.6g}: {shown}{more} (beyond "
+                f"{bound:.3g})", None,
+        hint="the model is unstable or its parameters have the wrong sign or size "
+             "(the bound is SimOptions.divergence_bound)",
+        time=t, variables=[names[i] for i in rows[:6]])
 
 
 def _check_asserts(st: RunState, b: RecordedBlock, j: int) -> None:

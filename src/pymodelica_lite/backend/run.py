@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import time
 import warnings
+from dataclasses import replace
 
+import casadi as ca
 import numpy as np
 
-from ..errors import SimulationError
+from ..diagnostics import Note
+from ..errors import SimulationError, SimulationWarning
 from .events import finish, first_event, handle_event
 from .initialize import initialize
 from .integrate import locate_failure, switch_states, window
@@ -31,19 +34,65 @@ def simulate(model: CompiledModel, options: SimOptions,
     st = RunState(model=model, options=options, variant=model.default,
                   dummies=model.default_dummies, p=model.parameter_values(parameters),
                   progress=progress)
-    initialize(st)
-    _integrate(st, np.linspace(options.start_time, options.stop_time,
-                               max(options.intervals, 1) + 1))
-    finish(st)
+    try:
+        initialize(st)
+        _integrate(st, np.linspace(options.start_time, options.stop_time,
+                                   max(options.intervals, 1) + 1))
+        finish(st)
+    except SimulationError as e:
+        _attach_solver_output(e, st)
+        raise
+    finally:
+        st.log.close()
     values, compact = output_matrix(st.recording, len(st.variant.output_names))
     names, rows, index = model.result_layout()
     params = dict(zip(names, st.p[rows].tolist()))
     stats = st.stats
     stats.wall_time = time.perf_counter() - t_start
     d = model.dae
-    return SimResult(d.name, np.array(st.recording.times), model.output_names, values,
-                     units=d.units, descriptions=d.descriptions, parameters=params,
-                     stats=stats, index=index, compact=compact)
+    result = SimResult(d.name, np.array(st.recording.times), model.output_names, values,
+                       units=d.units, descriptions=d.descriptions, parameters=params,
+                       stats=stats, index=index, compact=compact)
+    _check_bounds(st, result)
+    return result
+
+
+def _check_bounds(st: RunState, result: SimResult) -> None:
+    """R713: a variable outside its min/max attributes at an output point, a warning
+    per variable (its first violation); min/max make no events (spec 4.8.1: a tool may
+    check them), so they are checked on the recorded points, vectorised."""
+    d = st.model.dae
+    if not d.bounds:
+        return
+    exprs = [ca.SX(np.nan) if b is None else b for _, lo, hi in d.bounds for b in (lo, hi)]
+    f = ca.Function("bounds", [d.p_sym], [ca.vertcat(*exprs)])
+    limits = np.array(f(st.p)).ravel().reshape(-1, 2)
+    times = result.time
+    for (name, _, _), (lo, hi) in zip(d.bounds, limits):
+        if name not in result.names:
+            continue
+        y = np.asarray(result[name], dtype=float)
+        below = y < lo - 1e-9 * max(1.0, abs(lo)) if np.isfinite(lo) else np.zeros(len(y), bool)
+        above = y > hi + 1e-9 * max(1.0, abs(hi)) if np.isfinite(hi) else np.zeros(len(y), bool)
+        bad = below | above
+        if bad.any():
+            k = int(np.argmax(bad))
+            what = f"min = {lo:g}" if below[k] else f"max = {hi:g}"
+            warnings.warn(SimulationWarning(
+                "R713", f"{name} = {y[k]:.6g} at t = {times[k]:.6g} is outside its "
+                        f"attribute {what} (first of {int(bad.sum())} output points)"),
+                stacklevel=3)
+
+
+def _attach_solver_output(e: SimulationError, st: RunState) -> None:
+    """What the solvers printed during the run: counted in a note of the error, whole in
+    its `solver_output` (never printed raw)."""
+    note = st.log.note()
+    if note is None:
+        return
+    e.solver_output = tuple(st.log.lines)
+    d = e.diagnostics[0]
+    e.diagnostics = (replace(d, notes=(*d.notes, Note(note))), *e.diagnostics[1:])
 
 
 def _integrate(st: RunState, grid: np.ndarray) -> None:

@@ -17,7 +17,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..errors import SimulationError
+
 from .results import SimStats
+from .solver_log import SolverLog
 
 if TYPE_CHECKING:  # the compiled model is an input of a run, never built here
     from .model import CompiledModel, Variant
@@ -33,6 +36,13 @@ class SimOptions:
     # the most output intervals one integrator call covers (None: the whole grid); the
     # progress callback is called after each call, so this sets how often it is called
     max_window: int | None = None
+    # |value| beyond this at an output point stops the run (R711): a solution that
+    # blows up (x' = 5000 x) would otherwise run on until the integrator gives up
+    divergence_bound: float = 1e15
+    # a when-condition still true right after its reinit (R712): False warns and goes on
+    # (as the Modelica semantics say: no new event without a new rising edge), True ends
+    # the run there, like terminate()
+    stop_on_chattering: bool = False
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -81,6 +91,8 @@ class RunState:
     recording: Recording = field(default_factory=Recording)
     stats: SimStats = field(default_factory=lambda: SimStats(solver="idas"))
     terminated: str | None = None
+    # what CasADi and SUNDIALS printed during the run (attached to its error)
+    log: SolverLog = field(default_factory=SolverLog)
     # IDAS picks its first step from the derivatives it is given, and those of the
     # algebraic unknowns start at zero: at tight tolerances every first step then fails
     # the error test (measured: a 12-state chain at 1e-9). After such a failure the
@@ -91,3 +103,16 @@ class RunState:
     def idas_step0(self) -> float | None:
         """The first step for the current variant's integrator (IDAS only)."""
         return self.step0 if self.variant.solver == "idas" else None
+
+
+def raise_not_finite(st: RunState, name: str, value: float, equation: tuple, t: float,
+                     when: str) -> None:
+    """R710: `name` is not finite at time t, produced by `equation` = (text, span)."""
+    text, span = equation
+    what = "not a number" if np.isnan(value) else "infinite"
+    src = f" by the equation '{text}'" if text else ""
+    raise SimulationError(
+        "R710", f"{name} = {value} ({what}) at t = {t:.6g} {when}: computed{src}", span,
+        hint="a function was evaluated outside its domain (sqrt or log of a negative "
+             "number, a division by zero); check the equation and the values it uses",
+        time=t, variables=[name])
