@@ -23,7 +23,8 @@ from ..errors import SimulationError
 from .model import call, call_mapped
 from .simulate import RunState, raise_not_finite
 
-SWITCH_BELOW = 0.5  # consider switching when the current choice's pivot quality is below
+SWITCH_BELOW = 0.5
+LOCATE_STEPS = 2000  # steps of one probe when a failure is located (locate_failure)  # consider switching when the current choice's pivot quality is below
 
 
 def window(st: RunState, t0: float, h: float, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -71,12 +72,14 @@ def _algebraics(st: RunState, xs: np.ndarray, zf, t0: float, h: float, n: int) -
                                     ts.reshape(1, -1)], v.nx + v.nz, n)
 
 
-def state_at(st: RunState, t_a: float, x, xd, z, t: float):
-    """Integrate from (t_a, state) to t with the current conditions: (x, xd, z) at t."""
+def state_at(st: RunState, t_a: float, x, xd, z, t: float, max_steps: int | None = None):
+    """Integrate from (t_a, state) to t with the current conditions: (x, xd, z) at t
+    (with at most `max_steps` steps, default the run's)."""
     if t <= t_a:
         return x, xd, z
     v = st.variant
-    f = v.integrator(1, st.options.tolerance, st.options.max_steps, st.idas_step0)
+    f = v.integrator(1, st.options.tolerance, max_steps or st.options.max_steps,
+                     st.idas_step0)
     par = np.concatenate([st.p, st.c, [t_a, t - t_a]])
     x0 = x if v.nx else np.zeros(1)
     try:
@@ -100,10 +103,14 @@ def locate_failure(st: RunState, t_a: float, h: float, err: SimulationError) -> 
     integration gets), then raise with that time and the state values there."""
     good, bad = t_a, t_a + h
     x, xd, z = st.x, st.xd, st.z
+    # each probe covers half the interval before it: a few thousand steps tell where
+    # the step size collapses (with the run's 100,000 a failing probe took 0.3 s, and
+    # a finite escape time 8 s to report)
+    probe = min(st.options.max_steps, LOCATE_STEPS)
     for _ in range(30):
         mid = 0.5 * (good + bad)
         try:
-            x1, xd1, z1 = state_at(st, good, x, xd, z, mid)
+            x1, xd1, z1 = state_at(st, good, x, xd, z, mid, probe)
         except SimulationError:
             bad = mid
             continue
