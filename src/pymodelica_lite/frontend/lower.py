@@ -257,10 +257,19 @@ class ExpressionLowering:
         return result
 
     def _range(self, expr: A.Range, env: Env) -> Value:
-        start = self.evaluate(expr.start, env, "the start of a range")
-        stop = self.evaluate(expr.stop, env, "the end of a range")
-        step = self.evaluate(expr.step, env, "the step of a range") if expr.step else 1
+        start = self._bound(expr.start, env, "the start of a range")
+        stop = self._bound(expr.stop, env, "the end of a range")
+        step = self._bound(expr.step, env, "the step of a range") if expr.step else 1
         return range_value(start, step, stop, expr.span)
+
+    def _bound(self, expr: A.Expr, env: Env, what: str):
+        """A bound or step of a range: a scalar number (or an enumeration literal)."""
+        x = self.evaluate(expr, env, what)
+        if isinstance(x, (list, tuple)):
+            raise FlattenError("F402", f"{what} must be a scalar, found an array", expr.span)
+        if not isinstance(x, (int, float, F.EnumLit)):
+            raise FlattenError("F404", f"{what} must be a number, found {x!r}", expr.span)
+        return x
 
     def comprehension(self, body: A.Expr, iterators: tuple[A.ForIndex, ...], env: Env,
                       span) -> Value:
