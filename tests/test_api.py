@@ -179,3 +179,14 @@ def test_progress_changes_results_less_than_the_tolerance(decay) -> None:
     exact = math.exp(-1.0)
     assert abs(plain.final("x") - exact) < 1e-5
     assert abs(paused.final("x") - exact) < 1e-5
+
+
+def test_check_refuses_a_deeply_nested_expression_with_its_limit(tmp_path):
+    # found by the mutation fuzzer (issue 9 §5): `pml check` lowered without the room for
+    # recursion that flatten and compile give, and hit a RecursionError before the F409 limit
+    f = tmp_path / "Deep.mo"
+    f.write_text("model Deep\n  Real y = (" + "if time > 1 then 0 else " * 1200 + "1);\nend Deep;\n")
+    with pytest.raises(pml.PmlError) as e:
+        pml.check(str(f), cache=False)
+    assert e.value.diagnostics[0].code == "F409"
+    assert "nested more than 1000 levels" in e.value.diagnostics[0].message

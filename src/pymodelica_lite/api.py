@@ -99,9 +99,10 @@ def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tupl
     for name in names:
         found: tuple = ()
         try:
-            result = _flatten(lib, name, auto_inner=True)
-            found = result.warnings
-            check_balance(result.model, _diagnose_balance)
+            with _compiling():  # as in flatten and compile: room for deep expressions
+                result = _flatten(lib, name, auto_inner=True)
+                found = result.warnings
+                check_balance(result.model, _diagnose_balance)
         except PmlError as e:
             diagnostics.extend(e.diagnostics)
         warnings.extend(dataclasses.replace(w, message=f"checking '{name}' on its own: "
