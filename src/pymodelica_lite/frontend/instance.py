@@ -16,9 +16,10 @@ tree; on-demand evaluation is why this stage is lazy instead — see the closing
 from __future__ import annotations
 
 import difflib
+import functools
 import itertools
 from collections.abc import Iterable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 from ..diagnostics import Diagnostic, Note, Severity, Span
 from ..errors import InstantiationError
@@ -494,11 +495,39 @@ def _implied_constraint(el: ComponentElement) -> A.ConstrainingClause:
 
 def _same_declaration(a, b) -> bool:
     if isinstance(a, ComponentElement) and isinstance(b, ComponentElement):
-        return a.decl is b.decl or (a.decl == b.decl and a.clause.type_name == b.clause.type_name
-                                    and a.clause.type_prefix == b.clause.type_prefix)
+        return a.decl is b.decl or _equal((a.decl, a.clause.type_name, a.clause.type_prefix),
+                                          (b.decl, b.clause.type_name, b.clause.type_prefix))
     if isinstance(a, ClassElement) and isinstance(b, ClassElement):
-        return a.definition is b.definition or a.definition == b.definition
+        return a.definition is b.definition or _equal(a.definition, b.definition)
     return False
+
+
+def _equal(a, b) -> bool:
+    """`a == b` for syntax trees of any depth. The dataclasses' `__eq__` recurses, and two
+    declarations of one name with a 20,000-term sum or 5,000 nested if-expressions in
+    their bindings exceeded the recursion limit; this walks with a stack, comparing the
+    fields that `__eq__` compares (not the spans)."""
+    stack = [(a, b)]
+    while stack:
+        x, y = stack.pop()
+        if x is y:
+            continue
+        if hasattr(type(x), "__dataclass_fields__"):
+            if type(x) is not type(y):
+                return False
+            stack.extend((getattr(x, f), getattr(y, f)) for f in _compared_fields(type(x)))
+        elif isinstance(x, tuple) and isinstance(y, tuple):
+            if len(x) != len(y):
+                return False
+            stack.extend(zip(x, y))
+        elif x != y:
+            return False
+    return True
+
+
+@functools.cache
+def _compared_fields(cls) -> tuple[str, ...]:
+    return tuple(f.name for f in fields(cls) if f.compare)
 
 
 def _name_span(decl: A.ComponentDecl) -> Span:

@@ -295,3 +295,20 @@ def test_a_negative_array_size_is_i308():
     with pytest.raises(InstantiationError) as info:
         _flat("P.Sized", {"n": -1})
     assert info.value.code == "I308"
+
+
+@pytest.mark.parametrize("last, same", [("x", True), ("2*x", False)])
+def test_two_declarations_of_one_name_with_a_5000_term_binding_are_compared(last, same):
+    # found by the mutation fuzzer (issue 9 §5): comparing the two declarations recursed
+    # through the dataclasses' __eq__ and raised RecursionError
+    import pymodelica_lite as pml
+
+    long = " + ".join(["x"] * 5_000)
+    src = (f"model Twice\n  Real x = 1;\n  Real y = {long};\n  Real y = {long} + {last};\n"
+           "end Twice;\n").replace(f"{long};", f"{long} + x;", 1)
+    if same:
+        assert {v.name for v in pml.flatten("Twice", source=src).variables} >= {"x", "y"}
+    else:
+        with pytest.raises(InstantiationError) as e:
+            pml.flatten("Twice", source=src)
+        assert e.value.diagnostics[0].code == "I313"
