@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import difflib
 import itertools
+import math
 from typing import TYPE_CHECKING
 
 from ..diagnostics import Span
@@ -500,12 +501,27 @@ def range_value(start, step, stop, span: Span | None) -> ArrayVal:
         raise FlattenError("F409", "ranges of enumerations are outside the subset", span)
     if step == 0:
         raise FlattenError("F404", "the step of a range cannot be zero", span)
+    if not all(math.isfinite(x) for x in (start, step, stop)):
+        raise FlattenError("F404", f"the range {start}:{step}:{stop} has a bound or a step "
+                                   "that is not a finite number", span)
     if all(isinstance(x, int) and not isinstance(x, bool) for x in (start, step, stop)):
-        items = list(range(start, stop + (1 if step > 0 else -1), step))
+        r = range(start, stop + (1 if step > 0 else -1), step)
+        _check_range_size(len(r), span)
+        items = list(r)
     else:
-        n = int((stop - start) / step + 1e-10) + 1
-        items = [start + k * step for k in range(max(n, 0))]
+        n = max(int((stop - start) / step + 1e-10) + 1, 0)
+        _check_range_size(n, span)
+        items = [start + k * step for k in range(n)]
     return ArrayVal((len(items),), tuple(F.Lit(x) for x in items))
+
+
+MAX_RANGE = 10_000_000  # elements: a sanity bound (1e300 elements would never finish)
+
+
+def _check_range_size(n: int, span: Span | None) -> None:
+    if n > MAX_RANGE:
+        raise FlattenError("F404", f"this range has {n:.3g} elements, more than pml handles "
+                                   f"({MAX_RANGE:,})", span)
 
 
 def did_you_mean(name: str, candidates: list[str]) -> str | None:
