@@ -80,25 +80,33 @@ EMPTY = Mod()
 # From syntax
 
 
+MAX_NESTING = 1000  # levels of modification in modification, as for expressions (lower.py)
+
+
 def from_class_modification(cm: A.ClassModification | None, env, *, final: bool = False,
-                            each: bool = False) -> Mod:
-    """The Mod of `( ... )`; `final`/`each` apply to every argument (element prefixes)."""
+                            each: bool = False, depth: int = 0) -> Mod:
+    """The Mod of `( ... )`; `final`/`each` apply to every argument (element prefixes).
+    `depth` counts the enclosing modifications: deeper than MAX_NESTING is refused (the
+    later walks of a Mod recurse)."""
     if cm is None or not cm.arguments:
         return EMPTY
+    if depth > MAX_NESTING:
+        raise InstantiationError("I307", f"this modification is nested more than {MAX_NESTING} "
+                                         "levels deep, more than pml handles", cm.span)
     subs: list[tuple[str, Mod]] = []
     for arg in cm.arguments:
-        name, mod = _argument(arg, env)
+        name, mod = _argument(arg, env, depth)
         mod = replace(mod, final=mod.final or final, each=mod.each or each)
         _add_sub(subs, name, mod)
     return Mod(subs=tuple(subs), span=cm.span)
 
 
 def from_modification(m: A.Modification | None, env, *, final: bool = False,
-                      each: bool = False, span: Span | None = None) -> Mod:
-    """The Mod of a declaration's `(...) = expr`."""
+                      each: bool = False, span: Span | None = None, depth: int = 0) -> Mod:
+    """The Mod of a declaration's `(...) = expr` (`depth` as in from_class_modification)."""
     if m is None:
         return Mod(final=final, each=each, span=span) if final else EMPTY
-    inner = from_class_modification(m.class_modification, env)
+    inner = from_class_modification(m.class_modification, env, depth=depth + 1)
     binding = None
     if m.binding is not None:
         binding = Binding(m.binding, env, m.binding.span, each)
@@ -106,10 +114,10 @@ def from_modification(m: A.Modification | None, env, *, final: bool = False,
                is_break=m.is_break)
 
 
-def _argument(arg, env) -> tuple[str, Mod]:
+def _argument(arg, env, depth: int) -> tuple[str, Mod]:
     match arg:
         case A.ElementModification(name=name, modification=m, each=each, final=final):
-            mod = from_modification(m, env, final=final, each=each, span=arg.span)
+            mod = from_modification(m, env, final=final, each=each, span=arg.span, depth=depth)
             mod = replace(mod, span=arg.span)
             # `a.b.c = 1` is `a(b(c = 1))`
             for part in reversed(name.parts[1:]):

@@ -312,3 +312,23 @@ def test_two_declarations_of_one_name_with_a_5000_term_binding_are_compared(last
         with pytest.raises(InstantiationError) as e:
             pml.flatten("Twice", source=src)
         assert e.value.diagnostics[0].code == "I313"
+
+
+@pytest.mark.parametrize("levels", [1000, 12_000])
+def test_modifications_nested_past_the_limit_are_refused_at_once(levels):
+    # found by the mutation fuzzer (issue 9 §5): `Real abs(abs(...(y)...))` is a
+    # modification nested 12,000 levels deep; building its Mod raised RecursionError
+    import pymodelica_lite as pml
+    from pymodelica_lite.frontend.modifiers import MAX_NESTING
+
+    src = ("model Nested\n  Real " + "a(" * levels + "b" + ")" * levels +
+           ";\nequation\n  a = 1;\nend Nested;\n")
+    with pytest.raises(InstantiationError) as e:
+        pml.flatten("Nested", source=src)
+    d = e.value.diagnostics[0]
+    if levels > MAX_NESTING:
+        assert (d.code, d.message) == ("I307", f"this modification is nested more than "
+                                               f"{MAX_NESTING} levels deep, more than pml handles")
+        assert d.span.line == 2
+    else:  # within the limit: the ordinary diagnostic of the innermost modifier
+        assert d.code == "I303" and "'a' is not an attribute of Real" in d.message
