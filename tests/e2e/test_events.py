@@ -183,3 +183,21 @@ def test_a_relation_only_in_an_initial_equation(p, x0):
     r = pml.compile("InitRel", source=src).simulate(stop_time=1, intervals=4,
                                                     parameters={"p": p}, tolerance=1e-9)
     np.testing.assert_allclose(r["x"], x0 * np.exp(-r.time), rtol=1e-7)
+
+
+def test_a_vector_when_condition_acts_when_any_element_rises():
+    """when {x > 0.5, initial()}: initial() acts at the start, x > 0.5 when it rises; the
+    elsewhen branch when sin(t) < -0.5 (t = pi + pi/6). It raised a CasADi error."""
+    import pymodelica_lite as pml
+    from pathlib import Path
+
+    golden = Path(__file__).resolve().parents[1] / "golden" / "flatten" / "WhenElsewhen.nmo"
+    src = golden.read_text(encoding="utf-8").split("// Result:")[0]
+    r = pml.compile("WhenElsewhen.Test", source=src).simulate(stop_time=4.0, tolerance=1e-9)
+    assert r["level"][0] == 1.0  # initial() rose at initialization
+    # the relations switch at pi/6 and 5 pi/6 (x = 0.5) and at 7 pi/6 (x = -0.5)
+    assert r.stats.event_times == pytest.approx([math.pi / 6, 5 * math.pi / 6,
+                                                 7 * math.pi / 6], abs=1e-6)
+    t, level = r.time, r["level"]
+    assert np.all(level[t < 7 * math.pi / 6 - 1e-6] == 1.0)
+    assert np.all(level[t > 7 * math.pi / 6 + 1e-6] == -1.0)

@@ -24,12 +24,7 @@ SEED = 9
 # working for issue 9 (initialization, events, integration), each with a reproducer: the
 # exception type and the file of the innermost pml frame. Remove an entry when its fix
 # lands: the test then holds the fix.
-_KNOWN_ELSEWHERE = {
-    ("RuntimeError", "backend/model.py"),     # a singular initialization Jacobian (Newton)
-    ("RuntimeError", "backend/events.py"),    # a non-scalar when-condition value
-    ("RuntimeError", "backend/explicit.py"),  # a CasADi sparsity assertion
-    ("ValueError", "backend/parameters.py"),  # a String parameter converted to float
-}
+_KNOWN_ELSEWHERE: set[tuple[str, str]] = set()  # all four causes found are fixed
 
 
 @pytest.fixture(scope="module")

@@ -134,8 +134,8 @@ def _check_chattering(st: RunState, left: tuple) -> None:
         if not reinits:
             continue
         args = (st.xd, st.z)
-        was = float(clause.condition(st.x, *args, left[0], left[1], st.t, left[0]))
-        now = float(clause.condition(st.x, *args, st.p, st.c, st.t, st.p))
+        was = _condition(clause, st.x, *args, left[0], left[1], st.t, left[0]).any()
+        now = _condition(clause, st.x, *args, st.p, st.c, st.t, st.p).any()
         if was or not now or not _reacts_to(v, k, reinits):
             continue
         text = v.dae.when_equations[clause.group]
@@ -146,6 +146,12 @@ def _check_chattering(st: RunState, left: tuple) -> None:
         if st.options.stop_on_chattering:
             st.terminated = message + "; the run stops here (stop_on_chattering)"
         warnings.warn(SimulationWarning("R712", message), stacklevel=5)
+
+
+def _condition(clause, *args) -> np.ndarray:
+    """The values of a when-condition (one for a scalar, one per element of a vector
+    condition `when {c1, c2}`) as Booleans."""
+    return np.array(clause.condition(*args), dtype=float).ravel() != 0.0
 
 
 def _reacts_to(v, k: int, states: list[int]) -> bool:
@@ -247,9 +253,9 @@ def fire_whens(st: RunState, before, after) -> bool:
     for clause in st.variant.whens:
         if clause.group in acted:
             continue  # an earlier branch of the same when/elsewhen acted
-        was = float(clause.condition(x0, st.xd, st.z, before[0], before[1], t, before[2]))
-        now = float(clause.condition(x0, st.xd, st.z, after[0], after[1], t, after[2]))
-        if now and not was:
+        was = _condition(clause, x0, st.xd, st.z, before[0], before[1], t, before[2])
+        now = _condition(clause, x0, st.xd, st.z, after[0], after[1], t, after[2])
+        if np.any(now & ~was):  # a vector condition {c1, c2}: any element that rises
             fired = True
             acted.add(clause.group)
             for kind, index, fn in clause.actions:

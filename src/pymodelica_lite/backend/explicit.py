@@ -97,7 +97,9 @@ def _affine_triangular(F: ca.SX, w: ca.SX, jac: ca.SX, blocks) -> ca.SX:
     # the other entries, in the same (column-major) order as the new pattern's nonzeros
     off = ca.SX(ca.Sparsity.triplet(n, n, [rows[k] for k in keep], [cols[k] for k in keep]),
                 jp.nz[keep] if keep else ca.SX(0, 1))
-    defs = -(r0[eqs] + ca.mtimes(off, w)) / diag
+    # dense: a definition that is a structural zero (a constant gain of 0) must keep its
+    # place in the chain (substitute_inplace wants the pattern of w)
+    defs = ca.densify(-(r0[eqs] + ca.mtimes(off, w)) / diag)
     # resolve the chain of definitions in BLT order (one vector: definitions in order)
     vdef, _ = ca.substitute_inplace([w[var]], [defs], [], False)
     inverse = [0] * n

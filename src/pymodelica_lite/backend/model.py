@@ -27,6 +27,7 @@ import casadi as ca
 import numpy as np
 
 from ..diagnostics import Span
+from ..errors import SimulationError
 from ..flat import ir as F
 from ..structure.blt import sort_blt
 from ..structure.graph import IncidenceGraph
@@ -189,7 +190,16 @@ class Variant:
         key = (m, tol, max_steps, step0)
         f = self.built.integrators.get(key)
         if f is None:
-            f = self.built.integrators[key] = _integrator(self, m, tol, max_steps, step0)
+            try:
+                f = _integrator(self, m, tol, max_steps, step0)
+            except RuntimeError as e:  # SUNDIALS refuses the problem itself (not a step)
+                words = str(e).strip().splitlines()[-1] if str(e).strip() else ""
+                raise SimulationError(
+                    "R706", "the integrator cannot be set up for this model", None,
+                    hint="a parameter may have a value out of range (the solver says: "
+                         f"{words[:160]})",
+                    reason="the integrator cannot be set up for this model") from None
+            self.built.integrators[key] = f
         return f
 
     def w_map(self, n: int) -> ca.Function:

@@ -41,8 +41,10 @@ def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None =
                         functions=None) -> dict[str, float]:
     """Numeric values (floats; Booleans 0/1, enumerations their index)."""
     overrides = dict(overrides or {})
+    # String parameters appear only in messages (never in numeric equations): no value here
     params = {v.name: v for v in model.variables
-              if v.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT)}
+              if v.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT)
+              and v.type is not F.BaseType.STRING}
     for name in overrides:
         if name not in params:
             close = [n for n in params if n.endswith(name)][:5]
