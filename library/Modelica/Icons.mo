@@ -69,11 +69,8 @@ package Icons "Empty partial classes used as base classes to mark the role of a 
   partial class RoundSensor "Marks a sensor with a round dial"
   end RoundSensor;
 
-  partial class RotationalSensor "Marks a sensor of rotational quantities"
-  end RotationalSensor;
-
-  partial class TranslationalSensor "Marks a sensor of translational quantities"
-  end TranslationalSensor;
+  partial class RectangularSensor "Marks a sensor with a linear scale"
+  end RectangularSensor;
 
   annotation(Documentation(info="<html><p>Icon base classes. They declare nothing; in the full library
 they carry the graphics. Here they only mark the kind of a class.</p></html>"));

@@ -23,7 +23,8 @@ package Units "Unit types (SI and non-SI) and unit conversion functions"
     type Period = Real(final quantity="Time", final unit="s");
     type Frequency = Real(final quantity="Frequency", final unit="Hz");
     type AngularFrequency = Real(final quantity="AngularFrequency", final unit="rad/s");
-    type Damping = Real(final quantity="Damping", final unit="s-1");
+    type DampingCoefficient = Real(final quantity="DampingCoefficient", final unit="s-1");
+    type Damping = DampingCoefficient;
 
     // Mechanics
     type Mass = Real(quantity="Mass", final unit="kg", min=0);

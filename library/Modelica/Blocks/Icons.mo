@@ -10,4 +10,7 @@ package Icons "Icon base classes for blocks"
 
   partial block IntegerBlock "Marks a block with Integer signals"
   end IntegerBlock;
+
+  partial block PartialBooleanBlock "Marks a logical block"
+  end PartialBooleanBlock;
 end Icons;

@@ -53,20 +53,69 @@ package Interfaces "Signal connectors and partial blocks"
     parameter SI.Time startTime = 0 "Time at which the signal starts";
   end SignalSource;
 
+  partial block SIMO "Block with one Real input and a vector of Real outputs"
+    extends Modelica.Blocks.Icons.Block;
+    parameter Integer nout = 1 "Number of outputs";
+    RealInput u "Input signal";
+    RealOutput y[nout] "Output signals";
+  end SIMO;
+
+  partial block MIMO "Block with a vector of Real inputs and a vector of Real outputs"
+    extends Modelica.Blocks.Icons.Block;
+    parameter Integer nin = 1 "Number of inputs";
+    parameter Integer nout = 1 "Number of outputs";
+    RealInput u[nin] "Input signals";
+    RealOutput y[nout] "Output signals";
+  end MIMO;
+
+  partial block MIMOs "Block with as many Real outputs as Real inputs"
+    extends Modelica.Blocks.Icons.Block;
+    parameter Integer n = 1 "Number of inputs (and of outputs)";
+    RealInput u[n] "Input signals";
+    RealOutput y[n] "Output signals";
+  end MIMOs;
+
   partial block partialBooleanSO "Block with one Boolean output"
-    extends Modelica.Blocks.Icons.BooleanBlock;
     BooleanOutput y "Output signal";
+    extends Modelica.Blocks.Icons.PartialBooleanBlock;
   end partialBooleanSO;
 
   partial block partialBooleanSource "Boolean source"
-    extends partialBooleanSO;
+    extends Modelica.Blocks.Icons.PartialBooleanBlock;
+    BooleanOutput y "Output signal";
   end partialBooleanSource;
 
+  partial block partialBooleanSI "Block with one Boolean input"
+    extends Modelica.Blocks.Icons.PartialBooleanBlock;
+    BooleanInput u "Input signal";
+  end partialBooleanSI;
+
   partial block partialBooleanSISO "Block with one Boolean input and one Boolean output"
-    extends Modelica.Blocks.Icons.BooleanBlock;
+    extends Modelica.Blocks.Icons.PartialBooleanBlock;
     BooleanInput u "Input signal";
     BooleanOutput y "Output signal";
   end partialBooleanSISO;
+
+  partial block partialBooleanSI2SO "Block with two Boolean inputs and one Boolean output"
+    extends Modelica.Blocks.Icons.PartialBooleanBlock;
+    BooleanInput u1 "First input signal";
+    BooleanInput u2 "Second input signal";
+    BooleanOutput y "Output signal";
+  end partialBooleanSI2SO;
+
+  partial block partialBooleanThresholdComparison "Compares a Real input with a threshold"
+    parameter Real threshold = 0 "Value the input is compared with";
+    RealInput u "Input signal";
+    BooleanOutput y "Result of the comparison";
+    extends Modelica.Blocks.Icons.PartialBooleanBlock;
+  end partialBooleanThresholdComparison;
+
+  partial block partialBooleanComparison "Compares two Real inputs"
+    RealInput u1 "First input signal";
+    RealInput u2 "Second input signal";
+    BooleanOutput y "Result of the comparison";
+    extends Modelica.Blocks.Icons.PartialBooleanBlock;
+  end partialBooleanComparison;
 
   annotation(Documentation(info="<html><p>Connectors are short classes of Real, Boolean or
 Integer with an <code>input</code> or <code>output</code> prefix.</p></html>"));

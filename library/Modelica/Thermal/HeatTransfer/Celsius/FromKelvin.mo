@@ -1,5 +1,5 @@
 within Modelica.Thermal.HeatTransfer.Celsius;
-block FromKelvin "Conversion block: kelvin to degree Celsius"
+model FromKelvin "Conversion block: kelvin to degree Celsius"
   Modelica.Blocks.Interfaces.RealInput Kelvin(unit="K") "Temperature in K";
   Modelica.Blocks.Interfaces.RealOutput Celsius(unit="degC") "Temperature in degC";
 equation

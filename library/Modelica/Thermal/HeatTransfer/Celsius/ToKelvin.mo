@@ -1,5 +1,5 @@
 within Modelica.Thermal.HeatTransfer.Celsius;
-block ToKelvin "Conversion block: degree Celsius to kelvin"
+model ToKelvin "Conversion block: degree Celsius to kelvin"
   Modelica.Blocks.Interfaces.RealInput Celsius(unit="degC") "Temperature in degC";
   Modelica.Blocks.Interfaces.RealOutput Kelvin(unit="K") "Temperature in K";
 equation
