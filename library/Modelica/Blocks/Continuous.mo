@@ -4,7 +4,7 @@ package Continuous "Linear continuous-time blocks: integrators, lags, filters an
   import Modelica.Blocks.Types.Init;
 
   block Integrator "Output the integral of the gain times the input: der(y) = k*u"
-    parameter Real k(unit="1") = 1 "Gain";
+    parameter Real k = 1 "Gain (unit: that of y over that of u, per second)";
     parameter Boolean use_reset = false "If true, the reset port exists"
       annotation(Evaluate=true, HideResult=true);
     parameter Boolean use_set = false
@@ -53,7 +53,7 @@ package Continuous "Linear continuous-time blocks: integrators, lags, filters an
   end Der;
 
   block Derivative "Approximated derivative: k*s/(T*s + 1), a first-order filtered derivative"
-    parameter Real k(unit="1") = 1 "Gain";
+    parameter Real k = 1 "Gain (unit: that of y over that of u)";
     parameter SI.Time T(min=Modelica.Constants.small) = 0.01
       "Time constant of the filter (T > 0; the smaller, the closer to an ideal derivative)";
     parameter Init initType = Init.NoInit "How the block is initialized"
@@ -88,7 +88,7 @@ package Continuous "Linear continuous-time blocks: integrators, lags, filters an
   end Derivative;
 
   block FirstOrder "First-order lag: k/(T*s + 1)"
-    parameter Real k(unit="1") = 1 "Gain";
+    parameter Real k = 1 "Gain (unit: that of y over that of u)";
     parameter SI.Time T(start=1) "Time constant";
     parameter Init initType = Init.NoInit "How the block is initialized"
       annotation(Evaluate=true);
@@ -106,7 +106,7 @@ package Continuous "Linear continuous-time blocks: integrators, lags, filters an
   end FirstOrder;
 
   block SecondOrder "Second-order lag: k/((s/w)^2 + 2*D*(s/w) + 1)"
-    parameter Real k(unit="1") = 1 "Gain";
+    parameter Real k = 1 "Gain (unit: that of y over that of u)";
     parameter Real w(unit="rad/s", start=1) "Natural angular frequency";
     parameter Real D(start=1) "Damping ratio";
     parameter Init initType = Init.NoInit "How the block is initialized"
@@ -133,7 +133,7 @@ package Continuous "Linear continuous-time blocks: integrators, lags, filters an
   end SecondOrder;
 
   block PI "Proportional-integral block: k*(1 + 1/(T*s))"
-    parameter Real k(unit="1") = 1 "Gain";
+    parameter Real k = 1 "Gain (unit: that of y over that of u)";
     parameter SI.Time T(start=1, min=Modelica.Constants.small) "Integral time constant";
     parameter Init initType = Init.NoInit "How the block is initialized"
       annotation(Evaluate=true);
@@ -157,7 +157,7 @@ package Continuous "Linear continuous-time blocks: integrators, lags, filters an
   block PID "PID controller as a block diagram: k*(1 + 1/(Ti*s) + Td*s/(1 + Td*s/Nd))"
     import Modelica.Blocks.Types.Init;
     extends Interfaces.SISO;
-    parameter Real k(unit="1") = 1 "Gain";
+    parameter Real k = 1 "Gain (unit: that of y over that of u)";
     parameter SI.Time Ti(min=Modelica.Constants.small, start=0.5) "Integral time constant";
     parameter SI.Time Td(min=0, start=0.1) "Derivative time constant";
     parameter Real Nd(min=Modelica.Constants.small) = 10
@@ -205,7 +205,7 @@ package Continuous "Linear continuous-time blocks: integrators, lags, filters an
     parameter .Modelica.Blocks.Types.SimpleController controllerType =
       .Modelica.Blocks.Types.SimpleController.PID "Which parts the controller has"
       annotation(Evaluate=true);
-    parameter Real k(unit="1") = 1 "Gain of the controller (non-zero)";
+    parameter Real k = 1 "Gain of the controller, non-zero (unit: that of y over that of u_s)";
     parameter SI.Time Ti(min=Modelica.Constants.small) = 0.5 "Integral time constant";
     parameter SI.Time Td(min=0) = 0.1 "Derivative time constant";
     parameter Real yMax(start=1) "Upper limit of the output";
