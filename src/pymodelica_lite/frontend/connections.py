@@ -64,9 +64,9 @@ def connection_equations(connects: list[ConnectStatement],
             graph.add_edge(na, nb)
             seen_span.setdefault(na, st.span)
             seen_span.setdefault(nb, st.span)
-            for n, p in ((na, pa), (nb, pb)):
+            for n, p, cref in ((na, pa, st.a), (nb, pb, st.b)):
                 if p.causality is not A.Causality.NONE:
-                    causal[n] = (p.causality, st.span)
+                    causal[n] = (p.causality, st.span, _is_protected(cref, st.env))
     for name in flow_vars:
         graph.add_node((name, INSIDE))
     flows = flow_vars
@@ -112,11 +112,14 @@ def _equalities(members, spans) -> list[F.FlatEquation]:
 
 
 def _check_causality(members, causal) -> None:
+    """Spec 9.3: a set of causal variables has at most one source, an inside output or a
+    public outside input; a protected outside connector is no source (its value comes from
+    the set), and a set containing one needs no source of its own."""
     info = [(m, causal[m]) for m in members if m in causal]
     if not info:
         return
-    sources = [m for m, (c, _) in info if (c is A.Causality.OUTPUT and m[1] == INSIDE)
-               or (c is A.Causality.INPUT and m[1] == OUTSIDE)]
+    sources = [m for m, (c, _, prot) in info if (c is A.Causality.OUTPUT and m[1] == INSIDE)
+               or (c is A.Causality.INPUT and m[1] == OUTSIDE and not prot)]
     if len(sources) > 1:
         (a, _), (b, _) = sources[0], sources[1]
         raise FlattenError(
@@ -125,8 +128,10 @@ def _check_causality(members, causal) -> None:
             hint="a signal can have only one source", notes=[Note("the other source is "
                                                                   "connected here",
                                                                   causal[sources[0]][1])])
-    if not sources and any(c is A.Causality.INPUT for _, (c, _) in info):
-        inputs = [m[0] for m, (c, _) in info if c is A.Causality.INPUT]
+    protected_outside = any(prot and m[1] == OUTSIDE for m, (_, _, prot) in info)
+    if not sources and not protected_outside and any(
+            c is A.Causality.INPUT for _, (c, _, _) in info):
+        inputs = [m[0] for m, (c, _, _) in info if c is A.Causality.INPUT]
         raise FlattenError(
             "F407", f"the inputs {', '.join(repr(i) for i in inputs)} are connected to each "
                     f"other but to no output", info[0][1][1],
@@ -140,6 +145,13 @@ def _side(cref: A.ComponentRef, env: Env) -> str:
                            cref.span)
     comp = found.instance.component(cref.parts[0].name)
     return OUTSIDE if comp.is_connector else INSIDE
+
+
+def _is_protected(cref: A.ComponentRef, env: Env) -> bool:
+    """Whether the first part of `cref` is declared protected in the class of `env`."""
+    found = lookup_first(cref.parts[0].name, env)
+    assert found is not None and found.component is not None  # _side checked it
+    return found.instance.component(cref.parts[0].name).element.protected
 
 
 def _expand(st: ConnectStatement, lw: Lowering):

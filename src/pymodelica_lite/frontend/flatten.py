@@ -218,7 +218,9 @@ class _Flattener:
             var = F.Variability.DISCRETE  # Integer, Boolean, String and enumerations
         mod = comp.mod
         causality = F.Causality.NONE
-        if p.top_level:
+        if p.top_level and not (p.protected and comp.causality is A.Causality.INPUT):
+            # a protected input connector of the model is no input of the model: its value
+            # comes from a connection inside it (spec 9.3; MSL's V_internal pattern)
             causality = {A.Causality.INPUT: F.Causality.INPUT,
                          A.Causality.OUTPUT: F.Causality.OUTPUT}.get(comp.causality,
                                                                     F.Causality.NONE)
