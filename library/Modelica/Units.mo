@@ -91,6 +91,12 @@ package Units "Unit types (SI and non-SI) and unit conversion functions"
     type DimensionlessRatio = Real(final unit="1");
     type Efficiency = Real(final quantity="Efficiency", final unit="1", min=0);
 
+    // --- added for Modelica.Electrical.Analog (kept together for merging) ---
+    type MagneticFlux = Real(final quantity="MagneticFlux", final unit="Wb");
+    type ElectricalTorqueConstant = Real(final quantity="ElectricalTorqueConstant", final unit="N.m/A");
+    type ElectricalForceConstant = Real(final quantity="ElectricalForceConstant", final unit="N/A");
+    // --- end of the Electrical.Analog additions ---
+
     annotation(Documentation(info="<html><p>Type definitions with quantity and unit attributes
 following ISO 80000. Unit strings use the Modelica unit syntax (\".\" for products, digits for
 exponents).</p></html>"));

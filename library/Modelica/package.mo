@@ -6,5 +6,5 @@ package Modelica "Modelica Standard Library: starter subset written for pymodeli
     Documentation(info="<html><p>A small, independently written subset of the Modelica Standard Library 4.
 It keeps the MSL class paths, connector names and variable names, so that simulation results can be
 compared with the MSL reference results signal by signal. Only the classes needed by a handful of
-examples (translational and rotational mechanics, simple heat transfer) are present.</p></html>"));
+examples (translational and rotational mechanics, simple heat transfer, analog circuits) are present.</p></html>"));
 end Modelica;

@@ -1,10 +1,12 @@
 """The bundled Modelica Standard Library examples against the MSL reference results
 (Dymola, tests/reference/msl/): every listed signal passes the csv-compare tube test at
-tolerance 2e-3, with the reference-run settings (Interval = half the model's, Tolerance =
-1e-6), and the states chosen are the ones Dymola chose (shared/reference/msl/README.md)."""
+tolerance 2e-3, with the reference-run settings (Interval = half the model's, or
+(StopTime - StartTime)/5000 without one; Tolerance = a tenth of the model's, or 1e-6), and
+the states chosen are the ones Dymola chose (shared/reference/msl/README.md)."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
@@ -13,21 +15,72 @@ import pymodelica_lite as pml
 from pymodelica_lite.compare import compare_results, read_csv
 
 REFERENCE = Path(__file__).resolve().parent.parent / "reference" / "msl"
-
-# from shared/reference/msl/README.md: "Dymola: ... states (...)" and the experiment table
-DYMOLA_STATES = {
-    "Modelica.Mechanics.Translational.Examples.WhyArrows":
-        {"inertia2.s", "inertia2.v", "mass1.s", "mass1.v"},
-    "Modelica.Mechanics.Translational.Examples.Accelerate": {"accelerate.s", "accelerate.v"},
-    "Modelica.Mechanics.Translational.Examples.SignConvention":
-        {"mass1.s", "mass1.v", "mass2.s", "mass2.v", "mass3.s", "mass3.v"},
-    "Modelica.Mechanics.Rotational.Examples.First":
-        {"damper.phi_rel", "damper.w_rel", "inertia3.phi", "inertia3.w"},
-    "Modelica.Thermal.HeatTransfer.Examples.TwoMasses": {"mass1.T", "mass2.T"},
-}
-MODEL_EXPERIMENT = (1.0, 0.001)  # all five: experiment(StopTime=1.0, Interval=0.001)
-REFERENCE_RUN = dict(start_time=0.0, stop_time=1.0, interval=0.0005, tolerance=1e-6)
 TUBE_TOLERANCE = 2e-3
+
+
+@dataclass(frozen=True)
+class Example:
+    """One example: Dymola's states and the model's experiment annotation (None: absent),
+    both from shared/reference/msl/README.md."""
+
+    states: frozenset[str]
+    stop_time: float
+    interval: float | None = None
+    tolerance: float | None = None
+
+    def reference_run(self) -> dict:
+        """The settings of the reference run, by the rule of the README's creation.txt."""
+        interval = self.interval/2 if self.interval is not None else self.stop_time/5000
+        tolerance = self.tolerance/10 if self.tolerance is not None else 1e-6
+        return dict(start_time=0.0, stop_time=self.stop_time, interval=interval,
+                    tolerance=tolerance)
+
+
+def _ex(states: set[str], stop_time: float, interval: float | None = None,
+        tolerance: float | None = None) -> Example:
+    return Example(frozenset(states), stop_time, interval, tolerance)
+
+
+ANALOG = "Modelica.Electrical.Analog.Examples."
+EXAMPLES = {
+    "Modelica.Mechanics.Translational.Examples.WhyArrows":
+        _ex({"inertia2.s", "inertia2.v", "mass1.s", "mass1.v"}, 1.0, 0.001),
+    "Modelica.Mechanics.Translational.Examples.Accelerate":
+        _ex({"accelerate.s", "accelerate.v"}, 1.0, 0.001),
+    "Modelica.Mechanics.Translational.Examples.SignConvention":
+        _ex({"mass1.s", "mass1.v", "mass2.s", "mass2.v", "mass3.s", "mass3.v"}, 1.0, 0.001),
+    "Modelica.Mechanics.Rotational.Examples.First":
+        _ex({"damper.phi_rel", "damper.w_rel", "inertia3.phi", "inertia3.w"}, 1.0, 0.001),
+    "Modelica.Thermal.HeatTransfer.Examples.TwoMasses": _ex({"mass1.T", "mass2.T"}, 1.0, 0.001),
+    ANALOG + "CauerLowPassAnalog": _ex({"C1.v", "C3.v", "C5.v", "L1.i", "L2.i"}, 60.0),
+    ANALOG + "Resistor": _ex(set(), 5.0),
+    ANALOG + "SeriesResonance": _ex({"capacitor1.v", "capacitor2.v", "cosineVoltage.phi",
+                                     "inductor1.i", "inductor2.i", "sineVoltage.phi"}, 1.0, 0.0001),
+    ANALOG + "CharacteristicIdealDiodes": _ex(set(), 1.0),
+    ANALOG + "Rectifier": _ex({"Capacitor1.v", "Capacitor2.v", "Inductor2.i", "Inductor3.i"},
+                              0.1, 1e-5),
+    ANALOG + "OpAmps.Integrator": _ex({"integrator.c.v"}, 1.0, 0.001, 1e-6),
+}
+
+# Examples that cannot pass yet, with the reason (strict: they must fail until it is fixed).
+MISSING_INTEGRATOR = (
+    "needs Modelica.Blocks.Sources.Trapezoid and Modelica.Blocks.Types.LimiterHomotopy (the "
+    "Blocks branch), then Electrical.Analog.Sources.TrapezoidVoltage, "
+    "Ideal.IdealizedOpAmpLimited and Examples.OpAmps.OpAmpCircuits on top of them")
+TUBE_XFAIL = {
+    ANALOG + "CharacteristicIdealDiodes": (
+        "back end: IDAS fails (R706, error test) at the switching of the Ideal diode at "
+        "t = 0.5 when the three independent diode circuits are in one model (each circuit, "
+        "and any two of them, simulate fine); reproducer in the lib-analog report"),
+    ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
+}
+STATES_XFAIL = {
+    ANALOG + "CauerLowPassAnalog": (
+        "structure: alias elimination keeps C1.p.v, C2.n.v, C4.n.v as the states, the "
+        "aliases of C1.v, C3.v, C5.v (the capacitors' n pins are grounded or shared); the "
+        "representative should be the differentiated variable"),
+    ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
+}
 
 _models: dict[str, pml.Model] = {}
 
@@ -45,26 +98,35 @@ def _reference(name: str):
     return signals, header, data
 
 
+def _params(names, xfails):
+    return [pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=xfails[n]))
+            if n in xfails else n for n in sorted(names)]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(DYMOLA_STATES))
+@pytest.mark.parametrize("name", _params(EXAMPLES, TUBE_XFAIL))
 def test_msl_example_passes_tube_test(name):
     signals, header, data = _reference(name)
     assert signals[0] == "time" and header == signals  # the files agree with each other
+    example = EXAMPLES[name]
     m = _model(name)
     e = m.experiment
-    assert (e.stop_time, e.interval) == MODEL_EXPERIMENT
-    assert e.interval/2 == REFERENCE_RUN["interval"]  # the reference-run rule
-    r = m.simulate(**REFERENCE_RUN)
+    assert (e.stop_time, e.interval, e.tolerance) == (
+        example.stop_time, example.interval, example.tolerance)
+    assert e.start_time in (None, 0.0)
+    run = example.reference_run()
+    r = m.simulate(**run)
+    grid = round((run["stop_time"] - run["start_time"])/run["interval"]) + 1
     assert r.time[0] == data[0, 0] == 0.0
     assert r.time[-1] == pytest.approx(data[-1, 0])
-    assert len(r.time) >= 2001  # at least the reference grid
+    assert len(r.time) >= grid  # at least the reference grid
     results = compare_results((header, data), r, signals[1:], tol=TUBE_TOLERANCE)
     assert [c.name for c in results] == signals[1:]
     failed = [c for c in results if not c.passed]
     assert not failed, failed
-    assert all(c.checked >= 2001 for c in results)
+    assert all(c.checked >= grid for c in results)
 
 
-@pytest.mark.parametrize("name", sorted(DYMOLA_STATES))
+@pytest.mark.parametrize("name", _params(EXAMPLES, STATES_XFAIL))
 def test_msl_example_states_are_dymolas(name):
-    assert set(_model(name).states) == DYMOLA_STATES[name]
+    assert set(_model(name).states) == EXAMPLES[name].states
