@@ -14,7 +14,9 @@ model Diode "Shockley diode with a parallel ohmic leakage, optionally temperatur
   parameter SI.Temperature TNOM = 300.15 "Temperature at which Ids was measured";
   parameter Real XTI = 3 "Temperature exponent of the saturation current";
   extends Modelica.Electrical.Analog.Interfaces.ConditionalHeatPort(useHeatPort=useTemperatureDependency);
-  SI.Voltage vt_t "Thermal voltage k*T/q at the device temperature";
+  // start: a guess near k*T/q at room temperature, so that an initialization that starts
+  // from the start values does not divide by a zero thermal voltage in aux
+  SI.Voltage vt_t(start=0.025) "Thermal voltage k*T/q at the device temperature";
   SI.Current id "Current of the ideal junction";
 protected
   SI.Temperature htemp "Device temperature";
