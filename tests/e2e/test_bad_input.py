@@ -195,3 +195,24 @@ def test_a_parameter_with_only_a_start_value_takes_it_with_a_warning():
         res = model.simulate(stop_time=1.0, tolerance=1e-9)
     # x' = -k a x with k a = 1: x(1) = exp(-1)
     assert abs(res["x"][-1] - 0.36787944117144233) < 1e-6
+
+
+# ---------------------------------------------------------------- found by the fuzzer
+
+@pytest.mark.parametrize("src, code, line", [
+    # a component whose size depends on itself (RecursionError before)
+    ("model T\n  Real d[d];\nequation\n  d = {time};\nend T;\n", "I308", 2),
+    # a function output with a size that is not a non-negative Integer (AssertionError)
+    ("package P\n  function f\n    input Real x;\n    output Real v[(-1e300)];\n"
+     "  algorithm\n    v := {x};\n  end f;\n  model T\n    Real y[1] = f(time);\n"
+     "  end T;\nend P;\n", "F404", 4),
+    # a String where a number is expected in a parameter's binding (ValueError)
+    ("model T\n  parameter Real J = \"Motor inertia\";\n  Real x(start = 0, fixed = true);\n"
+     "equation\n  der(x) = J;\nend T;\n", "F405", 2),
+])
+def test_mutants_that_raised_internal_errors(src, code, line):
+    name = "P.T" if src.startswith("package") else "T"
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile(name, source=src).simulate(stop_time=0.1)
+    d = info.value.diagnostics[0]
+    assert d.code == code and d.span.line == line

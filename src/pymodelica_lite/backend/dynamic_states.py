@@ -100,10 +100,13 @@ class StateSelector:
         self.nz_dynamic = np.array(sorted({int(k) for b in self.blocks if not b.static
                                            for e in b.entries for k in e[2]}), dtype=int)
         args = [v, p_sym, c_sym, t]
-        self.f_static = ca.Function("selection_static", args, [nz[self.nz_static.tolist()]]) \
+        # ca.vec: one column whatever the shape of the selection (a mapped evaluation is
+        # then one column per point)
+        self.f_static = ca.Function("selection_static", args,
+                                    [ca.vec(nz[self.nz_static.tolist()])]) \
             if len(self.nz_static) else None
         self.f_dynamic = ca.Function("selection_dynamic", args,
-                                     [nz[self.nz_dynamic.tolist()]]) \
+                                     [ca.vec(nz[self.nz_dynamic.tolist()])]) \
             if len(self.nz_dynamic) else None
         self.n_nz = len(jr)
         self._maps: dict[int, ca.Function] = {}

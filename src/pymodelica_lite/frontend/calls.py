@@ -277,8 +277,11 @@ class CallLowering(ExpressionLowering):
                 out.append(None)
                 continue
             try:
-                out.append(int(self.evaluate(s, with_locals(el.env, env),
-                                             f"the size of '{el.name}'")))
+                n = self.evaluate(s, with_locals(el.env, env), f"the size of '{el.name}'")
+                if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+                    raise FlattenError("F404", f"the size of '{el.name}' must be a non-negative "
+                                               f"Integer, found {n!r}", s.span)
+                out.append(n)
             except FlattenError:
                 if strict:
                     raise

@@ -275,6 +275,9 @@ class _Flattener:
                 raise FlattenError("F402", f"the binding of '{name}' is not a scalar",
                                    mod.binding.span)
             keep_binding = var in (F.Variability.PARAMETER, F.Variability.CONSTANT)
+            if keep_binding and value is not None:
+                _check_types(F.Var(name), value, mod.binding.span if mod.binding else comp.span,
+                             self.ev.leaves)
             self.variables.append(F.FlatVar(
                 name=name, type=btype, variability=var, span=comp.span, causality=causality,
                 flow=p.flow, stream=p.stream, enum_type=enum_name,

@@ -52,6 +52,7 @@ from .scope import (
 )
 
 _MAX_NESTING = 64  # the same declaration nested deeper than this is a cycle
+_COMPUTING: tuple = (-1,)  # the dimensions of a component while they are evaluated (sentinel)
 
 _KINDS_WITH_INSTANCES = {
     A.Restriction.MODEL, A.Restriction.BLOCK, A.Restriction.CONNECTOR,
@@ -628,7 +629,15 @@ class InstComponent:
             subs = self.element.subscripts()
             subs += list(self.type.dims)
             ev = self.owner.ctx.evaluator
-            self._dims = tuple(ev.dimension(s, env, self) for s, env in subs)
+            self._dims = _COMPUTING
+            try:
+                self._dims = tuple(ev.dimension(s, env, self) for s, env in subs)
+            except BaseException:
+                self._dims = None
+                raise
+        elif self._dims is _COMPUTING:
+            raise InstantiationError("I308", f"the size of '{self.path}' depends on itself",
+                                     self.span)
         return self._dims
 
     @property
