@@ -202,7 +202,10 @@ def _ca_div(ca, x, y, hold=None):
 
 
 def step_value(kind: str, u: float) -> float:
-    """floor, ceil or trunc of a number (the value a held step takes at an event)."""
+    """floor, ceil or trunc of a number (the value a held step takes at an event); NaN
+    and infinities stay what they are (the run reports them, R710)."""
+    if not math.isfinite(u):
+        return float(u)
     return float(math.floor(u) if kind == "floor" else math.ceil(u) if kind == "ceil"
                  else math.trunc(u))
 

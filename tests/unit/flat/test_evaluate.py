@@ -97,3 +97,13 @@ def test_a_parameter_bound_through_a_function_is_evaluated():
     """
     res = pml.compile("PF.M", source=src).simulate(stop_time=1.0)
     assert res["k"][-1] == 10.0 and abs(res["x"][-1] - 10.0) < 1e-9
+
+
+def test_a_held_step_of_nan_or_infinity_keeps_it():
+    """floor(NaN) at an event raised a ValueError (found by the fuzzer); the value stays
+    NaN and the run reports it (R710)."""
+    from pymodelica_lite.flat.builtins import step_value
+
+    assert math.isnan(step_value("floor", float("nan")))
+    assert step_value("ceil", float("inf")) == float("inf")
+    assert step_value("trunc", -2.5) == -2.0
