@@ -446,13 +446,29 @@ def _mapping(argument: str, values: object) -> Mapping:
     return values
 
 
+_BY_NAME: dict[int, tuple[object, dict]] = {}
+
+
+def _variables_by_name(flat) -> dict:
+    """name -> FlatVar of a flat model, built once per model (a sweep simulates one model
+    many times: building it per run cost more than the run of a small model)."""
+    hit = _BY_NAME.get(id(flat))
+    if hit is None or hit[0] is not flat:
+        if len(_BY_NAME) > 64:
+            _BY_NAME.clear()
+        hit = _BY_NAME[id(flat)] = (flat, {v.name: v for v in flat.variables})
+    return hit[1]
+
+
 def _split_values(flat, values: Mapping, argument: str) -> tuple[dict, dict]:
     """`values` (names to values, from the user) as (parameter values for a run,
     modifiers that need another flattening: start values and structural parameters),
     each converted to its variable's type. Unknown names are left in the parameter
     values, for the parameter evaluation to report with suggestions (R702)."""
 
-    by_name = {v.name: v for v in flat.variables}
+    if not values:
+        return {}, {}
+    by_name = _variables_by_name(flat)
     fixed_kinds = (F.Variability.PARAMETER, F.Variability.CONSTANT)
     params: dict = {}
     mods: dict = {}

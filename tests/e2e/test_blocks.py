@@ -141,9 +141,6 @@ equation
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="structure: a discrete Boolean defined outside when by "
-                   "an equation with its own pre() (y = u > 0.5 or pre(y) and u >= -0.5) is "
-                   "S501 'too many equations'")
 def test_hysteresis_and_on_off_controller_switch_with_memory():
     r = _run("""
   Modelica.Blocks.Sources.Sine s(f=1);

@@ -133,3 +133,29 @@ def test_discrete_variables_assigned_in_an_algorithm_change_at_events():
     # x(1) = integral of floor(4t) over [0, 1] + 10*0.4 = 1.5 + 4
     assert r["x"][-1] == pytest.approx(5.5, abs=1e-8)
     assert r.stats.event_times == pytest.approx([0.25, 0.5, 0.6, 0.75, 1.0], abs=1e-9)
+
+
+def test_a_boolean_defined_with_its_own_pre_is_a_hysteresis():
+    """y = u > 0.5 or pre(y) and u >= -0.5 defines y (pre(y) is its value before the event,
+    not a reference to itself); `initial equation pre(y) = ...` gives its value before the
+    start. y is on from sin = 0.5 (t = 1/12) to sin = -0.5 (t = 7/12)."""
+    src = """
+    model H
+      parameter Boolean y0 = false;
+      Real u = sin(6.283185307179586*time);
+      Boolean y;
+      Real x(start = 0, fixed = true);
+    initial equation
+      pre(y) = y0;
+    equation
+      y = u > 0.5 or pre(y) and u >= -0.5;
+      der(x) = if y then 1 else 0;
+    end H;
+    """
+    r = pml.compile("H", source=src).simulate(stop_time=1.0, tolerance=1e-10)
+    assert r["x"][-1] == pytest.approx(0.5, abs=1e-8)
+    assert r.stats.event_times == pytest.approx([1 / 12, 5 / 12, 7 / 12, 11 / 12], abs=1e-9)
+    r2 = pml.compile("H", source=src, parameters={"y0": True}).simulate(stop_time=1.0,
+                                                                        tolerance=1e-10)
+    # y0 = true: y is on from the start until t = 7/12 (and from 1/12 anyway)
+    assert r2["x"][-1] == pytest.approx(7 / 12, abs=1e-8)

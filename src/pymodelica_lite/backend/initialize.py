@@ -35,7 +35,9 @@ def initialize(st: RunState) -> None:
         more = f" and {len(extra) - 6} more" if len(extra) > 6 else ""
         warnings.warn(f"states without initial condition start from their start values: "
                       f"{shown}{more}", stacklevel=4)
-    guess = np.concatenate([call(v.start_guess, st.p), st.p[list(v.init.param_unknowns)]])
+    g = v.start_guess
+    guess = np.concatenate([g if isinstance(g, np.ndarray) else call(g, st.p),
+                            st.p[list(v.init.param_unknowns)]])
     w = guess
     c = conditions_from(st, w, t0, None)
     nx, nz = v.nx, v.nz
@@ -128,12 +130,16 @@ def _solve(st: RunState, w: np.ndarray, c: np.ndarray, t: float) -> np.ndarray:
     par = np.concatenate([st.p, c, [t]])
     if not init.w.shape[0]:
         return w
+    if init.direct is not None:
+        # the states from their conditions, then the explicit solution: exact by
+        # construction (no solver, nothing printed), so only its values are checked
+        x0 = call(init.direct, par)
+        sol = np.concatenate([x0, call(v.f_w, x0, st.p, c, np.array([t]))])
+        if np.all(np.isfinite(sol)):
+            return sol
+        w = sol
     with st.log.capture():
-        if init.direct is not None:
-            x0 = call(init.direct, par)
-            sol = np.concatenate([x0, call(v.f_w, x0, st.p, c, np.array([t]))])
-            w = sol
-        else:
+        if init.direct is None:
             w = _explicit_guess(st, w, par)
             solver = v.init_solver()
             if solver is None:

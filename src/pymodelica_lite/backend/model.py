@@ -139,7 +139,9 @@ class Variant:
     asserts: tuple[AssertCheck, ...]
     initial_index: int | None  # the row of p holding initial()
     terminal_index: int | None  # ... terminal(), only for models that use it
-    start_guess: ca.Function  # (x, xd, z) of p from their start values (xd from 0)
+    # (x, xd, z) from their start values (xd from 0): a function of p, or the numbers when
+    # no start depends on a parameter
+    start_guess: ca.Function | np.ndarray
     init: InitialSystem
     built: _Built = field(default_factory=_Built, init=False, repr=False, compare=False)
 
@@ -252,9 +254,14 @@ def _pre_symbol(d: DaeSystem) -> ca.SX:
     return d.pre_p_sym if d.pre_p_sym is not None else ca.SX.sym("pre", d.p_sym.shape[0])
 
 
-def _start_guess(d: DaeSystem) -> ca.Function:
+def _start_guess(d: DaeSystem) -> ca.Function | np.ndarray:
     """(x, xd, z) from their start values as a function of p: a start given by
-    parameters (`y(start = -L*cos(theta0))`) follows the run's parameter values."""
+    parameters (`y(start = -L*cos(theta0))`) follows the run's parameter values. Without
+    such a start, the numbers themselves (no function call per run)."""
+    if not any(n in d.start_sym for n in (*d.x, *d.z)):
+        return np.array([*(d.start.get(n, 0.0) for n in d.x), *([0.0] * len(d.x)),
+                         *(d.start.get(n, 0.0) for n in d.z)], dtype=float)
+
     def start(n: str) -> ca.SX:
         return d.start_sym.get(n, ca.SX(d.start.get(n, 0.0)))
 

@@ -15,6 +15,7 @@ import numpy as np
 
 from ..errors import CompileError
 from ..flat import ir as F
+from ..flat.evaluate import Undefined, evaluate
 from ..flat.printer import expr as show
 from ..structure.graph import IndexReduction, StateSelection
 from ..structure.incidence import ContinuousSystem, _if_residuals, _residual
@@ -97,7 +98,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     definitions = tuple((p_names.index(d.name), to_sx(d.value, cond_ctx, d.span))
                         for d in system.definitions)
     asserts = _compile_asserts(system.assertions, ctx)
-    inits = _initial_conditions(model, ctx, names)
+    pre_starts: dict[str, F.Expr] = {}
+    inits = _initial_conditions(model, ctx, names, pre_starts)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
     start, start_sym = _start_values(model, params, ctx)
@@ -108,6 +110,11 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     for i, n in enumerate(p_names):  # discrete variables start from their start values
         if n in start and n not in params:
             p_values[i] = start[n]
+        if n in pre_starts:  # or from `initial equation pre(v) = e`
+            try:
+                p_values[i] = float(evaluate(pre_starts[n], lambda m: params[m]))
+            except (Undefined, KeyError, TypeError, ValueError):
+                pass  # not a parameter expression: the start value stays
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
     outputs = _outputs(original, aliases, symbols)
@@ -194,10 +201,18 @@ def _bounds(original: F.FlatModel, ctx) -> tuple:
     return tuple(out)
 
 
-def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names) -> list[InitialCondition]:
+def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names,
+                        pre_starts: dict[str, F.Expr]) -> list[InitialCondition]:
+    """The initial equations and fixed starts of the continuous unknowns; `pre(v) = e` of
+    a discrete variable v is not one of them: it gives v's value before the start
+    (`pre_starts`), from which the discrete definitions and when-clauses go on."""
     out = []
+    discrete = {v.name for v in model.variables if v.variability is F.Variability.DISCRETE}
     for eq in model.initial_equations:
         match eq:
+            case F.FlatEquation(lhs=F.Call(func="pre", args=(F.Var(name=n),)), rhs=r) \
+                    if n in discrete:
+                pre_starts[n] = r
             # solved once, at the start: their relations make no events (no_event)
             case F.FlatEquation(lhs=l, rhs=r):
                 out.append(InitialCondition(to_sx(_residual(l, r), ctx, eq.span, no_event=True),

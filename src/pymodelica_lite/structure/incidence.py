@@ -140,6 +140,20 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
                             tuple(d for _, d in definitions))
 
 
+def _names_now(e: F.Expr) -> set[str]:
+    """The variables `e` reads at the current instant: those inside pre() are their values
+    before the event (a hysteresis `y = u > 1 or pre(y) and u > -1` defines y)."""
+    out: set[str] = set()
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, F.Var):
+            out.add(x.name)
+        elif not (isinstance(x, F.Call) and x.func == "pre"):
+            stack.extend(F.subexpressions(x))
+    return out
+
+
 def _discrete_definitions(model: F.FlatModel, discrete: set[str]):
     """(equation, definition) for each equation outside when that defines a discrete
     variable explicitly (`v = expr` or `expr = v`, v not in expr), for the discrete
@@ -154,7 +168,7 @@ def _discrete_definitions(model: F.FlatModel, discrete: set[str]):
             continue
         for target, value in ((eq.lhs, eq.rhs), (eq.rhs, eq.lhs)):
             if isinstance(target, F.Var) and target.name in free and \
-                    target.name not in seen and target.name not in F.variable_names(value):
+                    target.name not in seen and target.name not in _names_now(value):
                 seen.add(target.name)
                 out.append((eq, DiscreteDefinition(target.name, value, eq.span,
                                                    f"{show(eq.lhs)} = {show(eq.rhs)}")))
