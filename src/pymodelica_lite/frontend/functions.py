@@ -173,6 +173,8 @@ class FunctionBuilder:
     def collect(self, roots) -> tuple[F.FlatFunction, ...]:
         """The flat definitions of the functions called in `roots` (flat equations,
         statements and variables) and of those they call, sorted by name."""
+        if not self._specs:
+            return ()  # no call of a Modelica function was lowered: nothing to look for
         built: dict[str, F.FlatFunction] = {}
         callees: dict[str, set[str]] = {}
         pending = sorted(self._called(roots))

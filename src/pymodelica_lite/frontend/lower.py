@@ -97,51 +97,48 @@ class ExpressionLowering:
                     "F409", f"this expression is nested more than {MAX_NESTING} levels deep, "
                             f"more than pml handles", getattr(expr, "span", None),
                     hint="compute parts of it in intermediate variables")
-            return self._lower(expr, env)
+            match expr:  # the most frequent first
+                case A.ComponentRef():
+                    return self.lower_ref(expr, env)
+                case A.BinaryOp():
+                    return self._binary(expr, env)
+                case A.IntegerLit(value=v):
+                    return F.Lit(v)
+                case A.RealLit():
+                    return F.Lit(expr.value)
+                case A.BoolLit(value=v):
+                    return F.Lit(v)
+                case A.StringLit():
+                    return F.Lit(expr.value)
+                case A.End():
+                    if END_MARK not in env.iterators:
+                        raise FlattenError("F402", "'end' can only be used inside subscripts",
+                                           expr.span)
+                    return env.iterators[END_MARK]
+                case A.UnaryOp(op=op, operand=operand):
+                    v = self.lower(operand, env)
+                    word = "not" if op is A.UnaryOperator.NOT else ("-" if op in (
+                        A.UnaryOperator.NEG, A.UnaryOperator.ENEG) else "+")
+                    if word == "+":
+                        return v
+                    return array_map(lambda x: unary(word, _scalar(x, expr.span)), v)
+                case A.IfExpr():
+                    return self._if(expr, env)
+                case A.Range():
+                    return self._range(expr, env)
+                case A.Call():
+                    return self.lower_call(expr, env)
+                case A.ArrayConstructor(elements=elements, iterators=iterators):
+                    if iterators:
+                        return self.comprehension(elements[0], iterators, env, expr.span)
+                    return _stack([self.lower(e, env) for e in elements], expr.span)
+                case A.MatrixConstructor(rows=rows):
+                    return arrays.matrix_rows([[self.lower(e, env) for e in row] for row in rows],
+                                              expr.span)
+            raise FlattenError("F409", f"this expression is outside the subset "
+                                       f"({type(expr).__name__})", getattr(expr, "span", None))
         finally:
             self._depth -= 1
-
-    def _lower(self, expr: A.Expr, env: Env) -> Value:
-        match expr:
-            case A.IntegerLit(value=v):
-                return F.Lit(v)
-            case A.RealLit():
-                return F.Lit(expr.value)
-            case A.BoolLit(value=v):
-                return F.Lit(v)
-            case A.StringLit():
-                return F.Lit(expr.value)
-            case A.End():
-                if END_MARK not in env.iterators:
-                    raise FlattenError("F402", "'end' can only be used inside subscripts",
-                                       expr.span)
-                return env.iterators[END_MARK]
-            case A.ComponentRef():
-                return self.lower_ref(expr, env)
-            case A.UnaryOp(op=op, operand=operand):
-                v = self.lower(operand, env)
-                word = "not" if op is A.UnaryOperator.NOT else ("-" if op in (
-                    A.UnaryOperator.NEG, A.UnaryOperator.ENEG) else "+")
-                if word == "+":
-                    return v
-                return array_map(lambda x: unary(word, _scalar(x, expr.span)), v)
-            case A.BinaryOp():
-                return self._binary(expr, env)
-            case A.IfExpr():
-                return self._if(expr, env)
-            case A.Range():
-                return self._range(expr, env)
-            case A.Call():
-                return self.lower_call(expr, env)
-            case A.ArrayConstructor(elements=elements, iterators=iterators):
-                if iterators:
-                    return self.comprehension(elements[0], iterators, env, expr.span)
-                return _stack([self.lower(e, env) for e in elements], expr.span)
-            case A.MatrixConstructor(rows=rows):
-                return arrays.matrix_rows([[self.lower(e, env) for e in row] for row in rows],
-                                          expr.span)
-        raise FlattenError("F409", f"this expression is outside the subset "
-                                   f"({type(expr).__name__})", getattr(expr, "span", None))
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
         """A call (implemented by `frontend.calls.CallLowering`)."""
