@@ -48,10 +48,10 @@ def _check_values(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
     """Stop at the first point with a value that is not finite (R710) or beyond the
     divergence bound (R711): one vectorised test over the block, details only then."""
     bound = st.options.divergence_bound
-    # one pass over each array: |a| > bound is False for NaN, so NaN is tested apart only
-    # when the largest value is not below the bound (NaN propagates through max)
-    bigs = [float(np.max(np.abs(a), initial=0.0)) for a in (xs, xds, zs)]
-    if not all(b <= bound for b in bigs):
+    # the largest and smallest value of each array (no temporary array): NaN propagates
+    # through max and min, so the test fails for NaN too, which is told apart only then
+    ok = all(a.size == 0 or (a.max() <= bound and a.min() >= -bound) for a in (xs, xds, zs))
+    if not ok:
         if not all(np.all(np.isfinite(a)) for a in (xs, xds, zs)):
             _not_finite_at(st, xs, xds, zs, ts)
         _diverged(st, np.vstack([xs, xds, zs]), ts, bound)
