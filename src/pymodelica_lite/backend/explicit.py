@@ -20,15 +20,12 @@ from .dae import DaeSystem
 _MAX_LINEAR_BLOCK = 12  # larger linear loops stay with IDAS (a dense symbolic solve grows fast)
 
 
-def explicit_solution(d: DaeSystem) -> ca.SX | None:
-    w = ca.vertcat(d.xd_sym, d.z_sym)
-    n = w.shape[0]
-    F = d.residual
-    if n == 0 or F.shape[0] != n:
-        return None
-    jac = ca.jacobian(F, w)
+def blt_blocks(jac: ca.SX) -> list | None:
+    """The BLT blocks of a square system from the sparsity of its Jacobian `jac`
+    (equations by rows, unknowns by columns), or None when it is structurally singular."""
+    n = jac.shape[1]
     sp = jac.sparsity()
-    rows: list[list[int]] = [[] for _ in range(n)]
+    rows: list[list[int]] = [[] for _ in range(jac.shape[0])]
     colind, row = sp.colind(), sp.row()
     for j in range(n):
         for k in range(colind[j], colind[j + 1]):
@@ -37,7 +34,19 @@ def explicit_solution(d: DaeSystem) -> ca.SX | None:
     m = match(graph)
     if any(v is None for v in m.var_of_eq):
         return None
-    blocks = sort_blt(graph, m)
+    return sort_blt(graph, m)
+
+
+def explicit_solution(d: DaeSystem) -> ca.SX | None:
+    w = ca.vertcat(d.xd_sym, d.z_sym)
+    n = w.shape[0]
+    F = d.residual
+    if n == 0 or F.shape[0] != n:
+        return None
+    jac = ca.jacobian(F, w)
+    blocks = blt_blocks(jac)
+    if blocks is None:
+        return None
     if any(len(b.eqs) > _MAX_LINEAR_BLOCK for b in blocks):
         return None
     if all(len(b.eqs) == 1 for b in blocks) and not ca.depends_on(jac, w):

@@ -29,12 +29,9 @@ import numpy as np
 from ..diagnostics import Span
 from ..errors import SimulationError
 from ..flat import ir as F
-from ..structure.blt import sort_blt
-from ..structure.graph import IncidenceGraph
-from ..structure.matching import match
 from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition
 from .dynamic_states import StateSelector
-from .explicit import explicit_solution
+from .explicit import blt_blocks, explicit_solution
 from .parameters import evaluate_parameters
 
 if TYPE_CHECKING:  # the trace type lives with the driver that builds it
@@ -291,17 +288,9 @@ def blt_plan(g: ca.SX, w: ca.SX, par: ca.SX) -> BltPlan | None:
     if g.shape[0] != n:
         return None
     jac = ca.jacobian(g, w)
-    sp = jac.sparsity()
-    rows: list[list[int]] = [[] for _ in range(n)]
-    colind, row = sp.colind(), sp.row()
-    for j in range(n):
-        for k in range(colind[j], colind[j + 1]):
-            rows[row[k]].append(j)
-    graph = IncidenceGraph(tuple(tuple(sorted(r)) for r in rows), n, tuple([None] * n))
-    m = match(graph)
-    if any(v is None for v in m.var_of_eq):
+    blocks = blt_blocks(jac)
+    if blocks is None:
         return None
-    blocks = sort_blt(graph, m)
     solved, defs, iteration, order = [], [], [], []
     row_of = [0] * n
     for b in blocks:
