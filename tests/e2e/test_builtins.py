@@ -11,7 +11,7 @@ are then solved only to the integration tolerance; the models here have a state
 algebraic variables explicitly (`backend/explicit.py`) and they can be compared tightly.
 
 The known failures are separate strict-xfail tests with the correct expectation, each
-with its reason: String() in an assert message and named arguments of built-ins.
+with its reason.
 """
 
 from __future__ import annotations
@@ -846,18 +846,12 @@ def test_der_of_an_expression_is_its_derivative_or_refused():
     _close(r, "w", -2*A*r["x"]**2, STATE)  # d(x^2)/dt = 2 x x' = -2 a x^2
 
 
-@pytest.mark.xfail(reason="named arguments of built-ins are refused (F404 'takes no named "
-                          "arguments'); spec 3.7.4 writes homotopy(actual=..., simplified=...)",
-                   strict=True)
 def test_homotopy_with_named_arguments():
     expr = "homotopy(actual = sin(a*time), simplified = a*time)"
     r = _run(pml.compile("M", source=_SCALAR.format(expr=expr, literal="0")))
     _close(r, "y", np.sin(A*r.time))
 
 
-@pytest.mark.xfail(reason="an assert message is shown as the text of its expression, not "
-                          "evaluated: String(x) is not converted (backend/reassemble.py "
-                          "_message); String's named arguments are refused (F404)", strict=True)
 @pytest.mark.parametrize("real", ["String(x)", "String(x, significantDigits = 4)"])
 def test_string_in_an_assert_message_is_evaluated(real: str):
     source = _STRING.format(bound="0.5").replace("String(x)", real)

@@ -58,9 +58,16 @@ class AssertCheck:
     t); level 1 warns, level 2 stops the run."""
 
     condition: ca.Function
-    message: str
+    message: object  # reassemble.MessageTemplate: .text(values)
+    values: ca.Function | None  # the values of the message's String(...) parts
     level: int
     span: Span | None
+
+    def text(self, *args) -> str:
+        """The message at the point (x, xd, z, p, c, t)."""
+        if self.values is None:
+            return self.message.text()
+        return self.message.text(np.array(self.values(*args), dtype=float).ravel())
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -239,9 +246,11 @@ def build_variant(d: DaeSystem) -> Variant:
         f_defs=ca.Function("definitions", [*args, _pre_symbol(d)],
                            [ca.vertcat(*[v for _, v in d.definitions])])
         if d.definitions else None,
-        asserts=tuple(AssertCheck(condition=ca.Function(f"assert{k}", args, [c]), message=msg,
-                                  level=level, span=span)
-                      for k, (c, msg, level, span) in enumerate(d.asserts)),
+        asserts=tuple(AssertCheck(
+            condition=ca.Function(f"assert{k}", args, [c]), message=msg, level=level, span=span,
+            values=ca.Function(f"assert{k}_values", args, [msg.values])
+            if msg.values is not None else None)
+            for k, (c, msg, level, span) in enumerate(d.asserts)),
         initial_index=d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None,
         terminal_index=_terminal_index(d), start_guess=_start_guess(d),
         init=_initial_system(d, explicit_w))

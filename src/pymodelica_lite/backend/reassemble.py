@@ -10,6 +10,8 @@ equation it was differentiated from.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import casadi as ca
 import numpy as np
 
@@ -295,8 +297,29 @@ def _message(e: F.Expr) -> str:
     return e.value if isinstance(e, F.Lit) and isinstance(e.value, str) else show(e)
 
 
+@dataclass(frozen=True, slots=True)
+class MessageTemplate:
+    """An assert's message: text pieces and (value index, significant digits, Boolean)
+    places; `values` the SX of the places (None without any)."""
+
+    pieces: tuple
+    values: ca.SX | None
+
+    def text(self, numbers=()) -> str:
+        out = []
+        for p in self.pieces:
+            if isinstance(p, str):
+                out.append(p)
+            else:
+                k, digits, boolean = p
+                x = float(numbers[k]) if len(numbers) > k else float("nan")
+                out.append(("true" if x else "false") if boolean else f"{x:.{digits}g}")
+        return "".join(out)
+
+
 def _compile_asserts(asserts, ctx: SymbolContext):
-    """assert(condition, message, level) equations: (condition, message, level, span)."""
+    """assert(condition, message, level) equations: (condition, message, level, span),
+    the message as a `MessageTemplate` (its String(...) parts evaluated when it fails)."""
     out = []
     for eq in asserts:
         call = eq.call
@@ -305,5 +328,31 @@ def _compile_asserts(asserts, ctx: SymbolContext):
         cond, msg, level = call.args
         c = to_sx(cond, ctx, eq.span, no_event=True)
         lv = level.index if isinstance(level, F.EnumLit) else 2
-        out.append((c, _message(msg), lv, eq.span))
+        out.append((c, _message_template(msg, ctx, eq.span), lv, eq.span))
     return out
+
+
+def _message_template(e: F.Expr, ctx: SymbolContext, span) -> MessageTemplate:
+    """A message `"x = " + String(x) + ...` as text with one place per String(...) part,
+    and the values of those parts as SX (spec 3.7.1: String(r, significantDigits = 6))."""
+    pieces: list[str | tuple[int, int, bool]] = []
+    values: list[ca.SX] = []
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        match x:
+            case F.Binary(op="+", left=a, right=b):
+                stack.extend((b, a))
+            case F.Lit(value=str() as text):
+                pieces.append(text)
+            case F.Call(func="String", args=(v, *rest)):
+                digits = 6
+                if rest and isinstance(rest[0], F.Lit) and isinstance(rest[0].value, int):
+                    digits = rest[0].value
+                boolean = isinstance(v, (F.Unary, F.Binary)) and v.op in (
+                    "<", "<=", ">", ">=", "==", "<>", "and", "or", "not")
+                pieces.append((len(values), digits, boolean))
+                values.append(to_sx(v, ctx, span, no_event=True))
+            case _:
+                pieces.append(show(x))
+    return MessageTemplate(tuple(pieces), ca.vertcat(*values) if values else None)

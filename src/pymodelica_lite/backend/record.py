@@ -108,21 +108,24 @@ def _check_asserts(st: RunState, b: RecordedBlock, j: int) -> None:
     for k, a in enumerate(st.variant.asserts):
         if float(a.condition(*args)) != 0.0:
             continue
+        message = a.text(*args)
         if a.level == 2:
-            t = _first_violation(st, a, b, j)
-            raise SimulationError("R708", f"assertion failed at t = {t:.6g}: {a.message}",
+            t, where = _first_violation(st, a, b, j)
+            message = a.text(*where) if where is not None else message
+            raise SimulationError("R708", f"assertion failed at t = {t:.6g}: {message}",
                                   a.span, time=t)
         if k not in st.recording.warned:
             st.recording.warned.add(k)
-            warnings.warn(f"assertion (warning level) at t = {t:.6g}: {a.message}",
+            warnings.warn(f"assertion (warning level) at t = {t:.6g}: {message}",
                           stacklevel=6)
 
 
-def _first_violation(st: RunState, a: AssertCheck, b: RecordedBlock, j: int) -> float:
+def _first_violation(st: RunState, a: AssertCheck, b: RecordedBlock, j: int):
     """When the assertion `a` first fails, between the point before column `j` (of
     block `b`, or the last recorded one) and column j: bisection on the integrated
     solution, to the tolerance of time events (assertions make no events of their
-    own, so they are checked at the recorded points and then located)."""
+    own, so they are checked at the recorded points and then located). Returns the time
+    and the point (x, xd, z, p, c, t) there (None where it was not located)."""
     blocks = st.recording.blocks
     if j > 0:
         t0, x0, xd0, z0 = float(b.times[j - 1]), b.xs[:, j - 1], b.xds[:, j - 1], b.zs[:, j - 1]
@@ -131,8 +134,9 @@ def _first_violation(st: RunState, a: AssertCheck, b: RecordedBlock, j: int) -> 
         t0, x0, xd0, z0 = (float(prev.times[-1]), prev.xs[:, -1], prev.xds[:, -1],
                            prev.zs[:, -1])
     else:
-        return float(b.times[j])
+        return float(b.times[j]), None
     good, bad = t0, float(b.times[j])
+    where = None
     try:
         for _ in range(60):
             if bad - good <= 1e-10 * max(1.0, abs(bad)):
@@ -140,12 +144,12 @@ def _first_violation(st: RunState, a: AssertCheck, b: RecordedBlock, j: int) -> 
             mid = 0.5 * (good + bad)
             x, xd, z = state_at(st, t0, x0, xd0, z0, mid)
             if float(a.condition(x, xd, z, st.p, st.c, mid)) == 0.0:
-                bad = mid
+                bad, where = mid, (x, xd, z, st.p, st.c, mid)
             else:
                 good = mid
     except SimulationError:
         pass  # the integration itself fails there: report what is known
-    return bad
+    return bad, where
 
 
 def output_matrix(rec: Recording, n_outputs: int,

@@ -112,6 +112,8 @@ class Builtin:
     expand: Callable[..., object] | None = None  # (*flat arguments) -> an equivalent flat
     #                                              expression of other built-ins
     runs: bool = True  # False: outside the subset; refused when flattening
+    params: tuple[str, ...] = ()  # the names of the arguments, for a call with named ones
+    defaults: tuple[object, ...] = ()  # their default values (None: required), by position
 
     def arity_text(self) -> str:
         lo, hi = self.min_args, self.max_args
@@ -297,7 +299,8 @@ _ENTRIES = (
     _operator("terminal", 0, 0, "3.7.5", dynamic=True),
     _operator("noEvent", 1, 1, "3.7.5", elementwise=True),
     _operator("smooth", 2, 2, "3.7.5"),
-    _operator("homotopy", 2, 2, "3.7.4"),
+    _operator("homotopy", 2, 2, "3.7.4", params=("actual", "simplified"),
+              defaults=(None, None)),
     _operator("sample", 2, 2, "3.7.5", dynamic=True, runs=False),
     _operator("delay", 2, 3, "3.7.4", dynamic=True, runs=False),
     _operator("cardinality", 1, 1, "3.7.4", runs=False),
@@ -308,7 +311,9 @@ _ENTRIES = (
     Builtin("terminate", 1, 1, Kind.STATEMENT, "8.3.8"),
     # type conversion (3.7.1, 4.9.5)
     Builtin("Integer", 1, 1, Kind.CONVERSION, "3.7.1"),
-    Builtin("String", 1, None, Kind.CONVERSION, "3.7.1", fold=str),
+    Builtin("String", 1, 4, Kind.CONVERSION, "3.7.1", fold=str,
+            params=("x", "significantDigits", "minimumLength", "leftJustified"),
+            defaults=(None, 6, 0, True)),
     # array functions (10.3), evaluated while flattening
     _array("size", 1, 2), _array("ndims", 1, 1), _array("sum", 1, 1),
     _array("product", 1, 1), _array("fill", 2, None), _array("zeros", 1, None),

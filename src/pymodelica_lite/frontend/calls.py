@@ -12,7 +12,7 @@ bodies of the functions a flat model calls are built after flattening
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..errors import FlattenError
 from ..flat import ir as F
@@ -68,7 +68,7 @@ class CallLowering(ExpressionLowering):
         if call.iterators:
             return self._reduction(name, call, env)
         if name != "assert" and call.named:
-            raise FlattenError("F404", f"{name}() takes no named arguments", call.named[0].span)
+            call = _positional(b, call)
         n = len(call.args)
         if n < b.min_args or (b.max_args is not None and n > b.max_args):
             raise FlattenError("F404", f"{name}() takes {b.arity_text()} argument(s), {n} given",
@@ -323,6 +323,41 @@ def _check_variables(name: str, v: Value, call: A.Call) -> None:
         raise FlattenError("F404", f"the argument of {name}() must be a variable (spec 3.7.5)",
                            call.span, hint=f"{name}() names the value of a variable before an "
                                            f"event; give the expression a variable")
+
+
+def _positional(b, call: A.Call) -> A.Call:
+    """`call` of the built-in `b` with its named arguments put in their places
+    (`homotopy(actual = a, simplified = s)`), or F404 if `b` takes none of these names."""
+    if not b.params:
+        raise FlattenError("F404", f"{b.name}() takes no named arguments", call.named[0].span)
+    slots: list = list(call.args) + [None] * (len(b.params) - len(call.args))
+    for na in call.named:
+        if na.name not in b.params:
+            raise FlattenError("F404", f"{b.name}() has no argument '{na.name}'", na.span,
+                               hint="its arguments are: " + ", ".join(b.params))
+        k = b.params.index(na.name)
+        if k >= len(slots) or slots[k] is not None:
+            raise FlattenError("F404", f"argument '{na.name}' of {b.name}() is given twice",
+                               na.span)
+        slots[k] = na.value
+    while slots and slots[-1] is None and b.defaults[len(slots) - 1] is not None:
+        slots.pop()  # trailing arguments left to their defaults
+    for k, s in enumerate(slots):
+        if s is None and b.defaults[k] is not None:
+            slots[k] = _literal_syntax(b.defaults[k], call.span)
+    missing = [p for p, s in zip(b.params, slots) if s is None]
+    if missing:
+        raise FlattenError("F404", f"{b.name}(): no value for {', '.join(missing)}", call.span)
+    return replace(call, args=tuple(slots), named=())
+
+
+def _literal_syntax(value, span) -> A.Expr:
+    """A default argument value as a syntax literal."""
+    if isinstance(value, bool):
+        return A.BoolLit(value=value, span=span)
+    if isinstance(value, int):
+        return A.IntegerLit(value=value, span=span)
+    return A.RealLit(text=repr(float(value)), span=span)
 
 
 def _conversion(name: str, args: list[Value]) -> Value:
