@@ -43,6 +43,7 @@ def _ex(states: set[str], stop_time: float, interval: float | None = None,
 
 ANALOG = "Modelica.Electrical.Analog.Examples."
 BLOCKS = "Modelica.Blocks.Examples."
+TRANSL = "Modelica.Mechanics.Translational.Examples."
 EXAMPLES = {
     "Modelica.Mechanics.Translational.Examples.WhyArrows":
         _ex({"inertia2.s", "inertia2.v", "mass1.s", "mass1.v"}, 1.0, 0.001),
@@ -50,6 +51,15 @@ EXAMPLES = {
         _ex({"accelerate.s", "accelerate.v"}, 1.0, 0.001),
     "Modelica.Mechanics.Translational.Examples.SignConvention":
         _ex({"mass1.s", "mass1.v", "mass2.s", "mass2.v", "mass3.s", "mass3.v"}, 1.0, 0.001),
+    TRANSL + "Damper": _ex({"damper1.s_rel", "damper1.v_rel", "damper2.s_rel", "damper2.v_rel",
+                            "springDamper3.s_rel", "springDamper3.v_rel"}, 1.0, 0.001),
+    TRANSL + "Oscillator": _ex({"damper1.s_rel", "damper1.v_rel", "mass1.s", "mass1.v"}, 1.0,
+                               0.001),
+    TRANSL + "InitialConditions": _ex({"m1.s", "m1.v", "m3.s", "m3.v", "sd1.s_rel", "sd1.v_rel",
+                                       "sd2.s_rel", "sd2.v_rel"}, 5.0, 0.001),
+    TRANSL + "Sensors": _ex({"mass.s", "mass.v"}, 1.0, 0.001),
+    TRANSL + "ElastoGap": _ex({"elastoGap1.v_rel", "elastoGap2.s_rel", "springDamper1.v_rel",
+                               "springDamper2.s_rel"}, 5.0, 0.01),
     "Modelica.Mechanics.Rotational.Examples.First":
         _ex({"damper.phi_rel", "damper.w_rel", "inertia3.phi", "inertia3.w"}, 1.0, 0.001),
     "Modelica.Thermal.HeatTransfer.Examples.TwoMasses": _ex({"mass1.T", "mass2.T"}, 1.0, 0.001),
@@ -81,7 +91,20 @@ TUBE_XFAIL = {
         "and any two of them, simulate fine); reproducer in the lib-analog report"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
 }
+DERIVATIVE_ALIAS = (
+    "structure: v_rel = der(s_rel) stays an ordinary equation, so v_rel (stateSelect=prefer) "
+    "is never differentiated and never a state candidate; the reduction keeps the default "
+    "mass velocity as the state (Dymola substitutes der(s_rel) = v_rel, then the velocity "
+    "constraint is differentiated once more and the preferred v_rel wins); the results agree "
+    "in the tube")
 STATES_XFAIL = {
+    TRANSL + "Damper": DERIVATIVE_ALIAS,
+    TRANSL + "Oscillator": DERIVATIVE_ALIAS,
+    TRANSL + "ElastoGap": DERIVATIVE_ALIAS,
+    TRANSL + "InitialConditions": (
+        DERIVATIVE_ALIAS + "; and among equal priorities the positions kept are those of the "
+        "later masses (sd1.flange_b.s, sd2.flange_b.s, aliases of m2 and m4) where Dymola keeps "
+        "m1.s and m3.s"),
     ANALOG + "CauerLowPassAnalog": (
         "structure: alias elimination keeps C1.p.v, C2.n.v, C4.n.v as the states, the "
         "aliases of C1.v, C3.v, C5.v (the capacitors' n pins are grounded or shared); the "
