@@ -43,6 +43,7 @@ def _ex(states: set[str], stop_time: float, interval: float | None = None,
 
 ANALOG = "Modelica.Electrical.Analog.Examples."
 BLOCKS = "Modelica.Blocks.Examples."
+ROTATIONAL = "Modelica.Mechanics.Rotational.Examples."
 EXAMPLES = {
     "Modelica.Mechanics.Translational.Examples.WhyArrows":
         _ex({"inertia2.s", "inertia2.v", "mass1.s", "mass1.v"}, 1.0, 0.001),
@@ -52,7 +53,15 @@ EXAMPLES = {
         _ex({"mass1.s", "mass1.v", "mass2.s", "mass2.v", "mass3.s", "mass3.v"}, 1.0, 0.001),
     "Modelica.Mechanics.Rotational.Examples.First":
         _ex({"damper.phi_rel", "damper.w_rel", "inertia3.phi", "inertia3.w"}, 1.0, 0.001),
+    ROTATIONAL + "ElasticBearing":
+        _ex({"load.phi", "load.w", "shaft.phi", "shaft.w", "springDamper.phi_rel",
+             "springDamper.w_rel"}, 10.0, 0.01),
+    ROTATIONAL + "Backlash":
+        _ex({"elastoBacklash.phi_rel", "elastoBacklash.w_rel", "elastoBacklash2.phi_rel",
+             "elastoBacklash2.w_rel", "springDamper.phi_rel", "springDamper.w_rel"}, 1.0, 0.001),
     "Modelica.Thermal.HeatTransfer.Examples.TwoMasses": _ex({"mass1.T", "mass2.T"}, 1.0, 0.001),
+    "Modelica.Thermal.HeatTransfer.Examples.ControlledTemperature":
+        _ex({"heatCapacitor.T"}, 10.0, 0.001),
     ANALOG + "CauerLowPassAnalog": _ex({"C1.v", "C3.v", "C5.v", "L1.i", "L2.i"}, 60.0),
     ANALOG + "Resistor": _ex(set(), 5.0),
     ANALOG + "SeriesResonance": _ex({"capacitor1.v", "capacitor2.v", "cosineVoltage.phi",
@@ -80,6 +89,11 @@ TUBE_XFAIL = {
         "t = 0.5 when the three independent diode circuits are in one model (each circuit, "
         "and any two of them, simulate fine); reproducer in the lib-analog report"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
+    ROTATIONAL + "ElasticBearing": (
+        "back end: the error control ignores the nominal attribute (one abstol = tol/10 for "
+        "every unknown); springDamper.w_rel (nominal=1e-4, range 9e-4, a lightly damped "
+        "141 rad/s bearing oscillation over 10 s) drifts 9e-5 out of the tube at tol 1e-6, "
+        "and reaches the reference (1.8e-7) at tol 1e-10; Dymola scales abstol by nominal"),
 }
 STATES_XFAIL = {
     ANALOG + "CauerLowPassAnalog": (
