@@ -1090,10 +1090,9 @@ def test_equation_without_equals() -> None:
 
 @pytest.mark.parametrize(("text", "code", "col"), [
     ("partial encapsulated model M end M;", "P101", 9),    # encapsulated comes first
-    pytest.param("model M final redeclare Real x; end M;", "P101", 15,  # prefixes are ordered
-                 marks=pytest.mark.xfail(strict=True, reason=(
-                     "reported: P108 'redeclare is a reserved keyword and cannot be used as "
-                     "a name'; the keyword is misplaced, not used as a name"))),
+    ("model M final redeclare Real x; end M;", "P101", 15),  # prefixes are ordered
+    ("model M replaceable inner Real x; end M;", "P101", 21),
+    ("model M parameter flow Real x; end M;", "P101", 19),
     ("model M Real x; end M", "P102", 22),                  # missing final ';'
     ("model M end M; model", "P103", 21),
     ("model M = ;", "P101", 11),
@@ -1105,6 +1104,13 @@ def test_equation_without_equals() -> None:
 def test_rejected_structures(text: str, code: str, col: int) -> None:
     err = rejects(text, code)
     assert (err.span.line, err.span.col) == (1, col)
+
+
+def test_misordered_prefix_names_both_prefixes() -> None:
+    err = rejects("model M final redeclare Real x; end M;", "P101")
+    assert err.message == "the prefix 'redeclare' must come before 'final'"
+    assert err.hint is not None and err.hint.startswith("prefixes go in the order redeclare final")
+    rejects("model M Real final; end M;", "P108")  # a keyword as a name stays P108
 
 
 # Modelica 3.6, section 2.3.1: Q-IDENT = "'" (Q-CHAR | S-ESCAPE) {Q-CHAR | S-ESCAPE} "'",

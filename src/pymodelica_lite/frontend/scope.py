@@ -451,9 +451,6 @@ def lookup_extends_base(name: A.Name, env: Env) -> ClassRef:
         if first is None:
             inherited = env.instance.element(name.parts[0])
             if isinstance(inherited, ClassElement):
-                owner = inherited.env.instance.full_name if isinstance(inherited.env, Env) \
-                    else ""
-                base = owner.rsplit(".", 1)[-1] if owner else ""
                 src = _defining_class(inherited)
                 raise LookupError_(
                     "L210", f"unknown name '{name.parts[0]}' here", name.span,

@@ -339,12 +339,37 @@ def _rule_keyword_as_name(f: _Failure) -> ParseError | None:
         prev = f.top_token()
         if "IF" in f.expected or "WHEN" in f.expected or (prev is not None and prev.type == "END"):
             return None
+    order = _prefix_order_error(f)
+    if order is not None:
+        return order
     hint = _keyword_hint(reversed(f.stack[-3:]))
     if hint is not None:  # `equaton der(x) = ...`: the misspelt word was taken for a type
         return ParseError("P101", f"expected a name, found the keyword '{f.tok}'", f.span,
                           hint=hint)
     return ParseError("P108", f"'{f.tok}' is a reserved keyword and cannot be used as a name",
                       f.span, hint=f"choose another name, for example '{f.tok}_'")
+
+
+# Modelica 3.6, section 4.4.2 (and 18 for class prefixes): the element prefixes come in
+# one order, `redeclare final inner outer replaceable`, then the type prefixes
+# `flow|stream`, `discrete|parameter|constant`, `input|output`.
+_PREFIX_ORDER = ("redeclare", "final", "inner", "outer", "replaceable", "flow", "stream",
+                 "discrete", "parameter", "constant", "input", "output")
+
+
+def _prefix_order_error(f: _Failure) -> ParseError | None:
+    """`final redeclare Real x`: a prefix keyword after one that must follow it is
+    misplaced, not a keyword used as a name."""
+    word, prev = str(f.tok), f.top_token()
+    if prev is None or word not in _PREFIX_ORDER or str(prev) not in _PREFIX_ORDER:
+        return None
+    if _PREFIX_ORDER.index(word) >= _PREFIX_ORDER.index(str(prev)):
+        return None
+    return ParseError("P101", f"the prefix '{word}' must come before '{prev}'", f.span,
+                      hint="prefixes go in the order " + " ".join(
+                          w for w in _PREFIX_ORDER if w in ("redeclare", "final", "inner",
+                                                            "outer", "replaceable"))
+                      + ", then flow/stream, discrete/parameter/constant, input/output")
 
 
 def _rule_misplaced_keyword(f: _Failure) -> ParseError | None:

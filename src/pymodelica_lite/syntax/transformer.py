@@ -542,7 +542,7 @@ class AstBuilder(Transformer):
                             description=desc, span=self._span(c))
 
     def eq_elseif(self, c):
-        kw, cond, body, = c[0], c[1], c[3]
+        cond, body = c[1], c[3]  # c[0] is the 'elseif' keyword
         return (cond, tuple(body))
 
     def eq_else(self, c):
