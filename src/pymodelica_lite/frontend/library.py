@@ -242,8 +242,10 @@ class Library:
         return result
 
     def top_level_names(self) -> list[str]:
-        """Names of the top-level classes on the path (first occurrence wins)."""
-        names: list[str] = []
+        """Names of the top-level classes: those added as source or file first (they are
+        in front of the path), then those on the path (first occurrence wins)."""
+        names: list[str] = [full[0] for full, lc in self._classes.items()
+                            if len(full) == 1 and lc is not None]
         for entry in self.path:
             for n in self._names_on_disk(os.fspath(entry)):
                 if n not in names:

@@ -358,8 +358,6 @@ def test_an_unknown_top_level_name(write_tree, make_library):
     assert d.hint == "did you mean 'P'?"
 
 
-@pytest.mark.xfail(reason="Library.top_level_names lists only classes on disk, so a class "
-                          "added with add_source/add_file is never suggested", strict=True)
 def test_an_unknown_top_level_name_suggests_a_class_added_as_source():
     s = Setup()
     with pytest.raises(LookupError_) as info:
