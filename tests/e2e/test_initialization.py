@@ -96,3 +96,13 @@ def test_a_structurally_singular_initial_system_names_the_equation():
     assert e.message == ("initialization failed: the initial system is singular; the "
                          "equation 'y = y + 1' determines no unknown")
     assert e.span is not None and e.span.line == 4
+
+
+def test_a_literal_start_under_overridden_parameters_warns_only_on_another_branch():
+    """theta0 = 0.3 for this run: y = -cos(0.3) = -0.955 is the branch meant, 48 % away
+    from the literal y(start = -0.5) written for theta0 = 2.5; that is not 'far' (it
+    warned before: a false alarm on every parameter study). Without the override the
+    rule is the full one (test_a_solve_far_from_the_guess_warns_naming_the_variable)."""
+    res, caught = _run("BranchPendulum", stop_time=0.1, parameters={"theta0": 0.3})
+    assert res["y"][0] == pytest.approx(-math.cos(0.3), abs=1e-9)
+    assert "R714" not in _codes(caught)

@@ -79,17 +79,30 @@ def _init_names(st: RunState) -> list[str]:
 def _warn_far_from_guess(st: RunState, guess: np.ndarray, w: np.ndarray) -> None:
     """R714: the iteration variables of the initial system (the unknowns of its nonlinear
     blocks, whose start values are guesses) that ended far from a nonzero start value
-    the model gives (a zero start says 'no idea'); the ones that moved most first."""
+    the model gives (a zero start says 'no idea'); the ones that moved most first.
+
+    A literal start is written for the model's own parameter values: when this run
+    overrides parameters, the solution it meant moves with them (a longer pendulum, a
+    heavier boat) while the literal stays, so then only a change of sign (another
+    branch) warns. A start given by an expression of parameters follows the run's
+    values and is held to the full rule."""
     plan = st.variant.init_plan()
     if plan is None:
         return
     d, names = st.variant.dae, _init_names(st)
+    n_par = d.n_parameters
+    overridden = not np.array_equal(st.p[:n_par], np.asarray(d.p_values[:n_par], dtype=float),
+                                    equal_nan=True)
     far = []
     for j in plan.iteration:
         s, x = guess[j], w[j]
         if names[j] not in d.start or s == 0.0 or abs(x - s) <= 1e-8:
             continue
         moved = abs(x - s) / max(abs(s), abs(x))
+        sym = d.start_sym.get(names[j])
+        literal = sym is None or sym.is_constant()
+        if overridden and literal and np.sign(x) == np.sign(s):
+            continue
         if moved > FAR_FROM_GUESS:
             far.append((moved, names[j], s, x))
     if not far:
