@@ -159,3 +159,39 @@ def test_a_boolean_defined_with_its_own_pre_is_a_hysteresis():
                                                                         tolerance=1e-10)
     # y0 = true: y is on from the start until t = 7/12 (and from 1/12 anyway)
     assert r2["x"][-1] == pytest.approx(7 / 12, abs=1e-8)
+
+
+EDGE_COUNTER = """
+model EdgeCounter
+  Boolean b = sin(2*3.141592653589793*time) > 0.5;
+  Integer n(start = 0);
+  Integer k(start = 0);
+  Real m;
+equation
+  n = if b and not pre(b) then pre(n) + 1 else pre(n);
+algorithm
+  if b and not pre(b) then
+    k := pre(k) + 1;
+  else
+    k := pre(k);
+  end if;
+  m := 2*k;
+end EdgeCounter;
+"""
+
+
+def test_an_edge_counter_sees_the_new_value_and_the_pre_value_at_one_event():
+    """b rises at t = 1/12 + j (sin(2 pi t) > 0.5). At the event n's equation and b's are
+    solved together with pre(b) = false (spec 8.6): n counts every rise. Evaluated side by
+    side, n read the old b, and at the next step of the event iteration pre(b) was the new
+    b, so n stayed 0. The same counter in an algorithm section, with pre() inside it (it
+    was S509), and the continuous m = 2 k."""
+    r = pml.compile("EdgeCounter", source=EDGE_COUNTER).simulate(stop_time=2.2,
+                                                                  tolerance=1e-8)
+    t = r.time
+    want = np.floor(t - 1 / 12) + 1  # rises at 1/12, 13/12, 25/12
+    away = _away(t, [1 / 12, 13 / 12, 25 / 12])
+    assert np.array_equal(r["n"][away], want[away])
+    assert np.array_equal(r["k"][away], want[away])
+    assert np.array_equal(r["m"][away], 2 * want[away])
+    assert r["n"][-1] == 3

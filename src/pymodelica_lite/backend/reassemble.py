@@ -11,6 +11,7 @@ equation it was differentiated from.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from graphlib import CycleError, TopologicalSorter
 
 import casadi as ca
 import numpy as np
@@ -97,8 +98,9 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
                              _rel_memo=ctx._rel_memo)
     whens = _compile_whens(system.when_equations, cond_ctx, action_ctx,
                            [names[j] for j in states], p_names)
-    definitions = tuple((p_names.index(d.name), to_sx(d.value, cond_ctx, d.span))
-                        for d in system.definitions)
+    definitions = _solved_together(
+        tuple((index_of[d.name], to_sx(d.value, cond_ctx, d.span)) for d in system.definitions),
+        p_syms)
     asserts = _compile_asserts(system.assertions, ctx)
     pre_starts: dict[str, F.Expr] = {}
     inits = _initial_conditions(model, ctx, names, pre_starts)
@@ -145,6 +147,33 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
 def _unit(v: F.FlatVar) -> str:
     u = v.attribute("unit")
     return u.value if isinstance(u, F.Lit) and isinstance(u.value, str) else ""
+
+
+def _solved_together(definitions: tuple, p_syms: list) -> tuple:
+    """The discrete definitions with the defined variables they read replaced by their
+    definitions, in dependency order: at an event they are one system, solved with the
+    pre-values fixed (spec 8.6), so `n = if b and not pre(b) then pre(n) + 1 else pre(n)`
+    sees the new b of `b = x > 0.5`. Evaluated side by side, n read the old b, and at the
+    next step of the event iteration pre(b) was the new b: the edge was never seen. A
+    cycle among them (no order exists) is left to the event iteration."""
+    if len(definitions) < 2:
+        return definitions
+    row_of = {p_syms[k].name(): k for k, _ in definitions}
+    expr = dict(definitions)
+    reads = {k: {row_of[s.name()] for s in ca.symvar(e) if s.name() in row_of} - {k}
+             for k, e in definitions}
+    if not any(reads.values()):
+        return definitions
+    try:
+        order = list(TopologicalSorter(reads).static_order())
+    except CycleError:
+        return definitions
+    done: dict[int, ca.SX] = {}
+    for k in order:
+        e, ds = expr[k], sorted(reads[k])
+        done[k] = ca.substitute([e], [p_syms[j] for j in ds], [done[j] for j in ds])[0] \
+            if ds else e
+    return tuple((k, done[k]) for k, _ in definitions)
 
 
 def _start_values(model: F.FlatModel, params: dict[str, float],

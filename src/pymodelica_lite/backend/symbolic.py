@@ -198,6 +198,14 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
         name = args[0].name if isinstance(args[0], F.Var) else None
         if ctx.pre is not None and name is not None:
             return ctx.pre(name)
+        if name is not None and isinstance(ctx.symbols, ChainMap):
+            # in a model's algorithm section (inlined): pre(n) is the model's n before
+            # the event, never the section's local n (which starts at n.start)
+            base = ctx.symbols
+            while isinstance(base, ChainMap):
+                base = base.maps[-1]
+            if name in base:
+                return base[name]
         return to_sx(args[0], ctx, span, no_event=no_event)
     if f == "initial":
         return ctx.initial if ctx.initial is not None else ca.SX(0.0)

@@ -15,9 +15,11 @@ A section's top-level when-statements that assign discrete variables become when
 its function, the value of its condition where it stands (true where it is not reached),
 checked by an assert equation. A discrete variable assigned by a section (outside a
 when-statement) is defined by its equation, `d = $algorithm<i>(...)[k]`, which is
-evaluated at events (structure/incidence.py, discrete definitions). reinit, pre or
-terminate outside a top-level when-statement need event semantics that equations do not
-give them here: S509 names them.
+evaluated at events (structure/incidence.py, discrete definitions); pre(v) in a section
+is v before the event, a known value like a parameter (an edge counter `n := if b and not
+pre(b) then pre(n) + 1 else pre(n)`). reinit or terminate outside a top-level
+when-statement need event semantics that equations do not give them here: S509 names
+them.
 """
 
 from __future__ import annotations
@@ -202,7 +204,6 @@ def _reads(e: F.Expr, read: list[F.Expr], span) -> None:
         elif isinstance(x, F.Call) and x.func == "der" and isinstance(x.args[0], F.Var):
             read.append(x)
         elif isinstance(x, F.Call) and x.func == "pre":
-            raise StructureError("S509", "pre() in an algorithm section is not yet supported "
-                                         "by the simulator", span)
+            continue  # the value before the event: known, like a parameter, not an input
         else:
             stack.extend(reversed(F.subexpressions(x)))
