@@ -22,10 +22,10 @@ import numpy as np
 
 from ..errors import SimulationError, SimulationWarning
 from .integrate import state_at
-from .model import call
+from .model import call, call_mapped
 from .record import record_point
 from .simulate import RunState
-from .symbolic import crossing_offset, relation_value, value_after
+from .symbolic import crossing_offset, relation_value, relation_values, value_after
 
 
 def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | None) -> np.ndarray:
@@ -40,18 +40,20 @@ def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | N
 
 
 def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None:
-    """The first of the window's n output points where a relation differs from c."""
+    """The first of the window's n output points where a relation differs from c (the
+    indicators at all points in one mapped call)."""
     v = st.variant
     if v.nc == 0:
         return None
     nx = v.nx
-    for i in range(n):
-        t = t0 + h * (i + 1) / n
-        g = np.array(v.f_ind(xs[:, i], zs[:nx, i], zs[nx:, i], st.p, st.c, t)).ravel()
-        now = np.array([relation_value(r.op, gi) for r, gi in zip(v.dae.relations, g)])
-        if not np.array_equal(now, st.c):
-            return i
-    return None
+    ts = (t0 + h * np.arange(1, n + 1) / n).reshape(1, -1)
+    g = call_mapped(v.ind_map(n), [xs, zs[:nx], zs[nx:], np.tile(st.p, (n, 1)).T,
+                                   np.tile(st.c, (n, 1)).T, ts], len(v.dae.relations), n)
+    differs = np.zeros(n, dtype=bool)
+    for k, r in enumerate(v.dae.relations):
+        differs |= relation_values(r.op, g[k]) != st.c[k]
+    hits = np.flatnonzero(differs)
+    return int(hits[0]) if hits.size else None
 
 
 def handle_event(st: RunState, t_a: float, t_b: float) -> None:

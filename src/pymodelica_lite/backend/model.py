@@ -93,12 +93,13 @@ class _Built:
     """What a `Variant` makes on first use. The integrators and mapped functions are
     rebuilt after unpickling; the rootfinders are kept."""
 
-    __slots__ = ("integrators", "w_maps", "out_maps", "solvers", "linear_solver")
+    __slots__ = ("integrators", "w_maps", "out_maps", "ind_maps", "solvers", "linear_solver")
 
     def __init__(self) -> None:
         self.integrators: dict[tuple, ca.Function] = {}  # (windows, tol, steps, step0)
         self.w_maps: dict[int, ca.Function] = {}
         self.out_maps: dict[int, ca.Function] = {}
+        self.ind_maps: dict[int, ca.Function] = {}
         self.solvers: dict[str, ca.Function | None] = {}
         self.linear_solver: str | None = None  # the integrators' (`_linear_solver`)
 
@@ -213,6 +214,14 @@ class Variant:
         f = self.built.w_maps.get(n)
         if f is None:
             f = self.built.w_maps[n] = self.f_w.map(n)
+        return f
+
+    def ind_map(self, n: int) -> ca.Function:
+        """`f_ind` mapped over n points (the event check of a window: one call instead of
+        one per output point, which cost more than the integration of a small model)."""
+        f = self.built.ind_maps.get(n)
+        if f is None:
+            f = self.built.ind_maps[n] = self.f_ind.map(n)
         return f
 
     def out_map(self, n: int) -> ca.Function:

@@ -17,6 +17,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
 import casadi as ca
+import numpy as np
 
 from ..diagnostics import Span
 from ..errors import CompileError
@@ -155,6 +156,20 @@ def relation_value(op: str, g: float) -> float:
     if op in _STEPS:
         return step_value(op, g)
     return float({"<": g < 0, "<=": g <= 0, ">": g > 0, ">=": g >= 0}[op])
+
+
+def relation_values(op: str, g: np.ndarray) -> np.ndarray:
+    """`relation_value` of each element of the array g (as floats)."""
+    match op:
+        case "<":
+            return (g < 0).astype(float)
+        case "<=":
+            return (g <= 0).astype(float)
+        case ">":
+            return (g > 0).astype(float)
+        case ">=":
+            return (g >= 0).astype(float)
+    return np.array([step_value(op, x) for x in g], dtype=float)
 
 
 def value_after(op: str, g: float, dg: float) -> float:
