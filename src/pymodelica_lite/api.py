@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
+import re
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -198,14 +199,17 @@ def _only_model(sd: A.StoredDefinition, file) -> str:
 
 def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
             file: str | os.PathLike | None = None, source: str | None = None,
-            cache: bool = True, check: bool = True):
+            cache: bool = True, check: bool = True,
+            redeclare: Mapping[str, str] | None = None):
     """The `FlatModel` of a model (full name or unique suffix; from the library path,
-    `file` or `source`, as in `compile`); with `check`, also verify that it is balanced."""
+    `file` or `source`, as in `compile`, with `redeclare` as there); with `check`, also
+    verify that it is balanced."""
     from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
+    redeclare = _redeclarations(redeclare)
     lib, full = _locate(name, path, file, source, cache)
     with _compiling():
-        model = _flatten(lib, full).model
+        model = _flatten(lib, full, redeclare=redeclare).model
         if check:
             check_balance(model, _diagnose_balance)
     return model
@@ -268,8 +272,10 @@ class Model:
     """A compiled model: simulate it as often as you like, with other parameters
     (`parameters={...}`) and settings; picklable, so sweeps can use processes."""
 
-    def __init__(self, name: str, flat, compiled, *, lib_path=(), file=None, source=None):
+    def __init__(self, name: str, flat, compiled, *, lib_path=(), file=None, source=None,
+                 redeclare: Mapping[str, str] | None = None):
         self.name = name
+        self.redeclare = dict(redeclare or {})
         self.flat = flat
         self.compiled = compiled
         self._lib_path = tuple(str(p) for p in lib_path)
@@ -348,7 +354,7 @@ class Model:
         cache = self.__dict__.setdefault("_variants", {})
         if key not in cache:
             cache[key] = compile(self.name, self._lib_path, file=self._file, source=self._source,
-                                 modifiers=modifiers)
+                                 modifiers=modifiers, redeclare=self.redeclare)
         return cache[key]
 
 
@@ -529,29 +535,55 @@ def _typed(var, key: str, value: object, argument: str) -> float | int | bool:
 def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 - the API verb
             file: str | os.PathLike | None = None, source: str | None = None,
             parameters: dict[str, float] | None = None, cache: bool = True,
-            modifiers: dict[str, float] | None = None) -> Model:
+            modifiers: dict[str, float] | None = None,
+            redeclare: Mapping[str, str] | None = None) -> Model:
     """Flatten and compile a model for simulation. `name` is a full class name or a unique
     suffix; the class may come from the library path, from `file`, or from `source` (the
-    text of a .nmo file)."""
+    text of a .nmo file).
+
+    `redeclare` replaces replaceable components: `{"boat.propulsion": "Pkg.Jet"}` is
+    exactly the model extended with the modification `boat(redeclare Pkg.Jet
+    propulsion)` (checked for plug compatibility against the element's constrainedby
+    class; the class name is looked up as from a class beside the model)."""
     from .backend.compile import compile_flat  # lazy: see _LAZY
     from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
     path = _search_dirs(path)
     parameters = _mapping("parameters", parameters)
+    redeclare = _redeclarations(redeclare)
     lib, full = _locate(name, path, file, source, cache)
     mods = dict(modifiers or {})
     with _compiling():
-        flat = _flatten(lib, full, mods).model
+        flat = _flatten(lib, full, mods, redeclare=redeclare).model
         values, more = _split_values(flat, parameters, "parameters")
         if more and {**mods, **more} != mods:
             # start values and structural parameters are modifiers: flatten with them
             mods = {**mods, **more}
-            flat = _flatten(lib, full, mods).model
+            flat = _flatten(lib, full, mods, redeclare=redeclare).model
         check_balance(flat, _diagnose_balance)
         compiled = compile_flat(flat, values or None)
-    model = Model(full, flat, compiled, lib_path=path, file=file, source=source)
+    model = Model(full, flat, compiled, lib_path=path, file=file, source=source,
+                  redeclare=redeclare)
     model._modifiers = mods
     return model
+
+
+_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
+
+
+def _redeclarations(values: object) -> dict[str, str]:
+    """The `redeclare` argument checked: component paths (`a.b.c`) to class names."""
+    out: dict[str, str] = {}
+    for path, cls in _mapping("redeclare", values).items():
+        if not _PATH.fullmatch(path):
+            raise ArgumentError("redeclare", f"'{path}' is not a component path (names "
+                                             f"joined by dots, like 'boat.propulsion')",
+                                name=path)
+        if not isinstance(cls, str) or not _PATH.fullmatch(cls):
+            raise ArgumentError("redeclare", f"'{path}': expected a class name (like "
+                                             f"'Pkg.Sub.Class'), got {_shown(cls)}", name=path)
+        out[path] = cls
+    return out
 
 
 def _search_dirs(path) -> tuple:
@@ -591,7 +623,7 @@ def _source_model(name: str, lib: Library) -> str:
     return find_model(name, lib)
 
 
-_COMPILE_KEYS = ("file", "source", "cache")
+_COMPILE_KEYS = ("file", "source", "cache", "redeclare")
 _SIMULATE_KEYS = ("start_time", "stop_time", "tolerance", "intervals", "interval",
                   "parameters", "progress")
 

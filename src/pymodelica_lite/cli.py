@@ -14,7 +14,7 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
-from . import api
+from . import api, report
 from .diagnostics import PmlError, render
 from .errors import lookup
 from .flat.printer import print_flat
@@ -35,6 +35,20 @@ def _add_path_option(p: argparse.ArgumentParser) -> None:
                    help="add DIR in front of the library search path (repeatable)")
     p.add_argument("--no-cache", action="store_true",
                    help="do not read or write the on-disk parse cache")
+
+
+def _add_redeclare_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--redeclare", action="append", default=[], metavar="NAME=CLASS[,...]",
+                   help="replace a replaceable component (repeatable): "
+                        "'boat.propulsion=Pkg.Jet' is the model extended with "
+                        "'boat(redeclare Pkg.Jet propulsion)'; checked against the "
+                        "component's constrainedby class")
+
+
+def _add_override_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--override", action="append", default=[], metavar="P=V[,P=V...]",
+                   help="values for this run (repeatable): parameters (p=2.5, n=3, "
+                        "flag=true) and start values (x.start=1)")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -71,6 +85,7 @@ def _parser() -> argparse.ArgumentParser:
     flat.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
     flat.add_argument("--no-balance-check", action="store_true",
                       help="print the flat model even if it is not balanced")
+    _add_redeclare_option(flat)
     _add_path_option(flat)
 
     dump = sub.add_parser("dump", help="print an intermediate form of a model",
@@ -83,6 +98,7 @@ def _parser() -> argparse.ArgumentParser:
                            "(aliases, incidence, differentiated equations, states) or the "
                            "DAE given to CasADi")
     dump.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
+    _add_redeclare_option(dump)
     _add_path_option(dump)
 
     sim = sub.add_parser("simulate", help="simulate a model and write or plot its results",
@@ -102,9 +118,8 @@ def _parser() -> argparse.ArgumentParser:
                       help="length of the output intervals in s")
     grid.add_argument("--intervals", type=int, metavar="N",
                       help="number of output intervals (default 500)")
-    sim.add_argument("--override", action="append", default=[], metavar="P=V[,P=V...]",
-                     help="values for this run (repeatable): parameters (p=2.5, n=3, "
-                          "flag=true) and start values (x.start=1)")
+    _add_override_option(sim)
+    _add_redeclare_option(sim)
     sim.add_argument("-o", "--output", metavar="FILE",
                      help="write the results to FILE: " + " or ".join(_OUTPUT_FORMATS))
     sim.add_argument("--vars", metavar="REGEX",
@@ -113,11 +128,40 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("--plot", metavar="FILE.png",
                      help="plot the selected variables (the first 12) to an image file")
     sim.add_argument("--quiet", "-q", action="store_true",
-                     help="print only errors and warnings (no progress bar, no final values)")
+                     help="print only errors and warnings (no progress bar, no summary)")
     sim.add_argument("--verbose", "-v", action="store_true",
                      help="after an error, also print what the numerical solvers (CasADi, "
                           "SUNDIALS) printed, whole")
     _add_path_option(sim)
+
+    cmp = sub.add_parser(
+        "compare", help="simulate two or more models and tabulate their outputs side by side",
+        description="Compile and simulate each model once (over its experiment, or "
+                    "--stop-time) and print one row per variable, one column per model, "
+                    "with the model's __pml_reference values and the relative difference "
+                    "where it gives them.")
+    cmp.add_argument("models", nargs="+", metavar="MODEL",
+                     help="two or more models (full names or unique suffixes)")
+    cmp.add_argument("--at", type=float, metavar="T",
+                     help="the time of the values in s (default: each model's stop time)")
+    cmp.add_argument("--vars", metavar="REGEX",
+                     help="the variables: those whose name matches REGEX (default: the "
+                          "models' top-level outputs)")
+    cmp.add_argument("--format", choices=("table", "json", "csv"), default="table",
+                     help="a text table (default), JSON {model: {variable: value}} or CSV")
+    cmp.add_argument("--plot", metavar="FILE.png",
+                     help="plot the histories of --plot-vars of every model, one axis per "
+                          "variable")
+    cmp.add_argument("--plot-vars", metavar="V1,V2,...",
+                     help="the variables to plot (default: the first of the table)")
+    cmp.add_argument("--stop-time", type=float, metavar="T",
+                     help="stop time in s of every model (default: its experiment "
+                          "annotation, extended to --at if that is later)")
+    cmp.add_argument("--tolerance", type=float, metavar="TOL",
+                     help="relative tolerance (default: each model's experiment annotation)")
+    _add_override_option(cmp)
+    _add_redeclare_option(cmp)
+    _add_path_option(cmp)
 
     explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
                              description="Print the phase and the meaning of a diagnostic "
@@ -151,6 +195,24 @@ def _overrides(items: list[str]) -> dict[str, float | int | bool]:
                 except ValueError:
                     raise _UsageError(f"--override: '{v}' is not a number, true or false "
                                       f"(in '{part}')") from None
+    return out
+
+
+def _redeclarations(items: list[str]) -> dict[str, str]:
+    """`--redeclare a.b=Pkg.C,d=E` as {path: class name}; the API checks the names."""
+    out: dict[str, str] = {}
+    for item in items:
+        for part in item.split(","):
+            if not part.strip():
+                continue
+            name, sep, cls = (x.strip() for x in part.partition("="))
+            if not sep or not name or not cls:
+                raise _UsageError(f"--redeclare expects COMPONENT=CLASS (like "
+                                  f"'boat.propulsion=Pkg.Jet'), got '{part}'")
+            if name in out and out[name] != cls:
+                raise _UsageError(f"--redeclare: '{name}' is redeclared twice "
+                                  f"({out[name]}, {cls})")
+            out[name] = cls
     return out
 
 
@@ -203,7 +265,7 @@ def _model_and_file(args: argparse.Namespace) -> tuple[str, str | None]:
 # the command line's names of the API's arguments, for its messages
 _OPTION_OF = {"start_time": "--start-time", "stop_time": "--stop-time",
               "tolerance": "--tolerance", "intervals": "--intervals", "interval": "--interval",
-              "parameters": "--override"}
+              "parameters": "--override", "redeclare": "--redeclare"}
 
 _BAR_DELAY = 1.0  # s: no progress bar on shorter runs
 
@@ -273,7 +335,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             # the overrides also shape the compile (numeric choices, parameters that have
             # no value in the model, structural parameters and start values)
             model = api.compile(name, args.path, file=file, cache=not args.no_cache,
-                                parameters=overrides or None)
+                                parameters=overrides or None,
+                                redeclare=_redeclarations(args.redeclare))
             e = model.experiment
             t0 = args.start_time if args.start_time is not None else (e.start_time or 0.0)
             t1 = args.stop_time if args.stop_time is not None else (
@@ -294,10 +357,17 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     _write_results(res, names, args)
     if args.quiet:
         return EXIT_OK
-    shown = names if args.vars else model.states
     st = res.stats
     print(f"{model.name}: simulated {res.time[0]:g} .. {res.time[-1]:g} s in "
           f"{st.wall_time:.3g} s ({st.steps} steps, {st.events} events)")
+    outputs = report.summary_rows(model.flat, res) if not args.vars else []
+    if outputs:  # what the model says it computes, rather than its states
+        print(f"outputs at t = {res.time[-1]:g} s:")
+        sys.stdout.write(report.format_summary(outputs))
+        if args.output:
+            print(f"results written to {args.output}")
+        return EXIT_OK
+    shown = names if args.vars else model.states
     for n in list(shown)[:30]:
         unit = res.units.get(n)
         print(f"  {n} = {res.final(n):.6g}" + (f" {unit}" if unit else ""))
@@ -328,7 +398,8 @@ def _cmd_flatten(args: argparse.Namespace) -> int:
 
     name, file = _model_and_file(args)
     model = api.flatten(name, args.path, file=file, cache=not args.no_cache,
-                        check=not args.no_balance_check)
+                        check=not args.no_balance_check,
+                        redeclare=_redeclarations(args.redeclare))
     sys.stdout.write(print_flat(model))
     return EXIT_OK
 
@@ -338,11 +409,13 @@ def _cmd_dump(args: argparse.Namespace) -> int:
     if args.stage == "flat":
 
         sys.stdout.write(print_flat(api.flatten(name, args.path, file=file,
-                                                cache=not args.no_cache, check=False)))
+                                                cache=not args.no_cache, check=False,
+                                                redeclare=_redeclarations(args.redeclare))))
         return EXIT_OK
     from .backend.dump import dump_dae, dump_structure  # lazy: CasADi (see api._LAZY)
 
-    model = api.compile(name, args.path, file=file, cache=not args.no_cache)
+    model = api.compile(name, args.path, file=file, cache=not args.no_cache,
+                        redeclare=_redeclarations(args.redeclare))
     tr = model.compiled.trace
     sys.stdout.write(dump_structure(tr) if args.stage == "structure" else dump_dae(tr))
     return EXIT_OK
@@ -389,8 +462,75 @@ def _cmd_explain(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_compare(args: argparse.Namespace) -> int:
+    if len(args.models) < 2:
+        raise _UsageError("give two or more models to compare")
+    select = _pattern(args.vars)
+    plot_vars = [v.strip() for v in (args.plot_vars or "").split(",") if v.strip()]
+    if args.plot_vars is not None and not args.plot:
+        raise _UsageError("--plot-vars needs --plot FILE")
+    if args.plot:
+        _writable("--plot", args.plot, _plot_formats())
+    if args.at is not None and args.stop_time is not None and args.at > args.stop_time:
+        raise _UsageError(f"--at {args.at:g} is after --stop-time {args.stop_time:g}")
+    overrides = _overrides(args.override)
+    redeclare = _redeclarations(args.redeclare)
+    models, results, times = [], [], []
+    for name in args.models:
+        model = api.compile(name, args.path, cache=not args.no_cache,
+                            parameters=overrides or None, redeclare=redeclare)
+        res, at = _run_for_comparison(model, args, overrides)
+        models.append(model)
+        results.append(res)
+        times.append(at)
+    if select is not None:
+        names = [n for n in dict.fromkeys(n for r in results for n in r.names)
+                 if select.search(n)]
+        if not names:
+            raise _UsageError(f"--vars: no variable of the models matches '{args.vars}'")
+    else:
+        names = list(dict.fromkeys(n for m in models for n in report.top_outputs(m.flat)))
+        if not names:
+            raise _UsageError("the models have no top-level outputs ('output Real v = ...'); "
+                              "choose variables with --vars REGEX")
+    table = report.compare([m.flat for m in models], results, names, times)
+    sys.stdout.write({"table": report.format_table, "json": report.format_json,
+                      "csv": report.format_csv}[args.format](table))
+    if args.plot:
+        shown = plot_vars or names[:1]
+        unknown = [v for v in shown if not any(v in r for r in results)]
+        if unknown:
+            raise _UsageError(f"--plot-vars: no model has '{unknown[0]}'")
+        try:
+            report.plot_histories(results, shown, args.plot)
+        except OSError as e:
+            raise _UsageError(f"cannot write '{args.plot}': {e.strerror or e}") from None
+    return EXIT_OK
+
+
+def _run_for_comparison(model, args: argparse.Namespace, overrides: dict):
+    """Simulate `model` for `pml compare`: over its experiment (or --stop-time, or on to
+    --at if that is later), with an output point at --at; returns (result, time)."""
+    e = model.experiment
+    t0 = e.start_time or 0.0
+    t1 = args.stop_time if args.stop_time is not None else (
+        e.stop_time if e.stop_time is not None else 1.0)
+    if args.at is not None and args.stop_time is None:
+        t1 = max(t1, args.at)
+    at = args.at if args.at is not None else t1
+    if at < t0:
+        raise _UsageError(f"--at {at:g} is before the start time {t0:g} of {model.name}")
+    n = max(1, int(round((t1 - t0) / e.interval))) if e.interval and t1 == e.stop_time \
+        else 500
+    res = model.simulate(stop_time=t1, tolerance=args.tolerance,
+                         intervals=report.intervals_through(t0, t1, at, n),
+                         parameters=overrides or None)
+    return res, at
+
+
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
-             "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain}
+             "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain,
+             "compare": _cmd_compare}
 
 
 def _warning_text(message) -> str:

@@ -28,8 +28,10 @@ ALLOWED = {
     "structure": {"base", "flat"},
     "backend": {"base", "flat", "structure"},
     "compare": {"base"},
+    "report": {"base", "flat", "backend"},
     "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare"},
-    "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api"},
+    "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api",
+            "report"},
     "init": {"base", "api", "cli"},
 }
 

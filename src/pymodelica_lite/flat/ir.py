@@ -324,6 +324,15 @@ class Experiment:
 
 
 @_node
+class Reference:
+    """The vendor annotation `__pml_reference(source = "...", name = value, ...)` of the
+    top class: published values of its outputs to compare with (`pml compare`)."""
+
+    source: str = ""
+    values: tuple[tuple[str, float], ...] = ()
+
+
+@_node
 class FlatModel:
     name: str
     variables: tuple[FlatVar, ...]
@@ -340,6 +349,7 @@ class FlatModel:
     # parameters evaluated while flattening (array sizes, ranges, conditions): a new value
     # for one of them needs a new flattening
     structural_parameters: tuple[str, ...] = ()
+    reference: Reference | None = field(compare=False, default=None)
 
     def variable(self, name: str) -> FlatVar | None:
         for v in self.variables:

@@ -13,9 +13,10 @@ of equations, connector counts) stay together.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
-from ..diagnostics import Diagnostic, Note, Span
+from ..diagnostics import Diagnostic, Note, Span, register_source
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
@@ -24,7 +25,7 @@ from ..syntax import ast as A
 from .connections import ConnectStatement, connection_equations
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
-from .modifiers import EMPTY, Binding, Mod, merge
+from .modifiers import EMPTY, Binding, Mod, Redeclaration, merge
 from .printer_util import show_ast
 from .scope import ClassRef, Env, LookupScope, resolve_global, resolve_type
 from .statements import Lowering
@@ -64,22 +65,40 @@ class FlattenResult:
 
 def flatten(library: Library, class_name: str,
             modifiers: dict[str, float | int | bool] | None = None, *,
+            redeclare: Mapping[str, str] | None = None,
             auto_inner: bool = False) -> FlattenResult:
     """Instantiate and flatten the class `class_name` (a full name) of `library`;
     `modifiers` give new values to parameters (`{"n": 3, "mass.m": 2.0}`), as a modifier
-    of the top class would. With `auto_inner` (checking a component model on its own), an
-    outer without an inner serves as its own inner, with a warning."""
+    of the top class would. `redeclare` maps component paths to class names
+    (`{"boat.propulsion": "Pkg.Jet"}`): exactly as if the model were extended with
+    `redeclare Pkg.Jet propulsion` in the modification of `boat` (the class name is
+    looked up from there: the model's elements, then its enclosing packages). With
+    `auto_inner` (checking a component model on its own), an outer without an inner
+    serves as its own inner, with a warning."""
     scope = LookupScope(library)
     ev = StructuralEvaluator(scope)
     ctx = InstanceContext(scope, ev, auto_inner=auto_inner)
     ref = resolve_global(tuple(class_name.split(".")), scope, None)
-    model = _Flattener(ev, ctx).model(ref, _top_modification(modifiers or {}))
+    model = _Flattener(ev, ctx).model(ref, modifiers or {}, redeclare or {})
     return FlattenResult(model, tuple(ctx.warnings))
 
 
-def _top_modification(values: dict[str, float | int | bool]) -> Mod:
-    """The Mod of `Model(a.b = value, ...)` for values given outside any source file."""
-    mod = EMPTY
+_REDECLARE_FILE = "<redeclare>"
+
+
+def _top_modification(values: Mapping[str, float | int | bool],
+                      redeclarations: Mapping[str, str] = {},  # noqa: B006 - never mutated
+                      env: Env | None = None) -> Mod:
+    """The Mod of `Model(a.b = value, ..., a(redeclare C b), ...)` for values and
+    redeclarations given outside any source file. A redeclaration's text
+    (`path=Class`, one line each) is registered as the file `<redeclare>`, so that its
+    errors show it with carets."""
+    leaves: list[tuple[str, Mod]] = []
+    lines = [f"{path}={cls}" for path, cls in redeclarations.items()]
+    if lines:
+        register_source(_REDECLARE_FILE, "\n".join(lines) + "\n")
+    for row, (path, cls) in enumerate(redeclarations.items(), 1):
+        leaves.append((path, _redeclaration(path, cls, row, env)))
     for name, value in sorted(values.items()):
         text = repr(value)
         span = Span("<parameters>", 1, 1, 1, len(name) + len(text) + 2)
@@ -89,7 +108,10 @@ def _top_modification(values: dict[str, float | int | bool]) -> Mod:
             lit = A.IntegerLit(value=value, span=span)
         else:
             lit = A.RealLit(text=repr(float(value)), span=span)
-        leaf = Mod(binding=Binding(lit, None, span), span=span)
+        leaves.append((name, Mod(binding=Binding(lit, None, span), span=span)))
+    mod = EMPTY
+    for name, leaf in leaves:
+        span = leaf.span
         for part in reversed(name.split(".")[1:]):
             leaf = Mod(subs=((part, leaf),), span=span)
         first = name.split(".")[0]
@@ -97,6 +119,20 @@ def _top_modification(values: dict[str, float | int | bool]) -> Mod:
         subs[first] = merge(leaf, subs.get(first), first) if first in subs else leaf
         mod = Mod(subs=tuple(subs.items()), span=span)
     return mod
+
+
+def _redeclaration(path: str, cls: str, row: int, env: Env | None) -> Mod:
+    """`redeclare cls <last part of path>` as the Mod that element receives; the spans
+    point into the registered `<redeclare>` text (the element at the path, the class
+    after the '=')."""
+    whole = Span(_REDECLARE_FILE, row, 1, row, len(path) + len(cls) + 2)
+    at = len(path) + 2
+    cls_span = Span(_REDECLARE_FILE, row, at, row, at + len(cls))
+    name = path.rsplit(".", 1)[-1]
+    clause = A.ComponentClause(
+        type_name=A.Name(parts=tuple(cls.split(".")), span=cls_span),
+        components=(A.ComponentDecl(name=name, span=whole),), span=whole)
+    return Mod(redeclare=Redeclaration(element=clause, env=env, span=whole), span=whole)
 
 
 class _Flattener:
@@ -116,7 +152,8 @@ class _Flattener:
         self.unbound_inputs: list[InstComponent] = []
 
     # ------------------------------------------------------------------ model
-    def model(self, ref: ClassRef, mod=EMPTY) -> F.FlatModel:
+    def model(self, ref: ClassRef, values: Mapping[str, float | int | bool],
+              redeclarations: Mapping[str, str]) -> F.FlatModel:
         rt = resolve_type(ref)
         cd = rt.base.definition
         if not isinstance(cd, A.ClassDef):
@@ -131,7 +168,13 @@ class _Flattener:
                 "I309", f"'{ref.full_name}' is partial and cannot be instantiated", cd.name_span,
                 hint="partial classes are meant to be extended; instantiate a class that "
                      "extends it")
-        top = ClassInstance.create(ref, mod, path="", owner=None, ctx=self.ctx)
+        # names in a redeclaration resolve as in a class that extends the model, beside
+        # it: the model's elements, then its enclosing scopes (the instance is filled in
+        # once it exists, before its elements are expanded)
+        env = Env(None, cd, rt.base.env)
+        mod = _top_modification(values, redeclarations, env)
+        top = ClassInstance.create(ref, mod, path="", owner=None, ctx=self.ctx,
+                                   created=lambda inst: setattr(env, "instance", inst))
         self.instance(top, _Prefix())
         self.equations.extend(connection_equations(self.connects, self.flow_vars, self.lw))
         functions = self.ev.functions.collect([
@@ -141,7 +184,7 @@ class _Flattener:
             name=ref.full_name, variables=tuple(self.variables), equations=tuple(self.equations),
             initial_equations=tuple(self.initial_equations), algorithms=tuple(self.algorithms),
             initial_algorithms=tuple(self.initial_algorithms), functions=functions,
-            experiment=_experiment(top, self.lw), span=cd.span,
+            experiment=_experiment(top, self.lw), span=cd.span, reference=_reference(top),
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
             structural_parameters=tuple(sorted(self.ev.structural)),
         )
@@ -690,3 +733,42 @@ def _experiment(top: ClassInstance, lw: Lowering) -> F.Experiment:
                         except Exception:  # noqa: BLE001 - a bad annotation is ignored, as
                             continue  # annotations must not make a model invalid (spec 18)
     return F.Experiment(**values)
+
+
+def _reference(top: ClassInstance) -> F.Reference | None:
+    """The top class's `__pml_reference(source = "...", name = number, ...)` annotation
+    (the last one found, the model's own before its bases'); a value that is not a
+    number literal is left out (annotations must not make a model invalid, spec 18)."""
+    for ann, _env in top.annotations:
+        for arg in ann.modification.arguments:
+            if not (isinstance(arg, A.ElementModification)
+                    and arg.name.parts == ("__pml_reference",) and arg.modification is not None
+                    and arg.modification.class_modification is not None):
+                continue
+            source, values = "", []
+            for sub in arg.modification.class_modification.arguments:
+                if not (isinstance(sub, A.ElementModification) and sub.modification is not None
+                        and sub.modification.binding is not None):
+                    continue
+                key, value = ".".join(sub.name.parts), _literal(sub.modification.binding)
+                if key == "source" and isinstance(value, str):
+                    source = value
+                elif isinstance(value, float):
+                    values.append((key, value))
+            return F.Reference(source=source, values=tuple(values))
+    return None
+
+
+def _literal(e: A.Expr) -> float | str | None:
+    """A number (with an optional sign) or a string literal, else None."""
+    match e:
+        case A.RealLit(text=text):
+            return float(text)
+        case A.IntegerLit(value=v):
+            return float(v)
+        case A.UnaryOp(op=A.UnaryOperator.NEG | A.UnaryOperator.ENEG, operand=inner):
+            v = _literal(inner)
+            return -v if isinstance(v, float) else None
+        case A.StringLit():
+            return e.value
+    return None
