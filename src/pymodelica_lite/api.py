@@ -14,12 +14,14 @@ import math
 import numbers
 import os
 import re
+import warnings
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from . import model_cache
 from .diagnostics import Note, PmlError
 from .errors import ArgumentError, LoadError
 from .flat import ir as F
@@ -536,7 +538,7 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
             file: str | os.PathLike | None = None, source: str | None = None,
             parameters: dict[str, float] | None = None, cache: bool = True,
             modifiers: dict[str, float] | None = None,
-            redeclare: Mapping[str, str] | None = None) -> Model:
+            redeclare: Mapping[str, str] | None = None, keep_trace: bool = False) -> Model:
     """Flatten and compile a model for simulation. `name` is a full class name or a unique
     suffix; the class may come from the library path, from `file`, or from `source` (the
     text of a .nmo file).
@@ -544,13 +546,52 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     `redeclare` replaces replaceable components: `{"boat.propulsion": "Pkg.Jet"}` is
     exactly the model extended with the modification `boat(redeclare Pkg.Jet
     propulsion)` (checked for plug compatibility against the element's constrainedby
-    class; the class name is looked up as from a class beside the model)."""
-    from .backend.compile import compile_flat  # lazy: see _LAZY
-    from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
+    class; the class name is looked up as from a class beside the model).
 
+    With `cache`, parsed files and the compiled model are kept on disk (`model_cache`):
+    compiling the same model again, in any process, unpickles it while none of the files
+    and directories it was compiled from has changed. The compile trace (`pml dump`) is
+    not kept there: `keep_trace=True` compiles afresh and keeps it."""
     path = _search_dirs(path)
     parameters = _mapping("parameters", parameters)
     redeclare = _redeclarations(redeclare)
+    request = None
+    if cache and not keep_trace:
+        request = model_cache.key(_cache_request(name, path, file, source, parameters,
+                                                 modifiers, redeclare))
+        hit = model_cache.load(request)
+        if hit is not None:
+            model, warned = hit
+            for category, message in warned:  # what the compile said, said again
+                warnings.warn(message, category, stacklevel=2)
+            return model
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        model, lib = _compile(name, path, file, source, parameters, cache, modifiers,
+                              redeclare)
+    warned = tuple((w.category, w.message) for w in caught)
+    for w in caught:
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    if request is not None:
+        model_cache.store(request, model, *lib.dependencies(), warned=warned)
+    return model
+
+
+def _cache_request(name, path, file, source, parameters, modifiers, redeclare) -> tuple:
+    """What a compile depends on besides the files it reads, for the model cache's key:
+    the search path as absolute directories (the current one and PML_PATH included)."""
+    dirs = tuple(os.path.abspath(p) for p in search_path(path))
+    return (name, dirs, os.path.abspath(file) if file is not None else None, source,
+            tuple(sorted((k, repr(v)) for k, v in parameters.items())),
+            tuple(sorted((k, repr(v)) for k, v in (modifiers or {}).items())),
+            tuple(sorted(redeclare.items())))
+
+
+def _compile(name, path, file, source, parameters, cache, modifiers, redeclare):
+    """`compile` without the model cache: (the model, the library it was read from)."""
+    from .backend.compile import compile_flat  # lazy: see _LAZY
+    from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
+
     lib, full = _locate(name, path, file, source, cache)
     mods = dict(modifiers or {})
     with _compiling():
@@ -565,7 +606,7 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     model = Model(full, flat, compiled, lib_path=path, file=file, source=source,
                   redeclare=redeclare)
     model._modifiers = mods
-    return model
+    return model, lib
 
 
 _PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")

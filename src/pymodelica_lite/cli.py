@@ -415,7 +415,7 @@ def _cmd_dump(args: argparse.Namespace) -> int:
     from .backend.dump import dump_dae, dump_structure  # lazy: CasADi (see api._LAZY)
 
     model = api.compile(name, args.path, file=file, cache=not args.no_cache,
-                        redeclare=_redeclarations(args.redeclare))
+                        redeclare=_redeclarations(args.redeclare), keep_trace=True)
     tr = model.compiled.trace
     sys.stdout.write(dump_structure(tr) if args.stage == "structure" else dump_dae(tr))
     return EXIT_OK

@@ -69,16 +69,29 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) 
     tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
     lap("reassembly")
     selector = _selector(tr)
-    system, reduction, aliases = tr.system, tr.reduction, tr.aliases.aliases
-
-    def rebuild(selection):
-        return reassemble(system, reduction, selection, aliases, flat, values)
-
+    rebuild = _Rebuild(tr.system, tr.reduction, tr.aliases.aliases, flat, values)
     default = build_variant(tr.dae)
     lap("casadi functions")
     return CompiledModel(default=default, default_dummies=tuple(tr.selection.dummies),
                          parameters=dict(values), overrides=dict(parameters or {}), flat=flat,
                          selector=selector, builder=rebuild, trace=tr)
+
+
+@dataclass(frozen=True, slots=True, eq=False, repr=False)
+class _Rebuild:
+    """The DAE for another choice of states (`CompiledModel.builder`): data, not a
+    closure, so that a pickled model (a sweep's worker, the model cache) can still build
+    the state selections it has not used yet."""
+
+    system: object
+    reduction: object
+    aliases: object
+    flat: F.FlatModel
+    values: dict
+
+    def __call__(self, selection):
+        return reassemble(self.system, self.reduction, selection, self.aliases, self.flat,
+                          self.values)
 
 
 def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) -> None:

@@ -32,8 +32,6 @@ from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import connected_components, maximum_bipartite_matching
 
 from ..structure.graph import DummyLevel, IncidenceGraph, StateSelection
 
@@ -322,6 +320,11 @@ def _triangular_blocks(lv: DummyLevel, var_eqs) -> list[DummyLevel]:
             if d in d_pos:
                 rows.append(a)
                 cols.append(d_pos[d])
+    # lazy: scipy.sparse takes 0.3 s to import, and a run of a compiled (or cached) model
+    # never gets here (benchmarks/startup.py)
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components, maximum_bipartite_matching
+
     n = len(eqs)
     inc = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
     match = maximum_bipartite_matching(inc, perm_type="column")  # eq -> dummy position

@@ -610,7 +610,11 @@ class CompiledModel:
     def __getstate__(self):
         state = {f.name: getattr(self, f.name) for f in fields(self)}
         state["trace"] = None  # the compile trace is for inspection only
-        state["builder"] = None  # a closure; the variants built so far remain
+        # the builder is data (compile._Rebuild), so the unpickled model can still build
+        # the state selections it has not used; one given as a closure is left out (the
+        # variants built so far remain)
+        if not hasattr(self.builder, "__dataclass_fields__"):
+            state["builder"] = None
         state["_memo"] = {}  # the layout is rebuilt on the first run
         with ca.global_pickle_context():
             blob = pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL)

@@ -169,6 +169,13 @@ class Library:
         # directories listed (by `children`), remembered like the classes found: file
         # name -> True for a directory, False for a file
         self._listings: dict[str, dict[str, bool]] = {}
+        self._probed: set[str] = set()  # directories a class file was looked for in
+
+    def dependencies(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """(the files read, the directories listed or probed for class files) so far: what
+        a result built from this library depends on (the compiled-model cache)."""
+        dirs = {*self._listings, *self._probed, *(os.fspath(p) for p in self.path)}
+        return tuple(sorted(self._files)), tuple(sorted(dirs))
 
     def add_source(self, text: str, filename: str = "<source>") -> list[LibraryClass]:
         """Like `add_file`, for source text that is not in a file."""
@@ -323,6 +330,7 @@ class Library:
         which cost less than listing a directory to look up one name in it."""
         entries = self._listings.get(directory)
         sub = _join(directory, name)
+        self._probed.add(directory)
         if entries is None:
             for fn in _PACKAGE_FILES:  # a file in `sub` only if `sub` is a directory
                 pkg = _join(sub, fn)

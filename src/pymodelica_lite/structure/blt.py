@@ -8,7 +8,8 @@ The dependency graph has an edge k → i when equation i contains an unknown tha
 solves; its strongly connected components are the blocks (algebraic loops), and a
 topological order of the condensation is the evaluation order (Duff & Reid 1978, "An
 implementation of Tarjan's algorithm for the block triangularization of a matrix"; Tarjan
-1972). networkx's `strongly_connected_components` is iterative, so 1e5 equations are fine.
+1972); the components are found by an iterative Tarjan (`_strong_components`), so 1e5
+equations are fine.
 Ties between independent blocks go to the one with the smallest equation, so the order is a
 function of the input alone.
 """
@@ -17,8 +18,6 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Collection
-
-import networkx as nx
 
 from ..diagnostics import InternalError
 from .graph import Block, IncidenceGraph, Matching
@@ -46,15 +45,66 @@ def sort_blt(
             k = solved_by[j]
             if k is not None and k != i:
                 edges.append((k, i))
-    dep = nx.DiGraph()
-    dep.add_nodes_from(range(graph.n_eqs))
-    dep.add_edges_from(edges)  # (the result does not depend on the edge order)
-    comps = [sorted(c) for c in nx.strongly_connected_components(dep)]
+    succ: list[list[int]] = [[] for _ in range(graph.n_eqs)]
+    for k, i in edges:
+        succ[k].append(i)
+    comps = [sorted(c) for c in _strong_components(succ)]
     comps.sort(key=lambda c: c[0])
     return tuple(
         Block(eqs=tuple(c), vars=tuple(matching.var_of_eq[i] for i in c))
-        for c in _topological(dep, comps)
+        for c in _topological(graph.n_eqs, edges, comps)
     )
+
+
+def _strong_components(succ: list[list[int]]) -> list[list[int]]:
+    """The strongly connected components of the graph with successor lists `succ`
+    (Tarjan 1972, iterative: deep chains do not recurse). Written out rather than taken
+    from networkx, whose import (0.2 s) a run of a compiled model would otherwise pay
+    for the BLT of its initial system (benchmarks/startup.py)."""
+    n = len(succ)
+    index = [-1] * n
+    low = [0] * n
+    on_stack = [False] * n
+    stack: list[int] = []
+    comps: list[list[int]] = []
+    counter = 0
+    for root in range(n):
+        if index[root] >= 0:
+            continue
+        work = [(root, 0)]
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack[root] = True
+        while work:
+            v, pos = work[-1]
+            if pos < len(succ[v]):
+                work[-1] = (v, pos + 1)
+                w = succ[v][pos]
+                if index[w] < 0:
+                    index[w] = low[w] = counter
+                    counter += 1
+                    stack.append(w)
+                    on_stack[w] = True
+                    work.append((w, 0))
+                elif on_stack[w] and index[w] < low[v]:
+                    low[v] = index[w]
+                continue
+            work.pop()
+            if work:
+                parent = work[-1][0]
+                if low[v] < low[parent]:
+                    low[parent] = low[v]
+            if low[v] == index[v]:
+                comp = []
+                while True:
+                    w = stack.pop()
+                    on_stack[w] = False
+                    comp.append(w)
+                    if w == v:
+                        break
+                comps.append(comp)
+    return comps
 
 
 def _check_perfect(graph, matching, unknowns) -> list[int | None]:
@@ -75,15 +125,16 @@ def _check_perfect(graph, matching, unknowns) -> list[int | None]:
     return solved_by
 
 
-def _topological(dep: nx.DiGraph, comps: list[list[int]]) -> list[list[int]]:
+def _topological(n: int, edges: list[tuple[int, int]],
+                 comps: list[list[int]]) -> list[list[int]]:
     """Kahn's algorithm on the condensation, smallest leading equation first."""
-    comp_of = [0] * dep.number_of_nodes()
+    comp_of = [0] * n
     for c, eqs in enumerate(comps):
         for i in eqs:
             comp_of[i] = c
     succ: list[list[int]] = [[] for _ in comps]  # repeated edges count in indeg alike
     indeg = [0] * len(comps)
-    for k, i in dep.edges:
+    for k, i in edges:
         a, b = comp_of[k], comp_of[i]
         if a != b:
             succ[a].append(b)

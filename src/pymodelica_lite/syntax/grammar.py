@@ -11,6 +11,7 @@ from collections.abc import Callable
 from functools import cache
 
 from lark import Lark, Token
+from lark import lexer as lark_lexer
 
 from ..resources import grammar_path, user_cache_dir
 from .transformer import AstBuilder
@@ -34,7 +35,20 @@ def build_parser(lexer_callbacks: dict[str, Callable[[Token], Token]], *,
             cache_file = str(cdir / "lark-nmo.cache")
         except OSError:
             cache_file = False
-    parser = Lark(
+    # lark checks every pair of terminals for collisions with interegular when that is
+    # installed (the test extras); without strict it only logs them, and the check was
+    # 0.9 s of a 1.9 s build: it runs for strict=True (the grammar's own test) only
+    checks = lark_lexer.has_interegular
+    lark_lexer.has_interegular = checks and strict
+    try:
+        parser = _lark(lexer_callbacks, builder, strict, cache_file)
+    finally:
+        lark_lexer.has_interegular = checks
+    return parser, builder
+
+
+def _lark(lexer_callbacks, builder: AstBuilder, strict: bool, cache_file: str | bool) -> Lark:
+    return Lark(
         grammar_text(),
         parser="lalr",
         lexer="basic",
@@ -45,4 +59,3 @@ def build_parser(lexer_callbacks: dict[str, Callable[[Token], Token]], *,
         strict=strict,
         cache=cache_file,
     )
-    return parser, builder
