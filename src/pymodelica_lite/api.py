@@ -538,7 +538,7 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
             file: str | os.PathLike | None = None, source: str | None = None,
             parameters: dict[str, float] | None = None, cache: bool = True,
             modifiers: dict[str, float] | None = None,
-            redeclare: Mapping[str, str] | None = None, keep_trace: bool = False) -> Model:
+            redeclare: Mapping[str, str] | None = None, cache_model: bool = False) -> Model:
     """Flatten and compile a model for simulation. `name` is a full class name or a unique
     suffix; the class may come from the library path, from `file`, or from `source` (the
     text of a .nmo file).
@@ -548,15 +548,16 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     propulsion)` (checked for plug compatibility against the element's constrainedby
     class; the class name is looked up as from a class beside the model).
 
-    With `cache`, parsed files and the compiled model are kept on disk (`model_cache`):
-    compiling the same model again, in any process, unpickles it while none of the files
-    and directories it was compiled from has changed. The compile trace (`pml dump`) is
-    not kept there: `keep_trace=True` compiles afresh and keeps it."""
+    With `cache`, parsed files are kept on disk; with `cache_model` too (what `pml
+    simulate` and `pml compare` do), the compiled model is kept there (`model_cache`),
+    and compiling the same model again, in any process, unpickles it while none of the
+    files and directories it was compiled from has changed (without the compile trace,
+    `model.compiled.trace`, which only a fresh compile has)."""
     path = _search_dirs(path)
     parameters = _mapping("parameters", parameters)
     redeclare = _redeclarations(redeclare)
     request = None
-    if cache and not keep_trace:
+    if cache and cache_model:
         request = model_cache.key(_cache_request(name, path, file, source, parameters,
                                                  modifiers, redeclare))
         hit = model_cache.load(request)

@@ -336,7 +336,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             # no value in the model, structural parameters and start values)
             model = api.compile(name, args.path, file=file, cache=not args.no_cache,
                                 parameters=overrides or None,
-                                redeclare=_redeclarations(args.redeclare))
+                                redeclare=_redeclarations(args.redeclare),
+                                cache_model=not args.no_cache)
             e = model.experiment
             t0 = args.start_time if args.start_time is not None else (e.start_time or 0.0)
             t1 = args.stop_time if args.stop_time is not None else (
@@ -415,7 +416,7 @@ def _cmd_dump(args: argparse.Namespace) -> int:
     from .backend.dump import dump_dae, dump_structure  # lazy: CasADi (see api._LAZY)
 
     model = api.compile(name, args.path, file=file, cache=not args.no_cache,
-                        redeclare=_redeclarations(args.redeclare), keep_trace=True)
+                        redeclare=_redeclarations(args.redeclare))
     tr = model.compiled.trace
     sys.stdout.write(dump_structure(tr) if args.stage == "structure" else dump_dae(tr))
     return EXIT_OK
@@ -478,7 +479,8 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     models, results, times = [], [], []
     for name in args.models:
         model = api.compile(name, args.path, cache=not args.no_cache,
-                            parameters=overrides or None, redeclare=redeclare)
+                            parameters=overrides or None, redeclare=redeclare,
+                            cache_model=not args.no_cache)
         res, at = _run_for_comparison(model, args, overrides)
         models.append(model)
         results.append(res)
@@ -522,10 +524,16 @@ def _run_for_comparison(model, args: argparse.Namespace, overrides: dict):
         raise _UsageError(f"--at {at:g} is before the start time {t0:g} of {model.name}")
     n = max(1, int(round((t1 - t0) / e.interval))) if e.interval and t1 == e.stop_time \
         else 500
+    # a callback, as `pml simulate` always passes one: the integration pauses at the same
+    # points, so both give the same numbers on the same grid
     res = model.simulate(stop_time=t1, tolerance=args.tolerance,
                          intervals=report.intervals_through(t0, t1, at, n),
-                         parameters=overrides or None)
+                         parameters=overrides or None, progress=_no_progress)
     return res, at
+
+
+def _no_progress(t: float) -> None:
+    """The progress callback of `pml compare` (no bar: several models run in turn)."""
 
 
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
