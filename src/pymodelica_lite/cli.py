@@ -495,7 +495,11 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         if not names:
             raise _UsageError("the models have no top-level outputs ('output Real v = ...'); "
                               "choose variables with --vars REGEX")
-    table = report.compare([m.flat for m in models], results, names, times)
+    try:
+        table = report.compare([m.flat for m in models], results, names, times)
+    except ValueError as e:
+        where = "--at: " if args.at is not None else "the stop time: "
+        raise _UsageError(f"{where}{e}; give --at inside every model's results") from None
     sys.stdout.write({"table": report.format_table, "json": report.format_json,
                       "csv": report.format_csv}[args.format](table))
     if args.plot:

@@ -95,12 +95,16 @@ class Comparison:
 def compare(flats: Sequence[F.FlatModel], results: Sequence, names: Sequence[str],
             at: Sequence[float]) -> Comparison:
     """The comparison of the models' `names` at the times `at` (one per model); a name a
-    model lacks is left out of its column."""
+    model lacks is left out of its column. ValueError when a time is outside a model's
+    results (naming the model)."""
     columns = []
     units: dict[str, str] = {}
     descriptions: dict[str, str] = {}
     for flat, res, t in zip(flats, results, at, strict=True):
-        values = {n: value_at(res, n, t) for n in names if n in res}
+        try:
+            values = {n: value_at(res, n, t) for n in names if n in res}
+        except ValueError as e:  # a run that ended early (terminate())
+            raise ValueError(f"{flat.name}: {e}") from None
         for n in names:
             if n in res and res.units.get(n):
                 units.setdefault(n, res.units[n])

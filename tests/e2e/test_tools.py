@@ -200,6 +200,21 @@ def test_compare_usage_errors(argv, capsys):
     assert "Traceback" not in capsys.readouterr().err
 
 
+def test_compare_a_run_that_ended_early(tmp_path, capsys):
+    src = ("package Term\n  model Stop\n    Real x(start = 0, fixed = true);\n"
+           "    output Real y = x;\n  equation\n    der(x) = 1;\n    when x > 0.5 then\n"
+           "      terminate(\"done\");\n    end when;\n"
+           "    annotation(experiment(StopTime = 1));\n  end Stop;\nend Term;\n")
+    (tmp_path / "Term.nmo").write_text(src, encoding="utf-8")
+    assert cli.main(["compare", "Term.Stop", WEAK, "-p", MODELS, "--vars", "^y$|^cart.v$"]) == 2
+    err = capsys.readouterr().err
+    assert "Term.Stop: t = 1 is outside the results (0 .. 0.5)" in err
+    # before the terminate() the values are there: y = t
+    assert cli.main(["compare", "Term.Stop", WEAK, "-p", MODELS, "--vars", "^y$",
+                     "--at", "0.25", "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out)["Term.Stop"]["y"] == pytest.approx(0.25)
+
+
 def test_simulate_summary_lists_the_outputs(capsys):
     assert cli.main(["simulate", STRONG, "-p", MODELS]) == 0
     out = capsys.readouterr().out.splitlines()
