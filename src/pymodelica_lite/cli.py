@@ -153,7 +153,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="plot the histories of --plot-vars of every model, one axis per "
                           "variable")
     cmp.add_argument("--plot-vars", metavar="V1,V2,...",
-                     help="the variables to plot (default: the first of the table)")
+                     help="the variables to plot (default: the first variable of the first "
+                          "model's __pml_reference that changes in time, else the first "
+                          "of the table that does)")
     cmp.add_argument("--stop-time", type=float, metavar="T",
                      help="stop time in s of every model (default: its experiment "
                           "annotation, extended to --at if that is later)")
@@ -503,7 +505,7 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     sys.stdout.write({"table": report.format_table, "json": report.format_json,
                       "csv": report.format_csv}[args.format](table))
     if args.plot:
-        shown = plot_vars or names[:1]
+        shown = plot_vars or [report.headline(models[0].flat, results, names)]
         unknown = [v for v in shown if not any(v in r for r in results)]
         if unknown:
             raise _UsageError(f"--plot-vars: no model has '{unknown[0]}'")

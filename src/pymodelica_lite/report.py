@@ -27,7 +27,7 @@ from .flat import ir as F
 
 __all__ = ["top_outputs", "value_at", "intervals_through", "Comparison", "Column", "compare",
            "summary_rows", "format_summary", "format_table", "format_json", "format_csv",
-           "plot_histories"]
+           "headline", "plot_histories"]
 
 
 def top_outputs(flat: F.FlatModel) -> list[str]:
@@ -215,6 +215,20 @@ def format_summary(rows: list[tuple[str, float, str, str]]) -> str:
     lines = _table(["output", "value", "unit", "description"],
                    [[n, f"{v:.6g}", u, d] for n, v, u, d in rows], 99)
     return "\n".join("  " + line for line in lines) + "\n"
+
+
+def headline(flat: F.FlatModel, results: Sequence, names: Sequence[str]) -> str:
+    """The variable to plot when none is asked for: the first of `flat`'s reference (the
+    order its author published them in) that changes in time in some result, else the
+    first of `names` that does, else the first of `names`."""
+    def varies(n: str) -> bool:
+        return any(n in r and np.ptp(r[n]) > 0 for r in results)
+
+    ordered = [n for n, _ in flat.reference.values] if flat.reference else []
+    for n in [*(n for n in ordered if n in names), *names]:
+        if varies(n):
+            return n
+    return names[0]
 
 
 def plot_histories(results: Sequence, names: Sequence[str], path: str | os.PathLike) -> None:

@@ -242,3 +242,29 @@ def test_value_at_and_the_grid_through_a_time():
     assert report.intervals_through(0.0, 30.0, 25.0, 500) == 504
     assert report.intervals_through(0.0, 30.0, 30.0, 500) == 500
     assert report.intervals_through(0.0, 1.0, 1 / math.pi, 10) == 10  # no such grid
+
+
+def test_the_default_plot_variable_is_the_first_reference_that_changes():
+    import types
+
+    from pymodelica_lite.flat import ir as F
+
+    class Res:
+        def __init__(self, columns):
+            self.columns = columns
+
+        def __contains__(self, name):
+            return name in self.columns
+
+        def __getitem__(self, name):
+            return np.asarray(self.columns[name], dtype=float)
+
+    runs = [Res({"eta": [0.1, 0.1], "area": [2, 2], "speed": [0, 3], "rpm": [0, 9]}),
+            Res({"eta": [0.2, 0.2], "area": [2, 2], "speed": [0, 4], "rpm": [0, 8]})]
+    names = ["eta", "area", "rpm", "speed"]
+    with_ref = types.SimpleNamespace(reference=F.Reference(
+        source="s", values=(("area", 2.0), ("speed", 3.5), ("rpm", 9.0))))
+    assert report.headline(with_ref, runs, names) == "speed"  # area is constant
+    assert report.headline(types.SimpleNamespace(reference=None), runs, names) == "rpm"
+    flat = [Res({"eta": [0.1, 0.1]})]
+    assert report.headline(types.SimpleNamespace(reference=None), flat, ["eta"]) == "eta"
