@@ -80,6 +80,9 @@ def _resimulate(model: str, path: list[str], parameter: str | None, runs: int,
 
     m = pml.compile(model, path)
     name = parameter or next(iter(m.parameters))
+    if name not in m.parameters:
+        sys.exit(f"--parameter: '{name}' is not a parameter of {model} (some are: "
+                 + ", ".join(list(m.parameters)[:8]) + ")")
     base = m.parameters[name]
     t = time.perf_counter()
     m.simulate()
@@ -103,9 +106,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", metavar="FILE")
     args = ap.parse_args(argv)
     paths = [x for p in args.path for x in ("--path", p)]
+    print(f"{args.model}: medians of {args.runs} runs (wall time, Python start included)",
+          flush=True)
     with tempfile.TemporaryDirectory(prefix="pml-startup-") as tmp:
         cache = Path(tmp) / "cache"
         _clear(cache)
+        name, resim, first = _resimulate(args.model, args.path, args.parameter, args.runs,
+                                         Path(tmp) / "api-cache")
         sim = [*PML, "simulate", args.model, "-q", *paths]
         # one run first, so that Python's bytecode caches exist (as in any installation)
         _timed(sim, _env(cache))
@@ -118,10 +125,7 @@ def main(argv: list[str] | None = None) -> int:
             cmp = [*PML, "compare", args.model, args.compare, "--format", "json", *paths]
             _timed(cmp, _env(cache))
             figures["compare"] = _median(cmp, args.runs, cache, cold=False)
-        name, resim, first = _resimulate(args.model, args.path, args.parameter, args.runs,
-                                         cache)
     base = figures["baseline"]
-    print(f"{args.model}: medians of {args.runs} runs (wall time, Python start included)")
     for k, v in figures.items():
         ratio = "" if k == "baseline" else f"  ({v / base:.1f} x import casadi)"
         label = {"baseline": "import casadi", "cold": "simulate, empty cache",

@@ -574,8 +574,19 @@ def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 
     for w in caught:
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     if request is not None:
+        _prepare_for_runs(model)
         model_cache.store(request, model, *lib.dependencies(), warned=warned)
     return model
+
+
+def _prepare_for_runs(model: Model) -> None:
+    """Build what every run builds first and a pickle keeps (the BLT plan of the initial
+    system: a third of a warm `pml simulate` of the naval boat), before the model is
+    stored; a failure here is left for the run to report."""
+    try:
+        model.compiled.default.init_plan()
+    except Exception:  # noqa: BLE001 - the run builds it again and reports what fails
+        pass
 
 
 def _cache_request(name, path, file, source, parameters, modifiers, redeclare) -> tuple:

@@ -93,13 +93,15 @@ class _Built:
     """What a `Variant` makes on first use. The integrators and mapped functions are
     rebuilt after unpickling; the rootfinders are kept."""
 
-    __slots__ = ("integrators", "w_maps", "out_maps", "ind_maps", "solvers", "linear_solver")
+    __slots__ = ("integrators", "w_maps", "out_maps", "ind_maps", "assert_maps", "solvers",
+                 "linear_solver")
 
     def __init__(self) -> None:
         self.integrators: dict[tuple, ca.Function] = {}  # (windows, tol, steps, step0)
         self.w_maps: dict[int, ca.Function] = {}
         self.out_maps: dict[int, ca.Function] = {}
         self.ind_maps: dict[int, ca.Function] = {}
+        self.assert_maps: dict[tuple[int, int], ca.Function] = {}
         self.solvers: dict[str, ca.Function | None] = {}
         self.linear_solver: str | None = None  # the integrators' (`_linear_solver`)
 
@@ -222,6 +224,13 @@ class Variant:
         f = self.built.ind_maps.get(n)
         if f is None:
             f = self.built.ind_maps[n] = self.f_ind.map(n)
+        return f
+
+    def assert_map(self, k: int, n: int) -> ca.Function:
+        """The condition of assertion k mapped over n points."""
+        f = self.built.assert_maps.get((k, n))
+        if f is None:
+            f = self.built.assert_maps[(k, n)] = self.asserts[k].condition.map(n)
         return f
 
     def out_map(self, n: int) -> ca.Function:

@@ -125,11 +125,44 @@ def _calls_a_function(e: F.Expr, fn_table) -> bool:
 
 def _eval_through_functions(e: F.Expr, v: F.FlatVar, variable, fn_table) -> float:
     """A binding that calls Modelica functions: their bodies run as the model's equations
-    do, symbolically (backend/symbolic.py, inline_call), then the expression is evaluated."""
-    symbols = {d: ca.SX(variable(d)) for d in sorted(F.variable_names(e))}
-    sx = to_sx(e, SymbolContext(symbols, fn_table, events=False), v.span)
+    do, symbolically (backend/symbolic.py, inline_call), then the expression is evaluated.
+    The binding is made a CasADi function of the parameters it uses once per expression
+    (`_compiled`): a re-simulation with other parameter values then only evaluates it
+    (inlining a table function's loops and branches again took 1 s of every run of the
+    naval boat)."""
+    names = tuple(sorted(F.variable_names(e)))
+    values = [variable(d) for d in names]
+    f = _compiled(e, names, fn_table, v)
     try:
+        if f is not None:
+            return float(f(values))
+        symbols = {d: ca.SX(x) for d, x in zip(names, values)}
+        sx = to_sx(e, SymbolContext(symbols, fn_table, events=False), v.span)
         return float(ca.evalf(sx))
     except Exception as exc:  # noqa: BLE001 - casadi raises RuntimeError variants
         raise ParameterError("R701", f"cannot evaluate the value of '{v.name}': {exc}",
                              v.span) from None
+
+
+_COMPILED: dict[int, tuple[F.Expr, ca.Function | None]] = {}
+
+
+def _compiled(e: F.Expr, names: tuple[str, ...], fn_table, v: F.FlatVar):
+    """The binding `e` as a CasADi function of the vector of `names`, built once per
+    expression (held with it, so that the id is not reused); None when the body cannot
+    run on symbols (a loop bound or a while-condition that needs numbers): then it is
+    inlined with the numbers at every evaluation, as before."""
+    hit = _COMPILED.get(id(e))
+    if hit is not None and hit[0] is e:
+        return hit[1]
+    if len(_COMPILED) > 4096:
+        _COMPILED.clear()
+    x = ca.SX.sym("p", len(names))
+    symbols = {d: x[i] for i, d in enumerate(names)}
+    try:
+        sx = to_sx(e, SymbolContext(symbols, fn_table, events=False), v.span)
+        f = ca.Function("binding", [x], [sx])
+    except Exception:  # noqa: BLE001 - not symbolic: evaluated with numbers instead
+        f = None
+    _COMPILED[id(e)] = (e, f)
+    return f

@@ -39,8 +39,8 @@ def record_block(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
     rec = st.recording
     rec.times.extend(ts.tolist())
     rec.blocks.append(block)
-    for j in range(len(ts)) if v.asserts else ():
-        _check_asserts(st, block, j)
+    if v.asserts:
+        _check_block_asserts(st, block)
 
 
 def _check_values(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
@@ -102,12 +102,27 @@ def _diverged(st: RunState, values: np.ndarray, ts: np.ndarray, bound: float) ->
         time=t, variables=[names[i] for i in rows[:6]])
 
 
-def _check_asserts(st: RunState, b: RecordedBlock, j: int) -> None:
+def _check_block_asserts(st: RunState, b: RecordedBlock) -> None:
+    """The assertions at every point of the block, in the order of the points and then
+    of the assertions: each condition at all points in one mapped call (one call per
+    point and assertion cost more than the integration of a small model)."""
+    v = st.variant
+    n = len(b.times)
+    args = [b.xs, b.xds, b.zs, np.tile(b.p, (n, 1)).T, np.tile(b.c, (n, 1)).T,
+            np.asarray(b.times, dtype=float).reshape(1, -1)]
+    failed = np.array([call_mapped(v.assert_map(k, n), args, 1, n)[0] == 0.0
+                       for k in range(len(v.asserts))]).reshape(len(v.asserts), n)
+    for j in np.flatnonzero(failed.any(axis=0)):
+        _check_asserts(st, b, int(j), np.flatnonzero(failed[:, j]))
+
+
+def _check_asserts(st: RunState, b: RecordedBlock, j: int, ks) -> None:
+    """The failed assertions `ks` at column j of block b: level 2 stops the run (at the
+    located first violation), level 1 warns once per assertion."""
     t = float(b.times[j])
     args = (b.xs[:, j], b.xds[:, j], b.zs[:, j], b.p, b.c, t)
-    for k, a in enumerate(st.variant.asserts):
-        if float(a.condition(*args)) != 0.0:
-            continue
+    for k in map(int, ks):
+        a = st.variant.asserts[k]
         message = a.text(*args)
         if a.level == 2:
             t, where = _first_violation(st, a, b, j)
@@ -117,7 +132,7 @@ def _check_asserts(st: RunState, b: RecordedBlock, j: int) -> None:
         if k not in st.recording.warned:
             st.recording.warned.add(k)
             warnings.warn(f"assertion (warning level) at t = {t:.6g}: {message}",
-                          stacklevel=6)
+                          stacklevel=7)
 
 
 def _first_violation(st: RunState, a: AssertCheck, b: RecordedBlock, j: int):
