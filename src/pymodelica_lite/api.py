@@ -69,9 +69,12 @@ def looks_like_file(target: str) -> bool:
     return target.endswith(EXTENSIONS) or os.sep in target or Path(target).is_file()
 
 
-def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = True) -> CheckReport:
-    """Check a file or a class (with everything inside it). Raises `PmlError` on the first
-    problem. For now this is the syntax and the package layout; later the whole front end."""
+def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = True,
+          redeclare: Mapping[str, str] | None = None) -> CheckReport:
+    """Check a file or a class (with everything inside it): parse, then flatten and
+    balance-check every model in it; raises `PmlError` with every problem found.
+    `redeclare` (as in `compile`) applies to a target that holds one model."""
+    redeclare = _redeclarations(redeclare)
     lib = library(path, cache=cache)
     if looks_like_file(target):
         p = Path(target)
@@ -84,11 +87,13 @@ def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = 
             lib.add_file(p)
             names = tuple(_walk_names(sd.classes, _prefix(sd)))
             models, warnings = _check_models(
-                lib, [n for n, cd in _walk_defs(sd.classes, _prefix(sd)) if _is_model(cd)])
+                lib, [n for n, cd in _walk_defs(sd.classes, _prefix(sd)) if _is_model(cd)],
+                redeclare)
             return CheckReport(str(p), names, lib.files_loaded, models, warnings)
     root = lib.find(target)
     classes = list(lib.walk(root))
-    models, warnings = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)])
+    models, warnings = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)],
+                                     redeclare)
     return CheckReport(root.dotted, tuple(c.dotted for c in classes), lib.files_loaded, models,
                        warnings)
 
@@ -97,20 +102,27 @@ def _is_model(cd: A.ClassDef) -> bool:
     return cd.restriction in (A.Restriction.MODEL, A.Restriction.BLOCK) and not cd.partial
 
 
-def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tuple]:
+def _check_models(lib: Library, names: list[str],
+                  redeclare: dict[str, str] | None = None) -> tuple[tuple[str, ...], tuple]:
     """Flatten and balance-check each model; all their errors are reported together. A
     component model is checked on its own: its outers without inners act as their own
-    inners, with a warning (returned with the names)."""
+    inners, with a warning (returned with the names). Redeclarations name components of
+    one model: with them, there must be one model."""
     import dataclasses
 
     from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
+    if redeclare and len(names) != 1:
+        shown = ", ".join(names[:5]) + (", ..." if len(names) > 5 else "")
+        raise ArgumentError("redeclare", f"redeclarations apply to one model, and this target "
+                                         f"holds {len(names)}" + (f": {shown}" if names else ""),
+                            hint="check the model itself (its full name)")
     diagnostics, warnings = [], []
     for name in names:
         found: tuple = ()
         try:
             with _compiling():  # as in flatten and compile: room for deep expressions
-                result = _flatten(lib, name, auto_inner=True)
+                result = _flatten(lib, name, auto_inner=True, redeclare=redeclare)
                 found = result.warnings
                 check_balance(result.model, _diagnose_balance)
         except PmlError as e:

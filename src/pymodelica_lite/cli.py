@@ -69,6 +69,7 @@ def _parser() -> argparse.ArgumentParser:
                        help="a .nmo/.mo file, a package directory or a full class name")
     _add_path_option(check)
     check.add_argument("--quiet", "-q", action="store_true", help="print nothing when all is well")
+    _add_redeclare_option(check)
 
     parse = sub.add_parser("parse", help="parse one file; --dump prints its syntax tree",
                            description="Parse one .nmo/.mo file and report syntax errors.")
@@ -425,7 +426,8 @@ def _cmd_dump(args: argparse.Namespace) -> int:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    report = api.check(args.target, args.path, cache=not args.no_cache)
+    report = api.check(args.target, args.path, cache=not args.no_cache,
+                       redeclare=_redeclarations(args.redeclare))
 
     for w in report.warnings:
         print(render(w), file=sys.stderr)

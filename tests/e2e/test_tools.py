@@ -268,3 +268,16 @@ def test_the_default_plot_variable_is_the_first_reference_that_changes():
     assert report.headline(types.SimpleNamespace(reference=None), runs, names) == "rpm"
     flat = [Res({"eta": [0.1, 0.1]})]
     assert report.headline(types.SimpleNamespace(reference=None), flat, ["eta"]) == "eta"
+
+
+def test_check_with_redeclare(capsys):
+    assert cli.main(["check", WEAK, "-p", MODELS, "--redeclare",
+                     "propulsion.drive=Rig.Components.TwinDrive"]) == 0
+    assert "1 model flattened and balanced" in capsys.readouterr().out
+    assert cli.main(["check", WEAK, "-p", MODELS, "--redeclare",
+                     "propulsion.drive=Rig.Components.Sail"]) == 1
+    assert "'port' (Rig.Port) is missing" in capsys.readouterr().err
+    # a package holds several models: a redeclaration names the components of one
+    assert cli.main(["check", "Rig", "-p", MODELS, "--redeclare",
+                     "propulsion.drive=Rig.Components.TwinDrive"]) == 2
+    assert "apply to one model" in capsys.readouterr().err
