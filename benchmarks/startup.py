@@ -14,6 +14,8 @@ of `--runs` new processes each:
   grammar analysed, the model flattened and compiled);
 - warm: the same with the cache filled by the run before (the compiled model unpickled);
 - compare (with `--compare MODEL2`): `pml compare MODEL MODEL2 --format json`, warm;
+- CPU time (user + system of the child) beside each wall time: less sensitive than the
+  wall time to other work on the machine;
 - resimulate: in one process, `model.simulate(parameters=...)` of the compiled model with
   a changed parameter (`--parameter NAME`, default its first parameter), the median of
   `--runs` runs after a first one (the design-sweep step: issue 11 asks < 0.2 s).
@@ -28,6 +30,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -46,23 +49,30 @@ def _env(cache: Path) -> dict[str, str]:
     return env
 
 
-def _timed(cmd: list[str], env: dict[str, str]) -> float:
+def _timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
+    """(wall time, CPU time of the child: user + system) of one run of `cmd`."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     done = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                           text=True)
     elapsed = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if done.returncode != 0:
         sys.exit(f"failed ({done.returncode}): {' '.join(cmd)}\n{done.stderr}")
-    return elapsed
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return elapsed, cpu
 
 
-def _median(cmd: list[str], runs: int, cache: Path, *, cold: bool) -> float:
-    times = []
+def _median(cmd: list[str], runs: int, cache: Path, *, cold: bool) -> tuple[float, float]:
+    """Medians of (wall time, CPU time) over `runs` new processes."""
+    walls, cpus = [], []
     for _ in range(runs):
         if cold:
             _clear(cache)
-        times.append(_timed(cmd, _env(cache)))
-    return statistics.median(times)
+        wall, cpu = _timed(cmd, _env(cache))
+        walls.append(wall)
+        cpus.append(cpu)
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def _clear(cache: Path) -> None:
@@ -125,13 +135,15 @@ def main(argv: list[str] | None = None) -> int:
             cmp = [*PML, "compare", args.model, args.compare, "--format", "json", *paths]
             _timed(cmp, _env(cache))
             figures["compare"] = _median(cmp, args.runs, cache, cold=False)
-    base = figures["baseline"]
-    for k, v in figures.items():
-        ratio = "" if k == "baseline" else f"  ({v / base:.1f} x import casadi)"
+    base, base_cpu = figures["baseline"]
+    print(f"  {'':<40} {'wall':>7}    {'CPU':>7}")
+    for k, (v, cpu) in figures.items():
+        ratio = "" if k == "baseline" else (f"  ({v / base:.1f} x import casadi; CPU "
+                                            f"{cpu / base_cpu:.1f} x)")
         label = {"baseline": "import casadi", "cold": "simulate, empty cache",
                  "warm": "simulate, warm cache",
                  "compare": f"compare with {args.compare}, warm"}[k]
-        print(f"  {label:<40} {v:7.3f} s{ratio}")
+        print(f"  {label:<40} {v:7.3f} s  {cpu:7.3f} s{ratio}")
     print(f"  {'re-simulation (' + name + ' changed)':<40} {resim:7.3f} s  "
           f"(first run {first:.3f} s)")
     if args.json:

@@ -332,16 +332,26 @@ def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
 
 
 def _if(branches, else_body, local, ctx, fn, span) -> None:
+    """An if-statement: a condition that is a constant (a function evaluated with
+    numbers: parameter values) runs its branch only; otherwise both branches run, each
+    on an overlay of the locals that holds what it assigns (no copy of large local
+    arrays per branch), and what they assigned is merged with if_else."""
     if not branches:
         _run(else_body, local, ctx, fn, span)
         return
     cond, body = branches[0]
     c = to_sx(cond, _local_ctx(local, ctx, fn), span)
-    then_local = dict(local)
+    if c.is_constant():
+        if float(c) != 0.0:  # NaN too: as if_else(c, ...) would choose
+            _run(body, local, ctx, fn, span)
+        else:
+            _if(branches[1:], else_body, local, ctx, fn, span)
+        return
+    then_local = ChainMap({}, local)
     _run(body, then_local, ctx, fn, span)
-    else_local = dict(local)
+    else_local = ChainMap({}, local)
     _if(branches[1:], else_body, else_local, ctx, fn, span)
-    for k in set(then_local) | set(else_local):
+    for k in sorted(set(then_local.maps[0]) | set(else_local.maps[0])):
         a = then_local.get(k, local.get(k))
         b = else_local.get(k, local.get(k))
         merged = a if a is b else ca.if_else(c, a, b)
