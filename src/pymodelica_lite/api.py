@@ -179,7 +179,8 @@ def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None
                         hint="candidates: " + ", ".join(hits[:12]))
     if lib.lookup(tuple(name.split("."))) is not None:
         return name
-    hits = [c for c in _all_classes(lib) if c.endswith("." + name)]
+    hits = [c for c in lib.classes_named(name.rsplit(".", 1)[-1])
+            if c.endswith("." + name)]
     if len(hits) == 1:
         return hits[0]
     if len(hits) > 1:
@@ -251,35 +252,6 @@ class _compiling:  # noqa: N801 - a context manager used like a function
         if self.gc:
             gc.enable()
         return False
-
-
-def _all_classes(lib: Library) -> list[str]:
-    """Full names of every class on the path that loads; a file that does not load (for
-    example an unrelated broken file in the current directory) only hides its own classes."""
-    out: list[str] = []
-
-    def visit(cls: LibraryClass) -> None:
-        out.append(cls.dotted)
-        try:
-            children = lib.children(cls)
-        except PmlError:
-            return
-        for n in children:
-            try:
-                child = lib.lookup((*cls.full_name, n))
-            except PmlError:
-                continue
-            if child is not None:
-                visit(child)
-
-    for top in lib.top_level_names():
-        try:
-            root = lib.lookup((top,))
-        except PmlError:
-            continue
-        if root is not None:
-            visit(root)
-    return out
 
 
 class Model:

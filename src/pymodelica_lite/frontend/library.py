@@ -29,12 +29,12 @@ from collections.abc import Iterable, Sequence
 from dataclasses import FrozenInstanceError
 from pathlib import Path
 
-from ..diagnostics import Note, Span
+from ..diagnostics import Note, PmlError, Span
 from ..errors import LoadError
 from ..resources import library_dir
 from ..syntax import ast as A
 from ..syntax.parser import parse
-from .parse_cache import ParseCache, nested_class_names, parse_file, read_text
+from .parse_cache import ParseCache, _read_all, nested_class_names, parse_file, read_text
 
 EXTENSIONS = (".nmo", ".mo")
 
@@ -275,6 +275,60 @@ class Library:
             if n not in names and (n in nested or n in on_disk):
                 names.append(n)
         return names
+
+    def classes_named(self, last: str) -> list[str]:
+        """The full names of the classes named `last` anywhere on the path (for lookup by
+        a suffix), in the order of a walk of the path. A file whose text does not contain
+        `last` can define no class of that name, nested or not, so it is not parsed:
+        finding `SolarBoat` parses the package files on the way and the file that names
+        it, not the whole library (278 files and 2.5 s for the naval boat). Classes that
+        do not load are left out, as a broken unrelated file must not hide the others."""
+        needle = last.encode("utf-8")
+        mentioned: dict[str, bool] = {}
+        out: list[str] = []
+
+        def mentions(file: str) -> bool:
+            hit = mentioned.get(file)
+            if hit is None:
+                try:
+                    hit = needle in _read_all(file)
+                except OSError:  # source text added without a file: already parsed
+                    hit = True
+                mentioned[file] = hit
+            return hit
+
+        def worth(parent: LibraryClass | None, name: str) -> bool:
+            if parent is None and self._classes.get((name,)) is not None:
+                return True  # loaded already (or added with add_file/add_source)
+            if parent is not None and _nested(parent.definition, name) is not None:
+                return mentions(os.fspath(parent.file))  # in the parent's (parsed) file
+            dirs = [os.fspath(p) for p in self.path] if parent is None else (
+                [os.fspath(parent._directory)] if parent._directory is not None else [])
+            for d in dirs:
+                hit = self._class_file(d, name)
+                if hit is not None:  # a package directory may hold it deeper down
+                    return hit[1] is not None or mentions(hit[0])
+            return False
+
+        def visit(parts: tuple[str, ...], parent: LibraryClass | None) -> None:
+            if not worth(parent, parts[-1]):
+                return
+            try:
+                cls = self.lookup(parts)
+                children = self.children(cls) if cls is not None else []
+            except PmlError:  # a file that does not load hides only its own classes
+                return
+            if cls is None:
+                return
+            if cls.name == last:
+                out.append(cls.dotted)
+            for n in children:
+                visit((*parts, n), cls)
+
+        added = [p[0] for p, c in self._classes.items() if len(p) == 1 and c is not None]
+        for top in dict.fromkeys([*added, *self.top_level_names()]):
+            visit((top,), None)
+        return out
 
     def walk(self, cls: LibraryClass) -> Iterable[LibraryClass]:
         """`cls` and every class inside it, depth first. This loads every file of the
