@@ -28,8 +28,12 @@ ALLOWED = {
     "structure": {"base", "flat"},
     "backend": {"base", "flat", "structure"},
     "compare": {"base"},
-    "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare"},
-    "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api"},
+    "report": {"base", "flat", "backend"},
+    "model_cache": {"base"},
+    "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare",
+            "model_cache"},
+    "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api",
+            "report"},
     "init": {"base", "api", "cli"},
 }
 

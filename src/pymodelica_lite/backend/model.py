@@ -93,12 +93,15 @@ class _Built:
     """What a `Variant` makes on first use. The integrators and mapped functions are
     rebuilt after unpickling; the rootfinders are kept."""
 
-    __slots__ = ("integrators", "w_maps", "out_maps", "solvers", "linear_solver")
+    __slots__ = ("integrators", "w_maps", "out_maps", "ind_maps", "assert_maps", "solvers",
+                 "linear_solver")
 
     def __init__(self) -> None:
         self.integrators: dict[tuple, ca.Function] = {}  # (windows, tol, steps, step0)
         self.w_maps: dict[int, ca.Function] = {}
         self.out_maps: dict[int, ca.Function] = {}
+        self.ind_maps: dict[int, ca.Function] = {}
+        self.assert_maps: dict[tuple[int, int], ca.Function] = {}
         self.solvers: dict[str, ca.Function | None] = {}
         self.linear_solver: str | None = None  # the integrators' (`_linear_solver`)
 
@@ -213,6 +216,21 @@ class Variant:
         f = self.built.w_maps.get(n)
         if f is None:
             f = self.built.w_maps[n] = self.f_w.map(n)
+        return f
+
+    def ind_map(self, n: int) -> ca.Function:
+        """`f_ind` mapped over n points (the event check of a window: one call instead of
+        one per output point, which cost more than the integration of a small model)."""
+        f = self.built.ind_maps.get(n)
+        if f is None:
+            f = self.built.ind_maps[n] = self.f_ind.map(n)
+        return f
+
+    def assert_map(self, k: int, n: int) -> ca.Function:
+        """The condition of assertion k mapped over n points."""
+        f = self.built.assert_maps.get((k, n))
+        if f is None:
+            f = self.built.assert_maps[(k, n)] = self.asserts[k].condition.map(n)
         return f
 
     def out_map(self, n: int) -> ca.Function:
@@ -601,7 +619,11 @@ class CompiledModel:
     def __getstate__(self):
         state = {f.name: getattr(self, f.name) for f in fields(self)}
         state["trace"] = None  # the compile trace is for inspection only
-        state["builder"] = None  # a closure; the variants built so far remain
+        # the builder is data (compile._Rebuild), so the unpickled model can still build
+        # the state selections it has not used; one given as a closure is left out (the
+        # variants built so far remain)
+        if not hasattr(self.builder, "__dataclass_fields__"):
+            state["builder"] = None
         state["_memo"] = {}  # the layout is rebuilt on the first run
         with ca.global_pickle_context():
             blob = pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL)
