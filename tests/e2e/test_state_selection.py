@@ -171,3 +171,51 @@ def _model(name: str):
     from e2e_models import model_file
 
     return model_file(name)
+
+
+_RIGID_PLANAR = """model RigidPlanar
+  // a hub body with two parts fixed to it by rods that turn with it (the rods' rotation
+  // matrices as variables, as PlanarMechanics.Parts.FixedTranslation writes them)
+  parameter Real l1[2] = {1, 0.5}, l2[2] = {-0.5, 0.2};
+  Real x0[2](each start = 0, each fixed = true), v0[2](start = {1, 0}, each fixed = true);
+  Real phi(start = 0, fixed = true), w(start = 0.3, fixed = true);
+  Real x1[2], v1[2], x2[2], v2[2], f1[2], f2[2], f0[2];
+  Real R1[2, 2], R2[2, 2], r1[2], r2[2];
+equation
+  v0 = der(x0); v1 = der(x1); v2 = der(x2); w = der(phi);
+  R1 = {{cos(phi), -sin(phi)}, {sin(phi), cos(phi)}};
+  R2 = {{cos(phi), -sin(phi)}, {sin(phi), cos(phi)}};
+  r1 = R1*l1;
+  r2 = R2*l2;
+  x1 = x0 + r1;
+  x2 = x0 + r2;
+  2*der(v1) = f1 + 2*{0, -9.81};
+  3*der(v2) = f2 + 3*{0, -9.81};
+  10*der(v0) = f0 + 10*{0, -9.81} + {1, 2};
+  f0 + f1 + f2 = zeros(2);
+  // about the hub: its own inertia and the parts' forces with their levers
+  2.3*der(w) = 0.5 - (r1[1]*f1[2] - r1[2]*f1[1]) - (r2[1]*f2[2] - r2[2]*f2[1]);
+end RigidPlanar;
+"""
+
+
+def test_a_fresh_choice_of_states_is_not_switched_away_at_once():
+    """Rigidly joined bodies in the plane: after the choice made at the start, the run keeps
+    it. The quality of the current choice is measured as the choice itself is made (same
+    pivot order and comparison set); with two different measures a fresh best choice rated
+    below the switching threshold and the states flipped at nearly every step (4,000 steps
+    and 250 switches for 0.2 s)."""
+    m = pml.compile("RigidPlanar", source=_RIGID_PLANAR)
+    r = m.simulate(stop_time=1, tolerance=1e-8, intervals=100)
+    assert len(r.stats.state_switches) <= 2
+    assert r.stats.steps < 300  # measured: 55 steps, one switch at t = 0
+    # the centre of mass of the three bodies falls with g and the applied force {1, 2}
+    com = (10*np.vstack([r["x0[1]"], r["x0[2]"]]) + 2*np.vstack([r["x1[1]"], r["x1[2]"]])
+           + 3*np.vstack([r["x2[1]"], r["x2[2]"]]))/15
+    t = r.time
+    c0 = (2*np.array([1, 0.5]) + 3*np.array([-0.5, 0.2]))/15
+    # the parts start with the hub's velocity plus w x r_k
+    vc0 = np.array([1, 0]) + 0.3*(2*np.array([-0.5, 1]) + 3*np.array([-0.2, -0.5]))/15
+    acc = np.array([1, 2])/15 + np.array([0, -9.81])
+    expect = c0[:, None] + vc0[:, None]*t + acc[:, None]*t**2/2
+    np.testing.assert_allclose(com, expect, atol=1e-7)  # measured: 2.7e-8

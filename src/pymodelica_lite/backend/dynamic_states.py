@@ -178,7 +178,8 @@ class StateSelector:
                 below: float) -> tuple[tuple[int, ...], int]:
         """The dummies with each block's choice replaced by that block's best one where
         the current choice is poor (quality below `below`, or always when `initial` or
-        `force`) and the best is clearly better (hysteresis: 1.5 times, unless `force`).
+        `force`) and the best is clearly better (hysteresis: 1.5 times, unless `force`; at the
+        `initial` choice any better one is taken).
         Returns the dummies and the number of Jacobian entries evaluated."""
         blocks = [b for b in self.blocks if not (dynamic_only and b.static)]
         if not blocks:
@@ -186,12 +187,15 @@ class StateSelector:
         nz, count = self._values_at(values, p, c, t, static=not dynamic_only)
         ds = set(dummies)
         for b in blocks:
-            current = _block_quality(b, ds, nz[:, None])[0]
+            current = _block_quality(b, ds, nz[:, None], self.der_to_var)[0]
             if not (force or initial) and current >= below:
                 continue
             best, quality = _block_choice(b, ds, nz, self.der_to_var)
             own = {d for lv in b.levels for d in lv.candidates}
-            if best == ds & own or (not force and quality <= 1.5 * current):
+            # hysteresis along the run; the initial choice takes the best one outright
+            # (there is no integration to restart yet)
+            margin = 1.0 if initial else 1.5
+            if best == ds & own or (not force and quality <= margin * current):
                 continue
             ds = (ds - own) | best
         out = tuple(sorted(ds))
@@ -215,7 +219,7 @@ class StateSelector:
         for b in self.blocks:
             if b.static:
                 continue
-            current = _block_quality(b, ds, nz)
+            current = _block_quality(b, ds, nz, self.der_to_var)
             poor = current < below
             if not poor.any():
                 continue
@@ -382,15 +386,27 @@ def _dense(b: SelectionBlock, k: int, nz: np.ndarray) -> np.ndarray:
     return a
 
 
-def _block_quality(b: SelectionBlock, ds: set[int], nz: np.ndarray) -> np.ndarray:
+def _block_quality(b: SelectionBlock, ds: set[int], nz: np.ndarray,
+                   der_to_var) -> np.ndarray:
     """The pivot quality (0: singular, 1: orthogonal) of the dummies `ds` in block b, at
-    each point (column) of nz: the worst over its levels."""
+    each point (column) of nz: the worst over its levels. Measured as `_block_choice`
+    measures its own pick (same weights, same order of pivots, a lower level compared with
+    the integrals of the dummies above only), so that the choice it just made rates as
+    its quality: with two different measures a fresh best choice can rate below the
+    switching threshold at once and the selection flips at every step."""
     q = np.ones(nz.shape[1])
+    above: list[int] = []
     for k, lv in enumerate(b.levels):
         forced = [a for a, d in enumerate(lv.candidates) if d in ds]
         if len(forced) != len(lv.eqs):
             return np.zeros(nz.shape[1])
-        q = np.minimum(q, _forced_quality(_dense(b, k, nz), forced))
+        at = {d: a for a, d in enumerate(lv.candidates)}
+        ints = [at[j] for j in (der_to_var[d] for d in above) if j is not None and j in at]
+        allowed = np.zeros(len(lv.candidates), dtype=bool)
+        allowed[ints or list(range(len(lv.candidates)))] = True
+        allowed[forced] = True
+        q = np.minimum(q, _forced_quality(_dense(b, k, nz), forced, b.weights[k], allowed))
+        above = [lv.candidates[a] for a in forced]
     return q
 
 
@@ -480,21 +496,33 @@ def _pivoted_batch(a: np.ndarray, weights: np.ndarray, k: int):
     return picks, q
 
 
-def _forced_quality(a: np.ndarray, forced: list[int]) -> np.ndarray:
-    """`_pivoted`'s quality of the columns `forced` (in order) for a batch of blocks
-    a (points, rows, cols), vectorized over the points."""
+def _forced_quality(a: np.ndarray, forced: list[int], weights: np.ndarray,
+                    allowed: np.ndarray) -> np.ndarray:
+    """`_pivoted`'s quality of the columns `forced` for a batch of blocks a (points, rows,
+    cols), vectorized over the points: the forced columns are pivoted in `_pivoted`'s order
+    (largest weighted remaining norm first), each pivot compared with the largest remaining
+    norm among the `allowed` columns."""
+    pts = a.shape[0]
+    ar = np.arange(pts)
     r = a.copy()
-    q = np.ones(a.shape[0])
-    for step, j in enumerate(forced):
+    q = np.ones(pts)
+    pool = np.zeros((pts, a.shape[2]), dtype=bool)
+    pool[:, forced] = True
+    avail = np.tile(allowed, (pts, 1))
+    always = weights == 0.0
+    for _ in forced:
         norms = np.linalg.norm(r, axis=1)
-        avail = norms.copy()
-        avail[:, forced[:step]] = -1.0
-        best = avail.max(axis=1)
-        nj = norms[:, j]
+        best = np.where(avail, norms, -1.0).max(axis=1)
+        score = np.where(pool, norms*weights, -1.0)
+        score[pool & always] = -0.5  # 'always': only if nothing else is left
+        j = np.argmax(score, axis=1)
+        nj = norms[ar, j]
         ok = (nj > 1e-300) & (best > 1e-300)
         q = np.where(ok, np.minimum(q, nj / np.where(ok, best, 1.0)), 0.0)
-        u = r[:, :, j] / np.where(ok, nj, 1.0)[:, None]
+        u = r[ar, :, j] / np.where(ok, nj, 1.0)[:, None]
         r = r - u[:, :, None] * np.einsum("pm,pmk->pk", u, r)[:, None, :]
+        pool[ar, j] = False
+        avail[ar, j] = False
     return q
 
 

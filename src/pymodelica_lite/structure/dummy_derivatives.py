@@ -20,7 +20,14 @@ Priorities: making d a dummy costs the variable p with der(p) = d its place as a
 candidates are tried in increasing priority of p; then preferring a p that is itself a
 derivative (so that declared variables rather than der(x) stay states); then in increasing
 highest priority further down p's chain (a look-ahead: such a dummy makes a preferred
-variable a candidate one level down); then by index. Trying candidates greedily in this
+variable a candidate one level down); then trying first the p whose chain has no variable
+differentiated in the model's own equations (so that `w = der(phi)` keeps phi a state rather
+than `R = cos(phi)`, whose derivative only the index reduction introduced: the rule of
+Dymola and OpenModelica, and cos(phi) as a state loses phi's sign and is singular at
+phi = 0); then trying first the candidates that occur in the fewest of the level's
+equations (a body that every rigid constraint of the level refers to, the hull all the
+parts are fixed to, keeps its position and angle as states, and each part's position is
+computed from it by its own equation); then by index. Trying candidates greedily in this
 order and keeping each one that still extends the level's matching (augmenting path) is
 optimal for this order, because the matchable subsets of a level form a transversal matroid
 (Edmonds & Fulkerson 1965) — the same greedy as ModelingToolkit.jl's `dummy_derivative_graph!`.
@@ -69,12 +76,13 @@ def select_states(reduction: IndexReduction, matching: Matching) -> StateSelecti
     var_eqs = g.var_eqs()
     level_eqs = [i for i in range(g.n_eqs) if g.eq_to_diff[i] is None] if g.eq_to_diff else []
     candidates = [j for j in range(g.n_vars) if g.var_to_der[j] is None]
+    declared = _declared_derivatives(g, diff_to_eq, var_eqs)
     levels: list[DummyLevel] = []
     while True:
         h = [i for i in level_eqs if diff_to_eq[i] is not None]  # H_i
         if not h:
             break
-        levels.append(_choose(g, h, candidates, pred, var_eqs))
+        levels.append(_choose(g, h, candidates, pred, var_eqs, declared))
         level_eqs = [diff_to_eq[i] for i in h]
         candidates = [pred[d] for d in levels[-1].dummies]
     return _finish(g, levels)
@@ -94,18 +102,31 @@ def _check_certificate(g: IncidenceGraph, matching: Matching) -> None:
                                 "to a highest derivative (not a reduce_index result?)")
 
 
-def _key(g: IncidenceGraph, pred: list[int | None], d: int) -> tuple[int, int, int, int]:
+def _declared_derivatives(g: IncidenceGraph, diff_to_eq: list[int | None],
+                          var_eqs: list[list[int]]) -> list[bool]:
+    """Per variable x: whether der(x) occurs in an equation of the model itself (one that is
+    not the derivative of another equation)."""
+    declared = [False] * g.n_vars
+    for x, k in enumerate(g.var_to_der):
+        if k is not None:
+            declared[x] = any(diff_to_eq[i] is None for i in var_eqs[k])
+    return declared
+
+
+def _key(g: IncidenceGraph, pred: list[int | None], declared: list[bool], n_eqs: int,
+         d: int) -> tuple[int, int, int, bool, int, int]:
     """Order of trial as a dummy (smallest first): see the module docstring."""
     p = pred[d]
-    chain_max, order, k = g.priority(p), 0, pred[p]
+    chain_max, order, k, in_model = g.priority(p), 0, pred[p], declared[p]
     while k is not None:
         chain_max = max(chain_max, g.priority(k))
+        in_model = in_model or declared[k]
         order += 1
         k = pred[k]
-    return (g.priority(p), -order, chain_max, d)
+    return (g.priority(p), -order, chain_max, in_model, n_eqs, d)
 
 
-def _choose(g, h, candidates, pred, var_eqs) -> DummyLevel:
+def _choose(g, h, candidates, pred, var_eqs, declared) -> DummyLevel:
     """|h| dummies among `candidates` that can be matched to the equations `h` (the
     structurally nonsingular M_i of Mattsson & Söderlind 1993)."""
     in_level = dict.fromkeys(h, True)
@@ -119,7 +140,7 @@ def _choose(g, h, candidates, pred, var_eqs) -> DummyLevel:
             allowed.append(d)
     adj = {d: [i for i in var_eqs[d] if i in in_level] for d in allowed}
     allowed = [d for d in allowed if adj[d]]
-    allowed.sort(key=lambda d: _key(g, pred, d))
+    allowed.sort(key=lambda d: _key(g, pred, declared, len(adj[d]), d))
     eq_mate: dict[int, int] = {}
     dead: set[int] = set()
     look = dict.fromkeys(allowed, 0)

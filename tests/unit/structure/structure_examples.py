@@ -99,6 +99,33 @@ def rigid_masses(n: int = 3) -> GraphBuilder:
     return b
 
 
+def planar_rigid(n: int = 2) -> GraphBuilder:
+    """A hub body (x0, v0, phi, w) and n bodies fixed to it by rods, in one coordinate of
+    the plane: x_k = x0 + l_k*c_k with the rod's own c_k = cos(phi), sn_k = sin(phi) (as a
+    rod's rotation matrix); each body x_k' = v_k, m v_k' = f_k; the hub phi' = w,
+    I w' = sum(l_k*sn_k*f_k) and m0 v0' = -sum(f_k)."""
+    b = GraphBuilder()
+    x0, v0, phi, w = b.var("x0"), b.var("v0"), b.var("phi"), b.var("w")
+    xs = [b.var(f"x{k}") for k in range(1, n + 1)]
+    vs = [b.var(f"v{k}") for k in range(1, n + 1)]
+    fs = [b.var(f"f{k}") for k in range(1, n + 1)]
+    cs = [b.var(f"c{k}") for k in range(1, n + 1)]
+    sns = [b.var(f"sn{k}") for k in range(1, n + 1)]
+    dx0, dv0, dphi, dw = b.der(x0), b.der(v0), b.der(phi), b.der(w)
+    b.eq("der(x0) = v0", dx0, v0)
+    b.eq("der(phi) = w", dphi, w)
+    b.eq("m0*der(v0) = -sum(f)", dv0, *fs)
+    b.eq("I*der(w) = sum(l*sn*f)", dw, *sns, *fs)
+    for k in range(n):
+        dx, dv = b.der(xs[k]), b.der(vs[k])
+        b.eq(f"der(x{k + 1}) = v{k + 1}", dx, vs[k])
+        b.eq(f"m*der(v{k + 1}) = f{k + 1}", dv, fs[k])
+        b.eq(f"c{k + 1} = cos(phi)", cs[k], phi)
+        b.eq(f"sn{k + 1} = sin(phi)", sns[k], phi)
+        b.eq(f"x{k + 1} = x0 + l*c{k + 1}", xs[k], x0, cs[k])
+    return b
+
+
 def chain(n: int) -> IncidenceGraph:
     """x0 = 1, x_k = x_{k-1} + 1: n equations, one explicit assignment each."""
     return IncidenceGraph(

@@ -160,7 +160,8 @@ def test_rigid_masses_leave_one_position_velocity_pair():
     names = _names(b, sel.states)
     positions = {"s0", "s1", "s2", "s_frame"}
     assert len(names & positions) == 1 and len(names & {"v0", "v1", "v2"}) == 1
-    assert names == {"s_frame", "v2"}
+    # s_frame is never differentiated in the model (a massless frame): a mass keeps the state
+    assert names == {"s2", "v2"}
     _index1_blocks(red, sel)
 
 
@@ -171,6 +172,26 @@ def test_rigid_masses_prefer_one_body():
     b = ex.rigid_masses(3)
     b.prio = {b.index["s_frame"]: StateSelect.AVOID}
     assert _names(b, _select(b)[1].states) == {"s2", "v2"}
+
+
+def test_a_variable_differentiated_only_by_the_reduction_does_not_become_the_state():
+    # a body's angle phi with w = der(phi), and a rod's c = cos(phi) that only the index
+    # reduction differentiates: phi stays the state (c as a state loses phi's sign and is
+    # singular at phi = 0), and so do the hub's position and angle
+    b = ex.planar_rigid(2)
+    red, sel = _select(b)
+    names = _names(b, sel.states)
+    assert {"x0", "phi"} <= names
+    assert not any(n.startswith(("c", "sn")) for n in names)
+    assert len(sel.states) == 4  # x0, phi and their velocities (or another body's)
+    _index1_blocks(red, sel)
+
+
+def test_the_hub_of_rigid_constraints_keeps_its_position():
+    # every part's position refers to the hub's: the parts' positions become the dummies
+    b = ex.planar_rigid(5)
+    names = _names(b, _select(b)[1].states)
+    assert {"x0", "phi"} <= names and not names & {f"x{k}" for k in range(1, 6)}
 
 
 def test_many_rigid_masses_still_leave_one_pair():

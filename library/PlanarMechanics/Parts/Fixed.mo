@@ -1,0 +1,10 @@
+within PlanarMechanics.Parts;
+model Fixed "Frame fixed in the world frame at a given position and orientation"
+  parameter SI.Position r[2] = {0, 0} "Fixed x, y position, resolved in the world frame";
+  parameter SI.Angle phi = 0 "Fixed rotation angle";
+  Interfaces.Frame_b frame "Frame fixed in the world";
+equation
+  // the frame does not move; the cut force and torque are the reaction of the ground
+  {frame.x, frame.y} = r;
+  frame.phi = phi;
+end Fixed;
