@@ -19,8 +19,8 @@ package Simulations "Level 1: a concept in its environment, ready to simulate"
     inner PlanarMechanics.PlanarWorld planarWorld(g = {0, -environment.g}) "Gravity for the bodies";
     replaceable SystemsOfInterest.Concept1 boat constrainedby SystemsOfInterest.Boat "The concept";
     PlanarMechanics.Parts.Fixed world "The water's frame";
-    PlanarMechanics.Joints.Prismatic surge(r = {1, 0}) "Surge (x)";
-    PlanarMechanics.Joints.Prismatic heave(r = {0, 1}) "Heave (y); two prismatic joints keep the pitch at 0";
+    PlanarMechanics.Joints.Prismatic surge(r = {1, 0}, stateSelect = StateSelect.always) "Surge (x): its coordinate and speed are the states";
+    PlanarMechanics.Joints.Prismatic heave(r = {0, 1}, stateSelect = StateSelect.always) "Heave (y); two prismatic joints keep the pitch at 0";
     parameter SI.Length draft_start = 0.2 "Draft at the start (released from rest)";
     output Real panel_efficiency(unit = "1") "Efficiency of one panel";
     output Real panel_area_m2(unit = "m2") "Area of one panel";

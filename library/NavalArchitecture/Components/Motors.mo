@@ -37,7 +37,7 @@ package Motors "DC permanent-magnet motors assembled from Modelica.Electrical.An
     Modelica.Electrical.Analog.Basic.Resistor resistor(R = data.R) "Armature resistance (copper losses)";
     Modelica.Electrical.Analog.Basic.Inductor inductor(L = data.L) "Armature inductance";
     Modelica.Electrical.Analog.Basic.RotationalEMF emf(k = data.k) "Conversion of current to torque and speed to back-EMF";
-    Modelica.Mechanics.Rotational.Components.Inertia rotor(J = data.J_rotor) "Rotor";
+    Modelica.Mechanics.Rotational.Components.Inertia rotor(J = data.J_rotor, stateSelect = StateSelect.prefer) "Rotor (its angle and speed preferred as states)";
     Modelica.Mechanics.Rotational.Components.Damper friction(d = data.d) "Viscous friction to the housing";
     Modelica.Mechanics.Rotational.Components.Fixed housing "Housing (shaft torques act about x, outside the plane)";
     SI.AngularVelocity w "Shaft speed";
@@ -46,6 +46,11 @@ package Motors "DC permanent-magnet motors assembled from Modelica.Electrical.An
     SI.Current i "Current into p";
     SI.Power P_el "Electrical power taken in (v i)";
     SI.Power P_shaft "Mechanical power delivered at the shaft";
+  initial equation
+    // the motor starts at rest and without current
+    rotor.phi = 0;
+    rotor.w = 0;
+    inductor.i = 0;
   equation
     connect(p, resistor.p);
     connect(resistor.n, inductor.p);

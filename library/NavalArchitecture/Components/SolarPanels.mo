@@ -39,7 +39,7 @@ package SolarPanels "Photovoltaic panels: single-diode model (Esram 2010) with i
   partial model PartialPanel "PV panel: single-diode equivalent circuit driven by the irradiance input, with its body on the frame"
     replaceable parameter Records.PanelData data constrainedby Records.PanelData "Panel data";
     extends Interfaces.PartialMassOnFrame(m_body = data.m);
-    extends Modelica.Electrical.Analog.Interfaces.OnePort(v(start = data.Vmp), i(start = -data.Imp));
+    extends Modelica.Electrical.Analog.Interfaces.OnePort(v(start = data.Voc), i(start = 0));
     Modelica.Blocks.Interfaces.RealInput G(unit = "W/m2") "Irradiance on the panel";
     Modelica.Blocks.Interfaces.RealOutput dIdV(unit = "S") "Differential conductance dI/dV of the delivered current (for a tracking converter)";
     SI.Current I "Current delivered by the panel (out of p, = -i)";

@@ -37,6 +37,10 @@ package Windmills "Wind turbines with a DC generator (the paper's alternative en
     Real Cp(unit = "1") "Power coefficient";
     SI.Power P_wind "Power of the wind through the rotor disc";
     SI.Power P_rotor "Aerodynamic power taken by the rotor";
+  initial equation
+    // the rotor starts at rest
+    rotor.phi = 0;
+    rotor.w = 0;
   equation
     connect(aero.flange, rotor.flange_a);
     connect(rotor.flange_b, generator.flange);
