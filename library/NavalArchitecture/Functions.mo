@@ -4,12 +4,12 @@ package Functions "Hydrodynamic and geometric laws of the components, as functio
 
   function ittc57 "ITTC-1957 model-ship correlation line: friction coefficient Cf(Re)"
     input Real Re "Reynolds number V*Lwl/nu";
-    input Real Re_min = 1e5 "Regularisation: below about this Re the line is replaced smoothly by its value near Re_min (the line is singular at Re = 100 and at rest)";
+    input Real Re_min = 1e4 "Regularisation: below about this Re the line is replaced smoothly by its value near Re_min (the line is singular at Re = 100 and at rest)";
     output Real Cf "Friction coefficient";
   protected
     Real Re_reg "Reynolds number bounded away from 0 (sqrt(Re^2 + Re_min^2))";
   algorithm
-    // regularised Reynolds number: equals Re to a relative 1e-4 above 70*Re_min, Re_min at rest
+    // regularised Reynolds number: equals Re to a relative 5e-5 above 100*Re_min (Cf to 1e-5 at Re = 1e6), Re_min at rest
     Re_reg := sqrt(Re^2 + Re_min^2);
     // ITTC-57: Cf = 0.075/(log10(Re) - 2)^2
     Cf := 0.075/(log10(Re_reg) - 2)^2;

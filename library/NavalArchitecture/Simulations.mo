@@ -73,48 +73,48 @@ package Simulations "Level 1: a concept in its environment, ready to simulate"
   end PartialSimulation;
 
   model Concept1 "The paper's Concept 1 in its experiment (610 W/m2, steady state by 25 s)"
-    extends PartialSimulation(redeclare SystemsOfInterest.Concept1 boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.Concept1 boat);
     annotation(__pml_reference(source="Paper Table 2", velocity_m_s=3.56, draft_m=0.166,
       motor_speed_rpm=12900, thrust_N=111, panel_efficiency=0.125, panel_area_m2=0.333,
       panels_area_m2=1.99, panels_mass_kg=3.24), experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end Concept1;
 
   model Concept2 "The paper's Concept 2 in its experiment"
-    extends PartialSimulation(redeclare SystemsOfInterest.Concept2 boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.Concept2 boat);
     annotation(__pml_reference(source="Paper Table 2", velocity_m_s=3.53, draft_m=0.185,
       motor_speed_rpm=13300, thrust_N=118, panel_efficiency=0.215, panel_area_m2=0.297,
       panels_area_m2=1.78, panels_mass_kg=5.40), experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end Concept2;
 
   model SolarBoat "The solar boat of the paper: Concept 1's set-up (pml simulate SolarBoat)"
-    extends PartialSimulation(redeclare SystemsOfInterest.Concept1 boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.Concept1 boat);
     annotation(__pml_reference(source="Paper Table 2", velocity_m_s=3.56, draft_m=0.166,
       motor_speed_rpm=12900, thrust_N=111, panel_efficiency=0.125, panel_area_m2=0.333,
       panels_area_m2=1.99, panels_mass_kg=3.24), experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end SolarBoat;
 
   model Concept1MPPT "Concept 1 with an MPPT converter"
-    extends PartialSimulation(redeclare SystemsOfInterest.Concept1MPPT boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.Concept1MPPT boat);
     annotation(experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end Concept1MPPT;
 
   model Concept2MPPT "Concept 2 with an MPPT converter"
-    extends PartialSimulation(redeclare SystemsOfInterest.Concept2MPPT boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.Concept2MPPT boat);
     annotation(experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end Concept2MPPT;
 
   model WindBoat "The wind-powered concept in a 5 m/s wind"
-    extends PartialSimulation(redeclare SystemsOfInterest.WindConcept boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.WindConcept boat);
     annotation(experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end WindBoat;
 
   model JetBoat "Concept 1 with a water jet"
-    extends PartialSimulation(redeclare SystemsOfInterest.JetConcept boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.JetConcept boat);
     annotation(experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end JetBoat;
 
   model CatamaranBoat "Concept 1's power train on a catamaran"
-    extends PartialSimulation(redeclare SystemsOfInterest.CatamaranConcept boat);
+    extends PartialSimulation(redeclare replaceable SystemsOfInterest.CatamaranConcept boat);
     annotation(experiment(StopTime=30, Interval=0.05, Tolerance=1e-6));
   end CatamaranBoat;
 end Simulations;

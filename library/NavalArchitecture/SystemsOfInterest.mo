@@ -24,30 +24,30 @@ package SystemsOfInterest "Level 2: boats assembled from subsystems; a concept i
   end Boat;
 
   model Concept1 "The paper's Concept 1: six mid-range panels (12.5 %) wired to the motor"
-    extends Boat(redeclare Subsystems.SolarToElectricalConcept1 energy);
+    extends Boat(redeclare replaceable Subsystems.SolarToElectricalConcept1 energy);
   end Concept1;
 
   model Concept2 "The paper's Concept 2: six high-efficiency panels (21.5 %) wired to the motor"
-    extends Boat(redeclare Subsystems.SolarToElectricalConcept2 energy);
+    extends Boat(redeclare replaceable Subsystems.SolarToElectricalConcept2 energy);
   end Concept2;
 
   model Concept1MPPT "Concept 1 with an MPPT converter between panels and motor"
-    extends Boat(redeclare Subsystems.SolarToElectricalConcept1MPPT energy);
+    extends Boat(redeclare replaceable Subsystems.SolarToElectricalConcept1MPPT energy);
   end Concept1MPPT;
 
   model Concept2MPPT "Concept 2 with an MPPT converter between panels and motor"
-    extends Boat(redeclare Subsystems.SolarToElectricalConcept2MPPT energy);
+    extends Boat(redeclare replaceable Subsystems.SolarToElectricalConcept2MPPT energy);
   end Concept2MPPT;
 
   model WindConcept "A wind-powered boat: the panels replaced by a wind turbine"
-    extends Boat(redeclare Subsystems.WindToElectrical energy);
+    extends Boat(redeclare replaceable Subsystems.WindToElectrical energy);
   end WindConcept;
 
   model JetConcept "Concept 1 with a water jet instead of the propeller"
-    extends Boat(redeclare Subsystems.ElectricalToThrustJet propulsion);
+    extends Boat(redeclare replaceable Subsystems.ElectricalToThrustJet propulsion);
   end JetConcept;
 
   model CatamaranConcept "Concept 1's power train on a catamaran"
-    extends Boat(redeclare Subsystems.Catamaran buoyancy);
+    extends Boat(redeclare replaceable Subsystems.Catamaran buoyancy);
   end CatamaranConcept;
 end SystemsOfInterest;

@@ -58,6 +58,6 @@ package Converters "DC/DC converters: maximum-power-point tracking between the p
   end PartialMPPT;
 
   model MPPT95Converter "95 % MPPT converter"
-    extends PartialMPPT(redeclare Records.MPPT95 data);
+    extends PartialMPPT(redeclare replaceable Records.MPPT95 data);
   end MPPT95Converter;
 end Converters;

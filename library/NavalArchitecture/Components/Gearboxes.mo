@@ -43,14 +43,14 @@ package Gearboxes "Gearboxes: a fixed ratio with a constant efficiency, plus mas
   end PartialGearbox;
 
   model Planetary235Gearbox "Planetary gearbox, ratio 2.35"
-    extends PartialGearbox(redeclare Records.Planetary235 data);
+    extends PartialGearbox(redeclare replaceable Records.Planetary235 data);
   end Planetary235Gearbox;
 
   model Spur3Gearbox "Spur gearbox, ratio 3"
-    extends PartialGearbox(redeclare Records.Spur3 data);
+    extends PartialGearbox(redeclare replaceable Records.Spur3 data);
   end Spur3Gearbox;
 
   model DirectDrive "No reduction"
-    extends PartialGearbox(redeclare Records.Direct data);
+    extends PartialGearbox(redeclare replaceable Records.Direct data);
   end DirectDrive;
 end Gearboxes;

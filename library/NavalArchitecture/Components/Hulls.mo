@@ -12,7 +12,7 @@ package Hulls "Hulls: the paper's half-ellipsoid hull (ITTC-57 friction, Thomsen
       parameter SI.Length c "Vertical semi-axis (half the height)";
       parameter Real p_thomsen(unit = "1") = 1.6 "Exponent of Thomsen's surface formula (the paper's eq. 8)";
       parameter SI.TranslationalDampingConstant d_heave "Linear heave damping (stands in for the radiation damping the model leaves out)";
-      parameter Real Re_min(unit = "1") = 1e5 "Regularisation of the ITTC line at rest";
+      parameter Real Re_min(unit = "1") = 1e4 "Regularisation of the ITTC line at rest (Re is replaced by sqrt(Re^2 + Re_min^2))";
       parameter SI.Velocity V_eps = 1e-3 "Regularisation of |V| in the drag law";
     end HullData;
 
@@ -68,10 +68,10 @@ package Hulls "Hulls: the paper's half-ellipsoid hull (ITTC-57 friction, Thomsen
   end PartialHull;
 
   model Ellipsoid2mHull "The paper's mono-hull"
-    extends PartialHull(redeclare Records.Ellipsoid2m data);
+    extends PartialHull(redeclare replaceable Records.Ellipsoid2m data);
   end Ellipsoid2mHull;
 
   model Catamaran2mFloat "One float of a catamaran"
-    extends PartialHull(redeclare Records.Catamaran2m data);
+    extends PartialHull(redeclare replaceable Records.Catamaran2m data);
   end Catamaran2mFloat;
 end Hulls;

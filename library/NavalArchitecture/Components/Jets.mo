@@ -55,6 +55,6 @@ package Jets "Water jets: momentum thrust of a nozzle jet driven by a pump on th
   end PartialJet;
 
   model Jet37WaterJet "37 mm water jet"
-    extends PartialJet(redeclare Records.Jet37 data);
+    extends PartialJet(redeclare replaceable Records.Jet37 data);
   end Jet37WaterJet;
 end Jets;

@@ -70,10 +70,10 @@ package Motors "DC permanent-magnet motors assembled from Modelica.Electrical.An
   end PartialMotor;
 
   model Speed700Motor "700-size DC motor"
-    extends PartialMotor(redeclare Records.Speed700 data);
+    extends PartialMotor(redeclare replaceable Records.Speed700 data);
   end Speed700Motor;
 
   model Speed600Motor "600-size DC motor"
-    extends PartialMotor(redeclare Records.Speed600 data);
+    extends PartialMotor(redeclare replaceable Records.Speed600 data);
   end Speed600Motor;
 end Motors;

@@ -26,10 +26,10 @@ package Overhead "Overhead: mass and cost of what is not modelled otherwise (dec
   end PartialOverhead;
 
   model DeckAndElectronicsOverhead "Deck, wiring and electronics"
-    extends PartialOverhead(redeclare Records.DeckAndElectronics data);
+    extends PartialOverhead(redeclare replaceable Records.DeckAndElectronics data);
   end DeckAndElectronicsOverhead;
 
   model Payload5kgOverhead "5 kg payload"
-    extends PartialOverhead(redeclare Records.Payload5kg data);
+    extends PartialOverhead(redeclare replaceable Records.Payload5kg data);
   end Payload5kgOverhead;
 end Overhead;

@@ -22,19 +22,19 @@ package Propellers "Propellers: the paper's kt(J), kq(J) polynomial law (constan
 
     record B3_50_PD080_D65 "Wageningen B3-50, P/D 0.8, 65 mm (the boats of the paper's experiment)"
       extends WageningenB(m = 0.1, length = 0.03, width = 0.065, height = 0.065, cost = 25,
-        D = 0.065, PD = 0.8, AEA0 = 0.5, Z = 3, J_max = 0.84,
+        D = 0.065, PD = 0.8, AEA0 = 0.5, Z = 3, J_max = 0.88,
         source = "B-series polynomials (Oosterveld and van Oossanen 1975) at P/D 0.8, AE/A0 0.5, Z 3; diameter chosen for the paper's speed (J about 0.6 at 3.6 m/s, near the best efficiency 0.66)");
     end B3_50_PD080_D65;
 
     record B3_50_PD100_D60 "Wageningen B3-50, P/D 1.0, 60 mm"
       extends WageningenB(m = 0.1, length = 0.03, width = 0.06, height = 0.06, cost = 25,
-        D = 0.06, PD = 1.0, AEA0 = 0.5, Z = 3, J_max = 1.04,
+        D = 0.06, PD = 1.0, AEA0 = 0.5, Z = 3, J_max = 1.08,
         source = "B-series polynomials at P/D 1.0, AE/A0 0.5, Z 3");
     end B3_50_PD100_D60;
 
     record B4_55_PD090_D60 "Wageningen B4-55, P/D 0.9, 60 mm"
       extends WageningenB(m = 0.12, length = 0.03, width = 0.06, height = 0.06, cost = 30,
-        D = 0.06, PD = 0.9, AEA0 = 0.55, Z = 4, J_max = 0.93,
+        D = 0.06, PD = 0.9, AEA0 = 0.55, Z = 4, J_max = 0.98,
         source = "B-series polynomials at P/D 0.9, AE/A0 0.55, Z 4");
     end B4_55_PD090_D60;
   end Records;
@@ -79,14 +79,14 @@ package Propellers "Propellers: the paper's kt(J), kq(J) polynomial law (constan
   end PartialPropeller;
 
   model B3_50_PD080_D65Propeller "B3-50, P/D 0.8, 65 mm"
-    extends PartialPropeller(redeclare Records.B3_50_PD080_D65 data);
+    extends PartialPropeller(redeclare replaceable Records.B3_50_PD080_D65 data);
   end B3_50_PD080_D65Propeller;
 
   model B3_50_PD100_D60Propeller "B3-50, P/D 1.0, 60 mm"
-    extends PartialPropeller(redeclare Records.B3_50_PD100_D60 data);
+    extends PartialPropeller(redeclare replaceable Records.B3_50_PD100_D60 data);
   end B3_50_PD100_D60Propeller;
 
   model B4_55_PD090_D60Propeller "B4-55, P/D 0.9, 60 mm"
-    extends PartialPropeller(redeclare Records.B4_55_PD090_D60 data);
+    extends PartialPropeller(redeclare replaceable Records.B4_55_PD090_D60 data);
   end B4_55_PD090_D60Propeller;
 end Propellers;

@@ -68,11 +68,11 @@ package SolarPanels "Photovoltaic panels: single-diode model (Esram 2010) with i
   end PartialPanel;
 
   model Poly125Panel "Concept 1's mid-range panel"
-    extends PartialPanel(redeclare Records.Poly125 data);
+    extends PartialPanel(redeclare replaceable Records.Poly125 data);
   end Poly125Panel;
 
   model Mono215Panel "Concept 2's high-efficiency panel"
-    extends PartialPanel(redeclare Records.Mono215 data);
+    extends PartialPanel(redeclare replaceable Records.Mono215 data);
   end Mono215Panel;
 
   annotation(Documentation(info="<html><p>Single-diode PV model (after Esram 2010): the

@@ -58,7 +58,7 @@ package Windmills "Wind turbines with a DC generator (the paper's alternative en
   end PartialWindmill;
 
   model Rotor80cmWindmill "0.8 m wind turbine"
-    extends PartialWindmill(redeclare Records.Rotor80cm data);
+    extends PartialWindmill(redeclare replaceable Records.Rotor80cm data);
   end Rotor80cmWindmill;
 
   annotation(Documentation(info="<html><p>The rotor's aerodynamic force on the boat is left out

@@ -1,4 +1,4 @@
 within NavalArchitecture.Subsystems;
 model DeckOverhead "Deck frame, wiring and electronics"
-  extends OverheadStructures(redeclare Components.Overhead.DeckAndElectronicsOverhead overhead);
+  extends OverheadStructures(redeclare replaceable Components.Overhead.DeckAndElectronicsOverhead overhead);
 end DeckOverhead;

@@ -1,4 +1,4 @@
 within NavalArchitecture.Subsystems;
 model SingleHull "The 2 m ellipsoid mono-hull"
-  extends BuoyancyGeneration(redeclare Components.Hulls.Ellipsoid2mHull hull);
+  extends BuoyancyGeneration(redeclare replaceable Components.Hulls.Ellipsoid2mHull hull);
 end SingleHull;
