@@ -270,3 +270,18 @@ def test_pml_simulate_solar_boat_from_the_command_line(tmp_path):
     header = out.read_text().splitlines()[0]
     for k in ("velocity_m_s", "draft_m", "motor_speed_rpm", "thrust_N", "P_electric_W"):
         assert k in header
+
+
+def test_the_readme_examples_add_a_component_at_every_level():
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[2] / "library" / "NavalArchitecture" / "README.md")
+    blocks = re.findall(r"```modelica\n(.*?)```", readme.read_text(), flags=re.DOTALL)
+    assert len(blocks) == 4
+    source = "package ReadmeBoats\n" + "".join(blocks) + "end ReadmeBoats;\n"
+    _, res = run("ReadmeBoats.Concept3Trial", source)
+    # the 800-size power train reaches the boat and moves it; the energy chain holds
+    assert float(res["boat.propulsion.motor.data.k"][-1]) == 0.016
+    assert at(res, "velocity_m_s") > 2
+    assert at(res, "P_thrust_W") < at(res, "P_shaft_W") < at(res, "P_electric_W") < at(res, "P_solar_W")
