@@ -246,3 +246,43 @@ def test_dc_motor_torque_speed_line():
         # energy: electrical power = shaft power + copper and friction losses
         P_loss = R * res["motor.i"][-1] ** 2 + d * w**2
         assert res["motor.P_el"][-1] == pytest.approx(res["motor.P_shaft"][-1] + P_loss, rel=1e-6)
+
+
+SLIDE = """
+model Slide "a body on a prismatic joint along x, started by initial equations on the joint, and an RL loop left without an initial condition"
+  inner PlanarMechanics.PlanarWorld planarWorld;
+  PlanarMechanics.Parts.Fixed world;
+  PlanarMechanics.Joints.Prismatic surge(r = {1, 0});
+  PlanarMechanics.Parts.Body body(m = 1, I = 0.1);
+  PlanarMechanics.Sensors.AbsoluteVelocity sensor;
+  PlanarMechanics.Sources.WorldForce push;
+  Modelica.Electrical.Analog.Basic.Inductor inductor(L = 1, i(start = 1));
+  Modelica.Electrical.Analog.Basic.Resistor resistor(R = 1);
+  Modelica.Electrical.Analog.Basic.Ground ground;
+initial equation
+  surge.s = 0;
+  surge.v = 0;
+equation
+  connect(world.frame, surge.frame_a);
+  connect(surge.frame_b, body.frame_a);
+  connect(surge.frame_b, sensor.frame_a);
+  connect(surge.frame_b, push.frame_b);
+  push.force = {1 - sensor.v[1], 0, 0};
+  connect(inductor.p, resistor.p);
+  connect(inductor.n, ground.p);
+  connect(resistor.n, ground.p);
+  annotation(experiment(StopTime = 1));
+end Slide;
+"""
+
+
+@pytest.mark.xfail(strict=True, reason="the inductor's current lacks an initial condition, but pml "
+                   "fixes body.v[2] (a state it selected, structurally tied to surge.s by r0 = e0*s) "
+                   "at its start value instead: the initial system is over-determined, R704 naming "
+                   "an unrelated equation (the library's simulations give the joints "
+                   "stateSelect = always to avoid it)")
+def test_initial_equations_on_a_prismatic_joint_without_state_select():
+    res = pml.compile("Slide", source=SLIDE).simulate()
+    # v' = 1 - v from rest: v = 1 - exp(-t); the RL loop decays from its start value
+    assert res["surge.v"][-1] == pytest.approx(1 - math.exp(-1), rel=1e-4)
+    assert res["inductor.i"][-1] == pytest.approx(math.exp(-1), rel=1e-4)
