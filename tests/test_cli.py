@@ -167,6 +167,15 @@ def test_check_bundled_example(capsys) -> None:
     assert capsys.readouterr().out.startswith(f"ok: {BUNDLED} (")
 
 
+def test_check_several_targets_one_after_the_other(capsys) -> None:
+    planar = "PlanarMechanics.Examples.FreeBody"
+    assert cli.main(["check", BUNDLED, planar]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert [line.split(" (")[0] for line in out] == [f"ok: {BUNDLED}", f"ok: {planar}"]
+    # an error in a later target is the command's error
+    assert cli.main(["check", BUNDLED, BUNDLED[:-1]]) == 1
+
+
 def test_check_misspelled_class_suggests_the_right_one(capsys) -> None:
     assert cli.main(["check", BUNDLED[:-1]]) == 1
     err = capsys.readouterr().err

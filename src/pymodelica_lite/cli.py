@@ -48,10 +48,11 @@ def _parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", metavar="COMMAND",
                             help="what to do ('pml COMMAND --help' describes each)")
 
-    check = sub.add_parser("check", help="check a file or a class (and all classes inside it)",
-                           description="Check a .nmo/.mo file, a package directory, or a class "
-                                       "given by its full name (e.g. Modelica.Mechanics).")
-    check.add_argument("target", metavar="FILE-or-CLASS",
+    check = sub.add_parser("check", help="check files or classes (and all classes inside them)",
+                           description="Check .nmo/.mo files, package directories, or classes "
+                                       "given by their full names (e.g. Modelica.Mechanics "
+                                       "PlanarMechanics), one after the other.")
+    check.add_argument("targets", metavar="FILE-or-CLASS", nargs="+",
                        help="a .nmo/.mo file, a package directory or a full class name")
     _add_path_option(check)
     check.add_argument("--quiet", "-q", action="store_true", help="print nothing when all is well")
@@ -349,16 +350,16 @@ def _cmd_dump(args: argparse.Namespace) -> int:
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
-    report = api.check(args.target, args.path, cache=not args.no_cache)
-
-    for w in report.warnings:
-        print(render(w), file=sys.stderr)
-    if not args.quiet:
-        n = len(report.classes)
-        m = len(report.models)
-        print(f"ok: {report.target} ({n} class{'es' if n != 1 else ''}, "
-              f"{report.files} file{'s' if report.files != 1 else ''} parsed, "
-              f"{m} model{'s' if m != 1 else ''} flattened and balanced)")
+    for target in args.targets:  # the first target with an error ends the command
+        report = api.check(target, args.path, cache=not args.no_cache)
+        for w in report.warnings:
+            print(render(w), file=sys.stderr)
+        if not args.quiet:
+            n = len(report.classes)
+            m = len(report.models)
+            print(f"ok: {report.target} ({n} class{'es' if n != 1 else ''}, "
+                  f"{report.files} file{'s' if report.files != 1 else ''} parsed, "
+                  f"{m} model{'s' if m != 1 else ''} flattened and balanced)")
     return EXIT_OK
 
 

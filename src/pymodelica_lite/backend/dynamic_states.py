@@ -38,6 +38,7 @@ from scipy.sparse.csgraph import connected_components, maximum_bipartite_matchin
 from ..structure.graph import DummyLevel, IncidenceGraph, StateSelection
 
 _WEIGHT = {0: 1e6, 1: 10.0, 2: 1.0, 3: 0.1, 4: 0.0}  # by StateSelect: never .. always
+_CONSTANT = 4.0  # weight factor of a candidate whose Jacobian entries are constant
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -64,6 +65,7 @@ class StateSelector:
         self.structural = selection
         self.levels = selection.levels
         self.der_to_var = graph.der_to_var()
+        self.in_model = _differentiated_in_model(graph)
         self.n_vars = len(var_syms)
         groups = _components(graph, self.levels, self.der_to_var)
         rows = sorted({i for lv in self.levels for i in lv.eqs})
@@ -80,6 +82,7 @@ class StateSelector:
         if len(jr):
             dep = ca.jacobian_sparsity(nz, varying)
             moving[sorted(set(dep.get_triplet()[0]))] = True
+        self._moving = moving
         nz_of: dict[int, list[tuple[int, int]]] = {}  # equation -> (candidate, nonzero)
         for k, (r, c) in enumerate(zip(jr, jc)):
             nz_of.setdefault(rows[r], []).append((cols[c], k))
@@ -130,7 +133,14 @@ class StateSelector:
                         k.append(q)
             entries.append((np.array(r, dtype=int), np.array(c, dtype=int),
                             np.array(k, dtype=int)))
-            weights.append(np.array([self._weight(d) for d in lv.candidates]))
+            # a candidate whose entries in the level are constant (b = a + R*r in b) is a
+            # dummy solved with fixed pivots whatever the motion: rather a dummy than one
+            # entering through sin/cos (the angle), which then stays a state
+            moving = np.zeros(len(lv.candidates), dtype=bool)
+            for col, q in zip(c, k):
+                moving[col] |= self._moving[q]
+            weights.append(np.array([self._weight(d) * (1.0 if moving[b] else _CONSTANT)
+                                     for b, d in enumerate(lv.candidates)]))
         return SelectionBlock(levels=tuple(levels), weights=tuple(weights), static=static,
                               entries=tuple(entries))
 
@@ -140,6 +150,15 @@ class StateSelector:
         j = self.der_to_var[d]
         pr = self.graph.priority(j) if j is not None and self.graph.state_priority else 2
         w = _WEIGHT.get(int(pr), 1.0)
+        k = j
+        while k is not None and self.der_to_var[k] is not None:
+            k = self.der_to_var[k]
+        if k is not None and not self.in_model[k]:
+            # a variable the model never differentiates (a rod's rotation matrix, a lever
+            # arm: defined by the others): its derivative is a dummy before any other, so
+            # that the pivoting compares the variables the model integrates (the rule of
+            # dummy_derivatives' static choice)
+            w *= 1e3
         if j is not None and self.der_to_var[j] is not None:
             # d is the derivative of a derivative variable: making it the dummy keeps the
             # original variables as states (x, vx rather than x, der(x))
@@ -252,6 +271,15 @@ class StateSelector:
 
 
 # --------------------------------------------------------------------------- blocks
+
+
+def _differentiated_in_model(graph: IncidenceGraph) -> list[bool]:
+    """Per variable x: whether der(x) occurs in an equation of the model itself (not only in
+    the derivatives the index reduction added)."""
+    diff_to_eq = graph.diff_to_eq()
+    var_eqs = graph.var_eqs()
+    return [k is not None and any(diff_to_eq[i] is None for i in var_eqs[k])
+            for k in graph.var_to_der]
 
 
 def _components(graph: IncidenceGraph, levels, der_to_var) -> list[list[DummyLevel]]:
