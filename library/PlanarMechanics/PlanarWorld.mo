@@ -21,7 +21,7 @@ model PlanarWorld "Planar world coordinate system, gravity field and default ani
     "Default for the fixed width of a shape representing a joint";
   parameter SI.Diameter defaultBodyDiameter = nominalLength/9
     "Default for the diameter of the sphere representing the centre of mass of a body";
-  parameter Real defaultWidthFraction = 20
+  parameter Real defaultWidthFraction(unit="1") = 20
     "Default for the shape width as a fraction of the shape length";
   parameter SI.Diameter defaultArrowDiameter = nominalLength/40
     "Default for the arrow diameter (of forces, torques, sensors)";

@@ -383,3 +383,26 @@ equation
     # kinematics through gear and wheel: v = radius*w_rotor/ratio
     np.testing.assert_allclose(r["guide.v"], 0.1*w_rotor/10, atol=1e-9)
     np.testing.assert_allclose(r["cart.r[2]"], np.sin(0.1)*r["guide.s"], atol=1e-9)
+
+
+def test_spring_damper_oscillates_along_x_and_rings_down_in_angle():
+    m = _compile("Bounce", f"""
+  inner {PM}PlanarWorld planarWorld(g={{0, 0}});
+  {PM}Parts.Fixed fixed;
+  {PM}Parts.SpringDamper spring(c_x=100, c_y=400, c_phi=10, d_x=0, d_y=0, d_phi=2,
+    s_relx0=1, s_rely0=0);
+  {PM}Parts.Body body(m=4, I=0.5, r(each fixed=true, start={{1.1, 0}}),
+    v(each fixed=true, start={{0, 0}}), phi(fixed=true, start=0.2), w(fixed=true, start=0));
+equation
+  connect(fixed.frame, spring.frame_a);
+  connect(spring.frame_b, body.frame_a);""")
+    r = m.simulate(stop_time=3, tolerance=1e-10, intervals=300)
+    t = r.time
+    # undamped along x about the unstretched length 1: omega = sqrt(c/m) = 5
+    np.testing.assert_allclose(r["body.r[1]"], 1 + 0.1*np.cos(5*t), atol=1e-7)
+    np.testing.assert_allclose(r["body.r[2]"], 0, atol=1e-9)
+    # the angle: I phi'' + d phi' + c phi = 0 (underdamped: zeta = 2/(2 sqrt(10*0.5)))
+    wn, zeta = np.sqrt(10/0.5), 2/(2*np.sqrt(10*0.5))
+    wd = wn*np.sqrt(1 - zeta**2)
+    phi = 0.2*np.exp(-zeta*wn*t)*(np.cos(wd*t) + zeta/np.sqrt(1 - zeta**2)*np.sin(wd*t))
+    np.testing.assert_allclose(r["body.phi"], phi, atol=1e-7)

@@ -10,7 +10,7 @@ model Prismatic "Prismatic joint: frame_b translates along the direction r fixed
   parameter SI.Position r[2](start={1, 0})
     "Direction of the joint axis, resolved in frame_a (its length does not matter)";
   final parameter SI.Length l = sqrt(r*r) "Length of r";
-  final parameter Real e[2] = r/l "Unit vector along the joint axis, resolved in frame_a";
+  final parameter Real e[2](each final unit="1") = r/l "Unit vector along the joint axis, resolved in frame_a";
   Modelica.Mechanics.Translational.Interfaces.Flange_a flange_a(f=f, s=s) if useFlange
     "1-dim. translational flange that drives the joint (its position is the elongation)";
   Modelica.Mechanics.Translational.Interfaces.Flange_b support(s=0) if useFlange
