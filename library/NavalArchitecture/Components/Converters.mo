@@ -21,7 +21,7 @@ package Converters "DC/DC converters: maximum-power-point tracking between the p
   end Records;
 
   partial model PartialMPPT "MPPT converter: a DC transformer v_out = D v_in passing eta times the power, D driven by a hill-climbing loop to dP/dV = 0"
-    replaceable parameter Records.ConverterData data constrainedby Records.ConverterData "Converter data";
+    replaceable parameter Records.ConverterData data "Converter data" constrainedby Records.ConverterData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m, r = {0, 0.3});
     Modelica.Electrical.Analog.Interfaces.PositivePin p_in "Input from the panels (+)";
     Modelica.Electrical.Analog.Interfaces.NegativePin n_in "Input from the panels (-)";

@@ -29,7 +29,7 @@ package Gearboxes "Gearboxes: a fixed ratio with a constant efficiency, plus mas
   end Records;
 
   partial model PartialGearbox "Gearbox: ideal gear kinematics (as Rotational.IdealGear) with a constant efficiency, body on the frame"
-    replaceable parameter Records.GearboxData data constrainedby Records.GearboxData "Gearbox data";
+    replaceable parameter Records.GearboxData data "Gearbox data" constrainedby Records.GearboxData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m);
     Modelica.Mechanics.Rotational.Interfaces.Flange_a flange_a "Input shaft (motor side)";
     Modelica.Mechanics.Rotational.Interfaces.Flange_b flange_b "Output shaft (propeller side)";

@@ -30,7 +30,7 @@ package Hulls "Hulls: the paper's half-ellipsoid hull (ITTC-57 friction, Thomsen
   end Records;
 
   partial model PartialHull "Hull: buoyancy of the immersed ellipsoid cap, ITTC-57 friction drag, heave damping; the frame origin is the keel"
-    replaceable parameter Records.HullData data constrainedby Records.HullData "Hull data";
+    replaceable parameter Records.HullData data "Hull data" constrainedby Records.HullData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m, r = {0, data.c});
     outer Simulations.Environment environment "Water density and viscosity, gravity";
     final parameter SI.Area S = 0.5*Functions.thomsenEllipsoidArea(data.a, data.b, data.c, data.p_thomsen)

@@ -20,7 +20,7 @@ package Jets "Water jets: momentum thrust of a nozzle jet driven by a pump on th
   end Records;
 
   partial model PartialJet "Water jet: T = mdot (v_jet - V), pump torque from the jet power over the pump efficiency"
-    replaceable parameter Records.JetData data constrainedby Records.JetData "Jet data";
+    replaceable parameter Records.JetData data "Jet data" constrainedby Records.JetData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m);
     outer Simulations.Environment environment "Water density";
     Modelica.Mechanics.Rotational.Interfaces.Flange_a flange "Pump shaft";

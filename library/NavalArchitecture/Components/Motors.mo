@@ -29,7 +29,7 @@ package Motors "DC permanent-magnet motors assembled from Modelica.Electrical.An
   end Records;
 
   partial model PartialMotor "DC PM motor: resistance, inductance and EMF converter in series, rotor inertia and friction, body on the frame"
-    replaceable parameter Records.MotorData data constrainedby Records.MotorData "Motor data";
+    replaceable parameter Records.MotorData data "Motor data" constrainedby Records.MotorData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m);
     Modelica.Electrical.Analog.Interfaces.PositivePin p "Positive terminal";
     Modelica.Electrical.Analog.Interfaces.NegativePin n "Negative terminal";

@@ -21,7 +21,7 @@ package Overhead "Overhead: mass and cost of what is not modelled otherwise (dec
   end Records;
 
   partial model PartialOverhead "A mass on the frame, nothing else"
-    replaceable parameter Records.OverheadData data constrainedby Records.OverheadData "Overhead data";
+    replaceable parameter Records.OverheadData data "Overhead data" constrainedby Records.OverheadData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m, r = {0, 0.4});
   end PartialOverhead;
 

@@ -8,9 +8,9 @@ package Propellers "Propellers: the paper's kt(J), kq(J) polynomial law (constan
     partial record PropellerData "Parameters of a propeller: diameter and open-water polynomials kt(J), kq(J) up to J^4"
       extends Interfaces.ComponentData;
       parameter SI.Diameter D "Diameter";
-      parameter Real kt[5] "Thrust coefficient kt = kt[1] + kt[2] J + ... + kt[5] J^4";
-      parameter Real kq[5] "Torque coefficient kq = kq[1] + kq[2] J + ... + kq[5] J^4";
-      parameter Real J_max "Largest advance ratio at which kt >= 0 (end of the useful range)";
+      parameter Real kt[5](each unit = "1") "Thrust coefficient kt = kt[1] + kt[2] J + ... + kt[5] J^4";
+      parameter Real kq[5](each unit = "1") "Torque coefficient kq = kq[1] + kq[2] J + ... + kq[5] J^4";
+      parameter Real J_max(unit = "1") "Largest advance ratio at which kt >= 0 (end of the useful range)";
     end PropellerData;
 
     partial record WageningenB "Wageningen B-series propeller: kt, kq from the Oosterveld and van Oossanen (1975) polynomials"
@@ -40,7 +40,7 @@ package Propellers "Propellers: the paper's kt(J), kq(J) polynomial law (constan
   end Records;
 
   partial model PartialPropeller "Propeller: thrust on the frame from kt(J), torque on the shaft from kq(J), regularised at rest"
-    replaceable parameter Records.PropellerData data constrainedby Records.PropellerData "Propeller data";
+    replaceable parameter Records.PropellerData data "Propeller data" constrainedby Records.PropellerData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m);
     outer Simulations.Environment environment "Water density";
     parameter Real n_eps(unit = "1/s") = 0.1 "Regularisation of J at rest: J = Va n/((n^2 + n_eps^2) D) (changes J by 1e-6 relative at 40 rev/s)";

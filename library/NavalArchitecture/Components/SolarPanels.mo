@@ -37,7 +37,7 @@ package SolarPanels "Photovoltaic panels: single-diode model (Esram 2010) with i
   end Records;
 
   partial model PartialPanel "PV panel: single-diode equivalent circuit driven by the irradiance input, with its body on the frame"
-    replaceable parameter Records.PanelData data constrainedby Records.PanelData "Panel data";
+    replaceable parameter Records.PanelData data "Panel data" constrainedby Records.PanelData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m);
     extends Modelica.Electrical.Analog.Interfaces.OnePort(v(start = data.Voc), i(start = 0));
     Modelica.Blocks.Interfaces.RealInput G(unit = "W/m2") "Irradiance on the panel";

@@ -23,7 +23,7 @@ package Windmills "Wind turbines with a DC generator (the paper's alternative en
   end Records;
 
   partial model PartialWindmill "Wind turbine: P = 1/2 rho_air A Cp(lambda) v^3 on an inertia, driving a DC generator"
-    replaceable parameter Records.WindmillData data constrainedby Records.WindmillData "Turbine data";
+    replaceable parameter Records.WindmillData data "Turbine data" constrainedby Records.WindmillData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m, r = {0, 0.8});
     outer Simulations.Environment environment "Wind speed and air density";
     Modelica.Electrical.Analog.Interfaces.PositivePin p "Positive terminal";
