@@ -71,28 +71,42 @@ package Functions "Hydrodynamic and geometric laws of the components, as functio
     input Real Z "Number of blades (2 .. 7)";
     output Real kt[5] "KT = kt[1] + kt[2] J + kt[3] J^2 + kt[4] J^3 (+ kt[5] J^4 = 0)";
   protected
-    // KT = sum C (J^s) (P/D)^t (AE/A0)^u Z^v, 39 terms; Reynolds number 2e6.
-    // Coefficient table of Oosterveld and van Oossanen (1975), Table 1, as tabulated by
-    // Bernitsas, Ray and Kinley (1981).
-    constant Real CT[39] = {0.00880496, -0.204554, 0.166351, 0.158114, -0.147581, -0.481497,
-      0.415437, 0.0144043, -0.0530054, 0.0143481, 0.0606826, -0.0125894, 0.0109689, -0.133698,
-      0.00638407, -0.00132718, 0.168496, -0.0507214, 0.0854559, -0.0504475, 0.010465,
-      -0.00648272, -0.00841728, 0.0168424, -0.00102296, -0.0317791, 0.018604, -0.00410798,
-      -0.000606848, -0.0049819, 0.0025983, -0.000560528, -0.00163652, -0.000328787,
-      0.000116502, 0.000690904, 0.00421749, 0.0000565229, -0.00146564};
-    constant Integer ST[39] = {0,1,0,0,2,1,0,0,2,0,1,0,1,0,0,2,3,0,2,3,1,2,0,1,3,0,1,0,0,1,2,3,1,1,2,0,0,3,0};
-    constant Integer TT[39] = {0,0,1,2,0,1,2,0,0,1,1,0,0,3,6,6,0,0,0,0,6,6,3,3,3,3,0,2,0,0,0,0,2,6,6,0,3,6,3};
-    constant Integer UT[39] = {0,0,0,0,1,1,1,0,0,0,0,1,1,0,0,0,1,2,2,2,2,2,0,0,0,1,2,2,0,0,0,0,0,0,0,1,1,1,2};
-    constant Integer VT[39] = {0,0,0,0,0,0,0,1,1,1,1,1,1,0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,2,2,2,2,2,2,2,2,2,2,2};
+    // KT = sum C J^s (P/D)^t (AE/A0)^u Z^v, 39 terms, Reynolds number 2e6: the coefficient
+    // table of Oosterveld and van Oossanen (1975), as tabulated by Bernitsas, Ray and Kinley
+    // (1981), grouped here by the power s of J (rows: C, t, u, v)
+    constant Real C0[17] = {0.00880496, 0.166351, 0.158114, 0.415437, 0.0144043, 0.0143481,
+        -0.0125894, -0.133698, 0.00638407, -0.0507214, -0.00841728, -0.0317791,
+        -0.00410798, -0.000606848, 0.000690904, 0.00421749, -0.00146564};
+    constant Integer T0[17] = {0, 1, 2, 2, 0, 1, 0, 3, 6, 0, 3, 3, 2, 0, 0, 3, 3};
+    constant Integer U0[17] = {0, 0, 0, 1, 0, 0, 1, 0, 0, 2, 0, 1, 2, 0, 1, 1, 2};
+    constant Integer V0[17] = {0, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2};
+    constant Real C1[10] = {-0.204554, -0.481497, 0.0606826, 0.0109689, 0.010465, 0.0168424,
+        0.018604, -0.0049819, -0.00163652, -0.000328787};
+    constant Integer T1[10] = {0, 1, 1, 0, 6, 3, 0, 0, 2, 6};
+    constant Integer U1[10] = {0, 1, 0, 1, 2, 0, 2, 0, 0, 0};
+    constant Integer V1[10] = {0, 0, 1, 1, 0, 1, 1, 2, 2, 2};
+    constant Real C2[7] = {-0.147581, -0.0530054, -0.00132718, 0.0854559, -0.00648272, 0.0025983,
+        0.000116502};
+    constant Integer T2[7] = {0, 0, 6, 0, 6, 0, 6};
+    constant Integer U2[7] = {1, 0, 0, 2, 2, 0, 0};
+    constant Integer V2[7] = {0, 1, 0, 0, 0, 2, 2};
+    constant Real C3[5] = {0.168496, -0.0504475, -0.00102296, -0.000560528, 5.65229e-05};
+    constant Integer T3[5] = {0, 0, 3, 0, 6};
+    constant Integer U3[5] = {1, 2, 0, 0, 1};
+    constant Integer V3[5] = {0, 0, 1, 2, 2};
   algorithm
     kt := zeros(5);
-    // the powers of J are at most 3: each term adds to the coefficient of J^s
-    for j in 1:4 loop
-      for k in 1:39 loop
-        if ST[k] == j - 1 then
-          kt[j] := kt[j] + CT[k]*PD^TT[k]*AEA0^UT[k]*Z^VT[k];
-        end if;
-      end for;
+    for k in 1:17 loop
+      kt[1] := kt[1] + C0[k]*PD^T0[k]*AEA0^U0[k]*Z^V0[k];
+    end for;
+    for k in 1:10 loop
+      kt[2] := kt[2] + C1[k]*PD^T1[k]*AEA0^U1[k]*Z^V1[k];
+    end for;
+    for k in 1:7 loop
+      kt[3] := kt[3] + C2[k]*PD^T2[k]*AEA0^U2[k]*Z^V2[k];
+    end for;
+    for k in 1:5 loop
+      kt[4] := kt[4] + C3[k]*PD^T3[k]*AEA0^U3[k]*Z^V3[k];
     end for;
   end wageningenKT;
 
@@ -102,30 +116,44 @@ package Functions "Hydrodynamic and geometric laws of the components, as functio
     input Real Z "Number of blades (2 .. 7)";
     output Real kq[5] "KQ = kq[1] + kq[2] J + kq[3] J^2 + kq[4] J^3 (+ kq[5] J^4 = 0)";
   protected
-    // KQ = sum C (J^s) (P/D)^t (AE/A0)^u Z^v, 47 terms; Reynolds number 2e6.
-    // Coefficient table of Oosterveld and van Oossanen (1975), Table 1, as tabulated by
-    // Bernitsas, Ray and Kinley (1981).
-    constant Real CQ[47] = {0.00379368, 0.00886523, -0.032241, 0.00344778, -0.0408811,
-      -0.108009, -0.0885381, 0.188561, -0.00370871, 0.00513696, 0.0209449, 0.00474319,
-      -0.00723408, 0.00438388, -0.0269403, 0.0558082, 0.0161886, 0.00318086, 0.015896,
-      0.0471729, 0.0196283, -0.0502782, -0.030055, 0.0417122, -0.0397722, -0.00350024,
-      -0.0106854, 0.00110903, -0.000313912, 0.0035985, -0.00142121, -0.00383637, 0.0126803,
-      -0.00318278, 0.00334268, -0.00183491, 0.000112451, -0.0000297228, 0.000269551,
-      0.00083265, 0.00155334, 0.000302683, -0.0001843, -0.000425399, 0.0000869243, -0.0004659,
-      0.0000554194};
-    constant Integer SQ[47] = {0,2,1,0,0,1,2,0,1,0,1,2,2,1,0,3,0,1,0,1,3,0,3,2,0,0,3,3,0,3,0,1,0,2,0,1,3,3,1,2,0,0,0,0,3,0,1};
-    constant Integer TQ[47] = {0,0,1,2,1,1,1,2,0,1,1,1,0,1,2,0,3,3,0,0,0,1,1,2,3,6,0,3,6,0,6,0,2,3,6,1,2,6,0,0,2,6,0,3,3,6,6};
-    constant Integer UQ[47] = {0,0,0,0,1,1,1,1,0,0,0,0,1,1,1,1,1,1,2,2,2,2,2,2,2,2,0,0,0,1,1,2,2,2,2,0,0,0,1,1,1,1,2,2,2,2,2};
-    constant Integer VQ[47] = {0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1,2,2,2,2,2,2,2,2,2,2,2,2};
+    // KQ = sum C J^s (P/D)^t (AE/A0)^u Z^v, 47 terms, Reynolds number 2e6: the coefficient
+    // table of Oosterveld and van Oossanen (1975), as tabulated by Bernitsas, Ray and Kinley
+    // (1981), grouped here by the power s of J (rows: C, t, u, v)
+    constant Real C0[20] = {0.00379368, 0.00344778, -0.0408811, 0.188561, 0.00513696, -0.0269403,
+        0.0161886, 0.015896, -0.0502782, -0.0397722, -0.00350024, -0.000313912,
+        -0.00142121, 0.0126803, 0.00334268, 0.00155334, 0.000302683, -0.0001843,
+        -0.000425399, -0.0004659};
+    constant Integer T0[20] = {0, 2, 1, 2, 1, 2, 3, 0, 1, 3, 6, 6, 6, 2, 6, 2, 6, 0, 3, 6};
+    constant Integer U0[20] = {0, 0, 1, 1, 0, 1, 1, 2, 2, 2, 2, 0, 1, 2, 2, 1, 1, 2, 2, 2};
+    constant Integer V0[20] = {0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 2};
+    constant Real C1[11] = {-0.032241, -0.108009, -0.00370871, 0.0209449, 0.00438388, 0.00318086,
+        0.0471729, -0.00383637, -0.00183491, 0.000269551, 5.54194e-05};
+    constant Integer T1[11] = {1, 1, 0, 1, 1, 3, 0, 0, 1, 0, 6};
+    constant Integer U1[11] = {0, 1, 0, 0, 1, 1, 2, 2, 0, 1, 2};
+    constant Integer V1[11] = {0, 0, 1, 1, 1, 0, 0, 1, 2, 2, 2};
+    constant Real C2[7] = {0.00886523, -0.0885381, 0.00474319, -0.00723408, 0.0417122, -0.00318278,
+        0.00083265};
+    constant Integer T2[7] = {0, 1, 1, 0, 2, 3, 0};
+    constant Integer U2[7] = {0, 1, 0, 1, 2, 2, 1};
+    constant Integer V2[7] = {0, 0, 1, 1, 0, 1, 2};
+    constant Real C3[9] = {0.0558082, 0.0196283, -0.030055, -0.0106854, 0.00110903, 0.0035985,
+        0.000112451, -2.97228e-05, 8.69243e-05};
+    constant Integer T3[9] = {0, 0, 1, 0, 3, 0, 2, 6, 3};
+    constant Integer U3[9] = {1, 2, 2, 0, 0, 1, 0, 0, 2};
+    constant Integer V3[9] = {0, 0, 0, 1, 1, 1, 2, 2, 2};
   algorithm
     kq := zeros(5);
-    // the powers of J are at most 3: each term adds to the coefficient of J^s
-    for j in 1:4 loop
-      for k in 1:47 loop
-        if SQ[k] == j - 1 then
-          kq[j] := kq[j] + CQ[k]*PD^TQ[k]*AEA0^UQ[k]*Z^VQ[k];
-        end if;
-      end for;
+    for k in 1:20 loop
+      kq[1] := kq[1] + C0[k]*PD^T0[k]*AEA0^U0[k]*Z^V0[k];
+    end for;
+    for k in 1:11 loop
+      kq[2] := kq[2] + C1[k]*PD^T1[k]*AEA0^U1[k]*Z^V1[k];
+    end for;
+    for k in 1:7 loop
+      kq[3] := kq[3] + C2[k]*PD^T2[k]*AEA0^U2[k]*Z^V2[k];
+    end for;
+    for k in 1:9 loop
+      kq[4] := kq[4] + C3[k]*PD^T3[k]*AEA0^U3[k]*Z^V3[k];
     end for;
   end wageningenKQ;
 
