@@ -285,3 +285,27 @@ def test_the_readme_examples_add_a_component_at_every_level():
     assert float(res["boat.propulsion.motor.data.k"][-1]) == 0.016
     assert at(res, "velocity_m_s") > 2
     assert at(res, "P_thrust_W") < at(res, "P_shaft_W") < at(res, "P_electric_W") < at(res, "P_solar_W")
+
+
+FORWARD = """
+model ForwardPanels "Concept 1 with its panels on the forward half of the deck"
+  extends NavalArchitecture.Simulations.SolarBoat(redeclare NavalArchitecture.SystemsOfInterest.Concept1 boat(
+    redeclare NavalArchitecture.Subsystems.SolarToElectricalConcept1Forward energy));
+end ForwardPanels;
+"""
+
+
+@pytest.mark.parametrize("name,source", [("SolarBoat", None), ("ForwardPanels", FORWARD)])
+def test_pitch_is_constrained_and_the_joints_carry_the_weights_moment(name, source):
+    """Pitch is held by the joints: in steady state the moment they carry is the weights'
+    moment about the keel origin, g sum(m_i x_i) (the water forces act at the origin); where
+    the panels sit changes that moment, not the speed or the draft."""
+    _, res = run(name, source) if source else run(name)
+    bodies = sorted({n[:-len(".body.m")] for n in res.names if n.endswith(".body.m")})
+    moment = 9.81 * sum(float(res[f"{b}.body.m"][-1]) * float(res[f"{b}.mount.r[1]"][-1])
+                        for b in bodies)
+    assert float(res["surge.frame_a.t"][-1]) == pytest.approx(moment, rel=1e-3)
+    assert np.max(np.abs(res["boat.buoyancy.hull.body.phi"])) < 1e-15
+    _, even = run("SolarBoat")
+    assert at(res, "velocity_m_s") == pytest.approx(at(even, "velocity_m_s"), rel=1e-5)
+    assert at(res, "draft_m") == pytest.approx(at(even, "draft_m"), rel=1e-5)
