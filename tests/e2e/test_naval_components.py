@@ -18,6 +18,8 @@ from scipy import integrate
 
 import pymodelica_lite as pml
 
+pytestmark = pytest.mark.slow   # each test compiles and simulates a model of the library
+
 F = "NavalArchitecture.Functions"
 
 LAWS = f"""
