@@ -171,3 +171,22 @@ def _model(name: str):
     from e2e_models import model_file
 
     return model_file(name)
+
+
+def test_dense_output_checks_the_states_about_once_per_step():
+    """At many output points per integrator step the choice is checked at about one point
+    per accepted step (and the points since the previous check only where it degraded):
+    the switches are found at the same places as on a coarse grid (within its interval,
+    never later), with a fraction of the checks a per-output-point check makes."""
+    m = pml.compile("LoopingPendulum", file=_model("LoopingPendulum"))
+    coarse = m.simulate(stop_time=5, tolerance=1e-8, intervals=500)
+    fine = m.simulate(stop_time=5, tolerance=1e-8, intervals=20000)
+    a, b = coarse.stats.state_switches, fine.stats.state_switches
+    assert [s for _, s in a] == [s for _, s in b] and len(a) >= 4
+    for (ta, _), (tb, _) in zip(a, b):
+        assert ta - 0.01 - 1e-9 <= tb <= ta + 1e-9
+    st = fine.stats
+    assert st.selection_jacobians < 20000 / 3  # measured: 4,758 (24,048 checking every point)
+    assert st.selection_jacobians <= 2 * st.steps + 2 * 40 * len(b)
+    e = _energy(fine)
+    assert np.max(np.abs(e - (0.5 * 64 - 9.81))) < 1e-5 * 32

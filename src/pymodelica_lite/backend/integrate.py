@@ -57,7 +57,8 @@ def window(st: RunState, t0: float, h: float, n: int) -> tuple[np.ndarray, np.nd
         _integration_failed(st, t0, h, str(e))
     st.stats.integrator_calls += 1
     st.stats.solver = v.solver
-    st.stats.steps += int(buf.stats().get("nsteps", 0) or 0)
+    st.window_steps = int(buf.stats().get("nsteps", 0) or 0)
+    st.stats.steps += st.window_steps
     xs = xf.reshape(n, -1).T if v.nx else np.zeros((0, n))
     return xs, _algebraics(st, xs, zf, t0, h, n)
 
@@ -268,11 +269,36 @@ def switch_states(st: RunState, *, initial: bool = False, force: bool = False) -
     return True
 
 
-def switch_points(st: RunState, xs: np.ndarray, zs: np.ndarray, ts: np.ndarray) -> np.ndarray:
+def switch_points(st: RunState, xs: np.ndarray, zs: np.ndarray, ts: np.ndarray,
+                  stride: int = 1):
     """The points of a window (states xs, (xd, z) zs, times ts) where `switch_states`
-    would switch: a dynamic block's current choice has degraded below SWITCH_BELOW and a
-    clearly better one exists. One mapped evaluation of the dynamic blocks' Jacobian
-    entries over all the points, the pivoting vectorized: no Python loop over them."""
+    would switch, in order (a generator): a dynamic block's current choice has degraded
+    below SWITCH_BELOW and a clearly better one exists. With `stride` > 1 (many output
+    points per accepted step of the integrator) the choice is checked at every stride-th
+    point and at the last, and only where such a probe finds it degraded are the points
+    since the previous probe checked one by one: the first point found is the one a
+    check of every point finds, unless the choice degraded and recovered between two
+    probes, within about one step of the integrator (whose error control resolves the
+    solution no finer). Without it, 10,000 output points of the pendulum cost six times
+    500 (issue 9: the check was tied to the output grid)."""
+    n = len(ts)
+    if stride <= 1 or n <= stride:
+        yield from _switch_points(st, xs, zs, ts)
+        return
+    probe = np.arange(stride - 1, n, stride)
+    if probe[-1] != n - 1:
+        probe = np.append(probe, n - 1)
+    for f in _switch_points(st, xs[:, probe], zs[:, probe], ts[probe]):
+        lo, hi = (int(probe[f - 1]) + 1 if f else 0), int(probe[f]) + 1
+        for i in _switch_points(st, xs[:, lo:hi], zs[:, lo:hi], ts[lo:hi]):
+            yield lo + int(i)
+
+
+def _switch_points(st: RunState, xs: np.ndarray, zs: np.ndarray,
+                   ts: np.ndarray) -> np.ndarray:
+    """`switch_points` at every point given: one mapped evaluation of the dynamic blocks'
+    Jacobian entries over all the points, the pivoting vectorized: no Python loop over
+    them."""
     sel = st.model.selector
     d = st.variant.dae
     n = len(ts)

@@ -53,9 +53,10 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         residuals.append(to_sx(eq.residual, ctx, eq.span))
         rows.append(Row(eq.text, eq.origin, eq.span, 0))
     # differentiated equations, appended by Pantelides in order (their source comes first)
-    has_der = [j for j in range(g.n_vars) if g.var_to_der[j] is not None]
-    v_all = ca.vertcat(*[syms[j] for j in has_der]) if has_der else ca.SX(0, 1)
-    dv_all = ca.vertcat(*[syms[g.var_to_der[j]] for j in has_der]) if has_der else ca.SX(0, 1)
+    # the time derivative of a residual through the variables in it only (jtimes over
+    # all of them cost O(variables) per equation: 0.5 s for a chain of 1000 dampers)
+    der_sym = {syms[j].name(): (syms[j], syms[k]) for j, k in enumerate(g.var_to_der)
+               if k is not None}
     for i in range(g.n_eqs):
         k = g.eq_to_diff[i] if i < len(g.eq_to_diff) else None
         if k is None:
@@ -64,7 +65,11 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
             residuals.append(None)
             rows.append(None)
         r = residuals[i]
-        d = ca.jtimes(r, v_all, dv_all) + ca.jacobian(r, t)
+        pairs = [der_sym[v.name()] for v in ca.symvar(r) if v.name() in der_sym]
+        d = ca.jacobian(r, t)
+        if pairs:
+            d = ca.jtimes(r, ca.vertcat(*[a for a, _ in pairs]),
+                          ca.vertcat(*[b for _, b in pairs])) + d
         residuals[k] = ca.simplify(d)
         src = rows[i]
         rows[k] = Row(src.text, src.origin, src.span, src.differentiated + 1)

@@ -174,7 +174,9 @@ def _keep(st: RunState, xs, zs, t_a: float, h: float, n: int, upto: int) -> tupl
     sel = st.model.selector
     start = 0
     if sel is not None and sel.dynamic:
-        for i in switch_points(st, xs[:, :upto], zs[:, :upto], ts):
+        # about one check per accepted step of the integrator, not per output point
+        stride = max(1, n // max(st.window_steps, 1))
+        for i in switch_points(st, xs[:, :upto], zs[:, :upto], ts, stride):
             _advance(st, xs, zs, ts, start, i + 1)
             start = i + 1
             if switch_states(st):

@@ -98,6 +98,8 @@ class RunState:
     # the error test (measured: a 12-state chain at 1e-9). After such a failure the
     # windows start with a step this small (scaled time) instead.
     step0: float | None = None
+    # accepted steps of the integrator in the last window (how often to check the states)
+    window_steps: int = 0
 
     @property
     def idas_step0(self) -> float | None:
