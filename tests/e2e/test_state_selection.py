@@ -112,19 +112,55 @@ def test_relative_state_chain_equals_its_hand_written_ode(relchain):
         np.testing.assert_allclose(r[f"damper[{k + 1}].s_rel"], s[k] - prev, atol=1e-6)
 
 
-def test_relative_state_chain_is_N_static_blocks_chosen_once(relchain):
+def test_relative_state_chain_is_N_static_blocks_chosen_once():
     """Each damper's differentiated constraint is its own block of one constraint with a
     constant Jacobian: one choice after initialization, none along the run, however many
-    output points (the old selection: a dense Jacobian at each of them)."""
+    output points (the old selection: a dense Jacobian at each of them). The choice
+    depends on the parameters only, so a later run with the same values reuses it and
+    one with other values chooses again, once."""
+    relchain = pml.compile("RelChain.Test", source=_relchain(N))  # a fresh selector
     sel = relchain.compiled.selector
     assert sel is not None and len(sel.blocks) == N
     assert all(b.static and len(b.levels) == 1 and len(b.levels[0].eqs) == 1
                for b in sel.blocks)
     assert not sel.dynamic
-    for intervals in (50, 2000):
+    for intervals, evaluated in ((50, 1), (2000, 0)):
         r = relchain.simulate(stop_time=1, intervals=intervals, tolerance=1e-6)
-        assert r.stats.selection_jacobians == 1
-        assert r.stats.selection_entries <= 3 * N  # the blocks' nonzeros, once
+        assert r.stats.selection_jacobians == evaluated
+        assert r.stats.selection_entries <= 3 * N * evaluated  # the blocks' nonzeros, once
+
+
+GEAR = """model Gear
+  parameter Real J1 = 0.2, J2 = 1.5, ratio = 3.0, c = 60.0, tau = 4.0;
+  Real phi1, w1, phi2(start = 0.1, fixed = true), w2(start = 0.5, fixed = true);
+  Real t1, t2;
+equation
+  der(phi1) = w1;
+  der(phi2) = w2;
+  J1*der(w1) = tau + t1;
+  J2*der(w2) = t2 - c*phi2;
+  phi1 = ratio*phi2;
+  t2 = -ratio*t1;
+end Gear;
+"""
+
+
+def test_static_choice_is_remembered_per_parameter_values():
+    """An ideal gear's constraint phi1 = ratio*phi2 has a Jacobian of parameters only: its
+    choice is made at the first run, reused by a run with the same parameter values and
+    made again when a parameter changes; each run equals the closed form
+    phi2 = phi_eq + (phi2(0) - phi_eq) cos(wt) + w2(0)/w sin(wt),
+    w^2 = c/(J1 ratio^2 + J2), phi_eq = ratio tau/c."""
+    m = pml.compile("Gear", source=GEAR)
+    for ratio, evaluated in ((3.0, 1), (3.0, 0), (2.0, 1), (3.0, 0)):
+        r = m.simulate(stop_time=2, intervals=200, tolerance=1e-9,
+                       parameters={"ratio": ratio})
+        assert r.stats.selection_jacobians == evaluated
+        w = np.sqrt(60.0 / (0.2 * ratio ** 2 + 1.5))
+        eq = ratio * 4.0 / 60.0
+        want = eq + (0.1 - eq) * np.cos(w * r.time) + 0.5 / w * np.sin(w * r.time)
+        np.testing.assert_allclose(r["phi2"], want, atol=1e-6)
+        np.testing.assert_allclose(r["phi1"], ratio * want, atol=1e-6)
 
 
 def _energy(r, mass=1.0, g=9.81):

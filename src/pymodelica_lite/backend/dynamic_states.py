@@ -111,6 +111,10 @@ class StateSelector:
         self.n_nz = len(jr)
         self._maps: dict[int, ca.Function] = {}
         self._perm: dict[tuple[str, ...], np.ndarray] = {}
+        self.n_parameters = n_parameters
+        self._dynamic = any(not b.static for b in self.blocks)
+        # (dummies, parameter values, flags) -> the static blocks' choice (_improve_static)
+        self._static_memo: dict[tuple, frozenset[int]] = {}
 
     # ------------------------------------------------------------------ construction
 
@@ -155,7 +159,7 @@ class StateSelector:
     @property
     def dynamic(self) -> bool:
         """Whether some block's choice can change along a run."""
-        return any(not b.static for b in self.blocks)
+        return self._dynamic
 
     def valid(self, dummies: tuple[int, ...]) -> bool:
         """States must be variables of the model, not derivatives of them: the integrator
@@ -180,11 +184,44 @@ class StateSelector:
         the current choice is poor (quality below `below`, or always when `initial` or
         `force`) and the best is clearly better (hysteresis: 1.5 times, unless `force`).
         Returns the dummies and the number of Jacobian entries evaluated."""
-        blocks = [b for b in self.blocks if not (dynamic_only and b.static)]
-        if not blocks:
-            return dummies, 0
-        nz, count = self._values_at(values, p, c, t, static=not dynamic_only)
-        ds = set(dummies)
+        ds, count = set(dummies), 0
+        if not dynamic_only:
+            ds, count = self._improve_static(dummies, values, p, c, t, initial=initial,
+                                             force=force, below=below)
+        if self.dynamic:
+            nz, k = self._values_at(values, p, c, t, static=False)
+            ds = self._improve_blocks([b for b in self.blocks if not b.static], ds, nz,
+                                      initial=initial, force=force, below=below)
+            count += k
+        out = tuple(sorted(ds))
+        return (out if out == dummies or self.valid(out) else dummies), count
+
+    def _improve_static(self, dummies: tuple[int, ...], values, p, c, t, *, initial: bool,
+                        force: bool, below: float) -> tuple[set[int], int]:
+        """`improve` on the static blocks only, (dummies, entries evaluated). Their entries
+        depend on the parameters only, so the choice is remembered per parameter values
+        (and dummies): a chain of 1,000 dampers chose in 0.1-0.4 s at every run."""
+        key = (dummies, np.asarray(p[:self.n_parameters], dtype=float).tobytes(), initial,
+               force, below)
+        hit = self._static_memo.get(key)
+        if hit is not None:
+            return set(hit), 0
+        static = [b for b in self.blocks if b.static]
+        if not static:
+            return set(dummies), 0
+        nz = np.zeros(self.n_nz)
+        nz[self.nz_static] = np.array(self.f_static(values, p, c, t)).ravel()
+        ds = self._improve_blocks(static, set(dummies), nz, initial=initial, force=force,
+                                  below=below)
+        if len(self._static_memo) >= 32:
+            self._static_memo.clear()
+        self._static_memo[key] = frozenset(ds)
+        return ds, len(self.nz_static)
+
+    def _improve_blocks(self, blocks: list[SelectionBlock], ds: set[int], nz: np.ndarray, *,
+                        initial: bool, force: bool, below: float) -> set[int]:
+        """The dummies `ds` with the choice of each of `blocks` improved (see `improve`),
+        at the Jacobian entries nz."""
         for b in blocks:
             current = _block_quality(b, ds, nz[:, None])[0]
             if not (force or initial) and current >= below:
@@ -194,8 +231,7 @@ class StateSelector:
             if best == ds & own or (not force and quality <= 1.5 * current):
                 continue
             ds = (ds - own) | best
-        out = tuple(sorted(ds))
-        return (out if out == dummies or self.valid(out) else dummies), count
+        return ds
 
     def wanted(self, dummies: tuple[int, ...], values: np.ndarray, p, c,
                ts: np.ndarray, below: float) -> np.ndarray:

@@ -69,8 +69,27 @@ def _algebraics(st: RunState, xs: np.ndarray, zf, t0: float, h: float, n: int) -
     if v.explicit_w is None:
         return zf.reshape(n, -1).T
     ts = t0 + h * np.arange(1, n + 1) / n
-    return call_mapped(v.w_map(n), [xs, np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
-                                    ts.reshape(1, -1)], v.nx + v.nz, n)
+    if v.nx + v.nz < 500 or not v.f_w.sparsity_out(0).is_dense():
+        return call_mapped(v.w_map(n), [xs, np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
+                                        ts.reshape(1, -1)], v.nx + v.nz, n)
+    # point by point through one function buffer, p and c given once: the mapped call
+    # over the window (with p and c repeated at every point) took 1.5-2 times as long,
+    # and at 1,000 dampers this evaluation costs as much as the integration
+    buf, trigger = v.f_w.buffer()
+    x_rows = np.ascontiguousarray(xs.T, dtype=float)
+    out = np.empty((n, v.nx + v.nz))
+    p = np.ascontiguousarray(st.p, dtype=float)
+    c = np.ascontiguousarray(st.c, dtype=float)
+    t = np.zeros(1)
+    buf.set_arg(1, memoryview(p))
+    buf.set_arg(2, memoryview(c))
+    buf.set_arg(3, memoryview(t))
+    for k in range(n):
+        buf.set_arg(0, memoryview(x_rows[k]))
+        buf.set_res(0, memoryview(out[k]))
+        t[0] = ts[k]
+        trigger()
+    return out.T
 
 
 def state_at(st: RunState, t_a: float, x, xd, z, t: float, max_steps: int | None = None):

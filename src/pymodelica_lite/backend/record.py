@@ -176,13 +176,17 @@ def output_matrix(rec: Recording, n_outputs: int,
 
 
 def _compact(blocks: list[RecordedBlock]) -> tuple:
-    """Rows x, xd, z, p, c, t of every point, with the variant's output index."""
+    """Rows x, xd, z, the discrete rows of p, c and t of every point, with the variant's
+    output index renumbered to them. An output that is a parameter (the same all run)
+    is a constant of the index (0 * time + its signed value), not a row: copying
+    thousands of parameters to every point cost a third of a large model's run."""
     v = blocks[0].variant
     idx, coef, const = v.out_index
     nx, nz = v.nx, v.nz
     npar, nc = len(blocks[0].p), len(blocks[0].c)
+    fixed = v.dae.n_parameters  # rows of p that are parameters; the rest change at events
     total = sum(len(b.times) for b in blocks)
-    data = np.empty((2 * nx + nz + npar + nc + 1, total))
+    data = np.empty((2 * nx + nz + npar - fixed + nc + 1, total))
     col = 0
     for b in blocks:
         k = len(b.times)
@@ -190,10 +194,18 @@ def _compact(blocks: list[RecordedBlock]) -> tuple:
         data[:nx, cols] = b.xs
         data[nx:2 * nx, cols] = b.xds
         data[2 * nx:2 * nx + nz, cols] = b.zs
-        data[2 * nx + nz:2 * nx + nz + npar, cols] = b.p[:, None]
-        data[2 * nx + nz + npar:-1, cols] = b.c[:, None]
+        data[2 * nx + nz:2 * nx + nz + npar - fixed, cols] = b.p[fixed:, None]
+        data[2 * nx + nz + npar - fixed:-1, cols] = b.c[:, None]
         data[-1, cols] = b.times
         col += k
+    first = 2 * nx + nz  # the first row of p in the output index
+    par = (idx >= first) & (idx < first + fixed)
+    if not par.any():
+        return data, np.where(idx >= first, idx - fixed, idx), coef, const
+    const = const.copy()
+    const[par] = coef[par] * blocks[0].p[idx[par] - first]
+    coef = np.where(par, 0.0, coef)
+    idx = np.where(par, len(data) - 1, np.where(idx >= first, idx - fixed, idx))
     return data, idx, coef, const
 
 
