@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import SimulationError, SimulationWarning
 from .integrate import state_at
-from .model import call
+from .model import call, call_padded
 from .record import record_point
 from .simulate import RunState
 from .symbolic import crossing_offset, relation_value, value_after
@@ -45,13 +45,23 @@ def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None
     if v.nc == 0:
         return None
     nx = v.nx
-    for i in range(n):
-        t = t0 + h * (i + 1) / n
-        g = np.array(v.f_ind(xs[:, i], zs[:nx, i], zs[nx:, i], st.p, st.c, t)).ravel()
-        now = np.array([relation_value(r.op, gi) for r, gi in zip(v.dae.relations, g)])
-        if not np.array_equal(now, st.c):
-            return i
-    return None
+    # all the points in one mapped call (point by point, 500 points of a rectifier cost
+    # 20 times its integration)
+    ts = t0 + h * np.arange(1, n + 1) / n
+    g = call_padded(v, "indicators", v.f_ind,
+                    [xs, zs[:nx], zs[nx:], np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
+                     ts.reshape(1, -1)], v.nc, n)
+    changed = np.zeros(n, dtype=bool)
+    for k, r in enumerate(v.dae.relations):
+        now = _RELATIONS[r.op](g[k], 0.0) if r.op in _RELATIONS else \
+            np.array([relation_value(r.op, gi) for gi in g[k]])
+        changed |= now != st.c[k]
+    hit = np.flatnonzero(changed)
+    return int(hit[0]) if len(hit) else None
+
+
+# relation_value's comparisons, vectorised (the held steps stay point by point)
+_RELATIONS = {"<": np.less, "<=": np.less_equal, ">": np.greater, ">=": np.greater_equal}
 
 
 def handle_event(st: RunState, t_a: float, t_b: float) -> None:

@@ -20,7 +20,7 @@ import sys
 import numpy as np
 
 from ..errors import SimulationError
-from .model import call, call_mapped
+from .model import call, call_padded
 from .simulate import RunState, raise_not_finite
 
 SWITCH_BELOW = 0.5
@@ -70,8 +70,9 @@ def _algebraics(st: RunState, xs: np.ndarray, zf, t0: float, h: float, n: int) -
         return zf.reshape(n, -1).T
     ts = t0 + h * np.arange(1, n + 1) / n
     if v.nx + v.nz < 500 or not v.f_w.sparsity_out(0).is_dense():
-        return call_mapped(v.w_map(n), [xs, np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
-                                        ts.reshape(1, -1)], v.nx + v.nz, n)
+        return call_padded(v, "algebraics", v.f_w,
+                           [xs, np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
+                            ts.reshape(1, -1)], v.nx + v.nz, n)
     # point by point through one function buffer, p and c given once: the mapped call
     # over the window (with p and c repeated at every point) took 1.5-2 times as long,
     # and at 1,000 dampers this evaluation costs as much as the integration

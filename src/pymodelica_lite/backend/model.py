@@ -38,7 +38,7 @@ if TYPE_CHECKING:  # the trace type lives with the driver that builds it
     from .compile import CompileTrace
 
 __all__ = ["CompiledModel", "Variant", "InitialSystem", "BltPlan", "blt_plan", "WhenClause", "AssertCheck",
-           "build_variant", "call", "call_mapped"]
+           "build_variant", "call", "call_mapped", "call_padded"]
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -93,12 +93,13 @@ class _Built:
     """What a `Variant` makes on first use. The integrators and mapped functions are
     rebuilt after unpickling; the rootfinders are kept."""
 
-    __slots__ = ("integrators", "w_maps", "out_maps", "solvers", "linear_solver")
+    __slots__ = ("integrators", "w_maps", "out_maps", "maps", "solvers", "linear_solver")
 
     def __init__(self) -> None:
         self.integrators: dict[tuple, ca.Function] = {}  # (windows, tol, steps, step0)
         self.w_maps: dict[int, ca.Function] = {}
         self.out_maps: dict[int, ca.Function] = {}
+        self.maps: dict[tuple, ca.Function] = {}  # (what, points) -> `Variant.mapped`
         self.solvers: dict[str, ca.Function | None] = {}
         self.linear_solver: str | None = None  # the integrators' (`_linear_solver`)
 
@@ -214,6 +215,17 @@ class Variant:
         if f is None:
             f = self.built.w_maps[n] = self.f_w.map(n)
         return f
+
+    def mapped(self, what: object, f: ca.Function, n: int) -> ca.Function:
+        """`f` (one of this variant's functions, named by `what`) mapped over n points;
+        at most 64 kept (windows between events have many lengths)."""
+        maps = self.built.maps
+        g = maps.get((what, n))
+        if g is None:
+            if len(maps) >= 64:
+                maps.clear()
+            g = maps[(what, n)] = f.map(n)
+        return g
 
     def out_map(self, n: int) -> ca.Function:
         """`f_out` mapped over n points."""
@@ -630,6 +642,19 @@ def call(f: ca.Function, *args: np.ndarray) -> np.ndarray:
     dense = np.zeros(sp.numel())  # the buffer holds the structural nonzeros only
     dense[np.array(sp.find(), dtype=int)] = out
     return dense
+
+
+def call_padded(v: Variant, what: object, f: ca.Function, args: list[np.ndarray], rows: int,
+                n: int) -> np.ndarray:
+    """`call_mapped` of the variant's function `f` (named by `what`) at the n columns of
+    `args`, through its map over the next power of two points (the extra columns repeat
+    the last point and are dropped): windows between events have many lengths, and
+    building a map for each cost 1.4 ms, more than evaluating it."""
+    m = 1 << max(0, (n - 1).bit_length())
+    if m != n:
+        args = [np.concatenate([a, np.repeat(a[:, -1:], m - n, axis=1)], axis=1)
+                for a in args]
+    return call_mapped(v.mapped(what, f, m), args, rows, m)[:, :n]
 
 
 def call_mapped(f: ca.Function, args: list[np.ndarray], rows: int, cols: int) -> np.ndarray:

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..errors import SimulationError
 from .integrate import state_at
-from .model import AssertCheck, call_mapped
+from .model import AssertCheck, call_mapped, call_padded
 from .simulate import RecordedBlock, Recording, RunState, raise_not_finite
 
 
@@ -39,8 +39,22 @@ def record_block(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,
     rec = st.recording
     rec.times.extend(ts.tolist())
     rec.blocks.append(block)
-    for j in range(len(ts)) if v.asserts else ():
-        _check_asserts(st, block, j)
+    if v.asserts:
+        for j in _assert_points(st, block):
+            _check_asserts(st, block, j)
+
+
+def _assert_points(st: RunState, b: RecordedBlock) -> np.ndarray:
+    """The columns of block b where some assertion's condition is false: one mapped call
+    per assertion over all the points (point by point, a Diode's temperature assertion
+    cost a rectifier 25 times its integration); only those are looked at one by one."""
+    v, n = st.variant, len(b.times)
+    args = [b.xs, b.xds, b.zs, np.tile(b.p, (n, 1)).T, np.tile(b.c, (n, 1)).T,
+            b.times.reshape(1, -1)]
+    ok = np.ones(n, dtype=bool)
+    for k, a in enumerate(v.asserts):
+        ok &= call_padded(v, ("assert", k), a.condition, args, 1, n)[0] != 0.0
+    return np.flatnonzero(~ok)
 
 
 def _check_values(st: RunState, xs: np.ndarray, xds: np.ndarray, zs: np.ndarray,

@@ -102,9 +102,15 @@ def _integrate(st: RunState, grid: np.ndarray) -> None:
         return
     k = 0  # index of the last grid point reached
     short = 0  # after a failure: windows of at most this many intervals
+    # after an event or a switch of states, windows of at most this many intervals,
+    # doubled after each window without one: a window is integrated to its end before
+    # its events are looked for, and the rest of the grid after each event of Chua's
+    # circuit (104 events over 50,000 intervals) cost 50 times the integration
+    ahead = 0
+    since = 0  # output intervals since the last event or switch
     while k < len(grid) - 1:
         t_a = st.t
-        n, h = _window_size(st, grid, k, short)
+        n, h = _window_size(st, grid, k, short or ahead)
         try:
             xs, zs = window(st, t_a, h, n)
         except SimulationError as err:
@@ -112,6 +118,11 @@ def _integrate(st: RunState, grid: np.ndarray) -> None:
             continue
         event_at = first_event(st, xs, zs, t_a, h, n)
         kept, switched = _keep(st, xs, zs, t_a, h, n, n if event_at is None else event_at)
+        since += kept
+        if switched or event_at is not None:  # the next one is expected as far ahead
+            ahead, since = max(_MIN_AHEAD, 2 * (since + 1)), 0
+        elif ahead and n >= ahead:  # (not after the rest of an interval, n = 1)
+            ahead *= 2
         k += kept
         if st.progress is not None:
             st.progress(st.t)
@@ -128,10 +139,13 @@ def _integrate(st: RunState, grid: np.ndarray) -> None:
             k += 1
 
 
+_MIN_AHEAD = 16  # the shortest window after an event (output intervals)
+
+
 def _window_size(st: RunState, grid: np.ndarray, k: int, short: int) -> tuple[int, float]:
     """(output intervals, length) of the next window from grid point k: the rest of the
-    grid, at most `short` intervals after a failure and `max_window` at all, one after an
-    event inside an interval (that interval is finished first)."""
+    grid, at most `short` intervals (after a failure or an event) and `max_window` at
+    all, one after an event inside an interval (that interval is finished first)."""
     t_a = st.t
     remaining = grid[k + 1:]
     n = len(remaining)
