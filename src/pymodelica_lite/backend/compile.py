@@ -12,6 +12,8 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+import casadi as ca
+
 from ..diagnostics import Note
 from ..errors import StructureError
 from ..flat import ir as F
@@ -104,7 +106,7 @@ def _selector(tr: CompileTrace) -> StateSelector | None:
         return None
     d = tr.dae
     selector = StateSelector(tr.reduction.graph, tr.selection, d.residual,
-                             [d.graph_syms[i] for i in range(d.graph_syms.shape[0])],
+                             ca.vertsplit(d.graph_syms),
                              d.p_sym, d.c_sym, d.t, d.n_parameters)
     return selector if selector.switchable else None
 

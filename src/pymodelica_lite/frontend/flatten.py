@@ -53,6 +53,9 @@ class _Prefix:
     stream: bool = False
 
 
+_PREFIXES: dict[tuple, _Prefix] = {}
+
+
 @dataclass(frozen=True, slots=True)
 class FlattenResult:
     """What flattening produces: the flat model (with the functions it calls) and the
@@ -199,13 +202,15 @@ class _Flattener:
         if _RANK[outer.variability] < _RANK[var]:
             var = outer.variability
         top = outer.top_level and (inst.owner is None or inst.owner.is_connector)
-        return _Prefix(
-            variability=var, top_level=top and (inst.owner is None or comp.is_connector
-                                                or comp.is_builtin),
-            protected=outer.protected or comp.element.protected,
-            flow=outer.flow or comp.prefix.connector is A.Connector.FLOW,
-            stream=outer.stream or comp.prefix.connector is A.Connector.STREAM,
-        )
+        key = (var, top and (inst.owner is None or comp.is_connector or comp.is_builtin),
+               outer.protected or comp.element.protected,
+               outer.flow or comp.prefix.connector is A.Connector.FLOW,
+               outer.stream or comp.prefix.connector is A.Connector.STREAM)
+        p = _PREFIXES.get(key)
+        if p is None:  # a few distinct values, asked for every component
+            p = _PREFIXES[key] = _Prefix(variability=key[0], top_level=key[1],
+                                         protected=key[2], flow=key[3], stream=key[4])
+        return p
 
     def _variables(self, comp: InstComponent, p: _Prefix) -> None:
         if p.stream:

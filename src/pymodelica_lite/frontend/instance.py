@@ -571,6 +571,7 @@ class InstComponent:
     _instances: dict[tuple[int, ...], ClassInstance] = field(default_factory=dict)
     _outer_target: InstComponent | None = None
     _builtin: bool | None = None
+    _connector: bool | None = None
 
     @property
     def name(self) -> str:
@@ -619,9 +620,12 @@ class InstComponent:
 
     @property
     def is_connector(self) -> bool:
-        connectors = (A.Restriction.CONNECTOR, A.Restriction.EXPANDABLE_CONNECTOR)
-        return self.type.restriction in connectors \
-            or (not self.is_builtin and self.type.base.restriction in connectors)
+        c = self._connector
+        if c is None:  # asked of every component several times while flattening
+            connectors = (A.Restriction.CONNECTOR, A.Restriction.EXPANDABLE_CONNECTOR)
+            c = self._connector = self.type.restriction in connectors \
+                or (not self.is_builtin and self.type.base.restriction in connectors)
+        return c
 
     @property
     def dims(self) -> tuple[int, ...]:
