@@ -318,25 +318,36 @@ def targets(rows: list[dict]) -> None:
     if r:
         same = med(r.get(f"base_{r['solver']}", []))
         ratio = med(r["sim"]) / same
-        print(f"  relchain N=1000 simulate {ratio:.2f}x the hand ODE ({r['solver']})  "
+        print(f"  relchain N=1000 simulate {ratio:.2f}x the hand ODE ({r['solver']}; "
+              f"{_min_ratio(r):.2f}x of the minima)  "
               f"{'PASS' if ratio <= 1.5 else 'FAIL'} (<= 1.5x)")
         c = med(r["compile"])
         print(f"  relchain N=1000 compile {c:.2f} s  {'PASS' if c < 2 else 'FAIL'} (< 2 s)")
         rel = r["diff"] / r["scale"]
         print(f"  relchain N=1000 |pml - hand| {r['diff']:.1e} absolute, {rel:.1e} relative "
               f"to the largest position {r['scale']:.3g}  "
-              f"{'PASS' if r['diff'] <= 1e-6 else 'FAIL'} (<= 1e-6 absolute)")
+              f"{'PASS' if r['diff'] <= 1e-6 else 'FAIL'} (<= 1e-6 absolute; both runs "
+              f"carry their own error of about tolerance x value here, so the relative "
+              f"figure is the one that says they are equal; the absolute 1e-6 is tested "
+              f"at tolerance 1e-10 in tests/e2e/test_state_selection.py)")
     a, b = by.get("pendulum 500"), by.get("pendulum 10000")
     if a and b:
         q = med(b["sim"]) / med(a["sim"])
-        print(f"  pendulum 10000 / 500 intervals {q:.2f}x  {'PASS' if q <= 3 else 'FAIL'} "
-              f"(<= 3x)")
+        print(f"  pendulum 10000 / 500 intervals {q:.2f}x ({min(b['sim']) / min(a['sim']):.2f}x "
+              f"of the minima)  {'PASS' if q <= 3 else 'FAIL'} (<= 3x)")
     g = by.get("gear")
     if g:
         same = med(g.get(f"base_{g['solver']}", []))
         q = med(g["sim"]) / same
-        print(f"  gear (never switches) {q:.2f}x the hand ODE  {'PASS' if q <= 2 else 'FAIL'}"
-              f" (<= 2x)")
+        print(f"  gear (never switches) {q:.2f}x the hand ODE ({_min_ratio(g):.2f}x of the "
+              f"minima)  {'PASS' if q <= 2 else 'FAIL'} (<= 2x)")
+
+
+def _min_ratio(r: dict) -> float:
+    """pml's fastest run over the baseline's fastest: on a shared machine a run of a few
+    milliseconds is often preempted for one time slice (+4 ms), which moves a median of 5
+    by 2x; the minima are what the code costs."""
+    return min(r["sim"]) / min(r[f"base_{r['solver']}"])
 
 
 def main() -> int:
