@@ -43,6 +43,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from simulate import ABSTOL_FACTOR, MAX_STEPS  # noqa: E402
+import state_selection  # noqa: E402
 from state_selection import _git_describe_at, fmt, med, pml_compile, timed  # noqa: E402
 
 TOL = 1e-6
@@ -150,9 +151,9 @@ def run_case(label: str, name: str, source: str, baseline, args) -> dict:
         print(f"[{time.strftime('%H:%M:%S')}] {label}", flush=True)
         comp, model = timed(lambda: pml_compile(name, f), args.runs, args.slow)
     row = {"case": label, "compile": comp, "intervals": intervals, "stop": stop}
-    t0 = time.perf_counter()
+    t0 = state_selection.CLOCK()
     r = model.simulate(stop_time=stop, intervals=intervals, tolerance=TOL)
-    row["sim1"] = time.perf_counter() - t0
+    row["sim1"] = state_selection.CLOCK() - t0
     row["sim"], r = timed(lambda: model.simulate(stop_time=stop, intervals=intervals,
                                                  tolerance=TOL), args.runs, args.slow)
     st = r.stats
@@ -191,7 +192,10 @@ def main() -> int:
     ap.add_argument("--cases", default="rectifier,chua")
     ap.add_argument("--slow", type=float, default=60.0)
     ap.add_argument("--json")
+    ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                    help="cpu: this process's CPU time (see benchmarks/state_selection.py)")
     args = ap.parse_args()
+    state_selection.set_clock(args.clock)
     import os
 
     import casadi as ca

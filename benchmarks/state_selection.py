@@ -23,7 +23,8 @@ Cases:
             state set never switches) with a spring, 10 s, 500 intervals, against the
             2-state ODE by hand. Target: <= 2x the hand ODE.
 
-What is measured (medians of --runs, time.perf_counter, gc.collect() before each call):
+What is measured (medians of --runs, time.perf_counter or with --clock cpu this process's
+CPU time, gc.collect() before each call):
 pml compile = `pml.flatten(..., cache=False)` + `compile_flat`; pml simulate = a run on
 the compiled model after one warm-up run (the warm-up, which builds the integrator, is
 shown as `sim1`); the baseline's simulate is one call of its integrator (built beforehand).
@@ -165,13 +166,16 @@ def med(xs):
     return statistics.median(xs) if xs else None
 
 
+CLOCK = time.perf_counter  # --clock cpu: time.process_time (this process's CPU time)
+
+
 def timed(fn, runs: int, slow: float):
     out, value = [], None
     for _ in range(runs):
         gc.collect()
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         value = fn()
-        out.append(time.perf_counter() - t0)
+        out.append(CLOCK() - t0)
         if out[-1] > slow:
             break
     return out, value
@@ -228,9 +232,9 @@ def gear_baseline():
 def measure(label: str, model, intervals: int, args, baseline=None, probes=()):
     """One row: compile is measured by the caller; simulate here (warm-up first)."""
     row = {"case": label, "intervals": intervals}
-    t0 = time.perf_counter()
+    t0 = CLOCK()
     r = model.simulate(stop_time=STOP, intervals=intervals, tolerance=TOL)
-    row["sim1"] = time.perf_counter() - t0
+    row["sim1"] = CLOCK() - t0
     if row["sim1"] > args.slow:
         row["sim"] = [row["sim1"]]
     else:
@@ -343,6 +347,11 @@ def targets(rows: list[dict]) -> None:
               f"minima)  {'PASS' if q <= 2 else 'FAIL'} (<= 2x)")
 
 
+def set_clock(which: str) -> None:
+    global CLOCK
+    CLOCK = time.process_time if which == "cpu" else time.perf_counter
+
+
 def _min_ratio(r: dict) -> float:
     """pml's fastest run over the baseline's fastest: on a shared machine a run of a few
     milliseconds is often preempted for one time slice (+4 ms), which moves a median of 5
@@ -357,7 +366,12 @@ def main() -> int:
     ap.add_argument("--cases", default="relchain,pendulum,gear")
     ap.add_argument("--slow", type=float, default=30.0)
     ap.add_argument("--json")
+    ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                    help="cpu: this process's CPU time (time.process_time), which time "
+                         "slices given to other processes do not inflate; pml and the "
+                         "baselines are single-threaded in this process")
     args = ap.parse_args()
+    set_clock(args.clock)
     import os
 
     import casadi as ca

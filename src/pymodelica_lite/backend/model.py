@@ -502,7 +502,10 @@ def _integrator(v: Variant, m: int, tol: float, max_steps: int,
                          0.0, grid, opts)
 
 
-_FILL_LIMIT = 20  # natural-order factor fill, in multiples of the pattern, that csparse bears
+# natural-order factor fill, in multiples of the pattern, that csparse bears: measured on
+# the relative-state chain, fill 5.3 (40 masses) made csparse 1.9x slower than qr, 12.8
+# (100 masses) 5x; with the former limit of 20 those stayed with csparse
+_FILL_LIMIT = 3
 
 
 def _linear_solver(v: Variant) -> str:
