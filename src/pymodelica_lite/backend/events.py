@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import SimulationError, SimulationWarning
 from .integrate import state_at
-from .model import call, call_mapped
+from .model import call, call_padded
 from .record import record_point
 from .simulate import RunState
 from .symbolic import crossing_offset, relation_value, relation_values, value_after
@@ -46,14 +46,17 @@ def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None
     if v.nc == 0:
         return None
     nx = v.nx
-    ts = (t0 + h * np.arange(1, n + 1) / n).reshape(1, -1)
-    g = call_mapped(v.ind_map(n), [xs, zs[:nx], zs[nx:], np.tile(st.p, (n, 1)).T,
-                                   np.tile(st.c, (n, 1)).T, ts], len(v.dae.relations), n)
-    differs = np.zeros(n, dtype=bool)
+    # all the points in one mapped call (point by point, 500 points of a rectifier cost
+    # 20 times its integration)
+    ts = t0 + h * np.arange(1, n + 1) / n
+    g = call_padded(v, "indicators", v.f_ind,
+                    [xs, zs[:nx], zs[nx:], np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
+                     ts.reshape(1, -1)], v.nc, n)
+    changed = np.zeros(n, dtype=bool)
     for k, r in enumerate(v.dae.relations):
-        differs |= relation_values(r.op, g[k]) != st.c[k]
-    hits = np.flatnonzero(differs)
-    return int(hits[0]) if hits.size else None
+        changed |= relation_values(r.op, g[k]) != st.c[k]
+    hit = np.flatnonzero(changed)
+    return int(hit[0]) if len(hit) else None
 
 
 def handle_event(st: RunState, t_a: float, t_b: float) -> None:

@@ -20,7 +20,7 @@ import sys
 import numpy as np
 
 from ..errors import SimulationError
-from .model import call, call_mapped
+from .model import call, call_padded
 from .simulate import RunState, raise_not_finite
 
 SWITCH_BELOW = 0.5
@@ -57,7 +57,8 @@ def window(st: RunState, t0: float, h: float, n: int) -> tuple[np.ndarray, np.nd
         _integration_failed(st, t0, h, str(e))
     st.stats.integrator_calls += 1
     st.stats.solver = v.solver
-    st.stats.steps += int(buf.stats().get("nsteps", 0) or 0)
+    st.window_steps = int(buf.stats().get("nsteps", 0) or 0)
+    st.stats.steps += st.window_steps
     xs = xf.reshape(n, -1).T if v.nx else np.zeros((0, n))
     return xs, _algebraics(st, xs, zf, t0, h, n)
 
@@ -68,8 +69,28 @@ def _algebraics(st: RunState, xs: np.ndarray, zf, t0: float, h: float, n: int) -
     if v.explicit_w is None:
         return zf.reshape(n, -1).T
     ts = t0 + h * np.arange(1, n + 1) / n
-    return call_mapped(v.w_map(n), [xs, np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
-                                    ts.reshape(1, -1)], v.nx + v.nz, n)
+    if v.nx + v.nz < 500 or not v.f_w.sparsity_out(0).is_dense():
+        return call_padded(v, "algebraics", v.f_w,
+                           [xs, np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
+                            ts.reshape(1, -1)], v.nx + v.nz, n)
+    # point by point through one function buffer, p and c given once: the mapped call
+    # over the window (with p and c repeated at every point) took 1.5-2 times as long,
+    # and at 1,000 dampers this evaluation costs as much as the integration
+    buf, trigger = v.f_w.buffer()
+    x_rows = np.ascontiguousarray(xs.T, dtype=float)
+    out = np.empty((n, v.nx + v.nz))
+    p = np.ascontiguousarray(st.p, dtype=float)
+    c = np.ascontiguousarray(st.c, dtype=float)
+    t = np.zeros(1)
+    buf.set_arg(1, memoryview(p))
+    buf.set_arg(2, memoryview(c))
+    buf.set_arg(3, memoryview(t))
+    for k in range(n):
+        buf.set_arg(0, memoryview(x_rows[k]))
+        buf.set_res(0, memoryview(out[k]))
+        t[0] = ts[k]
+        trigger()
+    return out.T
 
 
 def state_at(st: RunState, t_a: float, x, xd, z, t: float, max_steps: int | None = None):
@@ -268,11 +289,36 @@ def switch_states(st: RunState, *, initial: bool = False, force: bool = False) -
     return True
 
 
-def switch_points(st: RunState, xs: np.ndarray, zs: np.ndarray, ts: np.ndarray) -> np.ndarray:
+def switch_points(st: RunState, xs: np.ndarray, zs: np.ndarray, ts: np.ndarray,
+                  stride: int = 1):
     """The points of a window (states xs, (xd, z) zs, times ts) where `switch_states`
-    would switch: a dynamic block's current choice has degraded below SWITCH_BELOW and a
-    clearly better one exists. One mapped evaluation of the dynamic blocks' Jacobian
-    entries over all the points, the pivoting vectorized: no Python loop over them."""
+    would switch, in order (a generator): a dynamic block's current choice has degraded
+    below SWITCH_BELOW and a clearly better one exists. With `stride` > 1 (many output
+    points per accepted step of the integrator) the choice is checked at every stride-th
+    point and at the last, and only where such a probe finds it degraded are the points
+    since the previous probe checked one by one: the first point found is the one a
+    check of every point finds, unless the choice degraded and recovered between two
+    probes, within about one step of the integrator (whose error control resolves the
+    solution no finer). Without it, 10,000 output points of the pendulum cost six times
+    500 (issue 9: the check was tied to the output grid)."""
+    n = len(ts)
+    if stride <= 1 or n <= stride:
+        yield from _switch_points(st, xs, zs, ts)
+        return
+    probe = np.arange(stride - 1, n, stride)
+    if probe[-1] != n - 1:
+        probe = np.append(probe, n - 1)
+    for f in _switch_points(st, xs[:, probe], zs[:, probe], ts[probe]):
+        lo, hi = (int(probe[f - 1]) + 1 if f else 0), int(probe[f]) + 1
+        for i in _switch_points(st, xs[:, lo:hi], zs[:, lo:hi], ts[lo:hi]):
+            yield lo + int(i)
+
+
+def _switch_points(st: RunState, xs: np.ndarray, zs: np.ndarray,
+                   ts: np.ndarray) -> np.ndarray:
+    """`switch_points` at every point given: one mapped evaluation of the dynamic blocks'
+    Jacobian entries over all the points, the pivoting vectorized: no Python loop over
+    them."""
     sel = st.model.selector
     d = st.variant.dae
     n = len(ts)
