@@ -83,6 +83,9 @@ class StateSelector:
             dep = ca.jacobian_sparsity(nz, varying)
             moving[sorted(set(dep.get_triplet()[0]))] = True
         self._moving = moving
+        # entries that are nonzero numbers (the coefficient 1 of b in b = a + R*r)
+        pivot = np.array([bool(nz[k].is_constant()) and float(nz[k]) != 0.0
+                          for k in range(len(jr))], dtype=bool)
         nz_of: dict[int, list[tuple[int, int]]] = {}  # equation -> (candidate, nonzero)
         for k, (r, c) in enumerate(zip(jr, jc)):
             nz_of.setdefault(rows[r], []).append((cols[c], k))
@@ -91,6 +94,14 @@ class StateSelector:
         for levels in groups:
             static = not any(moving[k] for lv in levels for i in lv.eqs
                              for _, k in nz_of.get(i, ()))
+            if not static and _unit_triangular(levels, nz_of, pivot):
+                # the structural dummies are solved one by one, each from its own equation
+                # with a constant nonzero coefficient (b = a + R*r for b, R = cos(phi) for
+                # R, w = der(phi) for der(phi)): their block's determinant is that constant,
+                # so the structural choice is valid whatever the motion. The column norms
+                # would prefer the hub's angle and position as dummies (the longest
+                # columns): a choice that degrades and is re-made again and again
+                continue
             if static and len(levels) == 1 and len(levels[0].eqs) > 1:
                 # a static level splits further, into the diagonal blocks of its BLT form
                 blocks += [self._block([lv], nz_of, static)
@@ -271,6 +282,40 @@ class StateSelector:
 
 
 # --------------------------------------------------------------------------- blocks
+
+
+def _unit_triangular(levels: list[DummyLevel], nz_of: dict, pivot: np.ndarray) -> bool:
+    """Whether on every level the structural dummies can be ordered so that each is solved
+    from its own equation through a coefficient that is a nonzero number, the equations
+    depending on earlier dummies only (a triangular block with constant diagonal: its
+    determinant is a nonzero constant)."""
+    for lv in levels:
+        dummies = {d: b for b, d in enumerate(lv.dummies)}
+        n = len(lv.eqs)
+        if n != len(dummies):
+            return False
+        rows, cols, fixed_r, fixed_c = [], [], [], []
+        for a, i in enumerate(lv.eqs):
+            for d, k in nz_of.get(i, ()):
+                if d in dummies:
+                    rows.append(a)
+                    cols.append(dummies[d])
+                    if pivot[k]:
+                        fixed_r.append(a)
+                        fixed_c.append(dummies[d])
+        inc = csr_matrix((np.ones(len(fixed_r)), (fixed_r, fixed_c)), shape=(n, n))
+        match = maximum_bipartite_matching(inc, perm_type="column")  # eq -> dummy
+        if np.any(match < 0):
+            return False
+        eq_of = np.empty(n, dtype=int)
+        eq_of[match] = np.arange(n)
+        dep = [(a, eq_of[b]) for a, b in zip(rows, cols) if eq_of[b] != a]
+        graph = csr_matrix((np.ones(len(dep)), ([a for a, _ in dep], [e for _, e in dep])),
+                           shape=(n, n))
+        k, _ = connected_components(graph, directed=True, connection="strong")
+        if k != n:  # a loop among the equations: the diagonal is not the whole story
+            return False
+    return True
 
 
 def _differentiated_in_model(graph: IncidenceGraph) -> list[bool]:
