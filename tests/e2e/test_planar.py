@@ -406,3 +406,46 @@ equation
     wd = wn*np.sqrt(1 - zeta**2)
     phi = 0.2*np.exp(-zeta*wn*t)*(np.cos(wd*t) + zeta/np.sqrt(1 - zeta**2)*np.sin(wd*t))
     np.testing.assert_allclose(r["body.phi"], phi, atol=1e-7)
+
+
+def test_many_parts_on_one_hull_keep_the_hull_as_state():
+    """The naval library's pattern at scale: every component's Body on a shared hull frame.
+    The structural states are the hull's position and angle, solved for the parts with
+    constant pivots, so no choice is made at run time (with the column-norm pivoting the
+    states flipped between parts, 26 s for 10 s with 6 parts and 818 s with 20)."""
+    n = 12
+    parts = "\n".join(
+        f"  {PM}Parts.FixedTranslation rod{k}(r={{{(k % 5) - 2}, {k/10 - 0.5}}});\n"
+        f"  {PM}Parts.Body part{k}(m={1 + k % 3}, I=0.1);" for k in range(n))
+    links = "\n".join(f"  connect(hull.frame_a, rod{k}.frame_a);\n"
+                      f"  connect(rod{k}.frame_b, part{k}.frame_a);" for k in range(n))
+    m = _compile("ManyParts", f"""
+  inner {PM}PlanarWorld planarWorld;
+  {PM}Parts.Body hull(m=100, I=50, r(each fixed=true, start={{0, 0}}),
+    v(each fixed=true, start={{1, 0}}), phi(fixed=true, start=0), w(fixed=true, start=0.1));
+  {PM}Sources.WorldForce thrust(
+    resolveInFrame=Modelica.Mechanics.MultiBody.Types.ResolveInFrameB.world);
+  Modelica.Blocks.Sources.Constant fx(k=20), fy(k=1200), tz(k=1);
+{parts}
+equation
+  connect(thrust.frame_b, hull.frame_a);
+  connect(fx.y, thrust.force[1]);
+  connect(fy.y, thrust.force[2]);
+  connect(tz.y, thrust.force[3]);
+{links}""")
+    sel = m.compiled.selector
+    assert sel is None or not sel.switchable
+    r = m.simulate(stop_time=10, tolerance=1e-8, intervals=100)
+    assert r.stats.state_switches == []
+    assert r.stats.steps < 1000  # measured: 392
+    masses = [100.0] + [1.0 + k % 3 for k in range(n)]
+    names = ["hull"] + [f"part{k}" for k in range(n)]
+    total = sum(masses)
+    com = sum(mk*np.vstack([r[f"{nm}.r[1]"], r[f"{nm}.r[2]"]])
+              for mk, nm in zip(masses, names))/total
+    p0 = [np.zeros(2)] + [np.array([(k % 5) - 2, k/10 - 0.5]) for k in range(n)]
+    c0 = sum(mk*pk for mk, pk in zip(masses, p0))/total
+    vc0 = np.array([1.0, 0]) + 0.1*np.array([-c0[1], c0[0]])
+    t = r.time
+    expect = c0[:, None] + vc0[:, None]*t + (np.array([20, 1200])/total + G)[:, None]*t**2/2
+    np.testing.assert_allclose(com, expect, atol=1e-5)
