@@ -13,12 +13,15 @@ from __future__ import annotations
 import math
 import numbers
 import os
+import re
+import warnings
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from . import model_cache
 from .diagnostics import Note, PmlError
 from .errors import ArgumentError, LoadError
 from .flat import ir as F
@@ -66,9 +69,12 @@ def looks_like_file(target: str) -> bool:
     return target.endswith(EXTENSIONS) or os.sep in target or Path(target).is_file()
 
 
-def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = True) -> CheckReport:
-    """Check a file or a class (with everything inside it). Raises `PmlError` on the first
-    problem. For now this is the syntax and the package layout; later the whole front end."""
+def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = True,
+          redeclare: Mapping[str, str] | None = None) -> CheckReport:
+    """Check a file or a class (with everything inside it): parse, then flatten and
+    balance-check every model in it; raises `PmlError` with every problem found.
+    `redeclare` (as in `compile`) applies to a target that holds one model."""
+    redeclare = _redeclarations(redeclare)
     lib = library(path, cache=cache)
     if looks_like_file(target):
         p = Path(target)
@@ -81,11 +87,13 @@ def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = 
             lib.add_file(p)
             names = tuple(_walk_names(sd.classes, _prefix(sd)))
             models, warnings = _check_models(
-                lib, [n for n, cd in _walk_defs(sd.classes, _prefix(sd)) if _is_model(cd)])
+                lib, [n for n, cd in _walk_defs(sd.classes, _prefix(sd)) if _is_model(cd)],
+                redeclare)
             return CheckReport(str(p), names, lib.files_loaded, models, warnings)
     root = lib.find(target)
     classes = list(lib.walk(root))
-    models, warnings = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)])
+    models, warnings = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)],
+                                     redeclare)
     return CheckReport(root.dotted, tuple(c.dotted for c in classes), lib.files_loaded, models,
                        warnings)
 
@@ -94,20 +102,27 @@ def _is_model(cd: A.ClassDef) -> bool:
     return cd.restriction in (A.Restriction.MODEL, A.Restriction.BLOCK) and not cd.partial
 
 
-def _check_models(lib: Library, names: list[str]) -> tuple[tuple[str, ...], tuple]:
+def _check_models(lib: Library, names: list[str],
+                  redeclare: dict[str, str] | None = None) -> tuple[tuple[str, ...], tuple]:
     """Flatten and balance-check each model; all their errors are reported together. A
     component model is checked on its own: its outers without inners act as their own
-    inners, with a warning (returned with the names)."""
+    inners, with a warning (returned with the names). Redeclarations name components of
+    one model: with them, there must be one model."""
     import dataclasses
 
     from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
+    if redeclare and len(names) != 1:
+        shown = ", ".join(names[:5]) + (", ..." if len(names) > 5 else "")
+        raise ArgumentError("redeclare", f"redeclarations apply to one model, and this target "
+                                         f"holds {len(names)}" + (f": {shown}" if names else ""),
+                            hint="check the model itself (its full name)")
     diagnostics, warnings = [], []
     for name in names:
         found: tuple = ()
         try:
             with _compiling():  # as in flatten and compile: room for deep expressions
-                result = _flatten(lib, name, auto_inner=True)
+                result = _flatten(lib, name, auto_inner=True, redeclare=redeclare)
                 found = result.warnings
                 check_balance(result.model, _diagnose_balance)
         except PmlError as e:
@@ -164,7 +179,8 @@ def find_model(name: str, lib: Library, *, file: str | os.PathLike | None = None
                         hint="candidates: " + ", ".join(hits[:12]))
     if lib.lookup(tuple(name.split("."))) is not None:
         return name
-    hits = [c for c in _all_classes(lib) if c.endswith("." + name)]
+    hits = [c for c in lib.classes_named(name.rsplit(".", 1)[-1])
+            if c.endswith("." + name)]
     if len(hits) == 1:
         return hits[0]
     if len(hits) > 1:
@@ -198,14 +214,17 @@ def _only_model(sd: A.StoredDefinition, file) -> str:
 
 def flatten(name: str, path: Iterable[str | os.PathLike] = (), *,
             file: str | os.PathLike | None = None, source: str | None = None,
-            cache: bool = True, check: bool = True):
+            cache: bool = True, check: bool = True,
+            redeclare: Mapping[str, str] | None = None):
     """The `FlatModel` of a model (full name or unique suffix; from the library path,
-    `file` or `source`, as in `compile`); with `check`, also verify that it is balanced."""
+    `file` or `source`, as in `compile`, with `redeclare` as there); with `check`, also
+    verify that it is balanced."""
     from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
+    redeclare = _redeclarations(redeclare)
     lib, full = _locate(name, path, file, source, cache)
     with _compiling():
-        model = _flatten(lib, full).model
+        model = _flatten(lib, full, redeclare=redeclare).model
         if check:
             check_balance(model, _diagnose_balance)
     return model
@@ -235,41 +254,14 @@ class _compiling:  # noqa: N801 - a context manager used like a function
         return False
 
 
-def _all_classes(lib: Library) -> list[str]:
-    """Full names of every class on the path that loads; a file that does not load (for
-    example an unrelated broken file in the current directory) only hides its own classes."""
-    out: list[str] = []
-
-    def visit(cls: LibraryClass) -> None:
-        out.append(cls.dotted)
-        try:
-            children = lib.children(cls)
-        except PmlError:
-            return
-        for n in children:
-            try:
-                child = lib.lookup((*cls.full_name, n))
-            except PmlError:
-                continue
-            if child is not None:
-                visit(child)
-
-    for top in lib.top_level_names():
-        try:
-            root = lib.lookup((top,))
-        except PmlError:
-            continue
-        if root is not None:
-            visit(root)
-    return out
-
-
 class Model:
     """A compiled model: simulate it as often as you like, with other parameters
     (`parameters={...}`) and settings; picklable, so sweeps can use processes."""
 
-    def __init__(self, name: str, flat, compiled, *, lib_path=(), file=None, source=None):
+    def __init__(self, name: str, flat, compiled, *, lib_path=(), file=None, source=None,
+                 redeclare: Mapping[str, str] | None = None):
         self.name = name
+        self.redeclare = dict(redeclare or {})
         self.flat = flat
         self.compiled = compiled
         self._lib_path = tuple(str(p) for p in lib_path)
@@ -348,7 +340,7 @@ class Model:
         cache = self.__dict__.setdefault("_variants", {})
         if key not in cache:
             cache[key] = compile(self.name, self._lib_path, file=self._file, source=self._source,
-                                 modifiers=modifiers)
+                                 modifiers=modifiers, redeclare=self.redeclare)
         return cache[key]
 
 
@@ -529,29 +521,106 @@ def _typed(var, key: str, value: object, argument: str) -> float | int | bool:
 def compile(name: str, path: Iterable[str | os.PathLike] = (), *,  # noqa: A001 - the API verb
             file: str | os.PathLike | None = None, source: str | None = None,
             parameters: dict[str, float] | None = None, cache: bool = True,
-            modifiers: dict[str, float] | None = None) -> Model:
+            modifiers: dict[str, float] | None = None,
+            redeclare: Mapping[str, str] | None = None, cache_model: bool = False) -> Model:
     """Flatten and compile a model for simulation. `name` is a full class name or a unique
     suffix; the class may come from the library path, from `file`, or from `source` (the
-    text of a .nmo file)."""
+    text of a .nmo file).
+
+    `redeclare` replaces replaceable components: `{"boat.propulsion": "Pkg.Jet"}` is
+    exactly the model extended with the modification `boat(redeclare Pkg.Jet
+    propulsion)` (checked for plug compatibility against the element's constrainedby
+    class; the class name is looked up as from a class beside the model).
+
+    With `cache`, parsed files are kept on disk; with `cache_model` too (what `pml
+    simulate` and `pml compare` do), the compiled model is kept there (`model_cache`),
+    and compiling the same model again, in any process, unpickles it while none of the
+    files and directories it was compiled from has changed (without the compile trace,
+    `model.compiled.trace`, which only a fresh compile has)."""
+    path = _search_dirs(path)
+    parameters = _mapping("parameters", parameters)
+    redeclare = _redeclarations(redeclare)
+    request = None
+    if cache and cache_model:
+        request = model_cache.key(_cache_request(name, path, file, source, parameters,
+                                                 modifiers, redeclare))
+        hit = model_cache.load(request)
+        if hit is not None:
+            model, warned = hit
+            for category, message in warned:  # what the compile said, said again
+                warnings.warn(message, category, stacklevel=2)
+            return model
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        model, lib = _compile(name, path, file, source, parameters, cache, modifiers,
+                              redeclare)
+    warned = tuple((w.category, w.message) for w in caught)
+    for w in caught:
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    if request is not None:
+        _prepare_for_runs(model)
+        model_cache.store(request, model, *lib.dependencies(), warned=warned)
+    return model
+
+
+def _prepare_for_runs(model: Model) -> None:
+    """Build what every run builds first and a pickle keeps (the BLT plan of the initial
+    system: a third of a warm `pml simulate` of the naval boat), before the model is
+    stored; a failure here is left for the run to report."""
+    try:
+        model.compiled.default.init_plan()
+    except Exception:  # noqa: BLE001 - the run builds it again and reports what fails
+        pass
+
+
+def _cache_request(name, path, file, source, parameters, modifiers, redeclare) -> tuple:
+    """What a compile depends on besides the files it reads, for the model cache's key:
+    the search path as absolute directories (the current one and PML_PATH included)."""
+    dirs = tuple(os.path.abspath(p) for p in search_path(path))
+    return (name, dirs, os.path.abspath(file) if file is not None else None, source,
+            tuple(sorted((k, repr(v)) for k, v in parameters.items())),
+            tuple(sorted((k, repr(v)) for k, v in (modifiers or {}).items())),
+            tuple(sorted(redeclare.items())))
+
+
+def _compile(name, path, file, source, parameters, cache, modifiers, redeclare):
+    """`compile` without the model cache: (the model, the library it was read from)."""
     from .backend.compile import compile_flat  # lazy: see _LAZY
     from .frontend.flatten import flatten as _flatten  # lazy: see _LAZY
 
-    path = _search_dirs(path)
-    parameters = _mapping("parameters", parameters)
     lib, full = _locate(name, path, file, source, cache)
     mods = dict(modifiers or {})
     with _compiling():
-        flat = _flatten(lib, full, mods).model
+        flat = _flatten(lib, full, mods, redeclare=redeclare).model
         values, more = _split_values(flat, parameters, "parameters")
         if more and {**mods, **more} != mods:
             # start values and structural parameters are modifiers: flatten with them
             mods = {**mods, **more}
-            flat = _flatten(lib, full, mods).model
+            flat = _flatten(lib, full, mods, redeclare=redeclare).model
         check_balance(flat, _diagnose_balance)
         compiled = compile_flat(flat, values or None)
-    model = Model(full, flat, compiled, lib_path=path, file=file, source=source)
+    model = Model(full, flat, compiled, lib_path=path, file=file, source=source,
+                  redeclare=redeclare)
     model._modifiers = mods
-    return model
+    return model, lib
+
+
+_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
+
+
+def _redeclarations(values: object) -> dict[str, str]:
+    """The `redeclare` argument checked: component paths (`a.b.c`) to class names."""
+    out: dict[str, str] = {}
+    for path, cls in _mapping("redeclare", values).items():
+        if not _PATH.fullmatch(path):
+            raise ArgumentError("redeclare", f"'{path}' is not a component path (names "
+                                             f"joined by dots, like 'boat.propulsion')",
+                                name=path)
+        if not isinstance(cls, str) or not _PATH.fullmatch(cls):
+            raise ArgumentError("redeclare", f"'{path}': expected a class name (like "
+                                             f"'Pkg.Sub.Class'), got {_shown(cls)}", name=path)
+        out[path] = cls
+    return out
 
 
 def _search_dirs(path) -> tuple:
@@ -591,7 +660,7 @@ def _source_model(name: str, lib: Library) -> str:
     return find_model(name, lib)
 
 
-_COMPILE_KEYS = ("file", "source", "cache")
+_COMPILE_KEYS = ("file", "source", "cache", "redeclare")
 _SIMULATE_KEYS = ("start_time", "stop_time", "tolerance", "intervals", "interval",
                   "parameters", "progress")
 

@@ -32,8 +32,6 @@ from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import connected_components, maximum_bipartite_matching
 
 from ..structure.graph import DummyLevel, IncidenceGraph, StateSelection
 
@@ -288,33 +286,39 @@ def _unit_triangular(levels: list[DummyLevel], nz_of: dict, pivot: np.ndarray) -
     """Whether on every level the structural dummies can be ordered so that each is solved
     from its own equation through a coefficient that is a nonzero number, the equations
     depending on earlier dummies only (a triangular block with constant diagonal: its
-    determinant is a nonzero constant)."""
+    determinant is a nonzero constant). Peels the equations left with one unsolved dummy,
+    as an explicit chain is found; no matching library is needed."""
     for lv in levels:
-        dummies = {d: b for b, d in enumerate(lv.dummies)}
-        n = len(lv.eqs)
-        if n != len(dummies):
+        dummies = set(lv.dummies)
+        if len(dummies) != len(lv.eqs):
             return False
-        rows, cols, fixed_r, fixed_c = [], [], [], []
-        for a, i in enumerate(lv.eqs):
-            for d, k in nz_of.get(i, ()):
-                if d in dummies:
-                    rows.append(a)
-                    cols.append(dummies[d])
-                    if pivot[k]:
-                        fixed_r.append(a)
-                        fixed_c.append(dummies[d])
-        inc = csr_matrix((np.ones(len(fixed_r)), (fixed_r, fixed_c)), shape=(n, n))
-        match = maximum_bipartite_matching(inc, perm_type="column")  # eq -> dummy
-        if np.any(match < 0):
-            return False
-        eq_of = np.empty(n, dtype=int)
-        eq_of[match] = np.arange(n)
-        dep = [(a, eq_of[b]) for a, b in zip(rows, cols) if eq_of[b] != a]
-        graph = csr_matrix((np.ones(len(dep)), ([a for a, _ in dep], [e for _, e in dep])),
-                           shape=(n, n))
-        k, _ = connected_components(graph, directed=True, connection="strong")
-        if k != n:  # a loop among the equations: the diagonal is not the whole story
-            return False
+        cols = {i: [(d, k) for d, k in nz_of.get(i, ()) if d in dummies] for i in lv.eqs}
+        open_count = {i: len({d for d, _ in c}) for i, c in cols.items()}
+        eqs_of: dict[int, list[int]] = {}
+        for i, c in cols.items():
+            for d in {d for d, _ in c}:
+                eqs_of.setdefault(d, []).append(i)
+        solved: set[int] = set()
+        ready = [i for i in lv.eqs if open_count[i] == 1]
+        done = 0
+        while ready:
+            i = ready.pop()
+            if open_count[i] != 1:
+                continue
+            free = [(d, k) for d, k in cols[i] if d not in solved]
+            if len({d for d, _ in free}) != 1 or not all(pivot[k] for _, k in free):
+                return False  # its last dummy enters through a coefficient that may vanish
+            d = free[0][0]
+            solved.add(d)
+            open_count[i] = 0
+            done += 1
+            for e in eqs_of[d]:
+                if open_count[e] > 0:
+                    open_count[e] -= 1
+                    if open_count[e] == 1:
+                        ready.append(e)
+        if done != len(lv.eqs):
+            return False  # a loop among the equations: the diagonal is not the whole story
     return True
 
 
@@ -399,6 +403,11 @@ def _triangular_blocks(lv: DummyLevel, var_eqs) -> list[DummyLevel]:
             if d in d_pos:
                 rows.append(a)
                 cols.append(d_pos[d])
+    # lazy: scipy.sparse takes 0.3 s to import, and a run of a compiled (or cached) model
+    # never gets here (benchmarks/startup.py)
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components, maximum_bipartite_matching
+
     n = len(eqs)
     inc = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
     match = maximum_bipartite_matching(inc, perm_type="column")  # eq -> dummy position

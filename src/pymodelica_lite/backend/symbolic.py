@@ -17,6 +17,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
 import casadi as ca
+import numpy as np
 
 from ..diagnostics import Span
 from ..errors import CompileError
@@ -157,6 +158,20 @@ def relation_value(op: str, g: float) -> float:
     return float({"<": g < 0, "<=": g <= 0, ">": g > 0, ">=": g >= 0}[op])
 
 
+def relation_values(op: str, g: np.ndarray) -> np.ndarray:
+    """`relation_value` of each element of the array g (as floats)."""
+    match op:
+        case "<":
+            return (g < 0).astype(float)
+        case "<=":
+            return (g <= 0).astype(float)
+        case ">":
+            return (g > 0).astype(float)
+        case ">=":
+            return (g >= 0).astype(float)
+    return np.array([step_value(op, x) for x in g], dtype=float)
+
+
 def value_after(op: str, g: float, dg: float) -> float:
     """The value just after the current instant, where g is at a switching point up to
     the root-finding accuracy: the side g is moving to (dg its rate)."""
@@ -198,6 +213,14 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
         name = args[0].name if isinstance(args[0], F.Var) else None
         if ctx.pre is not None and name is not None:
             return ctx.pre(name)
+        if name is not None and isinstance(ctx.symbols, ChainMap):
+            # in a model's algorithm section (inlined): pre(n) is the model's n before
+            # the event, never the section's local n (which starts at n.start)
+            base = ctx.symbols
+            while isinstance(base, ChainMap):
+                base = base.maps[-1]
+            if name in base:
+                return base[name]
         return to_sx(args[0], ctx, span, no_event=no_event)
     if f == "initial":
         return ctx.initial if ctx.initial is not None else ca.SX(0.0)
@@ -317,16 +340,26 @@ def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
 
 
 def _if(branches, else_body, local, ctx, fn, span) -> None:
+    """An if-statement: a condition that is a constant (a function evaluated with
+    numbers: parameter values) runs its branch only; otherwise both branches run, each
+    on an overlay of the locals that holds what it assigns (no copy of large local
+    arrays per branch), and what they assigned is merged with if_else."""
     if not branches:
         _run(else_body, local, ctx, fn, span)
         return
     cond, body = branches[0]
     c = to_sx(cond, _local_ctx(local, ctx, fn), span)
-    then_local = dict(local)
+    if c.is_constant():
+        if float(c) != 0.0:  # NaN too: as if_else(c, ...) would choose
+            _run(body, local, ctx, fn, span)
+        else:
+            _if(branches[1:], else_body, local, ctx, fn, span)
+        return
+    then_local = ChainMap({}, local)
     _run(body, then_local, ctx, fn, span)
-    else_local = dict(local)
+    else_local = ChainMap({}, local)
     _if(branches[1:], else_body, else_local, ctx, fn, span)
-    for k in set(then_local) | set(else_local):
+    for k in sorted(set(then_local.maps[0]) | set(else_local.maps[0])):
         a = then_local.get(k, local.get(k))
         b = else_local.get(k, local.get(k))
         merged = a if a is b else ca.if_else(c, a, b)
