@@ -81,6 +81,9 @@ class StateSelector:
             dep = ca.jacobian_sparsity(nz, varying)
             moving[sorted(set(dep.get_triplet()[0]))] = True
         self._moving = moving
+        # entries that are nonzero numbers (the coefficient 1 of b in b = a + R*r)
+        pivot = np.array([bool(nz[k].is_constant()) and float(nz[k]) != 0.0
+                          for k in range(len(jr))], dtype=bool)
         nz_of: dict[int, list[tuple[int, int]]] = {}  # equation -> (candidate, nonzero)
         for k, (r, c) in enumerate(zip(jr, jc)):
             nz_of.setdefault(rows[r], []).append((cols[c], k))
@@ -89,6 +92,14 @@ class StateSelector:
         for levels in groups:
             static = not any(moving[k] for lv in levels for i in lv.eqs
                              for _, k in nz_of.get(i, ()))
+            if not static and _unit_triangular(levels, nz_of, pivot):
+                # the structural dummies are solved one by one, each from its own equation
+                # with a constant nonzero coefficient (b = a + R*r for b, R = cos(phi) for
+                # R, w = der(phi) for der(phi)): their block's determinant is that constant,
+                # so the structural choice is valid whatever the motion. The column norms
+                # would prefer the hub's angle and position as dummies (the longest
+                # columns): a choice that degrades and is re-made again and again
+                continue
             if static and len(levels) == 1 and len(levels[0].eqs) > 1:
                 # a static level splits further, into the diagonal blocks of its BLT form
                 blocks += [self._block([lv], nz_of, static)
@@ -305,6 +316,46 @@ class StateSelector:
 
 
 # --------------------------------------------------------------------------- blocks
+
+
+def _unit_triangular(levels: list[DummyLevel], nz_of: dict, pivot: np.ndarray) -> bool:
+    """Whether on every level the structural dummies can be ordered so that each is solved
+    from its own equation through a coefficient that is a nonzero number, the equations
+    depending on earlier dummies only (a triangular block with constant diagonal: its
+    determinant is a nonzero constant). Peels the equations left with one unsolved dummy,
+    as an explicit chain is found; no matching library is needed."""
+    for lv in levels:
+        dummies = set(lv.dummies)
+        if len(dummies) != len(lv.eqs):
+            return False
+        cols = {i: [(d, k) for d, k in nz_of.get(i, ()) if d in dummies] for i in lv.eqs}
+        open_count = {i: len({d for d, _ in c}) for i, c in cols.items()}
+        eqs_of: dict[int, list[int]] = {}
+        for i, c in cols.items():
+            for d in {d for d, _ in c}:
+                eqs_of.setdefault(d, []).append(i)
+        solved: set[int] = set()
+        ready = [i for i in lv.eqs if open_count[i] == 1]
+        done = 0
+        while ready:
+            i = ready.pop()
+            if open_count[i] != 1:
+                continue
+            free = [(d, k) for d, k in cols[i] if d not in solved]
+            if len({d for d, _ in free}) != 1 or not all(pivot[k] for _, k in free):
+                return False  # its last dummy enters through a coefficient that may vanish
+            d = free[0][0]
+            solved.add(d)
+            open_count[i] = 0
+            done += 1
+            for e in eqs_of[d]:
+                if open_count[e] > 0:
+                    open_count[e] -= 1
+                    if open_count[e] == 1:
+                        ready.append(e)
+        if done != len(lv.eqs):
+            return False  # a loop among the equations: the diagonal is not the whole story
+    return True
 
 
 def _differentiated_in_model(graph: IncidenceGraph) -> list[bool]:
