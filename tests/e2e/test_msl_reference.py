@@ -99,11 +99,6 @@ TUBE_XFAIL = {
         "t = 0.5 when the three independent diode circuits are in one model (each circuit, "
         "and any two of them, simulate fine); reproducer in the lib-analog report"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
-    ROTATIONAL + "ElasticBearing": (
-        "back end: the error control ignores the nominal attribute (one abstol = tol/10 for "
-        "every unknown); springDamper.w_rel (nominal=1e-4, range 9e-4, a lightly damped "
-        "141 rad/s bearing oscillation over 10 s) drifts 9e-5 out of the tube at tol 1e-6, "
-        "and reaches the reference (1.8e-7) at tol 1e-10; Dymola scales abstol by nominal"),
 }
 DERIVATIVE_ALIAS = (
     "structure: v_rel = der(s_rel) stays an ordinary equation, so v_rel (stateSelect=prefer) "

@@ -93,3 +93,6 @@ class DaeSystem:
     # p holds the parameters and constants first, then discrete variables, inputs and
     # the initial()/terminal() flags: how many of its entries are parameters
     n_parameters: int = 0
+    # |nominal| of each state (spec 4.9.3; 1 where none is given): the integrators scale
+    # the states by it, so that the absolute tolerance of state k is abstol * nominal[k]
+    x_nominal: tuple[float, ...] = ()

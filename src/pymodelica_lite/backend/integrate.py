@@ -33,7 +33,7 @@ def window(st: RunState, t0: float, h: float, n: int) -> tuple[np.ndarray, np.nd
     v = st.variant
     f = v.integrator(n, st.options.tolerance, st.options.max_steps, st.idas_step0)
     z0 = np.concatenate([st.xd, st.z])
-    x0 = st.x if v.nx else np.zeros(1)
+    x0 = (st.x if v.x_scale is None else st.x / v.x_scale) if v.nx else np.zeros(1)
     par = np.concatenate([st.p, st.c, [t0, h]])
     # through a CasADi function buffer: the results land in numpy arrays directly
     # (converting the DM results cost as much as the integration itself)
@@ -59,6 +59,8 @@ def window(st: RunState, t0: float, h: float, n: int) -> tuple[np.ndarray, np.nd
     st.stats.solver = v.solver
     st.stats.steps += int(buf.stats().get("nsteps", 0) or 0)
     xs = xf.reshape(n, -1).T if v.nx else np.zeros((0, n))
+    if v.x_scale is not None and v.nx:
+        xs = xs * v.x_scale[:, None]  # the integrator's states are x / nominal
     return xs, _algebraics(st, xs, zf, t0, h, n)
 
 
@@ -81,21 +83,26 @@ def state_at(st: RunState, t_a: float, x, xd, z, t: float, max_steps: int | None
     f = v.integrator(1, st.options.tolerance, max_steps or st.options.max_steps,
                      st.idas_step0)
     par = np.concatenate([st.p, st.c, [t_a, t - t_a]])
-    x0 = x if v.nx else np.zeros(1)
+    x0 = (x if v.x_scale is None else x / v.x_scale) if v.nx else np.zeros(1)
     try:
         with _quiet():
             if v.explicit_w is not None:
                 out = f(x0=x0, p=par)
-                xf = np.array(out["xf"]).ravel()
+                xf = _unscaled(v, np.array(out["xf"]).ravel())
                 zf = np.array(v.f_w(xf, st.p, st.c, t)).ravel()
             else:
                 out = f(x0=x0, z0=np.concatenate([xd, z]), p=par)
                 zf = np.array(out["zf"]).ravel()
-                xf = np.array(out["xf"]).ravel() if v.nx else np.zeros(0)
+                xf = _unscaled(v, np.array(out["xf"]).ravel()) if v.nx else np.zeros(0)
     except RuntimeError as e:
         _integration_failed(st, t_a, t - t_a, str(e))
     st.stats.integrator_calls += 1
     return xf, zf[:v.nx], zf[v.nx:]
+
+
+def _unscaled(v, xf: np.ndarray) -> np.ndarray:
+    """The states from the integrator's scaled ones (`Variant.x_scale`)."""
+    return xf if v.x_scale is None else xf * v.x_scale
 
 
 def locate_failure(st: RunState, t_a: float, h: float, err: SimulationError) -> None:

@@ -147,6 +147,9 @@ class Variant:
     # no start depends on a parameter
     start_guess: ca.Function | np.ndarray
     init: InitialSystem
+    # the states' nominal values when some differ from 1: the integrators work on
+    # x / x_scale (None: unscaled), see `_integrator`
+    x_scale: np.ndarray | None = None
     built: _Built = field(default_factory=_Built, init=False, repr=False, compare=False)
 
     def alg_solver(self) -> ca.Function | None:
@@ -253,7 +256,15 @@ def build_variant(d: DaeSystem) -> Variant:
             for k, (c, msg, level, span) in enumerate(d.asserts)),
         initial_index=d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None,
         terminal_index=_terminal_index(d), start_guess=_start_guess(d),
-        init=_initial_system(d, explicit_w))
+        init=_initial_system(d, explicit_w), x_scale=_state_scale(d))
+
+
+def _state_scale(d: DaeSystem) -> np.ndarray | None:
+    """The states' nominal values, or None when they are all 1 (nothing to scale)."""
+    scale = np.array(d.x_nominal, dtype=float)
+    if len(scale) != d.x_sym.shape[0] or np.all(scale == 1.0):
+        return None
+    return scale
 
 
 def _pre_symbol(d: DaeSystem) -> ca.SX:
@@ -457,11 +468,19 @@ def _direct_initialization(d: DaeSystem, conds: list, explicit_w) -> ca.Function
 def _integrator(v: Variant, m: int, tol: float, max_steps: int,
                 step0: float | None) -> ca.Function:
     """CVODES on x' = xd(x) for an ODE after block solution, else IDAS on the
-    semi-explicit form, in scaled time t = t0 + tau*h over the output grid of m points."""
+    semi-explicit form, in scaled time t = t0 + tau*h over the output grid of m points.
+
+    With nominal values (`Variant.x_scale`) the integrator's states are x / nominal, as
+    Dymola and OpenModelica scale them: SUNDIALS' error test weighs state k by
+    1 / (reltol*|x_k| + abstol), so the absolute tolerance of x_k becomes
+    abstol * nominal_k (a bearing angle of nominal 1e-4 is resolved to 1e-4 of the
+    tolerance, not to the 1e-7 of a unit-sized state). Its x0 and xf are the scaled
+    values (`integrate.window` and `state_at` convert)."""
     d = v.dae
     tau, t0, h = ca.SX.sym("tau"), ca.SX.sym("t0"), ca.SX.sym("h")
     extra_state = v.nx == 0
     x = ca.SX.sym("_clock") if extra_state else d.x_sym
+    scale = v.x_scale if not extra_state else None
     grid = [k / m for k in range(1, m + 1)]
     par = ca.vertcat(d.p_sym, d.c_sym, t0, h)
     if v.built.linear_solver is None:
@@ -472,13 +491,23 @@ def _integrator(v: Variant, m: int, tol: float, max_steps: int,
             "disable_internal_warnings": True, "show_eval_warnings": False}
     if step0 is not None:
         opts["step0"] = step0
+
+    def scaled(e):  # e(x) as a function of the scaled states
+        return e if scale is None else ca.substitute(e, d.x_sym, ca.DM(scale) * x)
+
+    if scale is not None:
+        x = ca.SX.sym("x_scaled", v.nx)
     if v.explicit_w is not None and not extra_state:
-        ode = h * ca.substitute(v.explicit_w[:v.nx], d.t, t0 + tau * h)
+        ode = h * ca.substitute(scaled(v.explicit_w[:v.nx]), d.t, t0 + tau * h)
+        if scale is not None:
+            ode = ode / ca.DM(scale)
         return ca.integrator(f"cvodes{m}", "cvodes", {"x": x, "p": par, "t": tau, "ode": ode},
                              0.0, grid, opts)
     z = ca.vertcat(d.xd_sym, d.z_sym)
-    alg = ca.substitute(d.residual, d.t, t0 + tau * h)
+    alg = ca.substitute(scaled(d.residual), d.t, t0 + tau * h)
     ode = h * d.xd_sym if not extra_state else h
+    if scale is not None:
+        ode = ode / ca.DM(scale)
     opts["calc_ic"] = False  # every start is consistent (initialization, events)
     # after index reduction, the algebraic unknowns (dummy derivatives, multipliers)
     # follow the states; leaving them out of the error test keeps IDAS from failing

@@ -139,7 +139,38 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         experiment=model.experiment, units=units,
         descriptions=descriptions, graph_names=tuple(names), graph_syms=ca.vertcat(*syms),
         output_sources=tuple(src for _, src in outputs), n_parameters=len(pvars),
+        x_nominal=_nominals(original, aliases, [names[j] for j in states], params),
     )
+
+
+def _nominals(original: F.FlatModel, aliases: dict, states: list[str],
+              params: dict[str, float]) -> tuple[float, ...]:
+    """|nominal| of each state at the compiled parameter values, from the state or, when
+    it has none, from a variable eliminated as its alias (a nominal is a magnitude, so
+    the alias's sign does not matter); 1 where none is given or it is not a positive
+    finite number (the tools' default, spec 4.9.3)."""
+    by_name = {v.name: v for v in original.variables}
+    members: dict[str, list[str]] = {}
+    for n, a in aliases.items():
+        if a.target is not None:
+            members.setdefault(a.target, []).append(n)
+    out = []
+    for n in states:
+        value = 1.0
+        for m in (n, *sorted(members.get(n, ()))):
+            v = by_name.get(m)
+            e = v.attribute("nominal") if v is not None else None
+            if e is None:
+                continue
+            try:
+                x = abs(float(evaluate(e, lambda q: params[q])))
+            except (Undefined, KeyError, TypeError, ValueError, ZeroDivisionError):
+                continue
+            if np.isfinite(x) and x > 0.0:
+                value = x
+                break
+        out.append(value)
+    return tuple(out)
 
 
 def _unit(v: F.FlatVar) -> str:
