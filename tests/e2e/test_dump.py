@@ -87,8 +87,9 @@ def test_structure_of_the_pendulum(tmp_path, capsys):
         "  equation 1 -> 7",
         "  equation 4 -> 5",
         "  equation 5 -> 8",
-        "states: y, vy",
-        "dummy derivatives: der(x), der(vx), der(der(x)), der(der(y))",
+        # among equal priorities the variables with fixed start values (x, vx) stay states
+        "states: x, vx",
+        "dummy derivatives: der(y), der(vy), der(der(x)), der(der(y))",
     ]
 
 
@@ -96,8 +97,8 @@ def test_dae_of_the_pendulum(tmp_path, capsys):
     lines = _dump(tmp_path, capsys, PENDULUM, "Pendulum", "dae")
     assert lines[:6] == [
         "DAE of Pendulum: x' = xd, 0 = F(x, xd, z, p, c, t)",
-        "states x (2): y, vy",
-        "algebraic z (7): x, vx, lam, der(x), der(vx), der(der(x)), der(der(y))",
+        "states x (2): x, vx",
+        "algebraic z (7): y, vy, lam, der(y), der(vy), der(der(x)), der(der(y))",
         "parameters p (4)",
         "event conditions c (0): ",
         "residuals F:"]

@@ -100,28 +100,20 @@ TUBE_XFAIL = {
         "and any two of them, simulate fine); reproducer in the lib-analog report"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
 }
-DERIVATIVE_ALIAS = (
-    "structure: v_rel = der(s_rel) stays an ordinary equation, so v_rel (stateSelect=prefer) "
-    "is never differentiated and never a state candidate; the reduction keeps the default "
-    "mass velocity as the state (Dymola substitutes der(s_rel) = v_rel, then the velocity "
-    "constraint is differentiated once more and the preferred v_rel wins); the results agree "
-    "in the tube")
 STATES_XFAIL = {
-    TRANSL + "Damper": DERIVATIVE_ALIAS,
-    TRANSL + "Oscillator": DERIVATIVE_ALIAS,
-    TRANSL + "ElastoGap": DERIVATIVE_ALIAS,
+    TRANSL + "ElastoGap": (
+        "state selection: pml keeps springDamper2.s_rel/v_rel and elastoGap2.s_rel/v_rel (one "
+        "relative pair per mass, the dummy-derivative choice of Mattsson & Soederlind: a "
+        "state's derivative is a state or a dummy); Dymola keeps springDamper1.v_rel with "
+        "springDamper2.s_rel (and likewise for the gaps), a velocity from one element and a "
+        "position from the other, which that rule cannot give; the results agree in the "
+        "tube"),
     TRANSL + "InitialConditions": (
-        DERIVATIVE_ALIAS + "; and among equal priorities the positions kept are those of the "
-        "later masses (sd1.flange_b.s, sd2.flange_b.s, aliases of m2 and m4) where Dymola keeps "
-        "m1.s and m3.s"),
-    ANALOG + "CauerLowPassAnalog": (
-        "structure: alias elimination keeps C1.p.v, C2.n.v, C4.n.v as the states, the "
-        "aliases of C1.v, C3.v, C5.v (the capacitors' n pins are grounded or shared); the "
-        "representative should be the differentiated variable"),
+        "state selection: among equal priorities and equally fixed starts (m3 and m4 both "
+        "fix s and v) pml's tie-break (the earlier-indexed derivative becomes the dummy) "
+        "keeps m4.s/m4.v where Dymola keeps m3.s/m3.v; system 2 (m1, sd1) agrees; the "
+        "results agree in the tube"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
-    BLOCKS + "PID_Controller": (
-        "state selection picks inertia2.phi/inertia2.w where Dymola picks inertia1.phi/"
-        "inertia1.w (the ones with fixed=true start values); the results agree in the tube"),
 }
 
 _models: dict[str, pml.Model] = {}

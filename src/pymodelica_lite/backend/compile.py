@@ -18,12 +18,20 @@ from ..flat import ir as F
 from ..flat.builtins import BUILTIN_ENUMS
 from ..structure.algorithms import algorithms_as_equations
 from ..structure.alias import AliasResult, eliminate_aliases
+from ..structure.derivative_alias import eliminate_derivative_aliases
 from ..structure.dummy_derivatives import select_states
 from ..structure.errors import StateSelectionError, StructuralError
-from ..structure.graph import IndexReduction, Matching, StateSelection, lump_derivatives
+from ..structure.graph import (
+    IndexReduction,
+    Matching,
+    StateSelect,
+    StateSelection,
+    lump_derivatives,
+)
 from ..structure.incidence import ContinuousSystem, build_system, state_priorities
 from ..structure.matching import diagnose, match
 from ..structure.pantelides import reduce_index
+from ..structure.preferred import preferred_derivatives, with_derivatives
 from .dae import DaeSystem
 from .dynamic_states import StateSelector
 from .model import CompiledModel, build_variant
@@ -60,19 +68,27 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) 
     lap("parameters")
     # algorithm sections first become equations, so that alias elimination never rewrites
     # the targets of their assignments (structure/algorithms.py)
-    tr.aliases = eliminate_aliases(algorithms_as_equations(flat))
+    aliases = eliminate_aliases(algorithms_as_equations(flat))
+    enums = _enum_values(flat, values)
+    # derivative aliases v = der(x) for the v that stateSelect prefers as states
+    preferred = {n for n, p in state_priorities(aliases.model, enums).items()
+                 if p >= StateSelect.PREFER}
+    tr.aliases = eliminate_derivative_aliases(aliases, preferred)
     lap("alias elimination")
     model = tr.aliases.model
-    tr.system = build_system(model, state_priorities(model, _enum_values(flat, values)))
+    tr.system = build_system(model, state_priorities(model, enums), tr.aliases.derivatives)
     lap("incidence")
     _reduce(tr, flat, values, lap)
-    tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
+    al = tr.aliases
+    tr.dae = reassemble(tr.system, tr.reduction, tr.selection, al.aliases, flat, values,
+                        al.derivatives, al.derivative_equations)
     lap("reassembly")
     selector = _selector(tr)
-    system, reduction, aliases = tr.system, tr.reduction, tr.aliases.aliases
+    system, reduction = tr.system, tr.reduction
 
     def rebuild(selection):
-        return reassemble(system, reduction, selection, aliases, flat, values)
+        return reassemble(system, reduction, selection, al.aliases, flat, values,
+                          al.derivatives, al.derivative_equations)
 
     default = build_variant(tr.dae)
     lap("casadi functions")
@@ -85,10 +101,8 @@ def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) 
     """Index reduction and state selection into `tr`; their failures named (S504, S505),
     a structurally singular system with the user's equations as written (S501)."""
     try:
-        tr.reduction, tr.matching = reduce_index(tr.system.graph)
-        lap("index reduction")
-        tr.selection = select_states(tr.reduction, tr.matching)
-        lap("state selection")
+        tr.reduction, tr.matching, tr.selection = _reduce_preferring(tr.system)
+        lap("index reduction and state selection")
     except StateSelectionError as e:
         raise _named(e, tr.system, "S505", "the states cannot be selected") from None
     except StructuralError as e:
@@ -96,6 +110,30 @@ def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) 
         # (before alias elimination rewrote them)
         _check_structure(build_system(flat, state_priorities(flat, _enum_values(flat, values))))
         raise _named(e, tr.system, "S504", "index reduction failed") from None
+
+
+def _reduce_preferring(system: ContinuousSystem):
+    """Pantelides and the dummy derivatives, with each preferred derivative alias (v =
+    der(x), stateSelect prefer or always, der(v) nowhere) given a derivative of its own
+    (`structure.preferred`) so that it can be a state, as Dymola makes the standard
+    library's relative velocities states; those that still end up no state lose it again
+    and the reduction is repeated without them (at most once per such variable; in
+    practice once). Failures of the reduction are those of the plain graph."""
+    graph = system.graph
+    tentative = preferred_derivatives(graph)
+    while tentative:
+        try:
+            red, m = reduce_index(with_derivatives(graph, tentative))
+            sel = select_states(red, m)
+        except StructuralError:
+            break  # the plain graph's reduction says what is wrong
+        states = set(sel.states)
+        kept = [v for v in tentative if v in states]
+        if kept == tentative:
+            return red, m, sel
+        tentative = kept
+    red, m = reduce_index(graph)
+    return red, m, select_states(red, m)
 
 
 def _selector(tr: CompileTrace) -> StateSelector | None:

@@ -17,6 +17,7 @@ import numpy as np
 
 from ..errors import CompileError
 from ..flat import ir as F
+from ..flat import names as N
 from ..flat.evaluate import Undefined, evaluate
 from ..flat.printer import expr as show
 from ..structure.graph import IndexReduction, StateSelection
@@ -26,7 +27,14 @@ from .symbolic import SymbolContext, to_sx
 
 
 def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelection,
-               aliases: dict, original: F.FlatModel, params: dict[str, float]) -> DaeSystem:
+               aliases: dict, original: F.FlatModel, params: dict[str, float],
+               derivatives: dict[str, str] | None = None,
+               derivative_equations: dict | None = None) -> DaeSystem:
+    """The DAE of the reduced system with the states of `sel` (see the module docstring);
+    `derivatives` (x -> v) and `derivative_equations` (x -> the removed v = der(x)) are
+    the derivative aliases (`structure.derivative_alias`)."""
+    derivatives = derivatives or {}
+    derivative_equations = derivative_equations or {}
     g = red.graph
     names = system.graph_names(g)
     syms = [ca.SX.sym(n) for n in names]
@@ -75,12 +83,14 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     state_ders = [g.var_to_der[j] for j in states]
     taken = set(states) | set(state_ders)
     z_idx = [j for j in range(g.n_vars) if j not in taken]
-    if len(residuals) != len(state_ders) + len(z_idx):
+    if len(residuals) + len(set(states) & set(state_ders)) != len(state_ders) + len(z_idx):
         raise CompileError(
             "C601", f"after index reduction there are {len(residuals)} equations for "
                     f"{len(state_ders) + len(z_idx)} unknowns", None)
+    xd_syms, xd_names = _state_derivatives(states, state_ders, names, syms, residuals, rows,
+                                           derivative_equations)
     x_sym = ca.vertcat(*[syms[j] for j in states]) if states else ca.SX(0, 1)
-    xd_sym = ca.vertcat(*[syms[j] for j in state_ders]) if states else ca.SX(0, 1)
+    xd_sym = ca.vertcat(*xd_syms) if states else ca.SX(0, 1)
     z_sym = ca.vertcat(*[syms[j] for j in z_idx]) if z_idx else ca.SX(0, 1)
     pre_p = ca.SX.sym("pre", len(p_names))
     index_of = {n: i for i, n in enumerate(p_names)}
@@ -122,11 +132,14 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     outputs = _outputs(original, aliases, symbols)
     # the derivatives the model writes (der(x) of its states), as other tools record them
     outputs += [(names[j], (names[j], 1.0, 0.0)) for j in system.derivative_vars()]
+    # and der(x) of a derivative alias v = der(x): v
+    outputs += [(N.derivative(x), (v, 1.0, 0.0)) for x, v in derivatives.items()
+                if v in symbols]
     units = {v.name: _unit(v) for v in original.variables if _unit(v)}
     descriptions = {v.name: v.description for v in original.variables if v.description}
     return DaeSystem(
         name=model.name, t=t, x=tuple(names[j] for j in states),
-        xd=tuple(names[j] for j in state_ders), x_sym=x_sym, xd_sym=xd_sym,
+        xd=tuple(xd_names), x_sym=x_sym, xd_sym=xd_sym,
         z=tuple(names[j] for j in z_idx), z_sym=z_sym, p=tuple(p_names),
         p_sym=ca.vertcat(*p_syms) if p_syms else ca.SX(0, 1), p_values=tuple(p_values),
         residual=ca.vertcat(*residuals) if residuals else ca.SX(0, 1), rows=tuple(rows),
@@ -171,6 +184,30 @@ def _nominals(original: F.FlatModel, aliases: dict, states: list[str],
                 break
         out.append(value)
     return tuple(out)
+
+
+def _state_derivatives(states, state_ders, names, syms, residuals, rows,
+                       derivative_equations):
+    """The symbols and names of the states' derivatives. A state whose derivative is
+    itself a state (s and v of a derivative alias v = der(s)) gets its own symbol
+    `der(s)` and the residual `der(s) - v` back (the DAE's x and xd are distinct
+    unknowns; appended to `residuals` and `rows`)."""
+    is_state = set(states)
+    out_syms, out_names = [], []
+    for j, k in zip(states, state_ders):
+        if k not in is_state:
+            out_syms.append(syms[k])
+            out_names.append(names[k])
+            continue
+        name = N.derivative(names[j])
+        d = ca.SX.sym(name)
+        out_syms.append(d)
+        out_names.append(name)
+        residuals.append(d - syms[k])
+        eq = derivative_equations.get(names[j])
+        origin = eq.origin if eq is not None else F.EquationOrigin(F.OriginKind.DECLARED)
+        rows.append(Row(f"{names[k]} = {name}", origin, eq.span if eq is not None else None, 0))
+    return out_syms, out_names
 
 
 def _unit(v: F.FlatVar) -> str:

@@ -14,7 +14,7 @@ different fixed start values in one set are an error (S506).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 from ..diagnostics import Note
 from ..errors import StructureError
@@ -34,6 +34,10 @@ class Alias:
 class AliasResult:
     model: F.FlatModel
     aliases: dict[str, Alias]
+    # x -> v for each derivative alias v = der(x) (structure.derivative_alias)
+    derivatives: dict[str, str] = field(default_factory=dict)
+    # x -> the equation v = der(x) that was removed (its origin and span, for messages)
+    derivative_equations: dict[str, F.FlatEquation] = field(default_factory=dict)
 
 
 def _is_unknown(v: F.FlatVar | None) -> bool:
@@ -108,7 +112,9 @@ class _SignedUnionFind:
         return True
 
 
-def eliminate_aliases(model: F.FlatModel) -> AliasResult:
+def eliminate_aliases(model: F.FlatModel, differentiated: set[str] = frozenset()) -> AliasResult:
+    """The model without its alias equations (module docstring); `differentiated` names
+    variables that count as differentiated beyond those in der() (derivative aliases)."""
     vars_by_name = {v.name: v for v in model.variables}
 
     def is_unknown(n):
@@ -142,7 +148,7 @@ def eliminate_aliases(model: F.FlatModel) -> AliasResult:
     for r, (value, eq) in constants.items():
         root, s = uf.find(r)
         roots_const[root] = value * s
-    derivated = _differentiated_names(model)
+    derivated = _differentiated_names(model) | set(differentiated)
     members: dict[str, list[tuple[str, float]]] = {}
     for name in list(uf.parent):
         root, s = uf.find(name)

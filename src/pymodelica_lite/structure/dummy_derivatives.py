@@ -18,9 +18,11 @@ derivative less — which keeps the choice consistent (a dummy's derivative is a
 
 Priorities: making d a dummy costs the variable p with der(p) = d its place as a state, so
 candidates are tried in increasing priority of p; then preferring a p that is itself a
-derivative (so that declared variables rather than der(x) stay states); then in increasing
-highest priority further down p's chain (a look-ahead: such a dummy makes a preferred
-variable a candidate one level down); then by index. Trying candidates greedily in this
+der(x) variable (so that declared variables, derivative aliases `v = der(x)` among them,
+rather than der(x) stay states; `IncidenceGraph.declared`); then in increasing highest
+priority further down p's chain (a look-ahead: such a dummy makes a preferred variable a
+candidate one level down); then chains without a fixed start value first (among equal
+priorities Dymola keeps the variables whose start values are fixed); then by index. Trying candidates greedily in this
 order and keeping each one that still extends the level's matching (augmenting path) is
 optimal for this order, because the matchable subsets of a level form a transversal matroid
 (Edmonds & Fulkerson 1965) — the same greedy as ModelingToolkit.jl's `dummy_derivative_graph!`.
@@ -94,15 +96,21 @@ def _check_certificate(g: IncidenceGraph, matching: Matching) -> None:
                                 "to a highest derivative (not a reduce_index result?)")
 
 
-def _key(g: IncidenceGraph, pred: list[int | None], d: int) -> tuple[int, int, int, int]:
+def _key(g: IncidenceGraph, pred: list[int | None], d: int) -> tuple[int, ...]:
     """Order of trial as a dummy (smallest first): see the module docstring."""
     p = pred[d]
-    chain_max, order, k = g.priority(p), 0, pred[p]
-    while k is not None:
-        chain_max = max(chain_max, g.priority(k))
-        order += 1
+    chain_max, order, k, counting = g.priority(p), 0, p, True
+    fixed = p in g.fixed
+    while pred[k] is not None:
+        # der() links from p down to a declared variable (a derivative alias v = der(x)
+        # is declared: it counts as a variable of the model, not as a der(x))
+        counting = counting and not (g.declared is not None and k < g.declared)
+        order += counting
         k = pred[k]
-    return (g.priority(p), -order, chain_max, d)
+        chain_max = max(chain_max, g.priority(k))
+        fixed = fixed or k in g.fixed
+    # among equal priorities, a chain with a fixed start value keeps its state (Dymola)
+    return (g.priority(p), -order, chain_max, fixed, d)
 
 
 def _choose(g, h, candidates, pred, var_eqs) -> DummyLevel:

@@ -41,6 +41,14 @@ class IncidenceGraph:
     # priorities for state selection (Modelica StateSelect: 0 never, 1 avoid, 2 default,
     # 3 prefer, 4 always), one per variable; empty means all default
     state_priority: tuple[int, ...] = ()
+    # variables 0 .. declared-1 are the model's own unknowns, the rest der(x) variables
+    # (None: only the variables that are no derivative count as declared); a derivative
+    # alias v = der(x) is a declared variable that is a derivative (state selection keeps
+    # declared variables as states rather than der(x) variables)
+    declared: int | None = None
+    # the variables with a fixed start value (`fixed = true`): among equal priorities
+    # state selection keeps them as states
+    fixed: frozenset[int] = frozenset()
 
     @property
     def n_eqs(self) -> int:

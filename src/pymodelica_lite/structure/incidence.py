@@ -78,8 +78,11 @@ class ContinuousSystem:
 _PRIORITY = {"never": 0, "avoid": 1, "default": 2, "prefer": 3, "always": 4}
 
 
-def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -> ContinuousSystem:
-    """The continuous system of `model` (see the module docstring)."""
+def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None,
+                 derivatives: dict[str, str] | None = None) -> ContinuousSystem:
+    """The continuous system of `model` (see the module docstring). `derivatives` maps x
+    to v for each derivative alias v = der(x) (`derivative_alias`): graph variable v is
+    then the derivative of x (its `var_to_der` link), and der(x) is v wherever it occurs."""
     unknowns = [v.name for v in model.variables
                 if v.variability is F.Variability.CONTINUOUS and v.causality is not F.Causality.INPUT]
     discrete = [v.name for v in model.variables
@@ -113,7 +116,8 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
         if id(eq) not in defining:
             add(eq)
     derivs: list[str] = []
-    der_index: dict[str, int] = {}
+    der_index: dict[str, int] = {x: index[v] for x, v in (derivatives or {}).items()
+                                 if x in index and v in index}
     eq_vars: list[tuple[int, ...]] = []
     for se in equations:
         vs: set[int] = set()
@@ -134,10 +138,37 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None) -
         var_to_der[index[name]] = k
     prio = priorities or {}
     state_priority = tuple([prio.get(n, 2) for n in unknowns] + [2] * len(derivs))
-    graph = IncidenceGraph(tuple(eq_vars), n_vars, tuple(var_to_der), (), state_priority)
+    fixed = _fixed_chains(model, index)
+    graph = IncidenceGraph(tuple(eq_vars), n_vars, tuple(var_to_der), (), state_priority,
+                           declared=len(unknowns), fixed=fixed)
     return ContinuousSystem(model, tuple(unknowns), tuple(derivs), tuple(equations), graph,
                             tuple(whens), tuple(asserts), tuple(discrete),
                             tuple(d for _, d in definitions))
+
+
+def _fixed_chains(model: F.FlatModel, index: dict[str, int]) -> frozenset[int]:
+    """The unknowns with a fixed start value, and those joined to one by equations
+    `v = der(x)` (a mass's s, v and a = der(v) count as fixed when one of them is): among
+    equal priorities state selection keeps them (`dummy_derivatives`)."""
+    parent = {n: n for n in index}
+
+    def find(n: str) -> str:
+        while parent[n] != n:
+            parent[n] = parent[parent[n]]
+            n = parent[n]
+        return n
+
+    for eq in model.equations:
+        if not isinstance(eq, F.FlatEquation):
+            continue
+        for a, b in ((eq.lhs, eq.rhs), (eq.rhs, eq.lhs)):
+            if isinstance(a, F.Var) and a.name in index and isinstance(b, F.Call) and \
+                    b.func == "der" and len(b.args) == 1 and isinstance(b.args[0], F.Var) \
+                    and b.args[0].name in index:
+                parent[find(a.name)] = find(b.args[0].name)
+    roots = {find(v.name) for v in model.variables if v.name in index
+             and isinstance(f := v.attribute("fixed"), F.Lit) and f.value is True}
+    return frozenset(j for n, j in index.items() if find(n) in roots)
 
 
 def _names_now(e: F.Expr) -> set[str]:

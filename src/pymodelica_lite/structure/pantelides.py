@@ -133,6 +133,7 @@ class _State:
             var_to_der=tuple(self.var_to_der),
             eq_to_diff=tuple(self.eq_to_diff),
             state_priority=tuple(self.priority) if self.priority is not None else (),
+            declared=graph.declared, fixed=graph.fixed,
         )
         red = IndexReduction(
             graph=reduced,
