@@ -101,8 +101,11 @@ def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) 
     """Index reduction and state selection into `tr`; their failures named (S504, S505),
     a structurally singular system with the user's equations as written (S501)."""
     try:
-        tr.reduction, tr.matching, tr.selection = _reduce_preferring(tr.system)
-        lap("index reduction and state selection")
+        spent: list[float] = [0.0]  # of it, in select_states
+        tr.reduction, tr.matching, tr.selection = _reduce_preferring(tr.system, spent)
+        lap("index reduction")
+        tr.timings["index reduction"] -= spent[0]
+        tr.timings["state selection"] = spent[0]
     except StateSelectionError as e:
         raise _named(e, tr.system, "S505", "the states cannot be selected") from None
     except StructuralError as e:
@@ -112,19 +115,29 @@ def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) 
         raise _named(e, tr.system, "S504", "index reduction failed") from None
 
 
-def _reduce_preferring(system: ContinuousSystem):
+def _reduce_preferring(system: ContinuousSystem, spent: list[float] | None = None):
     """Pantelides and the dummy derivatives, with each preferred derivative alias (v =
     der(x), stateSelect prefer or always, der(v) nowhere) given a derivative of its own
     (`structure.preferred`) so that it can be a state, as Dymola makes the standard
     library's relative velocities states; those that still end up no state lose it again
     and the reduction is repeated without them (at most once per such variable; in
-    practice once). Failures of the reduction are those of the plain graph."""
+    practice once). Failures of the reduction are those of the plain graph. `spent[0]`
+    accumulates the time of the state selections."""
+    spent = spent if spent is not None else [0.0]
+
+    def select(red, m):
+        t0 = time.perf_counter()
+        try:
+            return select_states(red, m)
+        finally:
+            spent[0] += time.perf_counter() - t0
+
     graph = system.graph
     tentative = preferred_derivatives(graph)
     while tentative:
         try:
             red, m = reduce_index(with_derivatives(graph, tentative))
-            sel = select_states(red, m)
+            sel = select(red, m)
         except StructuralError:
             break  # the plain graph's reduction says what is wrong
         states = set(sel.states)
@@ -133,7 +146,7 @@ def _reduce_preferring(system: ContinuousSystem):
             return red, m, sel
         tentative = kept
     red, m = reduce_index(graph)
-    return red, m, select_states(red, m)
+    return red, m, select(red, m)
 
 
 def _selector(tr: CompileTrace) -> StateSelector | None:

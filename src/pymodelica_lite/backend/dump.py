@@ -22,6 +22,9 @@ def dump_structure(tr: CompileTrace) -> str:
         rhs = repr(a.constant) if a.target is None else \
             (a.target if a.sign == 1.0 else f"-{a.target}")
         out.append(f"  {n} = {rhs}")
+    if tr.aliases.derivatives:  # v = der(x): v is x's derivative, not an equation
+        out.append("derivative aliases:")
+        out.extend(f"  {v} = der({x})" for x, v in tr.aliases.derivatives.items())
     out.append("equations (index: variables):")
     for i in range(g.n_eqs):
         if i < len(sysm.equations):

@@ -138,7 +138,7 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None,
         var_to_der[index[name]] = k
     prio = priorities or {}
     state_priority = tuple([prio.get(n, 2) for n in unknowns] + [2] * len(derivs))
-    fixed = _fixed_chains(model, index)
+    fixed = _fixed_chains(model, index, derivatives or {})
     graph = IncidenceGraph(tuple(eq_vars), n_vars, tuple(var_to_der), (), state_priority,
                            declared=len(unknowns), fixed=fixed)
     return ContinuousSystem(model, tuple(unknowns), tuple(derivs), tuple(equations), graph,
@@ -146,10 +146,12 @@ def build_system(model: F.FlatModel, priorities: dict[str, int] | None = None,
                             tuple(d for _, d in definitions))
 
 
-def _fixed_chains(model: F.FlatModel, index: dict[str, int]) -> frozenset[int]:
+def _fixed_chains(model: F.FlatModel, index: dict[str, int],
+                  derivatives: dict[str, str]) -> frozenset[int]:
     """The unknowns with a fixed start value, and those joined to one by equations
-    `v = der(x)` (a mass's s, v and a = der(v) count as fixed when one of them is): among
-    equal priorities state selection keeps them (`dummy_derivatives`)."""
+    `v = der(x)` or derivative aliases (a mass's s, v and a = der(v) count as fixed when
+    one of them is): among equal priorities state selection keeps them
+    (`dummy_derivatives`)."""
     parent = {n: n for n in index}
 
     def find(n: str) -> str:
@@ -166,6 +168,9 @@ def _fixed_chains(model: F.FlatModel, index: dict[str, int]) -> frozenset[int]:
                     b.func == "der" and len(b.args) == 1 and isinstance(b.args[0], F.Var) \
                     and b.args[0].name in index:
                 parent[find(a.name)] = find(b.args[0].name)
+    for x, v in derivatives.items():
+        if x in index and v in index:
+            parent[find(v)] = find(x)
     roots = {find(v.name) for v in model.variables if v.name in index
              and isinstance(f := v.attribute("fixed"), F.Lit) and f.value is True}
     return frozenset(j for n, j in index.items() if find(n) in roots)

@@ -231,3 +231,12 @@ def test_bouncing_ball_with_a_derivative_alias_velocity():
     k = np.searchsorted(r.time, 0.5*(t1 + t2))
     assert r["h"][k] == pytest.approx(
         0.5*9.81*t1*(r.time[k] - t1) - 0.5*9.81*(r.time[k] - t1)**2, abs=1e-5)
+
+
+def test_the_structure_dump_lists_the_derivative_aliases():
+    from pymodelica_lite.backend.dump import dump_structure
+
+    text = dump_structure(pml.compile("M", source=_source(RELATIVE, RELATIVE_EQS)).compiled.trace)
+    # only the preferred v_rel is aliased by the compiler; the mass's v = der(s) stays
+    assert "derivative aliases:\n  v_rel = der(s_rel)\nequations" in text
+    assert "v = der(s)" in text.split("equations (index: variables):")[1]
