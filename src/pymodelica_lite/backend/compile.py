@@ -12,7 +12,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from ..diagnostics import Note
+from ..diagnostics import InternalError, Note
 from ..errors import StructureError
 from ..flat import ir as F
 from ..flat.builtins import BUILTIN_ENUMS
@@ -31,7 +31,7 @@ from ..structure.graph import (
 from ..structure.incidence import ContinuousSystem, build_system, state_priorities
 from ..structure.matching import diagnose, match
 from ..structure.pantelides import reduce_index
-from ..structure.preferred import preferred_derivatives, with_derivatives
+from ..structure.preferred import coupled_sizes, preferred_derivatives, with_derivatives
 from .dae import DaeSystem
 from .dynamic_states import StateSelector
 from .model import CompiledModel, build_variant
@@ -115,11 +115,20 @@ def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) 
         raise _named(e, tr.system, "S504", "index reduction failed") from None
 
 
+# The largest part of the dummy-derivative levels (in equations) that a preferred
+# derivative's extension may join: the run-time selection chooses in each part once after
+# initialization, by dense pivoting (backend/dynamic_states.py), cubic in its size; a chain
+# of 100 MSL masses on SpringDampers joins one part of 400 equations (1.9 s against 2 ms
+# for the masses' own states), so such a chain keeps the masses' states.
+_COUPLED_LIMIT = 64
+
+
 def _reduce_preferring(system: ContinuousSystem, spent: list[float] | None = None):
     """Pantelides and the dummy derivatives, with each preferred derivative alias (v =
     der(x), stateSelect prefer or always, der(v) nowhere) given a derivative of its own
     (`structure.preferred`) so that it can be a state, as Dymola makes the standard
-    library's relative velocities states; those that still end up no state lose it again
+    library's relative velocities states; those that still end up no state, or whose
+    extension joins a part of the levels larger than `_COUPLED_LIMIT`, lose it again
     and the reduction is repeated without them (at most once per such variable; in
     practice once). Failures of the reduction are those of the plain graph. `spent[0]`
     accumulates the time of the state selections."""
@@ -138,10 +147,11 @@ def _reduce_preferring(system: ContinuousSystem, spent: list[float] | None = Non
         try:
             red, m = reduce_index(with_derivatives(graph, tentative))
             sel = select(red, m)
-        except StructuralError:
-            break  # the plain graph's reduction says what is wrong
+        except (StructuralError, InternalError):
+            break  # the plain graph's reduction decides (and says what is wrong)
         states = set(sel.states)
-        kept = [v for v in tentative if v in states]
+        sizes = coupled_sizes(red.graph, sel.levels, tentative)
+        kept = [v for v in tentative if v in states and sizes[v] <= _COUPLED_LIMIT]
         if kept == tentative:
             return red, m, sel
         tentative = kept

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from .graph import IncidenceGraph, StateSelect
 
-__all__ = ["preferred_derivatives", "with_derivatives"]
+__all__ = ["coupled_sizes", "preferred_derivatives", "with_derivatives"]
 
 
 def preferred_derivatives(graph: IncidenceGraph) -> list[int]:
@@ -55,3 +55,47 @@ def with_derivatives(graph: IncidenceGraph, variables: list[int]) -> IncidenceGr
     return IncidenceGraph(graph.eq_vars, n + len(variables), tuple(var_to_der),
                           graph.eq_to_diff, priority, declared=graph.declared,
                           fixed=graph.fixed)
+
+
+def coupled_sizes(graph: IncidenceGraph, levels, variables: list[int]) -> dict[int, int]:
+    """For each of `variables` (extended by `with_derivatives`), the number of level
+    equations in the connected part of the dummy-derivative levels that holds its
+    derivative: equations joined to their candidates, to the equation each was
+    differentiated from, and candidates to their integrals (the blocks the run-time
+    selection works on, `backend/dynamic_states.py`). 0 when its derivative is in no
+    level."""
+    parent: dict[tuple[str, int], tuple[str, int]] = {}
+
+    def find(a):
+        while parent.setdefault(a, a) != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    def union(a, b):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+
+    var_eqs, diff_to_eq, pred = graph.var_eqs(), graph.diff_to_eq(), graph.der_to_var()
+    for lv in levels:
+        eqs = set(lv.eqs)
+        for d in lv.candidates:
+            for i in var_eqs[d]:
+                if i in eqs:
+                    union(("v", d), ("e", i))
+            if pred[d] is not None:
+                union(("v", d), ("v", pred[d]))
+        for i in lv.eqs:
+            if diff_to_eq[i] is not None:
+                union(("e", i), ("e", diff_to_eq[i]))
+    count: dict[tuple[str, int], int] = {}
+    for lv in levels:
+        for i in lv.eqs:
+            r = find(("e", i))
+            count[r] = count.get(r, 0) + 1
+    out = {}
+    for j in variables:
+        key = ("v", graph.var_to_der[j])
+        out[j] = count.get(find(key), 0) if key in parent else 0
+    return out

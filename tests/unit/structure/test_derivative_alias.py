@@ -240,3 +240,39 @@ def test_the_structure_dump_lists_the_derivative_aliases():
     # only the preferred v_rel is aliased by the compiler; the mass's v = der(s) stays
     assert "derivative aliases:\n  v_rel = der(s_rel)\nequations" in text
     assert "v = der(s)" in text.split("equations (index: variables):")[1]
+
+
+def _msl_chain(n: int) -> str:
+    return f"""model MslChain
+  Modelica.Mechanics.Translational.Components.Fixed fixed;
+  Modelica.Mechanics.Translational.Components.Mass mass[{n}](each m = 1, each L = 0,
+    each s(fixed = true, start = 0), each v(fixed = true, start = 0));
+  Modelica.Mechanics.Translational.Components.SpringDamper sd[{n}](each c = 1e3, each d = 5);
+  Modelica.Mechanics.Translational.Sources.ConstantForce force(f_constant = 10);
+equation
+  connect(fixed.flange, sd[1].flange_a);
+  for k in 1:{n} loop
+    connect(sd[k].flange_b, mass[k].flange_a);
+  end for;
+  for k in 1:{n} - 1 loop
+    connect(mass[k].flange_b, sd[k + 1].flange_a);
+  end for;
+  connect(force.flange, mass[{n}].flange_b);
+end MslChain;"""
+
+
+def test_a_long_chain_of_relative_elements_keeps_the_cheap_selection():
+    # two masses on SpringDampers: the relative pairs are the states (as in Dymola); at
+    # twelve the extensions would join one part of 84 level equations, whose run-time
+    # choice is cubic in its size: the chain keeps the choice without them (the
+    # masses' velocities and the relative positions); the final position is the same
+    short = pml.compile("MslChain", source=_msl_chain(2))
+    assert set(short.states) == {"sd[1].s_rel", "sd[1].v_rel", "sd[2].s_rel", "sd[2].v_rel"}
+    long = pml.compile("MslChain", source=_msl_chain(12))
+    assert set(long.states) == {f"mass[{k}].v" for k in range(1, 13)} | \
+        {f"sd[{k}].s_rel" for k in range(1, 13)}
+    # a constant force of 10 N on springs of c = 1e3: at rest each stretches by f/c =
+    # 0.01 m; the damped two-mass chain has settled there after 20 s
+    r = short.simulate(stop_time=20.0, intervals=200, tolerance=1e-8)
+    assert r["sd[1].s_rel"][-1] == pytest.approx(0.01, abs=1e-5)
+    assert r["sd[2].s_rel"][-1] == pytest.approx(0.01, abs=1e-5)
