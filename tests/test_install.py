@@ -106,3 +106,11 @@ def test_wheel_installs_and_runs_from_another_directory(tmp_path) -> None:
         p = Path(line).resolve()
         assert p.is_relative_to(venv_root), f"{p} is not inside the new venv"
         assert not p.is_relative_to(REPO), f"{p} comes from the checkout"
+
+    # 5. the README's main job, on the installed wheel: the naval library is inside it
+    out = elsewhere / "solar_boat.csv"
+    _run([pml, "simulate", "SolarBoat", "-q", "-o", out], cwd=elsewhere, env=env)
+    header, *rows = out.read_text(encoding="utf-8").splitlines()
+    names = [h.strip('"') for h in header.split(",")]
+    final = dict(zip(names, (float(x) for x in rows[-1].split(","))))
+    assert 3.0 < final["velocity_m_s"] < 4.2  # the paper's Concept 1: 3.56 m/s

@@ -84,17 +84,32 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) 
                         al.derivatives, al.derivative_equations)
     lap("reassembly")
     selector = _selector(tr)
-    system, reduction = tr.system, tr.reduction
-
-    def rebuild(selection):
-        return reassemble(system, reduction, selection, al.aliases, flat, values,
-                          al.derivatives, al.derivative_equations)
-
+    rebuild = _Rebuild(tr.system, tr.reduction, al.aliases, flat, values, al.derivatives,
+                       al.derivative_equations)
     default = build_variant(tr.dae)
     lap("casadi functions")
     return CompiledModel(default=default, default_dummies=tuple(tr.selection.dummies),
                          parameters=dict(values), overrides=dict(parameters or {}), flat=flat,
                          selector=selector, builder=rebuild, trace=tr)
+
+
+@dataclass(frozen=True, slots=True, eq=False, repr=False)
+class _Rebuild:
+    """The DAE for another choice of states (`CompiledModel.builder`): data, not a
+    closure, so that a pickled model (a sweep's worker, the model cache) can still build
+    the state selections it has not used yet."""
+
+    system: object
+    reduction: object
+    aliases: object
+    flat: F.FlatModel
+    values: dict
+    derivatives: dict
+    derivative_equations: dict
+
+    def __call__(self, selection):
+        return reassemble(self.system, self.reduction, selection, self.aliases, self.flat,
+                          self.values, self.derivatives, self.derivative_equations)
 
 
 def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) -> None:

@@ -29,12 +29,12 @@ from collections.abc import Iterable, Sequence
 from dataclasses import FrozenInstanceError
 from pathlib import Path
 
-from ..diagnostics import Note, Span
+from ..diagnostics import Note, PmlError, Span
 from ..errors import LoadError
 from ..resources import library_dir
 from ..syntax import ast as A
 from ..syntax.parser import parse
-from .parse_cache import ParseCache, nested_class_names, parse_file, read_text
+from .parse_cache import ParseCache, _read_all, nested_class_names, parse_file, read_text
 
 EXTENSIONS = (".nmo", ".mo")
 
@@ -169,6 +169,13 @@ class Library:
         # directories listed (by `children`), remembered like the classes found: file
         # name -> True for a directory, False for a file
         self._listings: dict[str, dict[str, bool]] = {}
+        self._probed: set[str] = set()  # directories a class file was looked for in
+
+    def dependencies(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """(the files read, the directories listed or probed for class files) so far: what
+        a result built from this library depends on (the compiled-model cache)."""
+        dirs = {*self._listings, *self._probed, *(os.fspath(p) for p in self.path)}
+        return tuple(sorted(self._files)), tuple(sorted(dirs))
 
     def add_source(self, text: str, filename: str = "<source>") -> list[LibraryClass]:
         """Like `add_file`, for source text that is not in a file."""
@@ -242,8 +249,10 @@ class Library:
         return result
 
     def top_level_names(self) -> list[str]:
-        """Names of the top-level classes on the path (first occurrence wins)."""
-        names: list[str] = []
+        """Names of the top-level classes: those added as source or file first (they are
+        in front of the path), then those on the path (first occurrence wins)."""
+        names: list[str] = [full[0] for full, lc in self._classes.items()
+                            if len(full) == 1 and lc is not None]
         for entry in self.path:
             for n in self._names_on_disk(os.fspath(entry)):
                 if n not in names:
@@ -268,6 +277,60 @@ class Library:
             if n not in names and (n in nested or n in on_disk):
                 names.append(n)
         return names
+
+    def classes_named(self, last: str) -> list[str]:
+        """The full names of the classes named `last` anywhere on the path (for lookup by
+        a suffix), in the order of a walk of the path. A file whose text does not contain
+        `last` can define no class of that name, nested or not, so it is not parsed:
+        finding `SolarBoat` parses the package files on the way and the file that names
+        it, not the whole library (278 files and 2.5 s for the naval boat). Classes that
+        do not load are left out, as a broken unrelated file must not hide the others."""
+        needle = last.encode("utf-8")
+        mentioned: dict[str, bool] = {}
+        out: list[str] = []
+
+        def mentions(file: str) -> bool:
+            hit = mentioned.get(file)
+            if hit is None:
+                try:
+                    hit = needle in _read_all(file)
+                except OSError:  # source text added without a file: already parsed
+                    hit = True
+                mentioned[file] = hit
+            return hit
+
+        def worth(parent: LibraryClass | None, name: str) -> bool:
+            if parent is None and self._classes.get((name,)) is not None:
+                return True  # loaded already (or added with add_file/add_source)
+            if parent is not None and _nested(parent.definition, name) is not None:
+                return mentions(os.fspath(parent.file))  # in the parent's (parsed) file
+            dirs = [os.fspath(p) for p in self.path] if parent is None else (
+                [os.fspath(parent._directory)] if parent._directory is not None else [])
+            for d in dirs:
+                hit = self._class_file(d, name)
+                if hit is not None:  # a package directory may hold it deeper down
+                    return hit[1] is not None or mentions(hit[0])
+            return False
+
+        def visit(parts: tuple[str, ...], parent: LibraryClass | None) -> None:
+            if not worth(parent, parts[-1]):
+                return
+            try:
+                cls = self.lookup(parts)
+                children = self.children(cls) if cls is not None else []
+            except PmlError:  # a file that does not load hides only its own classes
+                return
+            if cls is None:
+                return
+            if cls.name == last:
+                out.append(cls.dotted)
+            for n in children:
+                visit((*parts, n), cls)
+
+        added = [p[0] for p, c in self._classes.items() if len(p) == 1 and c is not None]
+        for top in dict.fromkeys([*added, *self.top_level_names()]):
+            visit((top,), None)
+        return out
 
     def walk(self, cls: LibraryClass) -> Iterable[LibraryClass]:
         """`cls` and every class inside it, depth first. This loads every file of the
@@ -323,6 +386,7 @@ class Library:
         which cost less than listing a directory to look up one name in it."""
         entries = self._listings.get(directory)
         sub = _join(directory, name)
+        self._probed.add(directory)
         if entries is None:
             for fn in _PACKAGE_FILES:  # a file in `sub` only if `sub` is a directory
                 pkg = _join(sub, fn)
