@@ -7,6 +7,7 @@ never sees (or touches) the environment running the tests."""
 
 from __future__ import annotations
 
+import csv
 import os
 import subprocess
 import sys
@@ -110,7 +111,6 @@ def test_wheel_installs_and_runs_from_another_directory(tmp_path) -> None:
     # 5. the README's main job, on the installed wheel: the naval library is inside it
     out = elsewhere / "solar_boat.csv"
     _run([pml, "simulate", "SolarBoat", "-q", "-o", out], cwd=elsewhere, env=env)
-    header, *rows = out.read_text(encoding="utf-8").splitlines()
-    names = [h.strip('"') for h in header.split(",")]
-    final = dict(zip(names, (float(x) for x in rows[-1].split(","))))
+    header, *rows = csv.reader(out.read_text(encoding="utf-8").splitlines())
+    final = dict(zip(header, (float(x) for x in rows[-1])))
     assert 3.0 < final["velocity_m_s"] < 4.2  # the paper's Concept 1: 3.56 m/s
