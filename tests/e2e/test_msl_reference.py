@@ -100,33 +100,28 @@ TUBE_XFAIL = {
         "and any two of them, simulate fine); reproducer in the lib-analog report"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
     ROTATIONAL + "ElasticBearing": (
-        "back end: the error control ignores the nominal attribute (one abstol = tol/10 for "
-        "every unknown); springDamper.w_rel (nominal=1e-4, range 9e-4, a lightly damped "
-        "141 rad/s bearing oscillation over 10 s) drifts 9e-5 out of the tube at tol 1e-6, "
-        "and reaches the reference (1.8e-7) at tol 1e-10; Dymola scales abstol by nominal"),
+        "back end: the run-time state selection replaces the bearing's springDamper.w_rel "
+        "(nominal 1e-4, a structural state) by housing.w at t = 0, so the nominal-scaled "
+        "error control no longer applies to w_rel, which drifts 9.9e-5 out of the tube at "
+        "tol 1e-7 as before; it passed with the nominal scaling on c97bc7c, and main at "
+        "84f1cce alone does not switch: the switch comes from the derivative alias "
+        "w_rel = der(phi_rel) together with main's new dummy-derivative order (not yet "
+        "understood)"),
 }
-DERIVATIVE_ALIAS = (
-    "structure: v_rel = der(s_rel) stays an ordinary equation, so v_rel (stateSelect=prefer) "
-    "is never differentiated and never a state candidate; the reduction keeps the default "
-    "mass velocity as the state (Dymola substitutes der(s_rel) = v_rel, then the velocity "
-    "constraint is differentiated once more and the preferred v_rel wins); the results agree "
-    "in the tube")
 STATES_XFAIL = {
-    TRANSL + "Damper": DERIVATIVE_ALIAS,
-    TRANSL + "Oscillator": DERIVATIVE_ALIAS,
-    TRANSL + "ElastoGap": DERIVATIVE_ALIAS,
+    TRANSL + "ElastoGap": (
+        "state selection: pml keeps springDamper2.s_rel/v_rel and elastoGap2.s_rel/v_rel (one "
+        "relative pair per mass, the dummy-derivative choice of Mattsson & Soederlind: a "
+        "state's derivative is a state or a dummy); Dymola keeps springDamper1.v_rel with "
+        "springDamper2.s_rel (and likewise for the gaps), a velocity from one element and a "
+        "position from the other, which that rule cannot give; the results agree in the "
+        "tube"),
     TRANSL + "InitialConditions": (
-        DERIVATIVE_ALIAS + "; and among equal priorities the positions kept are those of the "
-        "later masses (sd1.flange_b.s, sd2.flange_b.s, aliases of m2 and m4) where Dymola keeps "
-        "m1.s and m3.s"),
-    ANALOG + "CauerLowPassAnalog": (
-        "structure: alias elimination keeps C1.p.v, C2.n.v, C4.n.v as the states, the "
-        "aliases of C1.v, C3.v, C5.v (the capacitors' n pins are grounded or shared); the "
-        "representative should be the differentiated variable"),
+        "state selection: among equal priorities and equally fixed starts (m3 and m4 both "
+        "fix s and v) pml's tie-break (the earlier-indexed derivative becomes the dummy) "
+        "keeps m4.s/m4.v where Dymola keeps m3.s/m3.v; system 2 (m1, sd1) agrees; the "
+        "results agree in the tube"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
-    BLOCKS + "PID_Controller": (
-        "state selection picks inertia2.phi/inertia2.w where Dymola picks inertia1.phi/"
-        "inertia1.w (the ones with fixed=true start values); the results agree in the tube"),
 }
 
 _models: dict[str, pml.Model] = {}

@@ -14,18 +14,26 @@ from dataclasses import dataclass, field
 
 import casadi as ca
 
-from ..diagnostics import Note
+from ..diagnostics import InternalError, Note
 from ..errors import StructureError
 from ..flat import ir as F
 from ..flat.builtins import BUILTIN_ENUMS
 from ..structure.algorithms import algorithms_as_equations
 from ..structure.alias import AliasResult, eliminate_aliases
+from ..structure.derivative_alias import eliminate_derivative_aliases
 from ..structure.dummy_derivatives import select_states
 from ..structure.errors import StateSelectionError, StructuralError
-from ..structure.graph import IndexReduction, Matching, StateSelection, lump_derivatives
+from ..structure.graph import (
+    IndexReduction,
+    Matching,
+    StateSelect,
+    StateSelection,
+    lump_derivatives,
+)
 from ..structure.incidence import ContinuousSystem, build_system, state_priorities
 from ..structure.matching import diagnose, match
 from ..structure.pantelides import reduce_index
+from ..structure.preferred import coupled_sizes, preferred_derivatives, with_derivatives
 from .dae import DaeSystem
 from .dynamic_states import StateSelector
 from .model import CompiledModel, build_variant
@@ -62,16 +70,24 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) 
     lap("parameters")
     # algorithm sections first become equations, so that alias elimination never rewrites
     # the targets of their assignments (structure/algorithms.py)
-    tr.aliases = eliminate_aliases(algorithms_as_equations(flat))
+    aliases = eliminate_aliases(algorithms_as_equations(flat))
+    enums = _enum_values(flat, values)
+    # derivative aliases v = der(x) for the v that stateSelect prefers as states
+    preferred = {n for n, p in state_priorities(aliases.model, enums).items()
+                 if p >= StateSelect.PREFER}
+    tr.aliases = eliminate_derivative_aliases(aliases, preferred)
     lap("alias elimination")
     model = tr.aliases.model
-    tr.system = build_system(model, state_priorities(model, _enum_values(flat, values)))
+    tr.system = build_system(model, state_priorities(model, enums), tr.aliases.derivatives)
     lap("incidence")
     _reduce(tr, flat, values, lap)
-    tr.dae = reassemble(tr.system, tr.reduction, tr.selection, tr.aliases.aliases, flat, values)
+    al = tr.aliases
+    tr.dae = reassemble(tr.system, tr.reduction, tr.selection, al.aliases, flat, values,
+                        al.derivatives, al.derivative_equations)
     lap("reassembly")
     selector = _selector(tr)
-    rebuild = _Rebuild(tr.system, tr.reduction, tr.aliases.aliases, flat, values)
+    rebuild = _Rebuild(tr.system, tr.reduction, al.aliases, flat, values, al.derivatives,
+                       al.derivative_equations)
     default = build_variant(tr.dae)
     lap("casadi functions")
     return CompiledModel(default=default, default_dummies=tuple(tr.selection.dummies),
@@ -90,20 +106,23 @@ class _Rebuild:
     aliases: object
     flat: F.FlatModel
     values: dict
+    derivatives: dict
+    derivative_equations: dict
 
     def __call__(self, selection):
         return reassemble(self.system, self.reduction, selection, self.aliases, self.flat,
-                          self.values)
+                          self.values, self.derivatives, self.derivative_equations)
 
 
 def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) -> None:
     """Index reduction and state selection into `tr`; their failures named (S504, S505),
     a structurally singular system with the user's equations as written (S501)."""
     try:
-        tr.reduction, tr.matching = reduce_index(tr.system.graph)
+        spent: list[float] = [0.0]  # of it, in select_states
+        tr.reduction, tr.matching, tr.selection = _reduce_preferring(tr.system, spent)
         lap("index reduction")
-        tr.selection = select_states(tr.reduction, tr.matching)
-        lap("state selection")
+        tr.timings["index reduction"] -= spent[0]
+        tr.timings["state selection"] = spent[0]
     except StateSelectionError as e:
         raise _named(e, tr.system, "S505", "the states cannot be selected") from None
     except StructuralError as e:
@@ -111,6 +130,50 @@ def _reduce(tr: CompileTrace, flat: F.FlatModel, values: dict[str, float], lap) 
         # (before alias elimination rewrote them)
         _check_structure(build_system(flat, state_priorities(flat, _enum_values(flat, values))))
         raise _named(e, tr.system, "S504", "index reduction failed") from None
+
+
+# The largest part of the dummy-derivative levels (in equations) that a preferred
+# derivative's extension may join: the run-time selection chooses in each part once after
+# initialization, by dense pivoting (backend/dynamic_states.py), cubic in its size; a chain
+# of 100 MSL masses on SpringDampers joins one part of 400 equations (1.9 s against 2 ms
+# for the masses' own states), so such a chain keeps the masses' states.
+_COUPLED_LIMIT = 64
+
+
+def _reduce_preferring(system: ContinuousSystem, spent: list[float] | None = None):
+    """Pantelides and the dummy derivatives, with each preferred derivative alias (v =
+    der(x), stateSelect prefer or always, der(v) nowhere) given a derivative of its own
+    (`structure.preferred`) so that it can be a state, as Dymola makes the standard
+    library's relative velocities states; those that still end up no state, or whose
+    extension joins a part of the levels larger than `_COUPLED_LIMIT`, lose it again
+    and the reduction is repeated without them (at most once per such variable; in
+    practice once). Failures of the reduction are those of the plain graph. `spent[0]`
+    accumulates the time of the state selections."""
+    spent = spent if spent is not None else [0.0]
+
+    def select(red, m):
+        t0 = time.perf_counter()
+        try:
+            return select_states(red, m)
+        finally:
+            spent[0] += time.perf_counter() - t0
+
+    graph = system.graph
+    tentative = preferred_derivatives(graph)
+    while tentative:
+        try:
+            red, m = reduce_index(with_derivatives(graph, tentative))
+            sel = select(red, m)
+        except (StructuralError, InternalError):
+            break  # the plain graph's reduction decides (and says what is wrong)
+        states = set(sel.states)
+        sizes = coupled_sizes(red.graph, sel.levels, tentative)
+        kept = [v for v in tentative if v in states and sizes[v] <= _COUPLED_LIMIT]
+        if kept == tentative:
+            return red, m, sel
+        tentative = kept
+    red, m = reduce_index(graph)
+    return red, m, select(red, m)
 
 
 def _selector(tr: CompileTrace) -> StateSelector | None:

@@ -18,16 +18,19 @@ derivative less — which keeps the choice consistent (a dummy's derivative is a
 
 Priorities: making d a dummy costs the variable p with der(p) = d its place as a state, so
 candidates are tried in increasing priority of p; then preferring a p that is itself a
-derivative (so that declared variables rather than der(x) stay states); then in increasing
-highest priority further down p's chain (a look-ahead: such a dummy makes a preferred
-variable a candidate one level down); then trying first the p whose chain has no variable
+der(x) variable (so that declared variables, derivative aliases `v = der(x)` among them,
+rather than der(x) stay states; `IncidenceGraph.declared`); then in increasing highest
+priority further down p's chain (a look-ahead: such a dummy makes a preferred variable a
+candidate one level down); then trying first the p whose chain has no variable
 differentiated in the model's own equations (so that `w = der(phi)` keeps phi a state rather
 than `R = cos(phi)`, whose derivative only the index reduction introduced: the rule of
 Dymola and OpenModelica, and cos(phi) as a state loses phi's sign and is singular at
-phi = 0); then trying first the candidates that occur in the fewest of the level's
-equations (a body that every rigid constraint of the level refers to, the hull all the
-parts are fixed to, keeps its position and angle as states, and each part's position is
-computed from it by its own equation); then by index. Trying candidates greedily in this
+phi = 0); then chains without a fixed start value first (among equal priorities Dymola
+keeps the variables whose start values are fixed); then trying first the candidates that
+occur in the fewest of the level's equations (a body that every rigid constraint of the
+level refers to, the hull all the parts are fixed to, keeps its position and angle as
+states, and each part's position is computed from it by its own equation); then by index.
+Trying candidates greedily in this
 order and keeping each one that still extends the level's matching (augmenting path) is
 optimal for this order, because the matchable subsets of a level form a transversal matroid
 (Edmonds & Fulkerson 1965) — the same greedy as ModelingToolkit.jl's `dummy_derivative_graph!`.
@@ -114,16 +117,22 @@ def _declared_derivatives(g: IncidenceGraph, diff_to_eq: list[int | None],
 
 
 def _key(g: IncidenceGraph, pred: list[int | None], declared: list[bool], n_eqs: int,
-         d: int) -> tuple[int, int, int, bool, int, int]:
+         d: int) -> tuple[int, ...]:
     """Order of trial as a dummy (smallest first): see the module docstring."""
     p = pred[d]
-    chain_max, order, k, in_model = g.priority(p), 0, pred[p], declared[p]
-    while k is not None:
+    chain_max, order, k, counting = g.priority(p), 0, p, True
+    in_model, fixed = declared[p], p in g.fixed
+    while pred[k] is not None:
+        # der() links from p down to a declared variable (a derivative alias v = der(x)
+        # is declared: it counts as a variable of the model, not as a der(x))
+        counting = counting and not (g.declared is not None and k < g.declared)
+        order += counting
+        k = pred[k]
         chain_max = max(chain_max, g.priority(k))
         in_model = in_model or declared[k]
-        order += 1
-        k = pred[k]
-    return (g.priority(p), -order, chain_max, in_model, n_eqs, d)
+        fixed = fixed or k in g.fixed
+    # among equal priorities, a chain with a fixed start value keeps its state (Dymola)
+    return (g.priority(p), -order, chain_max, in_model, fixed, n_eqs, d)
 
 
 def _choose(g, h, candidates, pred, var_eqs, declared) -> DummyLevel:
