@@ -69,6 +69,7 @@ EXAMPLES = {
     ROTATIONAL + "Backlash":
         _ex({"elastoBacklash.phi_rel", "elastoBacklash.w_rel", "elastoBacklash2.phi_rel",
              "elastoBacklash2.w_rel", "springDamper.phi_rel", "springDamper.w_rel"}, 1.0, 0.001),
+    ROTATIONAL + "RollingWheel": _ex({"inertia.phi", "inertia.w"}, 5.0, 0.001),
     "Modelica.Thermal.HeatTransfer.Examples.TwoMasses": _ex({"mass1.T", "mass2.T"}, 1.0, 0.001),
     "Modelica.Thermal.HeatTransfer.Examples.ControlledTemperature":
         _ex({"heatCapacitor.T"}, 10.0, 0.001),
@@ -124,6 +125,10 @@ STATES_XFAIL = {
         "aliases of C1.v, C3.v, C5.v (the capacitors' n pins are grounded or shared); the "
         "representative should be the differentiated variable"),
     ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
+    ROTATIONAL + "RollingWheel": (
+        "state selection picks mass.v and idealRollingWheel.flangeT.s (the alias of mass.s) "
+        "where Dymola picks inertia.phi/inertia.w (the ones with fixed=true start values, "
+        "tied to the mass by the wheel's rolling constraint); the results agree in the tube"),
     BLOCKS + "PID_Controller": (
         "state selection picks inertia2.phi/inertia2.w where Dymola picks inertia1.phi/"
         "inertia1.w (the ones with fixed=true start values); the results agree in the tube"),
