@@ -90,16 +90,11 @@ EXAMPLES = {
 }
 
 # Examples that cannot pass yet, with the reason (strict: they must fail until it is fixed).
-MISSING_INTEGRATOR = (
-    "needs Modelica.Blocks.Sources.Trapezoid and Modelica.Blocks.Types.LimiterHomotopy (the "
-    "Blocks branch), then Electrical.Analog.Sources.TrapezoidVoltage, "
-    "Ideal.IdealizedOpAmpLimited and Examples.OpAmps.OpAmpCircuits on top of them")
 TUBE_XFAIL = {
     ANALOG + "CharacteristicIdealDiodes": (
         "back end: IDAS fails (R706, error test) at the switching of the Ideal diode at "
         "t = 0.5 when the three independent diode circuits are in one model (each circuit, "
         "and any two of them, simulate fine); reproducer in the lib-analog report"),
-    ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
     ROTATIONAL + "ElasticBearing": (
         "back end: the error control ignores the nominal attribute (one abstol = tol/10 for "
         "every unknown); springDamper.w_rel (nominal=1e-4, range 9e-4, a lightly damped "
@@ -124,7 +119,6 @@ STATES_XFAIL = {
         "structure: alias elimination keeps C1.p.v, C2.n.v, C4.n.v as the states, the "
         "aliases of C1.v, C3.v, C5.v (the capacitors' n pins are grounded or shared); the "
         "representative should be the differentiated variable"),
-    ANALOG + "OpAmps.Integrator": MISSING_INTEGRATOR,
     ROTATIONAL + "RollingWheel": (
         "state selection picks mass.v and idealRollingWheel.flangeT.s (the alias of mass.s) "
         "where Dymola picks inertia.phi/inertia.w (the ones with fixed=true start values, "
