@@ -123,6 +123,29 @@ package Math "Elementary mathematical functions as Modelica functions"
     annotation(Inline=true);
   end log10;
 
+  package Vectors "Functions operating on vectors"
+    extends Modelica.Icons.Package;
+
+    function interpolate "Interpolate linearly in a table of strictly increasing abscissas"
+      extends Modelica.Icons.Function;
+      input Real x[:] "Abscissa values, strictly increasing";
+      input Real y[size(x, 1)] "Ordinate values";
+      input Real xi "Abscissa at which to interpolate";
+      output Real yi "Ordinate at xi (a single point: y[1]; outside x: extrapolated by the first or last segment)";
+    algorithm
+      assert(size(x, 1) > 0, "The table vectors must have at least 1 entry.");
+      // a single point gives a constant; else start on the first segment (it also
+      // extrapolates below x[1]) and move to every later segment whose left end xi has
+      // passed; the last segment extrapolates above x[end]
+      yi := y[1];
+      for k in 1:size(x, 1) - 1 loop
+        if k == 1 or xi >= x[k] then
+          yi := y[k] + (y[k + 1] - y[k])*(xi - x[k])/(x[k + 1] - x[k]);
+        end if;
+      end for;
+    end interpolate;
+  end Vectors;
+
   annotation(Documentation(info="<html><p>Wrappers of the elementary builtin functions, with unit
 types on angles.</p></html>"));
 end Math;

@@ -159,3 +159,44 @@ def test_a_boolean_defined_with_its_own_pre_is_a_hysteresis():
                                                                         tolerance=1e-10)
     # y0 = true: y is on from the start until t = 7/12 (and from 1/12 anyway)
     assert r2["x"][-1] == pytest.approx(7 / 12, abs=1e-8)
+
+
+EDGES = """
+model Edges "an Integer equation counts the rises of a Boolean defined by an equation"
+  Boolean a = time >= 0.25 and time < 0.5 or time >= 0.75;
+  Integer n(start = 0, fixed = true);
+equation
+  n = if a and not pre(a) then pre(n) + 1 else pre(n);
+end Edges;
+"""
+
+
+def test_a_discrete_equation_reads_the_new_value_of_another_at_the_same_event():
+    # the definitions hold together: n reads the a of this instant (with pre(a) the value
+    # before it); evaluated side by side on the old a, both rises were missed (n = 0)
+    r = pml.compile("Edges", source=EDGES).simulate(stop_time=1.0, intervals=100)
+    t = r.time
+    expected = (t >= 0.25).astype(float) + (t >= 0.75)
+    ok = _away(t, [0.25, 0.5, 0.75])
+    assert np.array_equal(r["n"][ok], expected[ok])
+
+
+INITIAL_DEFINITION = """
+model AtStart "discrete equations see initial() = true at initialization"
+  Real x(start = 1, fixed = true);
+  Boolean started(start = false, fixed = true);
+  Integer k(start = 0, fixed = true);
+equation
+  der(x) = -x;
+  started = initial() or pre(started);
+  k = if initial() and x > 0 then 7 else pre(k);
+end AtStart;
+"""
+
+
+def test_discrete_equations_see_initial_at_initialization_and_keep_its_result():
+    r = pml.compile("AtStart", source=INITIAL_DEFINITION).simulate(stop_time=1.0, intervals=10)
+    # initial() is true while the initial system is solved (spec 3.7.5): started and k
+    # take their initial values from it, then keep them by pre() (they were false and 0)
+    assert r["started"].all()
+    assert set(r["k"]) == {7.0}

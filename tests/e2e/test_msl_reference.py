@@ -70,6 +70,9 @@ EXAMPLES = {
         _ex({"elastoBacklash.phi_rel", "elastoBacklash.w_rel", "elastoBacklash2.phi_rel",
              "elastoBacklash2.w_rel", "springDamper.phi_rel", "springDamper.w_rel"}, 1.0, 0.001),
     ROTATIONAL + "RollingWheel": _ex({"inertia.phi", "inertia.w"}, 5.0, 0.001),
+    ROTATIONAL + "CoupledClutches":
+        _ex({"clutch1.phi_rel", "clutch1.w_rel", "clutch2.phi_rel", "clutch2.w_rel",
+             "clutch3.phi_rel", "clutch3.w_rel", "J1.phi", "J1.w"}, 1.5, 0.001),
     "Modelica.Thermal.HeatTransfer.Examples.TwoMasses": _ex({"mass1.T", "mass2.T"}, 1.0, 0.001),
     "Modelica.Thermal.HeatTransfer.Examples.ControlledTemperature":
         _ex({"heatCapacitor.T"}, 10.0, 0.001),
@@ -123,6 +126,9 @@ STATES_XFAIL = {
         "state selection picks mass.v and idealRollingWheel.flangeT.s (the alias of mass.s) "
         "where Dymola picks inertia.phi/inertia.w (the ones with fixed=true start values, "
         "tied to the mass by the wheel's rolling constraint); the results agree in the tube"),
+    ROTATIONAL + "CoupledClutches": (
+        "state selection keeps J4.phi/J4.w where Dymola keeps J1.phi/J1.w (the ones with "
+        "fixed=true start values at the driven end); the results agree in the tube"),
     BLOCKS + "PID_Controller": (
         "state selection picks inertia2.phi/inertia2.w where Dymola picks inertia1.phi/"
         "inertia1.w (the ones with fixed=true start values); the results agree in the tube"),

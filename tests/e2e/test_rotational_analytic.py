@@ -81,3 +81,69 @@ equation
         assert abs(phi.max() - (0.15 + 1/omega)) < 1e-5, cls
         back = (t > t_out + 0.001) & (t < t_out + 0.199)
         np.testing.assert_allclose(w[back], -1, rtol=1e-5)
+
+
+def _clutch_pair(fn_normalized: str) -> pml.Model:
+    return _compile("ClutchPair", f"""
+  {R}Components.Inertia J1(J=1, phi(fixed=true, start=0), w(fixed=true, start=10));
+  {R}Components.Clutch clutch(fn_max=20, peak=1.1);
+  {R}Components.Inertia J2(J=2, phi(fixed=true, start=0), w(fixed=true, start=0));
+  Modelica.Blocks.Sources.Constant force(k={fn_normalized});
+equation
+  connect(J1.flange_b, clutch.flange_a);
+  connect(clutch.flange_b, J2.flange_a);
+  connect(force.y, clutch.f_normalized);""")
+
+
+def test_clutch_slides_with_coulomb_friction_then_locks_at_the_common_speed():
+    r = _clutch_pair("1").simulate(stop_time=1, tolerance=1e-8, intervals=1000)
+    # sliding backward (w_rel = w2 - w1 < 0): the friction torque mu*fn = 0.5*20 = 10 N.m
+    # brakes J1 and drives J2, so w_rel = -10 + 10*(1/1 + 1/2)*t reaches 0 at t = 2/3; then
+    # the clutch is stuck and both turn at the momentum-conserving speed 10*1/(1 + 2)
+    t_lock = 10/(10*1.5)
+    slide, stuck = r.time < t_lock - 1e-6, r.time > t_lock + 1e-6
+    np.testing.assert_allclose(r["J1.w"][slide], 10 - 10*r.time[slide], atol=1e-6)
+    np.testing.assert_allclose(r["J2.w"][slide], 5*r.time[slide], atol=1e-6)
+    np.testing.assert_allclose(r["J1.w"][stuck], 10/3, atol=1e-6)
+    np.testing.assert_allclose(r["J2.w"][stuck], 10/3, atol=1e-6)
+    assert set(r["clutch.mode"][slide]) == {-1.0}  # Backward
+    assert set(r["clutch.mode"][stuck]) == {0.0}  # Stuck
+    assert not r["clutch.locked"][slide].any() and r["clutch.locked"][stuck].all()
+    assert not r["clutch.startForward"].any() and not r["clutch.startBackward"][1:].any()
+    # stuck, nothing is transmitted any more (both turn freely together)
+    np.testing.assert_allclose(r["clutch.tau"][stuck], 0, atol=1e-6)
+    assert r.stats.events == 1  # the lock-in, nothing else
+
+
+def test_open_clutches_at_rest_make_no_events():
+    # J1 drags J2 through an engaged clutch until they lock; J3 and J4 hang on two open
+    # clutches and stay at rest. The relations of the open clutches sit at zero up to
+    # rounding (sa = 1e-38 and the like): flipping on that noise they made an event at
+    # nearly every output point (this run did not finish in 120 s; CoupledClutches: R707)
+    m = _compile("Chain", f"""
+  {R}Components.Inertia J1(J=1, phi(fixed=true, start=0), w(fixed=true, start=10));
+  {R}Components.Clutch c1(fn_max=20, peak=1.1);
+  {R}Components.Inertia J2(J=2, phi(fixed=true, start=0), w(fixed=true, start=0));
+  {R}Components.Clutch c2(fn_max=20, peak=1.1);
+  {R}Components.Inertia J3(J=1, phi(fixed=true, start=0), w(fixed=true, start=0));
+  {R}Components.Clutch c3(fn_max=20, peak=1.1);
+  {R}Components.Inertia J4(J=1, phi(fixed=true, start=0), w(fixed=true, start=0));
+  Modelica.Blocks.Sources.Constant on(k=1);
+  Modelica.Blocks.Sources.Constant off(k=0);
+equation
+  connect(J1.flange_b, c1.flange_a);
+  connect(c1.flange_b, J2.flange_a);
+  connect(J2.flange_b, c2.flange_a);
+  connect(c2.flange_b, J3.flange_a);
+  connect(J3.flange_b, c3.flange_a);
+  connect(c3.flange_b, J4.flange_a);
+  connect(on.y, c1.f_normalized);
+  connect(off.y, c2.f_normalized);
+  connect(off.y, c3.f_normalized);""")
+    r = m.simulate(stop_time=1, tolerance=1e-8, intervals=100)
+    assert r.stats.events == 1  # the lock-in of c1 at t = 2/3
+    np.testing.assert_allclose(r["J1.w"][-1], 10/3, atol=1e-6)
+    np.testing.assert_allclose(r["J2.w"][-1], 10/3, atol=1e-6)
+    np.testing.assert_allclose(r["J3.w"], 0, atol=1e-12)
+    np.testing.assert_allclose(r["J4.w"], 0, atol=1e-12)
+    assert set(r["c2.mode"]) == set(r["c3.mode"]) == {2.0}  # Free

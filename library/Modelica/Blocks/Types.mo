@@ -23,6 +23,15 @@ package Types "Enumerations used as parameter types by the blocks"
       LowerLimit "During homotopy initialization, the output is held at the lower limit")
     "Which simplified model a limiter offers to homotopy-based initialization" annotation(Evaluate=true);
 
+  type Smoothness = enumeration(
+      LinearSegments "Linear interpolation between the table points",
+      ContinuousDerivative "Akima spline through the table points (not offered by this library)",
+      ConstantSegments "Value of the table point at the left end of the segment",
+      MonotoneContinuousDerivative1 "Fritsch-Butland spline (not offered by this library)",
+      MonotoneContinuousDerivative2 "Steffen spline (not offered by this library)",
+      ModifiedContinuousDerivative "Modified Akima spline (not offered by this library)")
+    "How a table is interpolated between its points" annotation(Evaluate=true);
+
   annotation(Documentation(info="<html><p>The enumerations are evaluated at translation time
 (<code>Evaluate=true</code>): they select equations, not values.</p></html>"));
 end Types;

@@ -28,6 +28,11 @@ from .simulate import RunState
 from .symbolic import crossing_offset, relation_value, value_after
 
 
+# an indicator within this of zero has not crossed it: rounding noise of a quantity that
+# is exactly zero in exact arithmetic (first_event, handle_event, _conditions_at_state)
+NUMERICAL_ZERO = 1e-12
+
+
 def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | None) -> np.ndarray:
     """The relations at w = (x, xd, z, ...) and t, evaluated with conditions `c_old`."""
     v = st.variant
@@ -49,7 +54,7 @@ def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None
         t = t0 + h * (i + 1) / n
         g = np.array(v.f_ind(xs[:, i], zs[:nx, i], zs[nx:, i], st.p, st.c, t)).ravel()
         now = np.array([relation_value(r.op, gi) for r, gi in zip(v.dae.relations, g)])
-        if not np.array_equal(now, st.c):
+        if np.any((now != st.c) & (np.abs(g) > NUMERICAL_ZERO)):
             return i
     return None
 
@@ -66,7 +71,7 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
     g_a = np.array(v.f_ind(x_a, xd_a, z_a, st.p, st.c, t_a)).ravel()
     g_b = indicator_values(t_b)
     flipped = [i for i, r in enumerate(v.dae.relations)
-               if relation_value(r.op, g_b[i]) != st.c[i]]
+               if relation_value(r.op, g_b[i]) != st.c[i] and abs(g_b[i]) > NUMERICAL_ZERO]
     # locate each flipped indicator's crossing; the earliest one is the event
     best_t = t_b
     for i in flipped:
@@ -189,16 +194,51 @@ def apply_event(st: RunState, ahead: tuple[dict[int, float], bool] | None = None
         st.c = c_new
         now = (st.p.copy(), st.c, before[0])
         fired = fire_whens(st, before, now)
-        fired = define_discrete(st, st.x, st.xd, st.z, now[0]) or fired
+        defined = define_discrete(st, st.x, st.xd, st.z, now[0])
+        fired = defined or fired
         before = now
         if fired or changed:
             resolve_algebraics(st)
+        if defined:
+            _settle_mixed(st, now[0], ahead)
         if not changed and not fired:
             return
         if not fired and np.array_equal(_conditions_at_state(st, ahead), st.c):
             return
     raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not converge",
                           None, time=st.t)
+
+
+def _settle_mixed(st: RunState, pre: np.ndarray,
+                  ahead: tuple[dict[int, float], bool] | None) -> None:
+    """The mixed system of one step of the event iteration: with pre(v) held at `pre`,
+    the discrete variables defined by equations, the relations and the continuous
+    unknowns are solved together, by sweeps until the discrete values and relations
+    agree with the continuous solution. Without it pre(v) would advance between a
+    discrete sweep and the continuous solve that answers it, and a friction element that
+    comes to rest would cycle between `locked` and `startForward` for ever (R707 in
+    CoupledClutches): its break-away test `sa > tau0_max` read the sa of the sliding
+    mode of the step before."""
+    v = st.variant
+    for _ in range(20):
+        c_new = _conditions_at_state(st, ahead)
+        if v.nc:
+            # a relation at its switching point keeps the side chosen at the start of the
+            # step: its side after the instant follows the rate, and the rate follows the
+            # discrete values (a thermostat at its threshold: heating, the temperature
+            # rises; off, it falls), so re-deciding it here would never settle
+            g = np.array(v.f_ind(st.x, st.xd, st.z, st.p, st.c, st.t)).ravel()
+            dg = np.array(v.f_dind(st.x, st.xd, st.z, st.p, st.c, st.t)).ravel()
+            at_switch = np.abs(g) <= 1e-9 * (1.0 + np.abs(dg))
+            c_new[at_switch] = st.c[at_switch]
+        relations_moved = not np.array_equal(c_new, st.c)
+        st.c = c_new
+        if not define_discrete(st, st.x, st.xd, st.z, pre) and not relations_moved:
+            return
+        resolve_algebraics(st)
+    raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not converge "
+                                  f"(the discrete equations and the continuous ones do not "
+                                  f"settle together)", None, time=st.t)
 
 
 def _conditions_at_state(st: RunState,
@@ -215,6 +255,11 @@ def _conditions_at_state(st: RunState,
     g = np.array(v.f_ind(*args)).ravel()
     dg = np.array(v.f_dind(*args)).ravel()
     out = np.array([value_after(r.op, gi, di) for r, gi, di in zip(v.dae.relations, g, dg)])
+    # an indicator that is zero up to rounding and does not move (the relations of an
+    # idle clutch: sa = 1e-38, w_rel = 1e-27) keeps its value: else it flips on noise at
+    # every event and every output point (hundreds of empty events in CoupledClutches)
+    still = (np.abs(g) <= NUMERICAL_ZERO) & (np.abs(dg) <= NUMERICAL_ZERO)
+    out[still] = st.c[still]
     values, any_rate = ahead if ahead is not None else ({}, False)
     for i, value in values.items():
         if abs(g[i]) <= 1e-9 * (1.0 + abs(dg[i])) and (any_rate or abs(dg[i]) <= 1e-9):
@@ -229,11 +274,24 @@ def define_discrete(st: RunState, x, xd, z, pre) -> bool:
     v = st.variant
     if v.f_defs is None:
         return False
-    values = np.array(v.f_defs(x, xd, z, st.p, st.c, st.t, pre)).ravel()
-    if np.array_equal(values, st.p[v.def_rows]):
+    # the definitions hold together at the instant: one that reads another discrete
+    # variable defined here (a clutch's `locked = ... not startForward`, `mode = ... if
+    # startForward ...`) reads its new value, so they are evaluated again on the new
+    # values until none changes (as many sweeps as the longest chain of them)
+    old = st.p[v.def_rows].copy()
+    p = st.p.copy()
+    for _ in range(len(v.def_rows) + 1):
+        values = np.array(v.f_defs(x, xd, z, p, st.c, st.t, pre)).ravel()
+        if np.array_equal(values, p[v.def_rows]):
+            break
+        p[v.def_rows] = values
+    else:
+        raise SimulationError("R707", f"the discrete equations at t = {st.t:.6g} have no "
+                                      f"consistent solution (their values cycle)", None,
+                              time=st.t)
+    if np.array_equal(p[v.def_rows], old):
         return False
-    st.p = st.p.copy()
-    st.p[v.def_rows] = values
+    st.p = p
     return True
 
 

@@ -18,7 +18,8 @@ import numpy as np
 
 from ..diagnostics import Note
 from ..errors import SimulationError, SimulationWarning
-from .events import conditions_from, define_discrete, initial_whens
+from .events import (apply_event, conditions_from, define_discrete, initial_whens,
+                     resolve_algebraics)
 from .integrate import switch_states
 from .model import call
 from .record import record_point
@@ -39,6 +40,12 @@ def initialize(st: RunState) -> None:
     guess = np.concatenate([g if isinstance(g, np.ndarray) else call(g, st.p),
                             st.p[list(v.init.param_unknowns)]])
     w = guess
+    # initial() is true while the initial system is solved (spec 3.7.5), and pre(v) of a
+    # discrete variable is its start value there (spec 8.6), not the value of the last
+    # sweep (PartialFriction's `pre(mode) == Backward ... or initial() and w < 0`)
+    pre = st.p.copy()
+    if v.initial_index is not None:
+        st.p[v.initial_index] = 1.0
     c = conditions_from(st, w, t0, None)
     nx, nz = v.nx, v.nz
     for _ in range(20):
@@ -47,7 +54,7 @@ def initialize(st: RunState) -> None:
         # discrete variables defined outside when follow the relations (and may change
         # what the continuous equations give: solve again until both settle)
         st.c, st.t = c_new, t0
-        defined = define_discrete(st, w[:nx], w[nx:2 * nx], w[2 * nx:2 * nx + nz], st.p)
+        defined = define_discrete(st, w[:nx], w[nx:2 * nx], w[2 * nx:2 * nx + nz], pre)
         if np.array_equal(c_new, c) and not defined:
             break
         c = c_new
@@ -60,6 +67,15 @@ def initialize(st: RunState) -> None:
     for k, i in enumerate(v.init.param_unknowns):
         st.p[i] = w[2 * nx + nz + k]
     st.c, st.t = c, t0
+    if v.initial_index is not None:
+        st.p[v.initial_index] = 0.0
+        if v.f_defs is not None:
+            # the discrete variables defined with initial() take their values after the
+            # initialization, with pre(v) the initialized values (a clutch that starts
+            # sliding backward: startBackward is true at initialization, then false in
+            # mode Backward)
+            resolve_algebraics(st)
+            apply_event(st)
     initial_whens(st)
     switch_states(st, initial=True)
     record_point(st)
