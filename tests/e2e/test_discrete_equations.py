@@ -161,24 +161,40 @@ def test_a_boolean_defined_with_its_own_pre_is_a_hysteresis():
     assert r2["x"][-1] == pytest.approx(7 / 12, abs=1e-8)
 
 
-EDGES = """
-model Edges "an Integer equation counts the rises of a Boolean defined by an equation"
-  Boolean a = time >= 0.25 and time < 0.5 or time >= 0.75;
-  Integer n(start = 0, fixed = true);
+EDGE_COUNTER = """
+model EdgeCounter
+  Boolean b = sin(2*3.141592653589793*time) > 0.5;
+  Integer n(start = 0);
+  Integer k(start = 0);
+  Real m;
 equation
-  n = if a and not pre(a) then pre(n) + 1 else pre(n);
-end Edges;
+  n = if b and not pre(b) then pre(n) + 1 else pre(n);
+algorithm
+  if b and not pre(b) then
+    k := pre(k) + 1;
+  else
+    k := pre(k);
+  end if;
+  m := 2*k;
+end EdgeCounter;
 """
 
 
-def test_a_discrete_equation_reads_the_new_value_of_another_at_the_same_event():
-    # the definitions hold together: n reads the a of this instant (with pre(a) the value
-    # before it); evaluated side by side on the old a, both rises were missed (n = 0)
-    r = pml.compile("Edges", source=EDGES).simulate(stop_time=1.0, intervals=100)
+def test_an_edge_counter_sees_the_new_value_and_the_pre_value_at_one_event():
+    """b rises at t = 1/12 + j (sin(2 pi t) > 0.5). At the event n's equation and b's are
+    solved together with pre(b) = false (spec 8.6): n counts every rise. Evaluated side by
+    side, n read the old b, and at the next step of the event iteration pre(b) was the new
+    b, so n stayed 0. The same counter in an algorithm section, with pre() inside it (it
+    was S509), and the continuous m = 2 k."""
+    r = pml.compile("EdgeCounter", source=EDGE_COUNTER).simulate(stop_time=2.2,
+                                                                  tolerance=1e-8)
     t = r.time
-    expected = (t >= 0.25).astype(float) + (t >= 0.75)
-    ok = _away(t, [0.25, 0.5, 0.75])
-    assert np.array_equal(r["n"][ok], expected[ok])
+    want = np.floor(t - 1 / 12) + 1  # rises at 1/12, 13/12, 25/12
+    away = _away(t, [1 / 12, 13 / 12, 25 / 12])
+    assert np.array_equal(r["n"][away], want[away])
+    assert np.array_equal(r["k"][away], want[away])
+    assert np.array_equal(r["m"][away], 2 * want[away])
+    assert r["n"][-1] == 3
 
 
 INITIAL_DEFINITION = """

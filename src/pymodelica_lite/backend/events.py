@@ -274,24 +274,11 @@ def define_discrete(st: RunState, x, xd, z, pre) -> bool:
     v = st.variant
     if v.f_defs is None:
         return False
-    # the definitions hold together at the instant: one that reads another discrete
-    # variable defined here (a clutch's `locked = ... not startForward`, `mode = ... if
-    # startForward ...`) reads its new value, so they are evaluated again on the new
-    # values until none changes (as many sweeps as the longest chain of them)
-    old = st.p[v.def_rows].copy()
-    p = st.p.copy()
-    for _ in range(len(v.def_rows) + 1):
-        values = np.array(v.f_defs(x, xd, z, p, st.c, st.t, pre)).ravel()
-        if np.array_equal(values, p[v.def_rows]):
-            break
-        p[v.def_rows] = values
-    else:
-        raise SimulationError("R707", f"the discrete equations at t = {st.t:.6g} have no "
-                                      f"consistent solution (their values cycle)", None,
-                              time=st.t)
-    if np.array_equal(p[v.def_rows], old):
+    values = np.array(v.f_defs(x, xd, z, st.p, st.c, st.t, pre)).ravel()
+    if np.array_equal(values, st.p[v.def_rows]):
         return False
-    st.p = p
+    st.p = st.p.copy()
+    st.p[v.def_rows] = values
     return True
 
 
