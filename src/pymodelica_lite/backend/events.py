@@ -25,12 +25,21 @@ from .integrate import state_at
 from .model import call
 from .record import record_point
 from .simulate import RunState
-from .symbolic import crossing_offset, relation_value, value_after
+from .symbolic import STEP_OPS, crossing_offset, relation_value, value_after
 
 
 # an indicator within this of zero has not crossed it: rounding noise of a quantity that
 # is exactly zero in exact arithmetic (first_event, handle_event, _conditions_at_state)
 NUMERICAL_ZERO = 1e-12
+
+
+def _near_zero(v, g: np.ndarray) -> np.ndarray:
+    """Which indicators are rounding noise about zero: nonzero and within NUMERICAL_ZERO
+    of it. An exact zero is a value (a counter that reaches its limit, `count >= 3`, or
+    `time < 0.1` at t = 0.1) and switches its relation as it always did; a held step
+    (floor, ceil, trunc) never counts, its indicator is its argument."""
+    steps = np.array([r.op in STEP_OPS for r in v.dae.relations], dtype=bool)
+    return (np.abs(g) <= NUMERICAL_ZERO) & (g != 0.0) & ~steps
 
 
 def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | None) -> np.ndarray:
@@ -54,7 +63,7 @@ def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None
         t = t0 + h * (i + 1) / n
         g = np.array(v.f_ind(xs[:, i], zs[:nx, i], zs[nx:, i], st.p, st.c, t)).ravel()
         now = np.array([relation_value(r.op, gi) for r, gi in zip(v.dae.relations, g)])
-        if np.any((now != st.c) & (np.abs(g) > NUMERICAL_ZERO)):
+        if np.any((now != st.c) & ~_near_zero(v, g)):
             return i
     return None
 
@@ -70,8 +79,9 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
 
     g_a = np.array(v.f_ind(x_a, xd_a, z_a, st.p, st.c, t_a)).ravel()
     g_b = indicator_values(t_b)
+    near = _near_zero(v, g_b)
     flipped = [i for i, r in enumerate(v.dae.relations)
-               if relation_value(r.op, g_b[i]) != st.c[i] and abs(g_b[i]) > NUMERICAL_ZERO]
+               if relation_value(r.op, g_b[i]) != st.c[i] and not near[i]]
     # locate each flipped indicator's crossing; the earliest one is the event
     best_t = t_b
     for i in flipped:
@@ -229,7 +239,8 @@ def _settle_mixed(st: RunState, pre: np.ndarray,
             # rises; off, it falls), so re-deciding it here would never settle
             g = np.array(v.f_ind(st.x, st.xd, st.z, st.p, st.c, st.t)).ravel()
             dg = np.array(v.f_dind(st.x, st.xd, st.z, st.p, st.c, st.t)).ravel()
-            at_switch = np.abs(g) <= 1e-9 * (1.0 + np.abs(dg))
+            steps = np.array([r.op in STEP_OPS for r in v.dae.relations], dtype=bool)
+            at_switch = (np.abs(g) <= 1e-9 * (1.0 + np.abs(dg))) & ~steps
             c_new[at_switch] = st.c[at_switch]
         relations_moved = not np.array_equal(c_new, st.c)
         st.c = c_new
@@ -258,7 +269,7 @@ def _conditions_at_state(st: RunState,
     # an indicator that is zero up to rounding and does not move (the relations of an
     # idle clutch: sa = 1e-38, w_rel = 1e-27) keeps its value: else it flips on noise at
     # every event and every output point (hundreds of empty events in CoupledClutches)
-    still = (np.abs(g) <= NUMERICAL_ZERO) & (np.abs(dg) <= NUMERICAL_ZERO)
+    still = _near_zero(v, g) & (np.abs(dg) <= NUMERICAL_ZERO)
     out[still] = st.c[still]
     values, any_rate = ahead if ahead is not None else ({}, False)
     for i, value in values.items():

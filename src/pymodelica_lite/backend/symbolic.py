@@ -147,6 +147,7 @@ def _hold(e: F.Call, ctx: SymbolContext, span):
 
 
 _STEPS = ("floor", "ceil", "trunc")
+STEP_OPS = _STEPS  # the held steps, whose indicator is their argument (events.py)
 
 
 def relation_value(op: str, g: float) -> float:
