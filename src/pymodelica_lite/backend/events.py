@@ -34,12 +34,10 @@ NUMERICAL_ZERO = 1e-12
 
 
 def _near_zero(v, g: np.ndarray) -> np.ndarray:
-    """Which indicators are rounding noise about zero: nonzero and within NUMERICAL_ZERO
-    of it. An exact zero is a value (a counter that reaches its limit, `count >= 3`, or
-    `time < 0.1` at t = 0.1) and switches its relation as it always did; a held step
-    (floor, ceil, trunc) never counts, its indicator is its argument."""
+    """Which indicators are within NUMERICAL_ZERO of zero (a crossing is detected only
+    beyond it); never a held step (floor, ceil, trunc: its indicator is its argument)."""
     steps = np.array([r.op in STEP_OPS for r in v.dae.relations], dtype=bool)
-    return (np.abs(g) <= NUMERICAL_ZERO) & (g != 0.0) & ~steps
+    return (np.abs(g) <= NUMERICAL_ZERO) & ~steps
 
 
 def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | None) -> np.ndarray:
@@ -269,7 +267,9 @@ def _conditions_at_state(st: RunState,
     # an indicator that is zero up to rounding and does not move (the relations of an
     # idle clutch: sa = 1e-38, w_rel = 1e-27) keeps its value: else it flips on noise at
     # every event and every output point (hundreds of empty events in CoupledClutches)
-    still = _near_zero(v, g) & (np.abs(dg) <= NUMERICAL_ZERO)
+    # (an exact zero is a value, not noise: a counter at its limit, `count >= nperiod` in
+    # Pulse, switches its relation as it always did)
+    still = _near_zero(v, g) & (g != 0.0) & (np.abs(dg) <= NUMERICAL_ZERO)
     out[still] = st.c[still]
     values, any_rate = ahead if ahead is not None else ({}, False)
     for i, value in values.items():
