@@ -195,3 +195,24 @@ def test_an_edge_counter_sees_the_new_value_and_the_pre_value_at_one_event():
     assert np.array_equal(r["k"][away], want[away])
     assert np.array_equal(r["m"][away], 2 * want[away])
     assert r["n"][-1] == 3
+
+
+INITIAL_DEFINITION = """
+model AtStart "discrete equations see initial() = true at initialization"
+  Real x(start = 1, fixed = true);
+  Boolean started(start = false, fixed = true);
+  Integer k(start = 0, fixed = true);
+equation
+  der(x) = -x;
+  started = initial() or pre(started);
+  k = if initial() and x > 0 then 7 else pre(k);
+end AtStart;
+"""
+
+
+def test_discrete_equations_see_initial_at_initialization_and_keep_its_result():
+    r = pml.compile("AtStart", source=INITIAL_DEFINITION).simulate(stop_time=1.0, intervals=10)
+    # initial() is true while the initial system is solved (spec 3.7.5): started and k
+    # take their initial values from it, then keep them by pre() (they were false and 0)
+    assert r["started"].all()
+    assert set(r["k"]) == {7.0}

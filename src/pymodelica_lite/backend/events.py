@@ -25,7 +25,20 @@ from .integrate import state_at
 from .model import call, call_padded
 from .record import record_point
 from .simulate import RunState
-from .symbolic import crossing_offset, relation_value, relation_values, value_after
+from .symbolic import STEP_OPS, crossing_offset, relation_value, relation_values, value_after
+
+
+# an indicator within this of zero has not crossed it: rounding noise of a quantity that
+# is exactly zero in exact arithmetic (first_event, handle_event, _conditions_at_state)
+NUMERICAL_ZERO = 1e-12
+
+
+def _near_zero(v, g: np.ndarray) -> np.ndarray:
+    """Which indicators are within NUMERICAL_ZERO of zero (a crossing is detected only
+    beyond it); never a held step (floor, ceil, trunc: its indicator is its argument)."""
+    steps = np.array([r.op in STEP_OPS for r in v.dae.relations], dtype=bool)
+    steps = steps.reshape(-1, *([1] * (np.ndim(g) - 1)))  # g: one value or a column per point
+    return (np.abs(g) <= NUMERICAL_ZERO) & ~steps
 
 
 def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | None) -> np.ndarray:
@@ -52,9 +65,10 @@ def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None
     g = call_padded(v, "indicators", v.f_ind,
                     [xs, zs[:nx], zs[nx:], np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
                      ts.reshape(1, -1)], v.nc, n)
+    noise = _near_zero(v, g)
     changed = np.zeros(n, dtype=bool)
     for k, r in enumerate(v.dae.relations):
-        changed |= relation_values(r.op, g[k]) != st.c[k]
+        changed |= (relation_values(r.op, g[k]) != st.c[k]) & ~noise[k]
     hit = np.flatnonzero(changed)
     return int(hit[0]) if len(hit) else None
 
@@ -70,8 +84,9 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
 
     g_a = np.array(v.f_ind(x_a, xd_a, z_a, st.p, st.c, t_a)).ravel()
     g_b = indicator_values(t_b)
+    near = _near_zero(v, g_b)
     flipped = [i for i, r in enumerate(v.dae.relations)
-               if relation_value(r.op, g_b[i]) != st.c[i]]
+               if relation_value(r.op, g_b[i]) != st.c[i] and not near[i]]
     # locate each flipped indicator's crossing; the earliest one is the event
     best_t = t_b
     for i in flipped:
@@ -194,16 +209,52 @@ def apply_event(st: RunState, ahead: tuple[dict[int, float], bool] | None = None
         st.c = c_new
         now = (st.p.copy(), st.c, before[0])
         fired = fire_whens(st, before, now)
-        fired = define_discrete(st, st.x, st.xd, st.z, now[0]) or fired
+        defined = define_discrete(st, st.x, st.xd, st.z, now[0])
+        fired = defined or fired
         before = now
         if fired or changed:
             resolve_algebraics(st)
+        if defined:
+            _settle_mixed(st, now[0], ahead)
         if not changed and not fired:
             return
         if not fired and np.array_equal(_conditions_at_state(st, ahead), st.c):
             return
     raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not converge",
                           None, time=st.t)
+
+
+def _settle_mixed(st: RunState, pre: np.ndarray,
+                  ahead: tuple[dict[int, float], bool] | None) -> None:
+    """The mixed system of one step of the event iteration: with pre(v) held at `pre`,
+    the discrete variables defined by equations, the relations and the continuous
+    unknowns are solved together, by sweeps until the discrete values and relations
+    agree with the continuous solution. Without it pre(v) would advance between a
+    discrete sweep and the continuous solve that answers it, and a friction element that
+    comes to rest would cycle between `locked` and `startForward` for ever (R707 in
+    CoupledClutches): its break-away test `sa > tau0_max` read the sa of the sliding
+    mode of the step before."""
+    v = st.variant
+    for _ in range(20):
+        c_new = _conditions_at_state(st, ahead)
+        if v.nc:
+            # a relation at its switching point keeps the side chosen at the start of the
+            # step: its side after the instant follows the rate, and the rate follows the
+            # discrete values (a thermostat at its threshold: heating, the temperature
+            # rises; off, it falls), so re-deciding it here would never settle
+            g = np.array(v.f_ind(st.x, st.xd, st.z, st.p, st.c, st.t)).ravel()
+            dg = np.array(v.f_dind(st.x, st.xd, st.z, st.p, st.c, st.t)).ravel()
+            steps = np.array([r.op in STEP_OPS for r in v.dae.relations], dtype=bool)
+            at_switch = (np.abs(g) <= 1e-9 * (1.0 + np.abs(dg))) & ~steps
+            c_new[at_switch] = st.c[at_switch]
+        relations_moved = not np.array_equal(c_new, st.c)
+        st.c = c_new
+        if not define_discrete(st, st.x, st.xd, st.z, pre) and not relations_moved:
+            return
+        resolve_algebraics(st)
+    raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not converge "
+                                  f"(the discrete equations and the continuous ones do not "
+                                  f"settle together)", None, time=st.t)
 
 
 def _conditions_at_state(st: RunState,
@@ -220,6 +271,13 @@ def _conditions_at_state(st: RunState,
     g = np.array(v.f_ind(*args)).ravel()
     dg = np.array(v.f_dind(*args)).ravel()
     out = np.array([value_after(r.op, gi, di) for r, gi, di in zip(v.dae.relations, g, dg)])
+    # an indicator that is zero up to rounding and does not move (the relations of an
+    # idle clutch: sa = 1e-38, w_rel = 1e-27) keeps its value: else it flips on noise at
+    # every event and every output point (hundreds of empty events in CoupledClutches)
+    # (an exact zero is a value, not noise: a counter at its limit, `count >= nperiod` in
+    # Pulse, switches its relation as it always did)
+    still = _near_zero(v, g) & (g != 0.0) & (np.abs(dg) <= NUMERICAL_ZERO)
+    out[still] = st.c[still]
     values, any_rate = ahead if ahead is not None else ({}, False)
     for i, value in values.items():
         if abs(g[i]) <= 1e-9 * (1.0 + abs(dg[i])) and (any_rate or abs(dg[i]) <= 1e-9):
