@@ -120,60 +120,6 @@ STATES_XFAIL = {
         "fix s and v) pml's tie-break (the earlier-indexed derivative becomes the dummy) "
         "keeps m4.s/m4.v where Dymola keeps m3.s/m3.v; system 2 (m1, sd1) agrees; the "
         "results agree in the tube"),
-    ROTATIONAL + "CoupledClutches":
-        _ex({"clutch1.phi_rel", "clutch1.w_rel", "clutch2.phi_rel", "clutch2.w_rel",
-             "clutch3.phi_rel", "clutch3.w_rel", "J1.phi", "J1.w"}, 1.5, 0.001),
-    "Modelica.Thermal.HeatTransfer.Examples.TwoMasses": _ex({"mass1.T", "mass2.T"}, 1.0, 0.001),
-    "Modelica.Thermal.HeatTransfer.Examples.ControlledTemperature":
-        _ex({"heatCapacitor.T"}, 10.0, 0.001),
-    ANALOG + "CauerLowPassAnalog": _ex({"C1.v", "C3.v", "C5.v", "L1.i", "L2.i"}, 60.0),
-    ANALOG + "Resistor": _ex(set(), 5.0),
-    ANALOG + "SeriesResonance": _ex({"capacitor1.v", "capacitor2.v", "cosineVoltage.phi",
-                                     "inductor1.i", "inductor2.i", "sineVoltage.phi"}, 1.0, 0.0001),
-    ANALOG + "CharacteristicIdealDiodes": _ex(set(), 1.0),
-    ANALOG + "Rectifier": _ex({"Capacitor1.v", "Capacitor2.v", "Inductor2.i", "Inductor3.i"},
-                              0.1, 1e-5),
-    ANALOG + "OpAmps.Integrator": _ex({"integrator.c.v"}, 1.0, 0.001, 1e-6),
-    BLOCKS + "CompareSincExpSine": _ex(set(), 1.0, 0.0001),
-    BLOCKS + "SlewRateLimiter": _ex({"limit_a.y", "limit_v.y", "positionSmoothed.y"}, 1.0,
-                                    0.001),
-    BLOCKS + "InverseModel": _ex({"firstOrder1.y", "firstOrder2.y"}, 1.0),
-    BLOCKS + "PID_Controller": _ex({"inertia1.phi", "inertia1.w", "integrator.y", "PI.I.y",
-                                    "spring.phi_rel", "spring.w_rel"}, 4.0),
-}
-
-# Examples that cannot pass yet, with the reason (strict: they must fail until it is fixed).
-TUBE_XFAIL = {
-    ANALOG + "CharacteristicIdealDiodes": (
-        "back end: IDAS fails (R706, error test) at the switching of the Ideal diode at "
-        "t = 0.5 when the three independent diode circuits are in one model (each circuit, "
-        "and any two of them, simulate fine); reproducer in the lib-analog report"),
-    ROTATIONAL + "ElasticBearing": (
-        "back end: the run-time state selection replaces the bearing's springDamper.w_rel "
-        "(nominal 1e-4, a structural state) by housing.w at t = 0, so the nominal-scaled "
-        "error control no longer applies to w_rel, which drifts 9.9e-5 out of the tube at "
-        "tol 1e-7 as before; it passed with the nominal scaling on c97bc7c, and main at "
-        "84f1cce alone does not switch: the switch comes from the derivative alias "
-        "w_rel = der(phi_rel) together with main's new dummy-derivative order (not yet "
-        "understood)"),
-}
-STATES_XFAIL = {
-    TRANSL + "ElastoGap": (
-        "state selection: pml keeps springDamper2.s_rel/v_rel and elastoGap2.s_rel/v_rel (one "
-        "relative pair per mass, the dummy-derivative choice of Mattsson & Soederlind: a "
-        "state's derivative is a state or a dummy); Dymola keeps springDamper1.v_rel with "
-        "springDamper2.s_rel (and likewise for the gaps), a velocity from one element and a "
-        "position from the other, which that rule cannot give; the results agree in the "
-        "tube"),
-    TRANSL + "InitialConditions": (
-        "state selection: among equal priorities and equally fixed starts (m3 and m4 both "
-        "fix s and v) pml's tie-break (the earlier-indexed derivative becomes the dummy) "
-        "keeps m4.s/m4.v where Dymola keeps m3.s/m3.v; system 2 (m1, sd1) agrees; the "
-        "results agree in the tube"),
-    ROTATIONAL + "RollingWheel": (
-        "state selection picks mass.v and idealRollingWheel.flangeT.s (the alias of mass.s) "
-        "where Dymola picks inertia.phi/inertia.w (the ones with fixed=true start values, "
-        "tied to the mass by the wheel's rolling constraint); the results agree in the tube"),
     ROTATIONAL + "CoupledClutches": (
         "state selection keeps J4.phi/J4.w where Dymola keeps J1.phi/J1.w (the ones with "
         "fixed=true start values at the driven end); the results agree in the tube"),
