@@ -98,14 +98,6 @@ TUBE_XFAIL = {
         "back end: IDAS fails (R706, error test) at the switching of the Ideal diode at "
         "t = 0.5 when the three independent diode circuits are in one model (each circuit, "
         "and any two of them, simulate fine); reproducer in the lib-analog report"),
-    ROTATIONAL + "ElasticBearing": (
-        "back end: the run-time state selection replaces the bearing's springDamper.w_rel "
-        "(nominal 1e-4, a structural state) by housing.w at t = 0, so the nominal-scaled "
-        "error control no longer applies to w_rel, which drifts 9.9e-5 out of the tube at "
-        "tol 1e-7 as before; it passed with the nominal scaling on c97bc7c, and main at "
-        "84f1cce alone does not switch: the switch comes from the derivative alias "
-        "w_rel = der(phi_rel) together with main's new dummy-derivative order (not yet "
-        "understood)"),
 }
 STATES_XFAIL = {
     TRANSL + "ElastoGap": (

@@ -274,3 +274,44 @@ def test_dense_output_checks_the_states_about_once_per_step():
     assert st.selection_jacobians <= 2 * st.steps + 2 * 40 * len(b)
     e = _energy(fine)
     assert np.max(np.abs(e - (0.5 * 64 - 9.81))) < 1e-5 * 32
+
+
+# A bearing as in MSL's Rotational.Examples.ElasticBearing: a housing inertia held to a fixed
+# flange by a spring-damper whose relative angle and speed are preferred states
+# (w_rel = der(phi_rel) is a derivative alias). The run-time selection's block is
+# der(housing.w), der(der(housing.phi)), der(der(fixed_phi)), der(w_rel) in the three
+# differentiated constraints; any three of the first three are nonsingular, so `prefer` must
+# keep w_rel. (It weighed w_rel's derivative as that of a der(x) variable, 10 times, which
+# cancelled prefer's 0.1: a tie with housing.w's, and w replaced w_rel at t = 0.)
+_BEARING = """model Bearing
+  parameter Real J = 1, c = 1e4, d = 10, phi0 = 0;
+  Real fixed_phi, fixed_tau;
+  Real phi, w, a;
+  Real phi_rel(stateSelect = StateSelect.prefer, start = 1e-3, fixed = true, nominal = 1e-4);
+  Real w_rel(stateSelect = StateSelect.prefer, start = 0, fixed = true, nominal = 1e-4);
+  Real tau;
+equation
+  fixed_phi = phi0;
+  phi_rel = phi - fixed_phi;
+  w_rel = der(phi_rel);
+  tau = c*phi_rel + d*w_rel;
+  fixed_tau = tau;
+  w = der(phi);
+  a = der(w);
+  J*a = -tau;
+end Bearing;"""
+
+
+def test_a_preferred_derivative_alias_stays_a_state_at_run_time():
+    m = pml.compile("Bearing", source=_BEARING)
+    assert set(m.states) == {"phi_rel", "w_rel"}
+    r = m.simulate(stop_time=0.2, intervals=400, tolerance=1e-8)
+    assert r.stats.state_switches == []
+    # the damped oscillator J phi'' + d phi' + c phi = 0, phi(0) = 1e-3, phi'(0) = 0
+    w0 = np.sqrt(1e4)
+    zeta = 10.0 / (2.0 * w0)
+    wd = w0 * np.sqrt(1.0 - zeta**2)
+    t = r.time
+    x = 1e-3 * np.exp(-zeta * w0 * t) * (np.cos(wd * t) + zeta * w0 / wd * np.sin(wd * t))
+    np.testing.assert_allclose(r["phi_rel"], x, atol=1e-8)
+    np.testing.assert_allclose(r["phi"], x, atol=1e-8)

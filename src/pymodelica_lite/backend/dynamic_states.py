@@ -172,9 +172,14 @@ class StateSelector:
             # that the pivoting compares the variables the model integrates (the rule of
             # dummy_derivatives' static choice)
             w *= 1e3
-        if j is not None and self.der_to_var[j] is not None:
-            # d is the derivative of a derivative variable: making it the dummy keeps the
-            # original variables as states (x, vx rather than x, der(x))
+        declared = self.graph.declared
+        if (j is not None and self.der_to_var[j] is not None
+                and not (declared is not None and j < declared)):
+            # d is the derivative of a der(x) variable: making it the dummy keeps the
+            # original variables as states (x, vx rather than x, der(x)). A derivative
+            # alias v = der(x) is a declared variable (graph.declared, the rule of
+            # dummy_derivatives' `_key`): the factor would cancel its stateSelect (prefer's
+            # 0.1 times 10 ties with a default variable's 1)
             w *= 10.0
         return w
 
