@@ -30,7 +30,7 @@ model PlanarWorld "Planar world coordinate system, gravity field and default ani
   parameter Real defaultNm_to_m(unit="N.m/m", min=0) = 1000
     "Default scaling of torque arrows (length = torque/defaultNm_to_m)";
   annotation(defaultComponentName="planarWorld", defaultComponentPrefixes="inner",
-    missingInnerMessage="No \"planarWorld\" component is defined. A default one with the default gravity field (g = 9.81 m/s2 along the negative y axis) is used.",
+    missingInnerMessage="No \"planarWorld\" component is defined: declare 'inner PlanarMechanics.PlanarWorld planarWorld' in the top-level model (the gravity field of the plane)",
     Documentation(info="<html><p>The world frame of the plane, fixed in ground, and the uniform
 gravity field <code>g</code> that acts on every <code>Parts.Body</code>. Use it as
 <code>inner PlanarMechanics.PlanarWorld planarWorld</code> at the top of a model; the

@@ -216,3 +216,44 @@ def test_mutants_that_raised_internal_errors(src, code, line):
         pml.compile(name, source=src).simulate(stop_time=0.1)
     d = info.value.diagnostics[0]
     assert d.code == code and d.span.line == line
+
+
+MISSING_INNER = """
+package MI
+  model World "the shared world"
+    parameter Real g = 9.81;
+    annotation(missingInnerMessage = "No 'world' here: put 'inner MI.World world' at the top");
+  end World;
+  model Plain
+    parameter Real k = 1;
+  end Plain;
+  model Body
+    outer World world;
+    outer Plain plain;
+    Real v(start = 0, fixed = true);
+  equation
+    der(v) = -world.g * plain.k;
+  end Body;
+  model Top
+    Body body;
+  end Top;
+end MI;
+"""
+
+
+def test_a_missing_inner_says_the_classs_missing_inner_message():
+    """spec 5.4: the class of the outer component says what to do where no inner is
+    declared (PlanarMechanics.PlanarWorld, NavalArchitecture's Environment do); without
+    that annotation the generic hint names the declaration to add."""
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("MI.Top", source=MISSING_INNER)
+    d = info.value.diagnostic
+    assert (d.code, d.hint) == ("I314", "No 'world' here: put 'inner MI.World world' at the top")
+    src = "\n".join(ln for ln in MISSING_INNER.splitlines() if "missingInnerMessage" not in ln)
+    src = src.replace("model Top\n    Body body;", "model Top\n    inner World world;\n    Body body;")
+    with pytest.raises(pml.PmlError) as info:
+        pml.compile("MI.Top", source=src)
+    d = info.value.diagnostic
+    assert d.code == "I314" and "'body.plain'" in d.message
+    assert d.hint == ("declare 'inner Plain plain' in a model that contains this one "
+                      "(usually the top-level model)")

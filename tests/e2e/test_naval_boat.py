@@ -84,9 +84,14 @@ def test_table2_targets_within_15_percent(concept, key):
     assert at(res, key) == pytest.approx(PAPER[concept][key], rel=0.15)
 
 
-@pytest.mark.xfail(strict=True, reason="thrust cannot match the paper and conserve energy: 111 N at "
-                   "3.56 m/s is 395 W of thrust power; six 12.5 % panels give at most 152 W at 610 W/m2")
-@pytest.mark.parametrize("concept", ["Concept1", "Concept2"])
+@pytest.mark.parametrize("concept", [
+    pytest.param("Concept1", marks=pytest.mark.xfail(strict=True, reason=(
+        "thrust cannot match the paper and conserve energy: 111 N at 3.56 m/s is 395 W of "
+        "thrust power; six 12.5 % panels of 0.333 m2 give at most 152 W at 610 W/m2"))),
+    pytest.param("Concept2", marks=pytest.mark.xfail(strict=True, reason=(
+        "thrust cannot match the paper and conserve energy: 118 N at 3.53 m/s is 417 W of "
+        "thrust power; six 21.5 % panels of 0.297 m2 give at most 234 W at 610 W/m2"))),
+])
 def test_table2_thrust(concept):
     _, res = run(concept)
     assert at(res, "thrust_N") == pytest.approx(PAPER[concept]["thrust_N"], rel=0.15)

@@ -23,7 +23,7 @@ import itertools
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, fields, replace
 
-from ..diagnostics import Diagnostic, Note, Severity, Span
+from ..diagnostics import Diagnostic, Note, PmlError, Severity, Span
 from ..errors import InstantiationError
 from ..flat import names as N
 from ..flat.builtins import BuiltinType, EnumerationType
@@ -723,6 +723,26 @@ def _check_inner_type(inner: InstComponent, outer: InstComponent) -> None:
             notes=[Note("the outer declaration", _name_span(outer.element.decl))])
 
 
+def _missing_inner_message(comp: InstComponent) -> str | None:
+    """The `missingInnerMessage` annotation of the outer component's class, if any: what
+    the library says to do when its inner is missing (spec 5.4). Read from the syntax
+    tree; an annotation that is not a string literal is ignored (annotations must not make
+    a model invalid, spec 18)."""
+    try:
+        spec = comp.type.base.definition.specifier
+    except (AttributeError, PmlError):
+        return None
+    ann = getattr(spec, "annotation", None)
+    if ann is None or ann.modification is None:
+        return None
+    for arg in ann.modification.arguments:
+        if isinstance(arg, A.ElementModification) and arg.name.parts == ("missingInnerMessage",) \
+                and arg.modification is not None \
+                and isinstance(arg.modification.binding, A.StringLit):
+            return arg.modification.binding.value
+    return None
+
+
 def _find_inner(comp: InstComponent) -> InstComponent:
     """The nearest enclosing instance's `inner` component of the same name."""
     inst = comp.owner
@@ -735,6 +755,8 @@ def _find_inner(comp: InstComponent) -> InstComponent:
             return inner
     hint = (f"declare 'inner {comp.element.clause.type_name} {comp.name}' in a model that "
             f"contains this one (usually the top-level model)")
+    # the class's own words where it has them (annotation missingInnerMessage, spec 5.4)
+    hint = _missing_inner_message(comp) or hint
     ctx = comp.owner.ctx
     if ctx.auto_inner:
         # one per name and type: outers of different types stay apart
