@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from ..structure.graph import DummyLevel, IncidenceGraph, StateSelection
+from ..structure.graph import DummyLevel, IncidenceGraph, StateSelection, level_parts
 
 _WEIGHT = {0: 1e6, 1: 10.0, 2: 1.0, 3: 0.1, 4: 0.0}  # by StateSelect: never .. always
 _CONSTANT = 4.0  # weight factor of a candidate whose Jacobian entries are constant
@@ -65,7 +65,7 @@ class StateSelector:
         self.der_to_var = graph.der_to_var()
         self.in_model = _differentiated_in_model(graph)
         self.n_vars = len(var_syms)
-        groups = _components(graph, self.levels, self.der_to_var)
+        groups = _components(graph, self.levels)
         rows = sorted({i for lv in self.levels for i in lv.eqs})
         cols = sorted({d for lv in self.levels for d in lv.candidates})
         v = ca.vertcat(*var_syms)
@@ -372,37 +372,11 @@ def _differentiated_in_model(graph: IncidenceGraph) -> list[bool]:
             for k in graph.var_to_der]
 
 
-def _components(graph: IncidenceGraph, levels, der_to_var) -> list[list[DummyLevel]]:
+def _components(graph: IncidenceGraph, levels) -> list[list[DummyLevel]]:
     """The levels split into connected components (union-find over equations and
     candidates): each component as its levels, restricted to it, highest first."""
-    parent: dict[tuple[str, int], tuple[str, int]] = {}
-
-    def find(a):
-        while parent.setdefault(a, a) != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-
-    def union(a, b):
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            parent[max(ra, rb)] = min(ra, rb)
-
-    var_eqs = graph.var_eqs()
-    diff_to_eq = graph.diff_to_eq()
-    for lv in levels:
-        eqs = set(lv.eqs)
-        for d in lv.candidates:
-            find(("v", d))
-            for i in var_eqs[d]:
-                if i in eqs:
-                    union(("v", d), ("e", i))
-            if der_to_var[d] is not None:
-                union(("v", d), ("v", der_to_var[d]))
-        for i in lv.eqs:
-            find(("e", i))
-            if diff_to_eq[i] is not None:
-                union(("e", i), ("e", diff_to_eq[i]))
+    root = level_parts(graph, levels)
+    find = root.__getitem__
     comps: dict[tuple[str, int], list[DummyLevel]] = {}
     for lv in levels:
         eqs_of: dict[tuple[str, int], list[int]] = {}

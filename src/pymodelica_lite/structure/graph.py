@@ -206,6 +206,43 @@ class DummyLevel:
     dummies: tuple[int, ...]
 
 
+def level_parts(graph: IncidenceGraph, levels) -> dict[tuple[str, int], tuple[str, int]]:
+    """The connected parts of dummy-derivative levels: every level equation ("e", i) and
+    candidate ("v", d) mapped to its part's representative (its least key). A candidate
+    joins the level equations it occurs in and its integral (the variable it is the
+    derivative of); an equation joins the one it was differentiated from. These are the
+    blocks the run-time selection works on (`backend/dynamic_states.py`) and whose sizes
+    the preferred derivative extensions are limited by (`structure/preferred.py`)."""
+    parent: dict[tuple[str, int], tuple[str, int]] = {}
+
+    def find(a):
+        while parent.setdefault(a, a) != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    def union(a, b):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+
+    var_eqs, diff_to_eq, pred = graph.var_eqs(), graph.diff_to_eq(), graph.der_to_var()
+    for lv in levels:
+        eqs = set(lv.eqs)
+        for d in lv.candidates:
+            find(("v", d))
+            for i in var_eqs[d]:
+                if i in eqs:
+                    union(("v", d), ("e", i))
+            if pred[d] is not None:
+                union(("v", d), ("v", pred[d]))
+        for i in lv.eqs:
+            find(("e", i))
+            if diff_to_eq[i] is not None:
+                union(("e", i), ("e", diff_to_eq[i]))
+    return {k: find(k) for k in list(parent)}
+
+
 @dataclass(frozen=True, slots=True)
 class StateSelection:
     """Dummy-derivative state selection on the reduced graph: which variables are states

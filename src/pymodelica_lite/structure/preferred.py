@@ -22,7 +22,7 @@ differentiations would be for nothing) and reduces again.
 
 from __future__ import annotations
 
-from .graph import IncidenceGraph, StateSelect
+from .graph import IncidenceGraph, StateSelect, level_parts
 
 __all__ = ["coupled_sizes", "preferred_derivatives", "with_derivatives"]
 
@@ -64,38 +64,14 @@ def coupled_sizes(graph: IncidenceGraph, levels, variables: list[int]) -> dict[i
     differentiated from, and candidates to their integrals (the blocks the run-time
     selection works on, `backend/dynamic_states.py`). 0 when its derivative is in no
     level."""
-    parent: dict[tuple[str, int], tuple[str, int]] = {}
-
-    def find(a):
-        while parent.setdefault(a, a) != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-
-    def union(a, b):
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            parent[max(ra, rb)] = min(ra, rb)
-
-    var_eqs, diff_to_eq, pred = graph.var_eqs(), graph.diff_to_eq(), graph.der_to_var()
-    for lv in levels:
-        eqs = set(lv.eqs)
-        for d in lv.candidates:
-            for i in var_eqs[d]:
-                if i in eqs:
-                    union(("v", d), ("e", i))
-            if pred[d] is not None:
-                union(("v", d), ("v", pred[d]))
-        for i in lv.eqs:
-            if diff_to_eq[i] is not None:
-                union(("e", i), ("e", diff_to_eq[i]))
+    root = level_parts(graph, levels)
     count: dict[tuple[str, int], int] = {}
     for lv in levels:
         for i in lv.eqs:
-            r = find(("e", i))
+            r = root[("e", i)]
             count[r] = count.get(r, 0) + 1
     out = {}
     for j in variables:
         key = ("v", graph.var_to_der[j])
-        out[j] = count.get(find(key), 0) if key in parent else 0
+        out[j] = count.get(root[key], 0) if key in root else 0
     return out
