@@ -15,14 +15,12 @@ import io
 import json
 import math
 import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
-from .backend.results import _publish as publish  # results.py imports no CasADi
+from .backend.results import save_figure  # results.py imports no CasADi
 from .flat import ir as F
 
 __all__ = ["top_outputs", "value_at", "intervals_through", "Comparison", "Column", "compare",
@@ -251,15 +249,4 @@ def plot_histories(results: Sequence, names: Sequence[str], path: str | os.PathL
         ax.grid(True, alpha=0.3)
         ax.legend()
     axes[-1, 0].set_xlabel("time [s]")
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.",
-                               suffix=target.suffix)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=120, bbox_inches="tight")
-        publish(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    finally:
-        plt.close(fig)
+    save_figure(fig, path)

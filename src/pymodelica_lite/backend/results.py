@@ -183,19 +183,27 @@ class SimResult:
         ax.legend()
         ax.set_title(self.model)
         if path is not None:
-            target = Path(path)
-            fd, tmp = tempfile.mkstemp(dir=target.parent or ".", prefix=f".{target.name}.",
-                                       suffix=target.suffix)
-            os.close(fd)
-            try:
-                fig.savefig(tmp, dpi=120, bbox_inches="tight")
-                _publish(tmp, target)
-            except BaseException:
-                Path(tmp).unlink(missing_ok=True)
-                raise
-            finally:
-                plt.close(fig)
+            save_figure(fig, path)
         return fig
+
+
+def save_figure(fig, path) -> None:
+    """Write a matplotlib figure to `path` whole or not at all (a temporary file beside
+    it, renamed over it), then close the figure."""
+    import matplotlib.pyplot as plt  # lazy: matplotlib is imported only to plot
+
+    target = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=target.parent or ".", prefix=f".{target.name}.",
+                               suffix=target.suffix)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=120, bbox_inches="tight")
+        _publish(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    finally:
+        plt.close(fig)
 
 
 def _atomic_write(path: Path, data: bytes) -> Path:
