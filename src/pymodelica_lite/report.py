@@ -85,10 +85,6 @@ class Comparison:
     descriptions: dict[str, str]
     columns: tuple[Column, ...]
 
-    @property
-    def has_references(self) -> bool:
-        return any(name in c.references for c in self.columns for name in self.names)
-
 
 def compare(flats: Sequence[F.FlatModel], results: Sequence, names: Sequence[str],
             at: Sequence[float]) -> Comparison:
