@@ -28,7 +28,7 @@ from .diagnostics import PmlError, Severity
 __all__ = ["CODES", "ErrorCode", "SimulationWarning", "Phase", "lookup", "main", "markdown", "ParseError", "LoadError",
            "LookupError_", "InstantiationError", "FlattenError", "BalanceError",
            "StructureError", "CompileError", "SimulationError", "ParameterError",
-           "ArgumentError"]
+           "ArgumentError", "AnimationError"]
 
 
 class Phase(enum.Enum):
@@ -123,6 +123,8 @@ _TABLE: tuple[tuple, ...] = (
     ("F410", "the model is not balanced: more or fewer equations than unknowns"),
     ("F411", "connector not balanced: flow and potential variables differ in number"),
     ("F412", "an input of a function assigned in its body"),
+    ("F413", ("a __pml_shape or __pml_animation annotation that cannot be drawn (ignored: "
+              "annotations never make a model invalid)"), (Severity.WARNING,)),
     ("S501", "structurally singular: the over- and under-determined parts are named"),
     ("S504", "index reduction failed"),
     ("S505", "state selection impossible: stateSelect attributes cannot be honoured"),
@@ -152,6 +154,10 @@ _TABLE: tuple[tuple, ...] = (
     ("R713", "a value outside its min/max attributes at an output point", (Severity.WARNING,)),
     ("R714", "initialization converged far from the start values (perhaps another solution)",
      (Severity.WARNING,)),
+    ("R720", ("nothing to animate: no component of the model is drawn (no __pml_shape), or "
+              "a drawing that cannot be evaluated from the result")),
+    ("R721", ("an animation that cannot be written: an unknown file type, or its writer "
+              "missing (ffmpeg for .mp4)")),
 )
 
 _BY_LETTER = {p.letter: p for p in Phase}
@@ -299,6 +305,12 @@ class ArgumentError(PmlError):
         self.argument = argument
         self.name = name
         self.detail = detail
+
+
+class AnimationError(PmlError):
+    """An animation of a result that cannot be drawn or written (R720, R721)."""
+
+    phase = "simulate"
 
 
 if __name__ == "__main__":

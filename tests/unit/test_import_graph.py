@@ -19,22 +19,23 @@ ROOT = "pymodelica_lite"
 
 # what each stage may import (besides itself); the modules at the top of the package
 # (diagnostics, resources, version, errors) are the base every stage may use
-BASE = {"diagnostics", "resources", "version", "errors"}
+BASE = {"diagnostics", "resources", "version", "errors", "atomic"}
 ALLOWED = {
     "base": set(),
     "syntax": {"base"},
     "flat": {"base"},
     "frontend": {"base", "syntax", "flat"},
     "structure": {"base", "flat"},
-    "backend": {"base", "flat", "structure"},
+    "backend": {"base", "flat", "structure", "animate"},
+    "animate": {"base", "flat"},
     "compare": {"base"},
     "report": {"base", "flat", "backend"},
     "model_cache": {"base"},
     "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare",
             "model_cache"},
     "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api",
-            "report"},
-    "init": {"base", "api", "cli"},
+            "report", "animate"},
+    "init": {"base", "api", "cli", "animate"},
 }
 
 

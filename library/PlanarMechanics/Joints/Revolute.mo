@@ -32,4 +32,8 @@ equation
   frame_a.fy + frame_b.fy = 0;
   frame_a.t + frame_b.t = 0;
   frame_a.t = t;
+  annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_b.phi, visible = animate,
+    graphics = {Ellipse(extent = {{-planarWorld.defaultJointWidth/2, -planarWorld.defaultJointWidth/2},
+      {planarWorld.defaultJointWidth/2, planarWorld.defaultJointWidth/2}},
+      fillColor = {255, 0, 0}, lineColor = {128, 0, 0})}));
 end Revolute;

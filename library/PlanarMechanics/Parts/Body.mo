@@ -32,7 +32,12 @@ equation
   m*a = f + m*g;
   // Euler's law about the centre of mass (a planar body has one rotational degree of freedom)
   I*z = frame_a.t;
-  annotation(Documentation(info="<html><p>A rigid body: a point mass <code>m</code> at the
+  annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi, visible = animate,
+    graphics = {Ellipse(extent = {{-planarWorld.defaultBodyDiameter/2, -planarWorld.defaultBodyDiameter/2},
+      {planarWorld.defaultBodyDiameter/2, planarWorld.defaultBodyDiameter/2}},
+      fillColor = {0, 128, 255}, lineColor = {0, 64, 128}),
+    Line(points = {{0, 0}, {planarWorld.defaultBodyDiameter/2, 0}}, color = "white", thickness = 1.5)}),
+    Documentation(info="<html><p>A rigid body: a point mass <code>m</code> at the
 origin of <code>frame_a</code> with the moment of inertia <code>I</code> about the z axis. Gravity
 <code>g</code> is taken from the <code>planarWorld</code>.</p></html>"));
 end Body;

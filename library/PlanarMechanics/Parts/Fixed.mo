@@ -7,4 +7,7 @@ equation
   // the frame does not move; the cut force and torque are the reaction of the ground
   {frame.x, frame.y} = r;
   frame.phi = phi;
+  annotation(__pml_shape(x = frame.x, y = frame.y, phi = frame.phi,
+    graphics = {Line(points = {{-0.08, 0}, {0.08, 0}}, color = "black", thickness = 2),
+      {Line(points = {{-0.08 + 0.04*(k - 1), 0}, {-0.11 + 0.04*(k - 1), -0.03}}, color = "black") for k in 1:5}}));
 end Fixed;

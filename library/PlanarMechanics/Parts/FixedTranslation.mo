@@ -21,4 +21,6 @@ equation
   frame_a.fx + frame_b.fx = 0;
   frame_a.fy + frame_b.fy = 0;
   frame_a.t + frame_b.t + r0[1]*frame_b.fy - r0[2]*frame_b.fx = 0;
+  annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi, visible = animate,
+    graphics = {Line(points = {{0, 0}, {r[1], r[2]}}, color = {100, 100, 100}, thickness = 3)}));
 end FixedTranslation;

@@ -42,7 +42,9 @@ equation
   frame_b.t = tau;
   // massless: the torques balance about frame_a, with the lever of the force at frame_b
   frame_a.t + frame_b.t + s_relx*frame_b.fy - s_rely*frame_b.fx = 0;
-  annotation(Documentation(info="<html><p>The spring and damper act along the axes of the
+  annotation(__pml_shape(visible = animate,
+    graphics = {Line(points = {{frame_a.x, frame_a.y}, {frame_b.x, frame_b.y}}, color = {0, 160, 0}, thickness = 1.5)}),
+    Documentation(info="<html><p>The spring and damper act along the axes of the
 world frame. Unlike a pure torque pair, the reaction torque on frame_a includes the moment of
 the force pair (the element is massless and free of torque as a whole).</p></html>"));
 end SpringDamper;

@@ -17,6 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import animate as _animate
+from ..atomic import publish as _publish
+from ..flat.ir import Drawing
+
 
 @dataclass(slots=True)
 class SimStats:
@@ -48,7 +52,8 @@ class SimResult:
                  descriptions: dict[str, str] | None = None,
                  parameters: dict[str, float] | None = None, stats: SimStats | None = None,
                  index: dict[str, int] | None = None,
-                 compact: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None):
+                 compact: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None,
+                 drawing: Drawing | None = None):
         self.model = model
         self.time = np.asarray(time, dtype=float)
         self.names = list(names)
@@ -63,6 +68,8 @@ class SimResult:
         self.descriptions = descriptions or {}
         self.parameters = dict(parameters or {})
         self.stats = stats or SimStats()
+        # the components' drawings (the __pml_shape annotations), for `animate`
+        self.drawing = drawing if drawing is not None else Drawing()
 
     @property
     def values(self) -> np.ndarray:
@@ -186,6 +193,15 @@ class SimResult:
             save_figure(fig, path)
         return fig
 
+    def animate(self, path: str | os.PathLike | None = None, *, others: Iterable[SimResult] = (),
+                fps: float = _animate.DEFAULT_FPS, duration: float | None = None,
+                titles: Iterable[str] | None = None, dpi: int = 80):
+        """The model's drawing over time (`pymodelica_lite.animate.animate`): this result
+        and `others` side by side on one time axis; written to `path` (.gif, .mp4) when
+        given. Returns an `Animation`, which displays in a notebook."""
+        return _animate.animate([self, *others], path, fps=fps, duration=duration,
+                                titles=list(titles) if titles is not None else None, dpi=dpi)
+
 
 def save_figure(fig, path) -> None:
     """Write a matplotlib figure to `path` whole or not at all (a temporary file beside
@@ -218,24 +234,6 @@ def _atomic_write(path: Path, data: bytes) -> Path:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
-
-
-def _publish(tmp: str, path: Path) -> None:
-    """Rename the finished temporary file `tmp` to `path`. mkstemp made it private
-    (0600); it gets the permissions of the file it replaces, or those any new file gets
-    (0666 less the umask)."""
-    try:
-        mode = Path(path).stat().st_mode & 0o7777
-    except OSError:
-        mode = 0o666 & ~_umask()
-    os.chmod(tmp, mode)
-    os.replace(tmp, path)
-
-
-def _umask() -> int:
-    mask = os.umask(0)  # the only way to read it is to set it
-    os.umask(mask)
-    return mask
 
 
 def _mat_header(name: str, mtype: int, rows: int, cols: int) -> bytes:

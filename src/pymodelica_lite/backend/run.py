@@ -52,7 +52,7 @@ def simulate(model: CompiledModel, options: SimOptions,
     d = model.dae
     result = SimResult(d.name, np.array(st.recording.times), model.output_names, values,
                        units=d.units, descriptions=d.descriptions, parameters=params,
-                       stats=stats, index=index, compact=compact)
+                       stats=stats, index=index, compact=compact, drawing=model.flat.drawing)
     _check_bounds(st, result)
     return result
 

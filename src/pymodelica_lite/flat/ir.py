@@ -332,6 +332,78 @@ class Reference:
     values: tuple[tuple[str, float], ...] = ()
 
 
+class PrimitiveKind(enum.Enum):
+    """The graphical primitives of a `__pml_shape` annotation (coordinates in metres in
+    the shape's frame). Line, Polygon, Rectangle and Ellipse are named and given as in
+    Modelica's graphical annotations (spec 18.6); Water and Text are pml's."""
+
+    LINE = "Line"
+    POLYGON = "Polygon"
+    RECTANGLE = "Rectangle"
+    ELLIPSE = "Ellipse"
+    WATER = "Water"  # a free surface at y = level across the whole view, filled below
+    TEXT = "Text"
+
+
+@_node
+class ShapeAttribute:
+    """One argument of a primitive: `points = {{0, 0}, {r[1], r[2]}}` is the shape (2, 2)
+    and its four elements (row-major); a scalar has the shape ()."""
+
+    name: str
+    shape: tuple[int, ...]
+    items: tuple[Expr, ...]
+
+
+@_node
+class ShapePrimitive:
+    """One primitive; `repeat` = (iterator, count) for `{Line(...) for k in 1:n}`: the
+    primitive is drawn for k = 1..count, the count evaluated from the result (so a drawing
+    never makes a parameter structural); attributes then contain `Var(iterator)`."""
+
+    kind: PrimitiveKind
+    attributes: tuple[ShapeAttribute, ...]
+    span: Span = field(compare=False, hash=False, repr=False, default=None)
+    repeat: tuple[str, Expr] | None = None
+
+    def attribute(self, name: str) -> ShapeAttribute | None:
+        for a in self.attributes:
+            if a.name == name:
+                return a
+        return None
+
+
+@_node
+class FlatShape:
+    """The drawing of one component (the vendor annotation `__pml_shape(x = .., y = ..,
+    phi = .., visible = .., graphics = {...})` of its class): the primitives, in the
+    frame at (x, y) turned by phi (expressions of the component's variables, 0 where not
+    given), drawn while `visible`; `class_name` is the component's class."""
+
+    component: str
+    class_name: str
+    x: Expr
+    y: Expr
+    phi: Expr
+    visible: Expr
+    primitives: tuple[ShapePrimitive, ...]
+    span: Span = field(compare=False, hash=False, repr=False, default=None)
+
+
+@_node
+class Drawing:
+    """What `pml animate` draws: the shapes of the components, and the top class's
+    `__pml_animation(followX = .., followY = .., trace = {...})` annotation: the view
+    follows the point (followX, followY) where given, and the expressions of `trace` are
+    plotted under the drawing against time (`trace_labels`: how each was written)."""
+
+    shapes: tuple[FlatShape, ...] = ()
+    follow_x: Expr | None = None
+    follow_y: Expr | None = None
+    traces: tuple[Expr, ...] = ()
+    trace_labels: tuple[str, ...] = ()
+
+
 @_node
 class FlatModel:
     name: str
@@ -350,6 +422,7 @@ class FlatModel:
     # for one of them needs a new flattening
     structural_parameters: tuple[str, ...] = ()
     reference: Reference | None = field(compare=False, default=None)
+    drawing: Drawing = field(compare=False, default=Drawing())
 
     def variable(self, name: str) -> FlatVar | None:
         for v in self.variables:

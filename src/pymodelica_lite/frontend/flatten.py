@@ -23,6 +23,7 @@ from ..flat import names as N
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
 from .connections import ConnectStatement, connection_equations
+from .drawing import DrawingCollector
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
 from .modifiers import EMPTY, Binding, Mod, Redeclaration, merge
@@ -153,6 +154,7 @@ class _Flattener:
         self.flow_vars: dict[str, tuple[str, Span]] = {}
         self.checked_connectors: set[str] = set()
         self.unbound_inputs: list[InstComponent] = []
+        self.drawing = DrawingCollector(self.lw, ctx.warnings)
 
     # ------------------------------------------------------------------ model
     def model(self, ref: ClassRef, values: Mapping[str, float | int | bool],
@@ -190,6 +192,7 @@ class _Flattener:
             experiment=_experiment(top, self.lw), span=cd.span, reference=_reference(top),
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
             structural_parameters=tuple(sorted(self.ev.structural)),
+            drawing=self.drawing.drawing(top),
         )
 
     # ------------------------------------------------------------------ components
@@ -219,7 +222,9 @@ class _Flattener:
                                     sub.definition.name_span)])
                 if comp.is_connector:
                     self._check_connector(sub, comp)
+                drawn = self.drawing.enter(sub)
                 self.instance(sub, p)
+                self.drawing.leave(drawn)
                 self._structured_binding(comp, idx, sub, p)
         self._sections(inst)
 
