@@ -10,7 +10,8 @@ package Simulations "Level 1: a concept in its environment, ready to simulate"
     parameter SI.Density rho_air = 1.225 "Air density";
     parameter SI.Acceleration g = 9.81 "Gravity";
     Modelica.Blocks.Interfaces.RealOutput irradiance(unit = "W/m2") = G "Irradiance signal";
-    annotation(defaultComponentName = "environment", defaultComponentPrefixes = "inner",
+    annotation(__pml_shape(graphics = {Water(level = 0, fillColor = {158, 202, 225}, lineColor = {49, 130, 189})}),
+      defaultComponentName = "environment", defaultComponentPrefixes = "inner",
       missingInnerMessage = "No 'environment' is defined: declare 'inner NavalArchitecture.Simulations.Environment environment' in the simulation model");
   end Environment;
 
@@ -18,9 +19,9 @@ package Simulations "Level 1: a concept in its environment, ready to simulate"
     inner Environment environment "Sun, wind, water";
     inner PlanarMechanics.PlanarWorld planarWorld(g = {0, -environment.g}) "Gravity for the bodies";
     replaceable SystemsOfInterest.Concept1 boat constrainedby SystemsOfInterest.Boat "The concept";
-    PlanarMechanics.Parts.Fixed world "The water's frame";
-    PlanarMechanics.Joints.Prismatic surge(r = {1, 0}, stateSelect = StateSelect.always) "Surge (x): its coordinate and speed are the states";
-    PlanarMechanics.Joints.Prismatic heave(r = {0, 1}, stateSelect = StateSelect.always) "Heave (y); two prismatic joints keep the pitch at 0";
+    PlanarMechanics.Parts.Fixed world(animate = false) "The water's frame";
+    PlanarMechanics.Joints.Prismatic surge(r = {1, 0}, stateSelect = StateSelect.always, animate = false) "Surge (x): its coordinate and speed are the states";
+    PlanarMechanics.Joints.Prismatic heave(r = {0, 1}, stateSelect = StateSelect.always, animate = false) "Heave (y); two prismatic joints keep the pitch at 0";
     parameter SI.Length draft_start = 0.2 "Draft at the start (released from rest)";
     output Real panel_efficiency(unit = "1") "Efficiency of one panel";
     output Real panel_area_m2(unit = "m2") "Area of one panel";
@@ -70,6 +71,7 @@ package Simulations "Level 1: a concept in its environment, ready to simulate"
     der(E_electric_J) = P_electric_W;
     der(E_shaft_J) = P_shaft_W;
     der(E_thrust_J) = P_thrust_W;
+    annotation(__pml_animation(followX = boat.frame_a.x, trace = {velocity_m_s}));
   end PartialSimulation;
 
   model Concept1 "The paper's Concept 1 in its experiment (610 W/m2, steady state by 25 s)"

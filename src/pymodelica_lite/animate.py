@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 import os
 import shutil
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,7 +27,7 @@ from typing import Protocol
 import numpy as np
 
 from .atomic import write_via
-from .errors import AnimationError
+from .errors import AnimationError, SimulationWarning
 from .flat import ir as F
 
 __all__ = ["Animation", "DrawnPrimitive", "Scene", "animate", "frame_times", "scene"]
@@ -200,15 +201,20 @@ class Scene:
         return [p for p in self.primitives if p.component == component]
 
 
-def scene(result: ResultLike, times: np.ndarray | None = None) -> Scene:
-    """The world geometry of `result`'s drawing at `times` (default: `frame_times`)."""
-    drawing: F.Drawing | None = getattr(result, "drawing", None)
+def check_drawn(model: str, drawing: F.Drawing | None) -> None:
+    """R720 unless the model `model` has a component that is drawn."""
     if drawing is None or not drawing.shapes:
         raise AnimationError(
-            "R720", f"nothing to animate: no component of {result.model} is drawn",
+            "R720", f"nothing to animate: no component of {model} is drawn",
             hint="components are drawn from a __pml_shape annotation on their class "
                  "(PlanarMechanics bodies, joints and rods have one; see 'Drawing "
                  "components' in the README)")
+
+
+def scene(result: ResultLike, times: np.ndarray | None = None) -> Scene:
+    """The world geometry of `result`'s drawing at `times` (default: `frame_times`)."""
+    drawing: F.Drawing | None = getattr(result, "drawing", None)
+    check_drawn(result.model, drawing)
     times = frame_times([result]) if times is None else np.asarray(times, dtype=float)
     vals = _Values(result, times)
     prims: list[DrawnPrimitive] = []
@@ -394,7 +400,6 @@ class Animation:
         if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline."
                                                            "backend_inline"):
             matplotlib.use("Agg")
-        from matplotlib import animation
         from matplotlib.figure import Figure
 
         n = len(self.scenes)
@@ -419,8 +424,17 @@ class Animation:
         fig.subplots_adjust(left=0.06 if n > 1 else 0.1, right=0.98, top=0.92, bottom=0.1,
                             hspace=0.35, wspace=0.18)
         self.figure = fig
-        self._anim = animation.FuncAnimation(fig, self._frame, frames=self.frames,
-                                             interval=1000.0 / self.fps, blit=False)
+        self._anim = None
+
+    def _animation(self):
+        """The matplotlib animation, made when first written (matplotlib warns about an
+        animation that is never rendered, as for a still frame)."""
+        if self._anim is None:
+            from matplotlib import animation
+
+            self._anim = animation.FuncAnimation(self.figure, self._frame, frames=self.frames,
+                                                 interval=1000.0 / self.fps, blit=False)
+        return self._anim
 
     def _frame(self, i: int) -> list:
         out = []
@@ -437,11 +451,12 @@ class Animation:
         """Write the animation to `path` (.gif with Pillow, .mp4/.webm/... with ffmpeg):
         to a temporary file beside it, renamed over it when complete."""
         writer = _writer(Path(path), self.fps)
-        return write_via(path, lambda tmp: self._anim.save(tmp, writer=writer, dpi=self.dpi))
+        return write_via(path, lambda tmp: self._animation().save(tmp, writer=writer,
+                                                                 dpi=self.dpi))
 
     def to_jshtml(self) -> str:
         """The animation as HTML with JavaScript controls (matplotlib's `to_jshtml`)."""
-        return self._anim.to_jshtml(fps=self.fps)
+        return self._animation().to_jshtml(fps=self.fps)
 
     def _repr_html_(self) -> str:
         return self.to_jshtml()
@@ -488,26 +503,31 @@ class _SceneArtists:
         ax.set_title(title, fontsize=10)
         ax.tick_params(labelsize=7)
         ax.set_xlabel("x [m]", fontsize=7)
+        ax.locator_params(nbins=5)  # tick labels are most of the time a frame takes
         self.time_text = ax.text(0.01, 0.97, "", transform=ax.transAxes, va="top",
                                  fontsize=8, family="monospace")
         self.items = []
-        for p in sc.primitives:
+        areas = [_area(p.xy[0]) if p.kind in _FILLED else 0.0 for p in sc.primitives]
+        biggest = max(areas, default=0.0) or 1.0
+        for p, area in zip(sc.primitives, areas):
             st = p.style
             lw = float(st.get("thickness", 1.0)) if not isinstance(
                 st.get("thickness"), str) else 1.0
             match p.kind:
                 case F.PrimitiveKind.LINE:
                     (art,) = ax.plot([], [], color=st.get("color", _LINE), lw=lw,
-                                     solid_capstyle="round")
+                                     solid_capstyle="round", zorder=2)
                 case F.PrimitiveKind.POLYGON | F.PrimitiveKind.RECTANGLE | \
                         F.PrimitiveKind.ELLIPSE:
                     art = Polygon(np.zeros((3, 2)), closed=True,
                                   facecolor=st.get("fillColor", "none"),
-                                  edgecolor=st.get("lineColor", _LINE), lw=lw)
+                                  edgecolor=st.get("lineColor", _LINE), lw=lw,
+                                  zorder=1.5 - area / biggest)  # the bigger behind
                     ax.add_patch(art)
                 case F.PrimitiveKind.TEXT:
                     art = ax.text(0, 0, "", fontsize=float(st.get("fontSize", 7)),
-                                  color=st.get("color", _LINE), ha="center", va="center")
+                                  color=st.get("color", _LINE), ha="center", va="center",
+                                  zorder=3)
                 case F.PrimitiveKind.WATER:
                     body = Polygon(np.zeros((3, 2)), closed=True,
                                    facecolor=st.get("fillColor", _FILL), edgecolor="none",
@@ -553,6 +573,15 @@ class _SceneArtists:
         return out
 
 
+_FILLED = (F.PrimitiveKind.POLYGON, F.PrimitiveKind.RECTANGLE, F.PrimitiveKind.ELLIPSE)
+
+
+def _area(xy: np.ndarray) -> float:
+    """The area of a closed outline (the shoelace formula)."""
+    x, y = xy[:, 0], xy[:, 1]
+    return 0.5 * abs(float(np.dot(x, np.roll(y, 1)) - np.dot(y, np.roll(x, 1))))
+
+
 def _water(art, p: DrawnPrimitive, i: int, view) -> None:
     """The water below its level across the view, with short marks fixed in the world
     (so they scroll past a boat the view follows), spaced irregularly so that a fast
@@ -586,6 +615,7 @@ class _TraceArtists:
         ax.set_xlim(t0, t1)
         ax.tick_params(labelsize=7)
         ax.set_xlabel("time [s]", fontsize=7)
+        ax.locator_params(nbins=5)
         ax.grid(True, alpha=0.3)
         ys = [y for s in scenes for (_l, _u, _t, y) in s.traces]
         if ys:
@@ -594,24 +624,26 @@ class _TraceArtists:
             pad = 0.05 * (hi - lo) or 0.5
             ax.set_ylim(lo - pad, hi + pad)
         self.lines = []
-        for label, unit, t, y in sc.traces:
+        for row, (label, unit, t, y) in enumerate(sc.traces):
             (faint,) = ax.plot(t, y, lw=0.8, alpha=0.25)
             (line,) = ax.plot([], [], lw=1.4, color=faint.get_color(),
                               label=f"{label} [{unit}]" if unit else label)
             (dot,) = ax.plot([], [], "o", ms=3, color=faint.get_color())
-            self.lines.append((t, y, line, dot))
-        if sc.traces:
-            ax.legend(fontsize=7, loc="lower right")
+            value = ax.text(0.01, 0.95 - 0.12 * row, "", fontsize=7, ha="left", va="top",
+                            color=faint.get_color(), transform=ax.transAxes,
+                            family="monospace")
+            self.lines.append((t, y, line, dot, value, f"{label} = %.4g {unit}".rstrip()))
 
     def update(self, i: int) -> list:
         now = self.sc.times[i]
         out = []
-        for t, y, line, dot in self.lines:
+        for t, y, line, dot, value, fmt in self.lines:
             k = int(np.searchsorted(t, now, side="right"))
             line.set_data(t[:k], y[:k])
             yy = float(np.interp(now, t, y))
             dot.set_data([now], [yy])
-            out += [line, dot]
+            value.set_text(fmt.replace("%.4g", f"{yy:.4g}"))
+            out += [line, dot, value]
         return out
 
 
@@ -634,7 +666,10 @@ def animate(results: ResultLike | Sequence[ResultLike], path: str | os.PathLike 
     if titles is not None and len(titles) != len(rs):
         raise AnimationError("R720", f"{len(titles)} titles for {len(rs)} results")
     if path is not None:
-        _writer_check(Path(path))
+        check_writable(path)
+    for r in rs:
+        for message in getattr(r, "drawing", F.Drawing()).ignored:
+            warnings.warn(SimulationWarning("F413", message), stacklevel=2)
     times = frame_times(rs, fps, duration)
     scenes = [scene(r, times) for r in rs]
     anim = Animation(scenes, fps, titles, size, dpi)
@@ -643,6 +678,7 @@ def animate(results: ResultLike | Sequence[ResultLike], path: str | os.PathLike 
     return anim
 
 
-def _writer_check(target: Path) -> None:
-    """Refuse a file type that cannot be written before any frame is computed."""
-    _writer(target, DEFAULT_FPS)
+def check_writable(path: str | os.PathLike) -> None:
+    """R721 for a file type that cannot be written (unknown, or its writer missing):
+    checked before anything is simulated or drawn."""
+    _writer(Path(path), DEFAULT_FPS)

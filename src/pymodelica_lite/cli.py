@@ -14,7 +14,8 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
-from . import api, report
+from . import animate, api, report
+from .backend.results import save_figure
 from .diagnostics import PmlError, render
 from .errors import lookup
 from .flat.printer import print_flat
@@ -166,6 +167,8 @@ def _parser() -> argparse.ArgumentParser:
     _add_override_option(cmp)
     _add_redeclare_option(cmp)
     _add_path_option(cmp)
+
+    _add_animate_parser(sub)
 
     explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
                              description="Print the phase and the meaning of a diagnostic "
@@ -545,9 +548,76 @@ def _no_progress(t: float) -> None:
     """The progress callback of `pml compare` (no bar: several models run in turn)."""
 
 
+def _add_animate_parser(sub) -> None:
+    ani = sub.add_parser(
+        "animate", help="simulate one or more models and animate their drawings side by side",
+        description="Simulate each model (its experiment, or --stop-time) and write the "
+                    "animation of its drawing (the components' __pml_shape annotations): "
+                    "several models side by side on one time axis. .gif needs Pillow "
+                    "(installed with matplotlib), .mp4 needs ffmpeg; .png writes the one "
+                    "frame at --at.")
+    ani.add_argument("models", metavar="MODEL", nargs="+", help=_MODEL_HELP)
+    ani.add_argument("--file", "-f", metavar="FILE", help="the file that defines the models")
+    ani.add_argument("-o", "--output", metavar="FILE", required=True,
+                     help="the animation: .gif, .mp4 (ffmpeg), or .png for one frame")
+    ani.add_argument("--fps", type=float, default=animate.DEFAULT_FPS, metavar="N",
+                     help=f"frames per second of playback (default {animate.DEFAULT_FPS:g})")
+    ani.add_argument("--duration", type=float, metavar="S",
+                     help=f"length of the animation in s (default: the simulated time, at "
+                          f"most {animate.MAX_DURATION:g} s: a longer run plays faster)")
+    ani.add_argument("--at", type=float, metavar="T",
+                     help="the time of the frame a .png shows (default: the stop time)")
+    ani.add_argument("--stop-time", type=float, metavar="T",
+                     help="stop time in s (default: the experiment annotation, else 1)")
+    ani.add_argument("--tolerance", type=float, metavar="TOL",
+                     help="relative tolerance of the integrator")
+    _add_override_option(ani)
+    _add_redeclare_option(ani)
+    ani.add_argument("--quiet", "-q", action="store_true", help="print only errors")
+    _add_path_option(ani)
+
+
+_ANIMATION_FORMATS = (*sorted(animate.WRITERS), ".png")
+
+
+def _cmd_animate(args: argparse.Namespace) -> int:
+    _writable("-o/--output", args.output, _ANIMATION_FORMATS)
+    for option, value in (("--fps", args.fps), ("--duration", args.duration)):
+        if value is not None and not value > 0:
+            raise _UsageError(f"{option} must be positive, not {value:g}")
+    if not args.output.lower().endswith(".png"):
+        animate.check_writable(args.output)  # ffmpeg for .mp4: before any simulation
+    overrides = _overrides(args.override)
+    redeclare = _redeclarations(args.redeclare)
+    results = []
+    for name in args.models:
+        file = args.file
+        if api.looks_like_file(name):
+            name, file = "", name
+        model = api.compile(name, args.path, file=file, cache=not args.no_cache,
+                            parameters=overrides or None, redeclare=redeclare,
+                            cache_model=not args.no_cache)
+        animate.check_drawn(model.name, model.flat.drawing)  # before the run, not after
+        results.append(model.simulate(stop_time=args.stop_time, tolerance=args.tolerance,
+                                      parameters=overrides or None, progress=_no_progress))
+    path = Path(args.output)
+    if path.suffix.lower() == ".png":
+        t = args.at if args.at is not None else max(r.time[-1] for r in results)
+        anim = animate.animate(results, fps=args.fps, duration=args.duration)
+        frame = int(abs(anim.times - t).argmin())
+        save_figure(anim.draw_frame(frame), path)
+        what = f"the frame at t = {anim.times[frame]:g} s"
+    else:
+        anim = animate.animate(results, path, fps=args.fps, duration=args.duration)
+        what = f"{anim.frames} frames, {args.fps:g} fps"
+    if not args.quiet:
+        print(f"animation written to {path} ({what})")
+    return EXIT_OK
+
+
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
              "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain,
-             "compare": _cmd_compare}
+             "compare": _cmd_compare, "animate": _cmd_animate}
 
 
 def _warning_text(message) -> str:

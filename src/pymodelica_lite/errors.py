@@ -123,8 +123,8 @@ _TABLE: tuple[tuple, ...] = (
     ("F410", "the model is not balanced: more or fewer equations than unknowns"),
     ("F411", "connector not balanced: flow and potential variables differ in number"),
     ("F412", "an input of a function assigned in its body"),
-    ("F413", ("a __pml_shape or __pml_animation annotation that cannot be drawn (ignored: "
-              "annotations never make a model invalid)"), (Severity.WARNING,)),
+    ("F413", "a __pml_shape or __pml_animation annotation that cannot be drawn (it is ignored)",
+     (Severity.WARNING,)),
     ("S501", "structurally singular: the over- and under-determined parts are named"),
     ("S504", "index reduction failed"),
     ("S505", "state selection impossible: stateSelect attributes cannot be honoured"),
@@ -154,10 +154,8 @@ _TABLE: tuple[tuple, ...] = (
     ("R713", "a value outside its min/max attributes at an output point", (Severity.WARNING,)),
     ("R714", "initialization converged far from the start values (perhaps another solution)",
      (Severity.WARNING,)),
-    ("R720", ("nothing to animate: no component of the model is drawn (no __pml_shape), or "
-              "a drawing that cannot be evaluated from the result")),
-    ("R721", ("an animation that cannot be written: an unknown file type, or its writer "
-              "missing (ffmpeg for .mp4)")),
+    ("R720", "nothing to animate (no component has a __pml_shape), or a drawing not evaluable"),
+    ("R721", "an animation that cannot be written: unknown file type, or no writer (ffmpeg)"),
 )
 
 _BY_LETTER = {p.letter: p for p in Phase}

@@ -166,6 +166,7 @@ def test_every_phase_has_codes_and_every_meaning_is_one_line() -> None:
         assert e.meaning and "\n" not in e.meaning and len(e.meaning) <= 110, e
         assert e.meaning == e.meaning.strip() and not e.meaning.endswith("."), e
         # the run's warnings (R712-R714: chattering, min/max, far from the guesses)
+        # and an unusable drawing (F413)
         # are never errors
         assert e.severities and (Severity.ERROR in e.severities
                                  or e.code in WARNING_ONLY), e
@@ -182,7 +183,7 @@ def test_the_registry_is_read_only() -> None:
         CODES["P101"].meaning = "changed"  # type: ignore[misc]
 
 
-WARNING_ONLY = {"R712", "R713", "R714"}
+WARNING_ONLY = {"F413", "R712", "R713", "R714"}  # F413: a drawing never makes a model invalid
 
 
 def test_the_outer_without_inner_code_is_also_a_warning() -> None:

@@ -55,6 +55,9 @@ package Converters "DC/DC converters: maximum-power-point tracking between the p
     data.eta*i_in = D*i_out;
     P_in = v_in*i_in;
     P_out = v_out*i_out;
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Rectangle(extent = {{r[1] - data.length/2, r[2] - data.height/2}, {r[1] + data.length/2, r[2] + data.height/2}},
+        fillColor = {30, 130, 60}, lineColor = {60, 60, 60})}));
   end PartialMPPT;
 
   model MPPT95Converter "95 % MPPT converter"

@@ -40,6 +40,9 @@ package Gearboxes "Gearboxes: a fixed ratio with a constant efficiency, plus mas
     // torque: the output torque is the ideal one times the efficiency (power flowing a -> b)
     flange_b.tau = -data.eta*data.ratio*flange_a.tau;
     P_loss = flange_a.tau*der(flange_a.phi) + flange_b.tau*der(flange_b.phi);
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Rectangle(extent = {{r[1] - data.length/2, r[2] - data.height/2}, {r[1] + data.length/2, r[2] + data.height/2}},
+        fillColor = {120, 120, 120}, lineColor = {60, 60, 60})}));
   end PartialGearbox;
 
   model Planetary235Gearbox "Planetary gearbox, ratio 2.35"

@@ -65,6 +65,8 @@ package Hulls "Hulls: the paper's half-ellipsoid hull (ITTC-57 friction, Thomsen
     F_damping = -data.d_heave*V_heave;
     waterForce.force = {-R, F_buoyancy + F_damping, 0};
     P_drag = R*V;
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Ellipse(extent = {{-data.a, 0}, {data.a, 2*data.c}}, fillColor = {235, 235, 225}, lineColor = {80, 80, 80}, thickness = 1.5)}));
   end PartialHull;
 
   model Ellipsoid2mHull "The paper's mono-hull"

@@ -52,6 +52,9 @@ package Jets "Water jets: momentum thrust of a nozzle jet driven by a pump on th
     thrustForce.force = {T, 0, 0};
     P_shaft = Q*w;
     P_thrust = T*Va;
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Rectangle(extent = {{r[1] - data.length/2, r[2] - data.height/2}, {r[1] + data.length/2, r[2] + data.height/2}},
+        fillColor = {90, 90, 160}, lineColor = {60, 60, 60})}));
   end PartialJet;
 
   model Jet37WaterJet "37 mm water jet"

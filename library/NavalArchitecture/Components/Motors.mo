@@ -67,6 +67,9 @@ package Motors "DC permanent-magnet motors assembled from Modelica.Electrical.An
     P_el = v*i;
     // the flange's cut torque is what the load takes: power out = -flange.tau * w
     P_shaft = -flange.tau*w;
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Rectangle(extent = {{r[1] - data.length/2, r[2] - data.height/2}, {r[1] + data.length/2, r[2] + data.height/2}},
+        fillColor = {150, 30, 30}, lineColor = {60, 60, 60})}));
   end PartialMotor;
 
   model Speed700Motor "700-size DC motor"

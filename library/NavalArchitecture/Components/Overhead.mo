@@ -23,6 +23,9 @@ package Overhead "Overhead: mass and cost of what is not modelled otherwise (dec
   partial model PartialOverhead "A mass on the frame, nothing else"
     replaceable parameter Records.OverheadData data "Overhead data" constrainedby Records.OverheadData;
     extends Interfaces.PartialMassOnFrame(m_body = data.m, r = {0, 0.4});
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Rectangle(extent = {{r[1] - data.length/2, r[2] - data.height/2}, {r[1] + data.length/2, r[2] + data.height/2}},
+        fillColor = {160, 120, 70}, lineColor = {60, 60, 60})}));
   end PartialOverhead;
 
   model DeckAndElectronicsOverhead "Deck, wiring and electronics"

@@ -76,6 +76,17 @@ package Propellers "Propellers: the paper's kt(J), kq(J) polynomial law (constan
     eta0 = J*kt/(2*Modelica.Constants.pi*max(kq, 1e-9));
     P_shaft = Q*2*Modelica.Constants.pi*n;
     P_thrust = T*Va;
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {
+        {Line(points = {{r[1], r[2]}, {r[1], r[2] + data.D/2*cos(flange.phi + 2*Modelica.Constants.pi*(k - 1)/data.Z)}},
+          color = {200, 120, 0}, thickness = 2.5) for k in 1:data.Z},
+        Ellipse(extent = {{r[1] - data.length/2, r[2] - data.D/8}, {r[1] + data.length/2, r[2] + data.D/8}}, fillColor = {110, 110, 110}, lineColor = {60, 60, 60}),
+        Ellipse(extent = {{r[1] - 1.5*data.D, r[2] - 6.5*data.D}, {r[1] + 1.5*data.D, r[2] - 3.5*data.D}},
+          fillColor = {255, 255, 255}, lineColor = {200, 120, 0}, alpha = 0.25 + 0.5*min(abs(n)/40, 1)),
+        {Line(points = {{r[1], r[2] - 5*data.D}, {r[1] + 1.4*data.D*sin(flange.phi + 2*Modelica.Constants.pi*(k - 1)/data.Z),
+          r[2] - 5*data.D + 1.4*data.D*cos(flange.phi + 2*Modelica.Constants.pi*(k - 1)/data.Z)}},
+          color = {200, 120, 0}, thickness = 2.5) for k in 1:data.Z},
+        Text(origin = {r[1], r[2] - 7.5*data.D}, textString = "%.0f rpm", value = 60*n, fontSize = 7)}));
   end PartialPropeller;
 
   model B3_50_PD080_D65Propeller "B3-50, P/D 0.8, 65 mm"

@@ -65,6 +65,9 @@ package SolarPanels "Photovoltaic panels: single-diode model (Esram 2010) with i
     dIdV = -(g_d + 1/data.Rsh)/(1 + data.Rs*(g_d + 1/data.Rsh));
     P_solar = G*data.A;
     P_el = v*I;
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Rectangle(extent = {{r[1] - data.length/2, r[2] - data.height/2}, {r[1] + data.length/2, r[2] + data.height/2}},
+        fillColor = {20, 40, 120}, lineColor = {150, 170, 220})}));
   end PartialPanel;
 
   model Poly125Panel "Concept 1's mid-range panel"

@@ -55,6 +55,11 @@ package Windmills "Wind turbines with a DC generator (the paper's alternative en
     // aerodynamic torque Cp P_wind/w, written without the division: regular at w = 0 and v = 0
     aero.tau = 0.5*environment.rho_air*Modelica.Constants.pi*data.R_rotor^3*data.Cp_max/data.lambda_opt*v_wind*(2*v_wind - rotor.w*data.R_rotor/data.lambda_opt);
     P_rotor = aero.tau*rotor.w;
+    annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
+      graphics = {Line(points = {{r[1], 0.45}, {r[1], r[2]}}, color = {90, 90, 90}, thickness = 2),
+        {Line(points = {{r[1], r[2]}, {r[1], r[2] + data.R_rotor*cos(rotor.phi + 2*Modelica.Constants.pi*(k - 1)/3)}},
+          color = {230, 230, 230}, thickness = 3) for k in 1:3},
+        Ellipse(extent = {{r[1] - 0.04, r[2] - 0.04}, {r[1] + 0.04, r[2] + 0.04}}, fillColor = {90, 90, 90})}));
   end PartialWindmill;
 
   model Rotor80cmWindmill "0.8 m wind turbine"

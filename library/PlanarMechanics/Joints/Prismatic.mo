@@ -4,7 +4,7 @@ model Prismatic "Prismatic joint: frame_b translates along the direction r fixed
   parameter Boolean useFlange = false
     "= true, if the 1-dim. translational flange and support are enabled, otherwise the joint force is 0"
     annotation(Evaluate=true, HideResult=true);
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   parameter StateSelect stateSelect = StateSelect.default
     "Priority to use s and v as states" annotation(HideResult=true);
   parameter SI.Position r[2](start={1, 0})

@@ -4,7 +4,7 @@ model Revolute "Revolute joint: frame_b turns about the z axis through frame_a"
   parameter Boolean useFlange = false
     "= true, if the 1-dim. rotational flange and support are enabled, otherwise the joint torque is 0"
     annotation(Evaluate=true, HideResult=true);
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   parameter StateSelect stateSelect = StateSelect.default
     "Priority to use phi and w as states" annotation(HideResult=true);
   Modelica.Mechanics.Rotational.Interfaces.Flange_a flange_a(phi=phi, tau=t) if useFlange

@@ -2,7 +2,7 @@ within PlanarMechanics.Parts;
 model Body "Body with mass and moment of inertia, its frame at the centre of mass"
   Interfaces.Frame_a frame_a "Frame at the centre of mass";
   outer PlanarWorld planarWorld "Planar world model";
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   parameter StateSelect stateSelect = StateSelect.default
     "Priority to use r, v, phi and w as states" annotation(HideResult=true);
   parameter SI.Mass m(min=0, start=1) "Mass of the body";

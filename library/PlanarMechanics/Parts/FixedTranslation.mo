@@ -4,7 +4,7 @@ model FixedTranslation "Massless rigid rod: a fixed translation between two fram
   parameter SI.Length r[2] = {1, 0}
     "Vector from frame_a to frame_b, resolved in frame_a";
   final parameter SI.Length l = sqrt(r*r) "Length of the rod";
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   parameter SI.Length zPosition = planarWorld.defaultZPosition "z position of the rod (animation)";
   SI.Position r0[2] "Vector from frame_a to frame_b, resolved in the world frame";
   Real R[2, 2] "Rotation matrix from frame_a to the world frame";

@@ -12,7 +12,7 @@ model SpringDamper "Linear spring and damper between two frames, along the world
   parameter SI.Position s_relx0 = 0 "Unstretched spring length in x direction";
   parameter SI.Position s_rely0 = 0 "Unstretched spring length in y direction";
   parameter SI.Angle phi_rel0 = 0 "Unstretched spring angle";
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   SI.Position s_relx(final stateSelect=stateSelect) "Distance from frame_a to frame_b along x";
   SI.Position s_rely(final stateSelect=stateSelect) "Distance from frame_a to frame_b along y";
   SI.Angle phi_rel(final stateSelect=stateSelect, start=0) "Angle of frame_b relative to frame_a";

@@ -395,13 +395,16 @@ class Drawing:
     """What `pml animate` draws: the shapes of the components, and the top class's
     `__pml_animation(followX = .., followY = .., trace = {...})` annotation: the view
     follows the point (followX, followY) where given, and the expressions of `trace` are
-    plotted under the drawing against time (`trace_labels`: how each was written)."""
+    plotted under the drawing against time (`trace_labels`: how each was written).
+    `ignored`: the messages of the drawings that could not be used (F413), with their
+    file:line:col, so that the animation can say why a component is missing."""
 
     shapes: tuple[FlatShape, ...] = ()
     follow_x: Expr | None = None
     follow_y: Expr | None = None
     traces: tuple[Expr, ...] = ()
     trace_labels: tuple[str, ...] = ()
+    ignored: tuple[str, ...] = ()
 
 
 @_node

@@ -75,6 +75,7 @@ class DrawingCollector:
         self.lw = lw
         self.warnings = warnings
         self.shapes: list[F.FlatShape] = []
+        self.ignored: list[str] = []
         self._inside = 0  # depth of drawn components around the walk
 
     def enter(self, inst) -> bool:
@@ -128,19 +129,25 @@ class DrawingCollector:
             except (_Unusable, PmlError) as e:
                 msg, span = (str(e), e.span) if isinstance(e, _Unusable) else (
                     e.diagnostics[0].message, e.diagnostics[0].span)
-                self.warnings.append(Diagnostic(
+                self._add(Diagnostic(
                     "F413", f"the {ANIMATION} annotation of '{top.full_name}' is ignored: {msg}",
                     span or arg.span, Severity.WARNING))
                 follow_x = follow_y = None
                 traces, labels = [], []
         return F.Drawing(shapes=tuple(self.shapes), follow_x=follow_x, follow_y=follow_y,
-                         traces=tuple(traces), trace_labels=tuple(labels))
+                         traces=tuple(traces), trace_labels=tuple(labels),
+                         ignored=tuple(self.ignored))
 
     def _warn(self, inst, message: str, span, hint) -> None:
-        self.warnings.append(Diagnostic(
+        self._add(Diagnostic(
             "F413", f"the drawing of '{inst.path}' ({inst.full_name}) is ignored: {message}",
             span, Severity.WARNING, hint or f"see 'Drawing components' in the README for "
                                             f"the form of {SHAPE}"))
+
+    def _add(self, d: Diagnostic) -> None:
+        self.warnings.append(d)
+        where = f"{d.span.file}:{d.span.line}:{d.span.col}: " if d.span is not None else ""
+        self.ignored.append(where + d.message)
 
 
 def _arguments(arg: A.ElementModification, allowed: tuple[str, ...]):
