@@ -395,11 +395,8 @@ class Animation:
         return len(self.times)
 
     def _build(self, titles, size) -> None:
-        import matplotlib
-
-        if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline."
-                                                           "backend_inline"):
-            matplotlib.use("Agg")
+        # a Figure of its own, not pyplot's: no window opens, the user's backend is left
+        # alone, and nothing is kept once the Animation is gone
         from matplotlib.figure import Figure
 
         n = len(self.scenes)

@@ -15,7 +15,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from . import animate, api, report
-from .backend.results import save_figure
+from .backend.results import SimResult, save_figure
+from .compare import read_csv
 from .diagnostics import PmlError, render
 from .errors import lookup
 from .flat.printer import print_flat
@@ -565,6 +566,10 @@ def _add_animate_parser(sub) -> None:
     ani.add_argument("--duration", type=float, metavar="S",
                      help=f"length of the animation in s (default: the simulated time, at "
                           f"most {animate.MAX_DURATION:g} s: a longer run plays faster)")
+    ani.add_argument("--result", action="append", default=[], metavar="RES.csv",
+                     help="animate a result written before (pml simulate -o RES.csv, all "
+                          "variables) instead of simulating: one per MODEL, in order; the "
+                          "model gives the drawing")
     ani.add_argument("--at", type=float, metavar="T",
                      help="the time of the frame a .png shows (default: the stop time)")
     ani.add_argument("--stop-time", type=float, metavar="T",
@@ -580,6 +585,23 @@ def _add_animate_parser(sub) -> None:
 _ANIMATION_FORMATS = (*sorted(animate.WRITERS), ".png")
 
 
+def _saved_result(path: str, model) -> SimResult:
+    """A result CSV written by `pml simulate -o` as a result of `model` (which gives the
+    units and the drawing)."""
+    try:
+        header, data = read_csv(path)
+    except OSError as e:
+        raise _UsageError(f"--result: cannot read '{path}': {e.strerror or e}") from None
+    except (ValueError, StopIteration):
+        raise _UsageError(f"--result: '{path}' is not a result CSV (a header of quoted "
+                          f"names, then rows of numbers)") from None
+    if not header or header[0] != "time" or data.ndim != 2 or len(data) < 2:
+        raise _UsageError(f"--result: '{path}' is not a result CSV with a time column and "
+                          f"two or more rows")
+    return SimResult(model.name, data[:, 0], header[1:], data[:, 1:].T,
+                     units=model.compiled.dae.units, drawing=model.flat.drawing)
+
+
 def _cmd_animate(args: argparse.Namespace) -> int:
     _writable("-o/--output", args.output, _ANIMATION_FORMATS)
     for option, value in (("--fps", args.fps), ("--duration", args.duration)):
@@ -587,10 +609,13 @@ def _cmd_animate(args: argparse.Namespace) -> int:
             raise _UsageError(f"{option} must be positive, not {value:g}")
     if not args.output.lower().endswith(".png"):
         animate.check_writable(args.output)  # ffmpeg for .mp4: before any simulation
+    if args.result and len(args.result) != len(args.models):
+        raise _UsageError(f"--result: give one result file per MODEL ({len(args.models)} "
+                          f"models, {len(args.result)} files)")
     overrides = _overrides(args.override)
     redeclare = _redeclarations(args.redeclare)
     results = []
-    for name in args.models:
+    for k, name in enumerate(args.models):
         file = args.file
         if api.looks_like_file(name):
             name, file = "", name
@@ -598,6 +623,9 @@ def _cmd_animate(args: argparse.Namespace) -> int:
                             parameters=overrides or None, redeclare=redeclare,
                             cache_model=not args.no_cache)
         animate.check_drawn(model.name, model.flat.drawing)  # before the run, not after
+        if args.result:
+            results.append(_saved_result(args.result[k], model))
+            continue
         results.append(model.simulate(stop_time=args.stop_time, tolerance=args.tolerance,
                                       parameters=overrides or None, progress=_no_progress))
     path = Path(args.output)
