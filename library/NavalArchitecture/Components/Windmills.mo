@@ -58,7 +58,7 @@ package Windmills "Wind turbines with a DC generator (the paper's alternative en
     annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi,
       graphics = {Line(points = {{r[1], 0.45}, {r[1], r[2]}}, color = {90, 90, 90}, thickness = 2),
         {Line(points = {{r[1], r[2]}, {r[1], r[2] + data.R_rotor*cos(rotor.phi + 2*Modelica.Constants.pi*(k - 1)/3)}},
-          color = {230, 230, 230}, thickness = 3) for k in 1:3},
+          color = {70, 70, 70}, thickness = 3) for k in 1:3},
         Ellipse(extent = {{r[1] - 0.04, r[2] - 0.04}, {r[1] + 0.04, r[2] + 0.04}}, fillColor = {90, 90, 90})}));
   end PartialWindmill;
 
