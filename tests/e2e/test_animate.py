@@ -22,6 +22,7 @@ from PIL import Image
 import pymodelica_lite as pml
 from pymodelica_lite import animate as A
 from pymodelica_lite import cli
+from pymodelica_lite.animate import output
 from pymodelica_lite.errors import AnimationError
 from pymodelica_lite.flat.ir import PrimitiveKind
 
@@ -116,7 +117,7 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(pendulum, tmp_path,
             raise KeyboardInterrupt
         return []
 
-    monkeypatch.setattr(anim, "_frame", broken)
+    monkeypatch.setattr(anim, "_update", broken)
     with pytest.raises(KeyboardInterrupt):
         anim.save(path)
     assert path.read_bytes() == b"old"
@@ -131,10 +132,36 @@ def test_notebook_display_and_writers(pendulum, tmp_path, monkeypatch):
         anim.save(tmp_path / "a.xyz")
     assert e.value.diagnostics[0].code == "R721"
     # without ffmpeg, .mp4 is refused naming what is missing
-    monkeypatch.setattr(A.shutil, "which", lambda _name: None)
+    monkeypatch.setattr(output.shutil, "which", lambda _name: None)
     with pytest.raises(AnimationError, match="needs ffmpeg, which is not installed"):
         anim.save(tmp_path / "a.mp4")
     assert list(tmp_path.iterdir()) == []
+
+
+FAKE_FFMPEG = """#!/usr/bin/env python3
+import sys
+data = sys.stdin.buffer.read()
+args = sys.argv[1:]
+with open(args[-1], "w") as f:
+    f.write(" ".join(args[:-1]) + "\\n" + str(len(data)))
+"""
+
+
+def test_a_video_is_piped_to_ffmpeg_frame_by_frame(pendulum, tmp_path, monkeypatch):
+    # a stand-in for ffmpeg that records its arguments and the bytes it was sent
+    fake = tmp_path / "bin" / "ffmpeg"
+    fake.parent.mkdir()
+    fake.write_text(FAKE_FFMPEG)
+    fake.chmod(0o755)
+    monkeypatch.setenv("PML_FFMPEG", str(fake))
+    out = tmp_path / "p.mp4"
+    anim = A.animate(pendulum, out, fps=4, duration=1)
+    args, sent = out.read_text().split("\n")
+    w, h = round(5.6 * 80), round(3.6 * 80)
+    assert f"-f rawvideo -pix_fmt rgba -s {w}x{h} -r 4 -i -" in args
+    assert "-vcodec libx264 -pix_fmt yuv420p" in args
+    assert int(sent) == anim.frames * w * h * 4 == 5 * w * h * 4
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bin", "p.mp4"]
 
 
 def test_a_model_without_drawn_components_is_refused(tmp_path, capsys):

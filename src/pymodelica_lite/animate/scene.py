@@ -1,41 +1,28 @@
-"""Animations of simulation results: the components' drawings over time, as GIF, MP4 or
-inline in a notebook.
+"""The scene of an animation: the components' drawings evaluated over a result.
 
 Consumes results that carry the model's drawing (`backend.results.SimResult`: `time`,
 trajectories by name, `units`, `model` and `drawing`, the `flat.ir.Drawing` built from the
-`__pml_shape` annotations of the components' classes); produces the world geometry of
-every primitive at chosen frame times (`scene`, the part the tests check against the
-physics) and an `Animation` (a matplotlib animation that saves itself whole or not at all
-and displays in Jupyter). Several results are drawn side by side on one time axis.
-
-The expressions of a drawing are flat expressions of the model's variables and
-parameters; they are evaluated here with numpy on the result's trajectories, resampled
-linearly to the frame times. matplotlib is imported only when a figure is built.
+`__pml_shape` annotations of the components' classes); produces the frame times and the
+world geometry of every primitive at every frame (`scene`), the part the tests check
+against the physics, and the view around it (`extent`). The expressions of a drawing are
+flat expressions of the model's variables and parameters, evaluated here with numpy on
+the result's trajectories resampled linearly to the frame times.
 """
 
 from __future__ import annotations
 
 import math
-import os
-import shutil
-import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Protocol
 
 import numpy as np
 
-from .atomic import write_via
-from .errors import AnimationError, SimulationWarning
-from .flat import ir as F
-
-__all__ = ["Animation", "DrawnPrimitive", "Scene", "animate", "frame_times", "scene"]
+from ..errors import AnimationError
+from ..flat import ir as F
 
 DEFAULT_FPS = 20.0
 MAX_DURATION = 10.0  # a longer run plays faster than real time, in this many seconds
-WRITERS = {".gif": "pillow", ".mp4": "ffmpeg", ".m4v": "ffmpeg", ".mov": "ffmpeg",
-           ".webm": "ffmpeg", ".avi": "ffmpeg"}
 _ELLIPSE_POINTS = 48
 
 
@@ -342,7 +329,7 @@ def _style(vals: _Values, attr: F.ShapeAttribute):
 # The view
 
 
-def _extent(sc: Scene) -> tuple[float, float, float, float]:
+def extent(sc: Scene) -> tuple[float, float, float, float]:
     """The view (x0, x1, y0, y1) around every visible primitive over all frames,
     relative to the followed point on a followed axis."""
     lo, hi = np.array([np.inf, np.inf]), np.array([-np.inf, -np.inf])
@@ -350,10 +337,7 @@ def _extent(sc: Scene) -> tuple[float, float, float, float]:
     for p in sc.primitives:
         if not p.visible.any():
             continue
-        xy = p.xy[p.visible]
-        if sc.follow is not None:
-            f = np.where(np.isnan(sc.follow), 0.0, sc.follow)[p.visible]
-            xy = xy - f[:, None, :]
+        xy = p.xy[p.visible] - offset(sc)[p.visible][:, None, :]
         if p.kind is F.PrimitiveKind.WATER:
             water.append(xy[..., 1])
             continue
@@ -373,309 +357,9 @@ def _extent(sc: Scene) -> tuple[float, float, float, float]:
     return float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1])
 
 
-# ---------------------------------------------------------------------------------------
-# The animation
-
-
-class Animation:
-    """An animation of one or more results side by side (`animate` builds it): `save`
-    writes it (GIF with Pillow, MP4 with ffmpeg), whole or not at all; in Jupyter it
-    displays itself (`to_jshtml`). `scenes` hold the geometry of every frame."""
-
-    def __init__(self, scenes: list[Scene], fps: float, titles: Sequence[str] | None,
-                 size: tuple[float, float] | None, dpi: int) -> None:
-        self.scenes = scenes
-        self.times = scenes[0].times
-        self.fps = float(fps)
-        self.dpi = dpi
-        self._build(titles, size)
-
-    @property
-    def frames(self) -> int:
-        return len(self.times)
-
-    def _build(self, titles, size) -> None:
-        # a Figure of its own, not pyplot's: no window opens, the user's backend is left
-        # alone, and nothing is kept once the Animation is gone
-        from matplotlib.figure import Figure
-
-        n = len(self.scenes)
-        has_trace = any(s.traces for s in self.scenes)
-        w, h = size or (5.6 * n, 4.6 if has_trace else 3.6)
-        fig = Figure(figsize=(w, h), dpi=self.dpi)
-        rows = ({"height_ratios": [3, 1]} if has_trace else {})
-        axes = fig.subplots(2 if has_trace else 1, n, squeeze=False, gridspec_kw=rows)
-        extents = [_extent(s) for s in self.scenes]
-        # one scale for all: the same width and height of view in every column
-        width = max(e[1] - e[0] for e in extents)
-        height = max(e[3] - e[2] for e in extents)
-        self._updates: list[Callable[[int], list]] = []
-        for col, sc in enumerate(self.scenes):
-            x0, x1, y0, y1 = extents[col]
-            cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-            view = (cx - width / 2, cx + width / 2, cy - height / 2, cy + height / 2)
-            title = titles[col] if titles else sc.model.rsplit(".", 1)[-1]
-            self._updates.append(_SceneArtists(axes[0, col], sc, view, title).update)
-            if has_trace:
-                self._updates.append(_TraceArtists(axes[1, col], sc, self.scenes).update)
-        fig.subplots_adjust(left=0.06 if n > 1 else 0.1, right=0.98, top=0.92, bottom=0.1,
-                            hspace=0.35, wspace=0.18)
-        self.figure = fig
-        self._anim = None
-
-    def _animation(self):
-        """The matplotlib animation, made when first written (matplotlib warns about an
-        animation that is never rendered, as for a still frame)."""
-        if self._anim is None:
-            from matplotlib import animation
-
-            self._anim = animation.FuncAnimation(self.figure, self._frame, frames=self.frames,
-                                                 interval=1000.0 / self.fps, blit=False)
-        return self._anim
-
-    def _frame(self, i: int) -> list:
-        out = []
-        for update in self._updates:
-            out.extend(update(i))
-        return out
-
-    def draw_frame(self, i: int):
-        """Draw frame i and return the figure (for a still image: `.savefig`)."""
-        self._frame(i)
-        return self.figure
-
-    def save(self, path: str | os.PathLike) -> Path:
-        """Write the animation to `path` (.gif with Pillow, .mp4/.webm/... with ffmpeg):
-        to a temporary file beside it, renamed over it when complete."""
-        writer = _writer(Path(path), self.fps)
-        return write_via(path, lambda tmp: self._animation().save(tmp, writer=writer,
-                                                                 dpi=self.dpi))
-
-    def to_jshtml(self) -> str:
-        """The animation as HTML with JavaScript controls (matplotlib's `to_jshtml`)."""
-        return self._animation().to_jshtml(fps=self.fps)
-
-    def _repr_html_(self) -> str:
-        return self.to_jshtml()
-
-
-def _writer(target: Path, fps: float):
-    from matplotlib import animation
-
-    kind = WRITERS.get(target.suffix.lower())
-    if kind is None:
-        raise AnimationError("R721", f"cannot write an animation to '{target}': unknown file "
-                                     f"type '{target.suffix}'",
-                             hint="write .gif (Pillow) or .mp4 (ffmpeg)")
-    if kind == "pillow":
-        return animation.PillowWriter(fps=fps)
-    if not animation.writers.is_available("ffmpeg") or shutil.which(
-            str(_ffmpeg_path())) is None:
-        raise AnimationError("R721", f"cannot write '{target}': {target.suffix} needs "
-                                     f"ffmpeg, which is not installed (not found on PATH)",
-                             hint="install ffmpeg (apt install ffmpeg, brew install "
-                                  "ffmpeg, conda install ffmpeg), or write a .gif")
-    return animation.FFMpegWriter(fps=fps)
-
-
-def _ffmpeg_path() -> str:
-    import matplotlib
-
-    return matplotlib.rcParams["animation.ffmpeg_path"]
-
-
-_FILL = "#9ecae1"
-_LINE = "#333333"
-
-
-class _SceneArtists:
-    """The drawing of one scene on one axis; `update(i)` moves it to frame i."""
-
-    def __init__(self, ax, sc: Scene, view, title: str) -> None:
-        from matplotlib.collections import LineCollection
-        from matplotlib.patches import Polygon
-
-        self.ax, self.sc, self.view = ax, sc, view
-        ax.set_aspect("equal", adjustable="box")
-        ax.set_title(title, fontsize=10)
-        ax.tick_params(labelsize=7)
-        ax.set_xlabel("x [m]", fontsize=7)
-        ax.locator_params(nbins=5)  # tick labels are most of the time a frame takes
-        self.time_text = ax.text(0.01, 0.97, "", transform=ax.transAxes, va="top",
-                                 fontsize=8, family="monospace")
-        self.items = []
-        areas = [_area(p.xy[0]) if p.kind in _FILLED else 0.0 for p in sc.primitives]
-        biggest = max(areas, default=0.0) or 1.0
-        for p, area in zip(sc.primitives, areas):
-            st = p.style
-            lw = float(st.get("thickness", 1.0)) if not isinstance(
-                st.get("thickness"), str) else 1.0
-            match p.kind:
-                case F.PrimitiveKind.LINE:
-                    (art,) = ax.plot([], [], color=st.get("color", _LINE), lw=lw,
-                                     solid_capstyle="round", zorder=2)
-                case F.PrimitiveKind.POLYGON | F.PrimitiveKind.RECTANGLE | \
-                        F.PrimitiveKind.ELLIPSE:
-                    art = Polygon(np.zeros((3, 2)), closed=True,
-                                  facecolor=st.get("fillColor", "none"),
-                                  edgecolor=st.get("lineColor", _LINE), lw=lw,
-                                  zorder=1.5 - area / biggest)  # the bigger behind
-                    ax.add_patch(art)
-                case F.PrimitiveKind.TEXT:
-                    art = ax.text(0, 0, "", fontsize=float(st.get("fontSize", 7)),
-                                  color=st.get("color", _LINE), ha="center", va="center",
-                                  zorder=3)
-                case F.PrimitiveKind.WATER:
-                    body = Polygon(np.zeros((3, 2)), closed=True,
-                                   facecolor=st.get("fillColor", _FILL), edgecolor="none",
-                                   zorder=0.5)
-                    ax.add_patch(body)
-                    marks = LineCollection([], colors=st.get("lineColor", "#3182bd"),
-                                           lw=0.8, zorder=0.6)
-                    ax.add_collection(marks)
-                    art = (body, marks)
-            self.items.append((p, art))
-
-    def update(self, i: int) -> list:
-        sc = self.sc
-        x0, x1, y0, y1 = self.view
-        if sc.follow is not None:
-            fx, fy = sc.follow[i]
-            if not np.isnan(fx):
-                x0, x1 = x0 + fx, x1 + fx
-            if not np.isnan(fy):
-                y0, y1 = y0 + fy, y1 + fy
-        self.ax.set_xlim(x0, x1)
-        self.ax.set_ylim(y0, y1)
-        self.time_text.set_text(f"t = {sc.times[i]:7.2f} s")
-        out = [self.time_text]
-        for p, art in self.items:
-            shown = bool(p.visible[i])
-            alpha = float(p.alpha[i])
-            match p.kind:
-                case F.PrimitiveKind.LINE:
-                    art.set_data(p.xy[i, :, 0], p.xy[i, :, 1])
-                case F.PrimitiveKind.POLYGON | F.PrimitiveKind.RECTANGLE | \
-                        F.PrimitiveKind.ELLIPSE:
-                    art.set_xy(p.xy[i])
-                case F.PrimitiveKind.TEXT:
-                    art.set_position(p.xy[i, 0])
-                    art.set_text(p.text[i])
-                case F.PrimitiveKind.WATER:
-                    _water(art, p, i, (x0, x1, y0, y1))
-            for a in art if isinstance(art, tuple) else (art,):
-                a.set_visible(shown)
-                a.set_alpha(alpha)
-                out.append(a)
-        return out
-
-
-_FILLED = (F.PrimitiveKind.POLYGON, F.PrimitiveKind.RECTANGLE, F.PrimitiveKind.ELLIPSE)
-
-
-def _area(xy: np.ndarray) -> float:
-    """The area of a closed outline (the shoelace formula)."""
-    x, y = xy[:, 0], xy[:, 1]
-    return 0.5 * abs(float(np.dot(x, np.roll(y, 1)) - np.dot(y, np.roll(x, 1))))
-
-
-def _water(art, p: DrawnPrimitive, i: int, view) -> None:
-    """The water below its level across the view, with short marks fixed in the world
-    (so they scroll past a boat the view follows), spaced irregularly so that a fast
-    scroll does not look like a slow one (no wagon-wheel effect)."""
-    body, marks = art
-    x0, x1, y0, y1 = view
-    level = float(p.xy[i, 0, 1])
-    body.set_xy([(x0, y0), (x1, y0), (x1, level), (x0, level)])
-    spacing = p.style.get("spacing")
-    spacing = float(spacing) if isinstance(spacing, float) and spacing > 0 else (x1 - x0) / 12
-    k0, k1 = int(np.floor(x0 / spacing)) - 1, int(np.ceil(x1 / spacing)) + 1
-    k = np.arange(k0, k1 + 1)
-    # a fixed pseudo-random offset and depth per mark (a hash of its index)
-    jitter = (np.sin(k * 12.9898) * 43758.5453) % 1.0
-    xs = (k + 0.8 * jitter) * spacing
-    depth = level - (0.15 + 0.7 * ((np.sin(k * 78.233) * 12345.678) % 1.0)) * (level - y0)
-    half = 0.18 * spacing
-    segments = [((a - half, d), (a + half, d)) for a, d in zip(xs, depth)]
-    segments += [((x0, level), (x1, level))]
-    marks.set_segments(segments)
-
-
-class _TraceArtists:
-    """The traces of one scene under it: the whole history faint, the part up to the
-    frame's time drawn, a marker at the frame; one time axis for all scenes."""
-
-    def __init__(self, ax, sc: Scene, scenes: list[Scene]) -> None:
-        self.sc = sc
-        t0 = min(s.times[0] for s in scenes)
-        t1 = max(s.times[-1] for s in scenes)
-        ax.set_xlim(t0, t1)
-        ax.tick_params(labelsize=7)
-        ax.set_xlabel("time [s]", fontsize=7)
-        ax.locator_params(nbins=5)
-        ax.grid(True, alpha=0.3)
-        ys = [y for s in scenes for (_l, _u, _t, y) in s.traces]
-        if ys:
-            lo = min(float(np.nanmin(y)) for y in ys)
-            hi = max(float(np.nanmax(y)) for y in ys)
-            pad = 0.05 * (hi - lo) or 0.5
-            ax.set_ylim(lo - pad, hi + pad)
-        self.lines = []
-        for row, (label, unit, t, y) in enumerate(sc.traces):
-            (faint,) = ax.plot(t, y, lw=0.8, alpha=0.25)
-            (line,) = ax.plot([], [], lw=1.4, color=faint.get_color(),
-                              label=f"{label} [{unit}]" if unit else label)
-            (dot,) = ax.plot([], [], "o", ms=3, color=faint.get_color())
-            value = ax.text(0.01, 0.95 - 0.12 * row, "", fontsize=7, ha="left", va="top",
-                            color=faint.get_color(), transform=ax.transAxes,
-                            family="monospace")
-            self.lines.append((t, y, line, dot, value, f"{label} = %.4g {unit}".rstrip()))
-
-    def update(self, i: int) -> list:
-        now = self.sc.times[i]
-        out = []
-        for t, y, line, dot, value, fmt in self.lines:
-            k = int(np.searchsorted(t, now, side="right"))
-            line.set_data(t[:k], y[:k])
-            yy = float(np.interp(now, t, y))
-            dot.set_data([now], [yy])
-            value.set_text(fmt.replace("%.4g", f"{yy:.4g}"))
-            out += [line, dot, value]
-        return out
-
-
-# ---------------------------------------------------------------------------------------
-# The entry point
-
-
-def animate(results: ResultLike | Sequence[ResultLike], path: str | os.PathLike | None = None,
-            *, fps: float = DEFAULT_FPS, duration: float | None = None,
-            titles: Sequence[str] | None = None, size: tuple[float, float] | None = None,
-            dpi: int = 80) -> Animation:
-    """Animate one result, or several side by side on one time axis (Concept 1 and
-    Concept 2). Frames are `fps` per second of playback over `duration` seconds (default:
-    real time, at most 10 s), resampled from each result's time grid. With `path`
-    (.gif, .mp4) the animation is also written there. Returns an `Animation` (displays
-    in a notebook; `.save(path)`, `.to_jshtml()`)."""
-    rs = [results] if not isinstance(results, (list, tuple)) else list(results)
-    if not rs:
-        raise AnimationError("R720", "nothing to animate: no result given")
-    if titles is not None and len(titles) != len(rs):
-        raise AnimationError("R720", f"{len(titles)} titles for {len(rs)} results")
-    if path is not None:
-        check_writable(path)
-    for r in rs:
-        for message in getattr(r, "drawing", F.Drawing()).ignored:
-            warnings.warn(SimulationWarning("F413", message), stacklevel=2)
-    times = frame_times(rs, fps, duration)
-    scenes = [scene(r, times) for r in rs]
-    anim = Animation(scenes, fps, titles, size, dpi)
-    if path is not None:
-        anim.save(path)
-    return anim
-
-
-def check_writable(path: str | os.PathLike) -> None:
-    """R721 for a file type that cannot be written (unknown, or its writer missing):
-    checked before anything is simulated or drawn."""
-    _writer(Path(path), DEFAULT_FPS)
+def offset(sc: Scene) -> np.ndarray:
+    """(frames, 2): the point the view follows, 0 on an axis that is not followed (the
+    view is drawn in coordinates relative to it)."""
+    if sc.follow is None:
+        return np.zeros((len(sc.times), 2))
+    return np.where(np.isnan(sc.follow), 0.0, sc.follow)
