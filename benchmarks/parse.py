@@ -270,7 +270,7 @@ class Gen:
 
     def model(self, p: str, j: int, ind: str) -> str:
         r = self.r
-        i2, i3, i4 = ind + "  ", ind + "    ", ind + "      "
+        i2, i3 = ind + "  ", ind + "    "
         n = r.randrange(2, 6)
         sc = ["x", "v", "k", "gain", "z", "w"]
         ar = ["a", "y"]

@@ -80,7 +80,6 @@ _TABLE: tuple[tuple, ...] = (
     ("P109", "empty or unterminated quoted identifier"),
     ("P110", "the name after 'end' is not the name of the class"),
     ("P111", "equation without '='"),
-    ("P112", "construct outside the .nmo subset (an 'external' function)"),
     ("P113", "invalid escape sequence in a string or quoted identifier"),
     ("L201", "file not found"),
     ("L202", "class not found, or a class name that is ambiguous"),

@@ -8,7 +8,7 @@ The MSL is read with pml's own parser (`Library`, lazily: only the files on the 
 classes we have, and to their base classes). The comparison is syntactic: names are resolved
 by the lookup rules that matter for declarations (spec 5.3: local and enclosing classes,
 imports, top level), not by instantiation, so that parts of the MSL that pml cannot
-instantiate (external functions) do not stand in the way.
+instantiate do not stand in the way.
 
 The MSL folder is `../shared/msl-4.1.0` next to the checkout, or `$PML_MSL`.
 """
@@ -16,7 +16,6 @@ The MSL folder is `../shared/msl-4.1.0` next to the checkout, or `$PML_MSL`.
 from __future__ import annotations
 
 import os
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -34,80 +33,23 @@ PREDEFINED = {"Real", "Integer", "Boolean", "String", "StateSelect", "AssertionL
               "ExternalObject", "Clock"}
 
 
-def _without_external_clauses(text: str) -> str:
-    """`text` with every `external ... ;` clause of a function removed (strings and
-    comments skipped), so that pml's parser, which rejects external functions (P112), reads
-    the rest of the file: the declarations of the classes and functions are unchanged."""
-    out, i, n = [], 0, len(text)
-    while i < n:
-        c = text[i]
-        if c == '"':  # a string literal, with backslash escapes
-            j = i + 1
-            while j < n and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            out.append(text[i:j + 1])
-            i = j + 1
-        elif text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            out.append(text[i:j])
-            i = j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i) + 2
-            out.append(text[i:j])
-            i = j
-        elif (text.startswith("external", i) and not (i and (text[i - 1].isalnum() or text[i - 1] == "_"))
-              and not (text[i + 8:i + 9].isalnum() or text[i + 8:i + 9] == "_")):
-            i = _end_of_clause(text, i)  # dropped, up to and with its ';'
-        else:
-            out.append(c)
-            i += 1
-    return "".join(out)
-
-
-def _end_of_clause(text: str, i: int) -> int:
-    """The index after the ';' that ends the clause starting at `i` (outside strings)."""
-    while text[i] != ";":
-        if text[i] == '"':
-            i += 1
-            while text[i] != '"':
-                i += 2 if text[i] == "\\" else 1
-        i += 1
-    return i + 1
-
-
 class _Msl:
-    """The MSL library. A file that pml cannot parse because of its external functions (17
-    of 2,553 files, issue 12) is read without its `external` clauses instead; a class that
-    still cannot be read is absent, and remembered as unparsed."""
+    """The MSL library; a class that cannot be read (a file on the way does not parse) is
+    absent, and remembered as unparsed."""
 
     def __init__(self, path: Path) -> None:
         self._lib = Library([path])
         self._found: dict[tuple[str, ...], object] = {}
         self.unparsed: dict[tuple[str, ...], str] = {}
-        self.stripped: list[str] = []  # files read without their external clauses
 
     def lookup(self, parts: tuple[str, ...]):
         if parts not in self._found:
             try:
                 self._found[parts] = self._lib.lookup(parts)
             except ParseError as e:
-                self._found[parts] = self._read_stripped(parts, e)
+                self.unparsed[parts] = e.diagnostics[0].render()
+                self._found[parts] = None
         return self._found[parts]
-
-    def _read_stripped(self, parts: tuple[str, ...], error: ParseError):
-        file = error.diagnostics[0].span.file
-        if "external" not in error.diagnostics[0].message or file in self.stripped:
-            self.unparsed[parts] = error.diagnostics[0].message
-            return None
-        self.stripped.append(file)
-        text = Path(file).read_text(encoding="utf-8")
-        try:
-            self._lib.add_source(_without_external_clauses(text), file)
-            return self._lib.lookup(parts)
-        except ParseError as e2:
-            self.unparsed[parts] = e2.diagnostics[0].message
-            return None
 
     def unparsed_prefix(self, parts: tuple[str, ...]) -> str | None:
         """Why `parts` could not be looked up, if a file on the way failed to parse."""
@@ -269,11 +211,7 @@ def test_every_class_of_ours_is_in_the_msl_with_the_same_public_elements(librari
     assert not problems, "\n".join(problems)
     unchecked = {".".join(c): msl.unparsed_prefix(c) for c in classes
                  if msl.unparsed_prefix(c) is not None}
-    # only external functions stop the parser (P112); say which classes went unchecked
-    assert all("external" in why for why in unchecked.values()), unchecked
-    if unchecked:
-        warnings.warn(f"{len(unchecked)} classes not checked, their MSL file does not parse "
-                      f"(external functions): {', '.join(sorted(unchecked))}", stacklevel=1)
+    assert not unchecked, unchecked  # every MSL file on the way parses
 
 
 def test_the_check_sees_a_wrong_type_and_an_extra_element(libraries):
@@ -295,16 +233,15 @@ def test_the_check_sees_a_wrong_type_and_an_extra_element(libraries):
     assert _mismatches(ours, msl, ("Modelica", "Blocks", "Sources", "Constant")) == []
 
 
-def test_files_with_external_functions_are_read_without_them(libraries):
-    """Modelica.Math and Blocks.Types are in files with external functions: they are read
-    without the external clauses, and compared like the others (an enumeration's literals)."""
+def test_files_with_external_functions_are_read_with_them(libraries):
+    """Utilities.Strings and Blocks.Types are in files with external functions (issue 12):
+    they parse as they are, external clauses included, and compare like the others."""
     ours, msl = libraries
-    assert msl.lookup(("Modelica", "Math", "sin")) is not None
+    length = msl.lookup(("Modelica", "Utilities", "Strings", "length"))
+    x = length.definition.specifier.external
+    assert (x.language, x.function, str(x.output.parts[0].name)) == (
+        "C", "ModelicaStrings_length", "result")
     init = ("Modelica", "Blocks", "Types", "Init")
     assert _shape(msl, init) == _shape(ours, init) == (
         "enumeration(NoInit, SteadyState, InitialState, InitialOutput)")
-    assert any(f.endswith("Types.mo") for f in msl.stripped)
-    assert _without_external_clauses(
-        'function f "external C"\n  input Real u;\n  output Real y;\n'
-        '  external "C" y = g(u) annotation(Include="#include \\"g.h\\"");\nend f;'
-    ) == 'function f "external C"\n  input Real u;\n  output Real y;\n  \nend f;'
+    assert not msl.unparsed

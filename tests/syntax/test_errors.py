@@ -100,8 +100,9 @@ CASES = [
      "P101", 2, 16, "expected an expression", None),
     ("trailing-comma-in-call", "model M\n  Real x = f(1, );\nend M;\n",
      "P101", 2, 17, "expected an expression, found ')'", None),
-    ("external-function", 'function f\n  input Real u;\n  output Real y;\nexternal "C";\nend f;\n',
-     "P112", 4, 1, "'external' functions are outside the .nmo subset", "algorithm section"),
+    ("external-without-semicolon", 'function f\n  input Real u;\nexternal "C"\nend f;\n',
+     "P102", 3, 13, "expected ';' after the external clause, found the keyword 'end'",
+     'external "C" y = f(u)'),
     ("nul-character", "model M\n  Real x\x00;\nend M;\n",
      "P104", 2, 9, "unexpected character U+0000", None),
     # keywords in the wrong place, which are not names
@@ -115,8 +116,6 @@ CASES = [
      "P101", 3, 3, "'connect' is allowed only in equation sections", "'equation' section"),
     ("reduction-without-expression", "model M\n  Real s = sum(for i in 1:3);\nend M;\n",
      "P101", 2, 16, "expected an expression before 'for'", "sum(x[i] for i in 1:n)"),
-    ("external-section-alone", "function f\n  input Real u;\nexternal\nend f;\n",
-     "P112", 3, 1, "'external' functions are outside the .nmo subset", "algorithm section"),
     # positions after a parenthesised expression are after its ')'
     ("parenthesised-equation-without-equals", "model M\nequation\n  (x + 1);\nend M;\n",
      "P111", 3, 10, "expected '=' in this equation", None),

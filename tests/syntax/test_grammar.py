@@ -16,6 +16,7 @@ from pymodelica_lite.errors import ParseError
 from pymodelica_lite.syntax import ast as A
 from pymodelica_lite.syntax.grammar import build_parser, grammar_text
 from pymodelica_lite.syntax.parser import KEYWORDS, parse
+from pymodelica_lite.syntax.printer import to_source as print_node
 
 # ------------------------------------------------------------------ building
 
@@ -106,11 +107,11 @@ _BEGINS_A_CONSTRUCT = {
     ("short-class", "extends"): "P101",  # `type extends ...`: the long `extends` class form
     ("type", "end"): "P110",             # `model M end x;` closes M with the wrong name
     ("type", "equation"): "P111",        # `equation x;` is an equation without '='
-    ("type", "external"): "P112",
+    ("type", "external"): "P101",        # `external x;`: an external clause needs ';' first
     **{("modifier", kw): "P101" for kw in ("each", "final", "redeclare", "replaceable")},
     **{("named-arg", kw): "P101" for kw in (
-        "der", "else", "elseif", "elsewhen", "end", "false", "for", "if", "not", "pure",
-        "true")},
+        "der", "else", "elseif", "elsewhen", "end", "false", "for", "function", "if", "not",
+        "pure", "true")},  # `function` begins a partial application: `f(function g())`
     **{("expression", kw): "P101" for kw in (
         "der", "else", "elseif", "elsewhen", "end", "if", "not", "pure")},
 }
@@ -170,11 +171,48 @@ def test_keyword_as_component_name_is_p108(kw: str) -> None:
     assert f"'{kw}'" in info.value.message
 
 
-def test_external_clause_is_outside_the_subset() -> None:
+@pytest.mark.parametrize("clause, language, function, output, args", [
+    ('external "C";', "C", None, None, None),
+    ('external "C" y = g(u, 2);', "C", "g", "y", 2),
+    ("external;", None, None, None, None),
+    ('external "builtin";', "builtin", None, None, None),
+    ('external "FORTRAN 77" g(u) annotation(Library = "lapack");', "FORTRAN 77", "g", None, 1),
+    ("external y[1] = g();", None, "g", "y[1]", 0),
+    ("external annotation(x = 1);", None, None, None, None),
+])
+def test_external_clause_every_form_of_spec_12_9(clause, language, function, output, args):
+    text = f"function f\n  input Real u;\n  output Real y;\n{clause}\n  annotation();\nend f;\n"
+    spec = parse(text, "ext.nmo").classes[0].specifier
+    x = spec.external
+    assert (x.language, x.function) == (language, function)
+    assert (print_node(x.output) if x.output is not None else None) == output
+    assert (len(x.args) if x.args is not None else None) == args
+    assert (x.span.line, x.span.col) == (4, 1)
+    assert spec.annotation is not None  # the class annotation after the clause stays its own
+    assert print_node(x) == clause
+
+
+@pytest.mark.parametrize("text, code, line, col", [
+    ("function f\n  input Real u;\nexternal\nend f;\n", "P102", 3, 9),    # no ';'
+    ("function f\n  input Real u;\nexternal;\nalgorithm\nend f;\n", "P101", 4, 1),  # last
+    ('function f\n  input Real u;\nexternal "C" y = a.g(u);\nend f;\n', "P101", 3, 19),  # a name
+])
+def test_external_clause_errors_point_at_what_is_wrong(text, code, line, col) -> None:
     with pytest.raises(ParseError) as info:
-        parse('function f\n  input Real u;\nexternal "C";\nend f;\n', "ext.nmo")
-    assert info.value.code == "P112"
-    assert info.value.span.line == 3
+        parse(text, "ext.nmo")
+    assert info.value.code == code, info.value.render()
+    assert (info.value.span.line, info.value.span.col) == (line, col), info.value.render()
+
+
+def test_function_partial_application_positional_and_named() -> None:
+    text = "model M\n  Real y = k(function f(x = 1, z = function g()), t = function h());\nend M;\n"
+    call = parse(text, "p.nmo").classes[0].specifier.elements[0].components[0].modification.binding
+    (partial,) = call.args
+    assert isinstance(partial, A.FunctionPartial) and str(partial.func) == "f"
+    assert [n.name for n in partial.named] == ["x", "z"]
+    assert isinstance(partial.named[1].value, A.FunctionPartial)
+    assert isinstance(call.named[0].value, A.FunctionPartial) and call.named[0].value.named == ()
+    assert print_node(call) == "k(function f(x = 1, z = function g()), t = function h())"
 
 
 # ------------------------------------------------------------------ names that start with a keyword
@@ -272,22 +310,6 @@ def test_end_expression_after_a_comment_line() -> None:
     cd = parse("model M\nequation\n  x = v[end // last\n    - 1];\nend M;\n", "e.nmo").classes[0]
     (sub,) = cd.specifier.sections[1].equations[0].rhs.parts[0].subscripts
     assert isinstance(sub, A.BinaryOp) and isinstance(sub.left, A.End)
-
-
-@pytest.mark.parametrize("text", [
-    'function f\n  input Real u;\nexternal "C";\nend f;\n',
-    'function f\n  input Real u;\nexternal "C" y = g(u);\nend f;\n',
-    "function f\n  input Real u;\nexternal;\nend f;\n",
-    "function f\n  input Real u;\nexternal\nend f;\n",
-    "function f\n  input Real u;\nexternal annotation(x = 1);\nend f;\n",
-    "function f\n  input Real u;\nexternal\nalgorithm\nend f;\n",
-])
-def test_external_section_points_at_the_keyword(text: str) -> None:
-    with pytest.raises(ParseError) as info:
-        parse(text, "ext.nmo")
-    sp = info.value.span
-    assert info.value.code == "P112"
-    assert (sp.line, sp.col, sp.end_line, sp.end_col) == (3, 1, 3, 9)
 
 
 @pytest.mark.parametrize("text", [

@@ -157,10 +157,15 @@ class FunctionBuilder:
                                               el.decl.span))
             elif el.name in spec.scalar_inputs:
                 defaults[el.name] = value
+        has_algorithm = False
         for section in inst.sections:
             if isinstance(section.node, A.AlgorithmSection):
+                has_algorithm = True
                 statements.extend(lw.lower_statements(section.node.statements,
                                                       with_locals(section.env, local_env)))
+        external = _external_clause(spec.ref)
+        if external is not None and not has_algorithm:
+            statements.extend(self._external_body(spec, external, inst))
         _check_no_input_assigned(statements, spec)
         ins = tuple(F.FunctionParam(p.name, p.type, p.dims, defaults.get(p.name))
                     for p in spec.inputs)
@@ -169,6 +174,38 @@ class FunctionBuilder:
                               tuple(statements),
                               ref.definition.span if isinstance(ref.definition, A.ClassDef)
                               else None)
+
+    def _external_body(self, spec: _Specialization, x: A.ExternalClause, inst):
+        """The body of a function defined by its `external` clause (spec 12.9). Language
+        "builtin" (spec 12.9.1.1) names a built-in function of the same name, or of the
+        name the clause calls: the body is that call. Any other external function is
+        refused when called (F409), naming it; loading a library that declares one is fine."""
+        ref = spec.ref
+        name = x.function or ref.full_name.rsplit(".", 1)[-1]
+        if x.language != "builtin":
+            raise FlattenError(
+                "F409", f"the function '{ref.full_name}' is the external {x.language or 'C'} "
+                        f"function '{name}', which pml cannot call", x.span,
+                hint="pml calls external functions of language \"builtin\" only; write the "
+                     "function's body as an algorithm section")
+        ins, outs = function_signature(ref)
+        args = x.args if x.args is not None else tuple(
+            A.ComponentRef(parts=(A.RefPart(name=p.name, span=x.span),), span=x.span)
+            for p in ins)
+        if x.output is not None:
+            target = x.output
+        elif len(outs) == 1:
+            target = A.ComponentRef(parts=(A.RefPart(name=outs[0].name, span=x.span),),
+                                    span=x.span)
+        else:
+            raise FlattenError("F409", f"the external function '{ref.full_name}' has "
+                                       f"{len(outs)} outputs and its clause names none",
+                               x.span, hint="write 'external \"builtin\" y = f(u);'")
+        call = A.Call(func=A.ComponentRef(parts=(A.RefPart(name=name, span=x.span),),
+                                          is_global=True, span=x.span),
+                      args=tuple(args), span=x.span)
+        statement = A.Assignment(target=target, value=call, span=x.span)
+        return self.lw.lower_statements((statement,), with_locals(inst.env, spec.local_env))
 
     def collect(self, roots) -> tuple[F.FlatFunction, ...]:
         """The flat definitions of the functions called in `roots` (flat equations,
@@ -210,6 +247,13 @@ class FunctionBuilder:
         for n in sorted(callees):
             if n not in state:
                 visit(n)
+
+
+def _external_clause(ref: ClassRef) -> A.ExternalClause | None:
+    d = ref.definition
+    if isinstance(d, A.ClassDef) and isinstance(d.specifier, A.LongClassSpecifier):
+        return d.specifier.external
+    return None
 
 
 def _check_no_input_assigned(statements, spec: _Specialization) -> None:

@@ -233,6 +233,16 @@ class Call:
 
 
 @_node
+class FunctionPartial:
+    """A function partial application `function f(p = 1)` (spec 12.4.2.1), only as an
+    argument of a call: the function `f` with some of its inputs bound by name."""
+
+    func: Name
+    named: tuple[NamedArg, ...] = ()
+    span: Span = _span()
+
+
+@_node
 class ArrayConstructor:
     """`{a, b, c}`, or a comprehension `{f(i) for i in 1:n}` (one element and iterators)."""
 
@@ -637,6 +647,20 @@ Section = ElementSection | EquationSection | AlgorithmSection
 
 
 @_node
+class ExternalClause:
+    """A function's `external "C" y = f(u1, u2) annotation(...);` (spec 12.9). Every part
+    is optional: `language` None means the spec's default "C"; `function` None means the
+    external function has the Modelica function's name and arguments (spec 12.9.2)."""
+
+    language: str | None = None
+    function: str | None = None
+    output: ComponentRef | None = None
+    args: tuple[Expr, ...] | None = None
+    annotation: Annotation | None = None
+    span: Span = _span()
+
+
+@_node
 class LongClassSpecifier:
     """`Name "doc" <sections> annotation(...); end Name`; with `extends_modification` set
     (possibly empty) for the `model extends Name(mod) ... end Name` form."""
@@ -646,6 +670,7 @@ class LongClassSpecifier:
     annotation: Annotation | None = None
     is_extends: bool = False
     extends_modification: ClassModification | None = None
+    external: ExternalClause | None = None
     end_name: str = ""
     end_span: Span = _span()
     span: Span = _span()

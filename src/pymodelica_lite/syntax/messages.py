@@ -24,7 +24,6 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedToken
 from ..diagnostics import Note, Span
 from ..errors import ParseError
 from . import ast as A
-from .errors import external_error
 
 KEYWORDS = frozenset("""
 algorithm and annotation block break class connect connector constant constrainedby der
@@ -176,7 +175,9 @@ def describe_expected(expected: Iterable[str]) -> str:
     parts: list[str] = []
     if _EXPRESSION_START <= exp:
         parts.append("an expression")
-        exp -= _EXPRESSION_START | _EXPRESSION_OTHER
+        # where a call's argument may also be `function f(...)` (a partial application),
+        # 'an expression' still says what is missing
+        exp -= _EXPRESSION_START | _EXPRESSION_OTHER | {"FUNCTION"}
     if _CLASS_KINDS <= exp:
         parts.append("a class definition (model, block, connector, record, package, ...)")
         exp -= _CLASS_KINDS | _CLASS_OTHER
@@ -514,16 +515,17 @@ def _rule_semicolon(f: _Failure) -> ParseError | None:
     return None
 
 
-def _rule_external(f: _Failure) -> ParseError | None:
-    # an `external` section followed by what the subset leaves out (a language name, a call,
-    # ';'); one that ends at once is rejected by the transformer's `external_section`
-    t = f.top()
-    if isinstance(t, Token) and t.type == "EXTERNAL":
-        return external_error(f.tok_span(t))
-    return None
+def _rule_external_unfinished(f: _Failure) -> ParseError | None:
+    # inside `external ...` (its keyword still on the stack) where ';' may come: a keyword
+    # here is the clause left unfinished, not a keyword used as a name
+    if "SEMICOLON" not in f.expected or _last_token(f.stack, {"EXTERNAL"}) is None:
+        return None
+    return ParseError("P102", f"expected ';' after the external clause, found {_found(f.tok)}",
+                      f.after_previous(),
+                      hint='the clause is one statement: external "C" y = f(u) annotation(...);')
 
 
-_RULES = (_rule_external, _rule_misplaced_keyword, _rule_keyword_as_name, _rule_operator_chain,
+_RULES = (_rule_external_unfinished, _rule_misplaced_keyword, _rule_keyword_as_name, _rule_operator_chain,
           _rule_assignment_kind, _rule_unclosed_bracket, _rule_missing_semicolon,
           _rule_block_keyword, _rule_end_of_file, _rule_semicolon)
 

@@ -115,7 +115,11 @@ def to_source(node: object) -> str:
         case ast.ForIndex():
             return _for_index(node)
         case ast.NamedArg():
-            return f"{node.name} = {print_expr(node.value)}"
+            return f"{node.name} = {_argument_expr(node.value)}"
+        case ast.FunctionPartial():
+            return _argument_expr(node)
+        case ast.ExternalClause():
+            return _external(node)
         case ast.OutputList():
             return _output_list(node)
         case ast.ClassModification():
@@ -234,9 +238,30 @@ def _call_args(call: ast.Call) -> str:
         if call.named:
             raise ValueError("a reduction call cannot have named arguments")
         return "(" + _with_iterators(call.args, call.iterators, "reduction") + ")"
-    args = [print_expr(a) for a in call.args]
-    args += [f"{n.name} = {print_expr(n.value)}" for n in call.named]
+    args = [_argument_expr(a) for a in call.args]
+    args += [f"{n.name} = {_argument_expr(n.value)}" for n in call.named]
     return "(" + ", ".join(args) + ")"
+
+
+def _argument_expr(e) -> str:
+    """An argument of a call: an expression or a function partial application."""
+    if isinstance(e, ast.FunctionPartial):
+        named = ", ".join(f"{n.name} = {_argument_expr(n.value)}" for n in e.named)
+        return f"function {e.func}({named})"
+    return print_expr(e)
+
+
+def _external(x: ast.ExternalClause) -> str:
+    """`external "C" y = f(u)annotation(...);` with only the parts written."""
+    words = ["external"]
+    if x.language is not None:
+        words.append(f'"{x.language}"')
+    if x.function is not None:
+        call = f"{x.function}({', '.join(map(print_expr, x.args or ()))})"
+        words.append(call if x.output is None else f"{print_expr(x.output)} = {call}")
+    if x.annotation is not None:
+        words.append(_annotation(x.annotation))
+    return " ".join(words) + ";"
 
 
 def _with_iterators(
@@ -464,6 +489,8 @@ def _long_class_lines(
     lines = [head + _strings_suffix(spec.description)]
     for i, section in enumerate(spec.sections):
         lines += _section_lines(section, indent, first=i == 0)
+    if spec.external is not None:
+        lines.append(f"{_INDENT * indent}{_external(spec.external)}")
     if spec.annotation is not None:
         lines.append(f"{_INDENT * (indent + 1)}{_annotation(spec.annotation)};")
     lines.append(f"{_INDENT * indent}end {spec.end_name or name}")

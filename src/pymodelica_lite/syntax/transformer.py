@@ -24,7 +24,6 @@ from lark import Token, Transformer
 from ..diagnostics import Note, Span
 from ..errors import ParseError
 from . import ast as A
-from .errors import external_error
 
 _NUMBER = re.compile(r"[0-9]+(?:\.[0-9]*)?(?:[eE][+-]?[0-9]+)?")
 
@@ -207,7 +206,7 @@ class AstBuilder(Transformer):
                 hint=f"write 'end {name};', or check for a missing 'end' of a nested class",
                 notes=[_note(f"'{name}' starts here", self._tok_span(name))],
             )
-        first, *sections, annotation = composition
+        first, *sections, external, annotation = composition
         # the implicit public section; when empty it takes the class name's span
         first_span = first.span if first.span is not None else self._tok_span(name)
         sections.insert(0, A.ElementSection(visibility=A.Visibility.PUBLIC,
@@ -215,7 +214,8 @@ class AstBuilder(Transformer):
         span = self._span(c)
         spec = A.LongClassSpecifier(
             sections=tuple(sections), description=tuple(desc), annotation=annotation,
-            is_extends=is_extends, extends_modification=mod, end_name=str(end_name),
+            is_extends=is_extends, extends_modification=mod, external=external,
+            end_name=str(end_name),
             end_span=self._tok_span(end_name), span=span,
         )
         return (str(name), self._tok_span(name), spec)
@@ -280,8 +280,20 @@ class AstBuilder(Transformer):
         return A.AlgorithmSection(statements=tuple(stmts), initial=initial is not None,
                                   span=self._span(c))
 
-    def external_section(self, c):
-        raise external_error(self._tok_span(c[0]))
+    def external_clause(self, c):
+        kw, language, call, annotation = c
+        function, output, args, rpar = call if call is not None else (None, None, None, None)
+        return A.ExternalClause(
+            language=language.raw if language is not None else None, function=function,
+            output=output, args=args, annotation=annotation,
+            span=self._span([kw, language, rpar, annotation]))
+
+    def language_specification(self, c):
+        return self.string(c)
+
+    def external_function_call(self, c):
+        output, name, lpar, args, rpar = c
+        return (str(name), output, tuple(args) if args is not None else (), rpar)
 
     def element_list(self, c):
         return self._seq(c, c)
@@ -766,6 +778,11 @@ class AstBuilder(Transformer):
 
     def named_arguments(self, c):
         return c
+
+    def function_partial(self, c):
+        kw, func, lpar, named, rpar = c
+        return A.FunctionPartial(func=func, named=tuple(named) if named is not None else (),
+                                 span=self._tok_span(kw).to(self._tok_span(rpar)))
 
     def named_argument(self, c):
         name, value = c
