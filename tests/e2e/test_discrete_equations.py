@@ -216,3 +216,34 @@ def test_discrete_equations_see_initial_at_initialization_and_keep_its_result():
     # take their initial values from it, then keep them by pre() (they were false and 0)
     assert r["started"].all()
     assert set(r["k"]) == {7.0}
+
+
+PERIODS = """
+model Periods "the MSL sources' pattern: a Real assigned in a when-equation, a condition on pre"
+  parameter Real period = 0.3;
+  discrete Integer count(start = 0, fixed = true);
+  Real T_start(start = 0, fixed = true) "not declared discrete: assigned in a when";
+  Real phase = time - T_start;
+equation
+  when time >= (pre(count) + 1)*period then
+    count = pre(count) + 1;
+    T_start = time;
+  end when;
+end Periods;
+"""
+
+
+def test_a_real_assigned_in_a_when_is_discrete_and_conditions_read_pre():
+    """Spec 3.8.4: a Real assigned in a when-clause is discrete-time (it keeps its value
+    between events; it is no continuous unknown); the condition reads pre(count), which
+    between events equals count. The events fall at the multiples of the period."""
+    flat = pml.flatten("Periods", source=PERIODS)
+    (t_start,) = [v for v in flat.variables if v.name == "T_start"]
+    assert t_start.variability.value == "discrete"
+    res = pml.compile("Periods", source=PERIODS).simulate(stop_time=1, intervals=100)
+    t = res["time"]
+    k = np.floor(t / 0.3 + 1e-9)
+    inner = np.abs(t / 0.3 - np.round(t / 0.3)) > 1e-6  # away from the event instants
+    np.testing.assert_array_equal(res["count"][inner], k[inner])
+    np.testing.assert_allclose(res["T_start"][inner], 0.3 * k[inner], atol=1e-9)
+    np.testing.assert_allclose(res["phase"][inner], (t - 0.3 * k)[inner], atol=1e-9)

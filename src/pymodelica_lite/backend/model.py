@@ -244,6 +244,10 @@ def build_variant(d: DaeSystem) -> Variant:
     names = ["x", "xd", "z", "p", "c", "t"]
     nx = d.x_sym.shape[0]
     ind = ca.vertcat(*[r.indicator for r in d.relations]) if d.relations else ca.SX(0, 1)
+    if d.pre_p_sym is not None and ca.depends_on(ind, d.pre_p_sym):
+        # a relation that reads pre(v) of a discrete v (`time >= (pre(count) + 1)*period`):
+        # between events, where crossings are looked for, pre(v) is v
+        ind = ca.substitute(ind, d.pre_p_sym, d.p_sym)
     out_index = _output_index(d)
     explicit_w = explicit_solution(d) if nx else None
     f_w = None if explicit_w is None else \

@@ -13,6 +13,8 @@ of equations, connector counts) stay together.
 
 from __future__ import annotations
 
+import dataclasses
+
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -183,8 +185,9 @@ class _Flattener:
         functions = self.ev.functions.collect([
             *self.variables, *self.equations, *self.initial_equations, *self.algorithms,
             *self.initial_algorithms])
+        variables = _discrete_when_assigned(self.variables, self.equations, self.algorithms)
         return F.FlatModel(
-            name=ref.full_name, variables=tuple(self.variables), equations=tuple(self.equations),
+            name=ref.full_name, variables=variables, equations=tuple(self.equations),
             initial_equations=tuple(self.initial_equations), algorithms=tuple(self.algorithms),
             initial_algorithms=tuple(self.initial_algorithms), functions=functions,
             experiment=_experiment(top, self.lw), span=cd.span, reference=_reference(top),
@@ -777,3 +780,48 @@ def _literal(e: A.Expr) -> float | str | None:
         case A.StringLit():
             return e.value
     return None
+
+
+def _discrete_when_assigned(variables, equations, algorithms) -> tuple[F.FlatVar, ...]:
+    """The variables with every Real that a when-equation or when-statement assigns made
+    discrete-time (spec 3.8.4: it changes only at events and keeps its value between)."""
+    assigned: set[str] = set()
+
+    def equations_in(eqs, in_when: bool) -> None:
+        for eq in eqs:
+            match eq:
+                case F.FlatEquation(lhs=lhs) if in_when:
+                    for v in (lhs.elements if isinstance(lhs, F.ArrayLit) else (lhs,)):
+                        if isinstance(v, F.Var):
+                            assigned.add(v.name)
+                case F.FlatIfEquation(branches=branches, else_body=else_body) if in_when:
+                    for _, body in branches:
+                        equations_in(body, True)
+                    equations_in(else_body, True)
+                case F.FlatWhenEquation(branches=branches):
+                    for _, body in branches:
+                        equations_in(body, True)
+
+    def statements_in(sts, in_when: bool) -> None:
+        for st in sts:
+            match st:
+                case F.FlatAssign(target=F.Var(name=n)) if in_when:
+                    assigned.add(n)
+                case F.FlatWhenStatement(branches=branches):
+                    for _, body in branches:
+                        statements_in(body, True)
+                case F.FlatIfStatement(branches=branches, else_body=else_body):
+                    for _, body in branches:
+                        statements_in(body, in_when)
+                    statements_in(else_body, in_when)
+                case F.FlatForStatement(body=body) | F.FlatWhileStatement(body=body):
+                    statements_in(body, in_when)
+
+    equations_in(equations, False)
+    for alg in algorithms:
+        statements_in(alg.statements, False)
+    if not assigned:
+        return tuple(variables)
+    return tuple(dataclasses.replace(v, variability=F.Variability.DISCRETE)
+                 if v.name in assigned and v.variability is F.Variability.CONTINUOUS else v
+                 for v in variables)
