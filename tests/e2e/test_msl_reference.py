@@ -2,10 +2,13 @@
 (Dymola, tests/reference/msl/): every listed signal passes the csv-compare tube test at
 tolerance 2e-3, with the reference-run settings (Interval = half the model's, or
 (StopTime - StartTime)/5000 without one; Tolerance = a tenth of the model's, or 1e-6), and
-the states chosen are the ones Dymola chose (shared/reference/msl/README.md)."""
+the states chosen are the ones Dymola chose (shared/reference/msl/README.md). The same
+examples of the real, unmodified MSL 4.1.0 (`../shared/msl-4.1.0` or `$PML_MSL`; skipped
+without it) pass the same tube (issue 12)."""
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,6 +18,7 @@ import pymodelica_lite as pml
 from pymodelica_lite.compare import compare_results, read_csv
 
 REFERENCE = Path(__file__).resolve().parent.parent / "reference" / "msl"
+MSL = Path(os.environ.get("PML_MSL", Path(__file__).resolve().parents[3] / "shared" / "msl-4.1.0"))
 TUBE_TOLERANCE = 2e-3
 
 
@@ -117,13 +121,23 @@ STATES_XFAIL = {
         "fixed=true start values at the driven end); the results agree in the tube"),
 }
 
-_models: dict[str, pml.Model] = {}
+# The real MSL's examples that cannot pass yet (strict), with the reason.
+REAL_TUBE_XFAIL = {
+    ANALOG + "OpAmps.Integrator": (
+        "initialization: the Trapezoid source's 'initial algorithm' for its discrete count "
+        "and T_start is counted as extra initial conditions (R703)"),
+    ROTATIONAL + "CoupledClutches": (
+        "the clutches' friction tables are ExternalObjects (Blocks.Types.ExternalCombiTable1D): "
+        "L210 'ExternalObject'"),
+}
+
+_models: dict[tuple[str, bool], pml.Model] = {}
 
 
-def _model(name: str) -> pml.Model:
-    if name not in _models:
-        _models[name] = pml.compile(name)
-    return _models[name]
+def _model(name: str, real_msl: bool = False) -> pml.Model:
+    if (name, real_msl) not in _models:
+        _models[name, real_msl] = pml.compile(name, path=[MSL] if real_msl else ())
+    return _models[name, real_msl]
 
 
 def _reference(name: str):
@@ -141,10 +155,23 @@ def _params(names, xfails):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", _params(EXAMPLES, TUBE_XFAIL))
 def test_msl_example_passes_tube_test(name):
+    _tube_test(name, _model(name))
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (MSL / "Modelica" / "package.mo").is_file(),
+                    reason=f"the real MSL 4.1.0 is not at {MSL} (set PML_MSL)")
+@pytest.mark.parametrize("name", _params(EXAMPLES, REAL_TUBE_XFAIL))
+def test_real_msl_example_passes_tube_test(name):
+    m = _model(name, real_msl=True)
+    assert Path(m.flat.span.file).resolve().is_relative_to(MSL.resolve())  # the real one
+    _tube_test(name, m)
+
+
+def _tube_test(name: str, m: pml.Model) -> None:
     signals, header, data = _reference(name)
     assert signals[0] == "time" and header == signals  # the files agree with each other
     example = EXAMPLES[name]
-    m = _model(name)
     e = m.experiment
     assert (e.stop_time, e.interval, e.tolerance) == (
         example.stop_time, example.interval, example.tolerance)
