@@ -13,8 +13,10 @@ single-diode law solved independently here."""
 from __future__ import annotations
 
 import math
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -314,3 +316,24 @@ def test_pitch_is_constrained_and_the_joints_carry_the_weights_moment(name, sour
     _, even = run("SolarBoat")
     assert at(res, "velocity_m_s") == pytest.approx(at(even, "velocity_m_s"), rel=1e-5)
     assert at(res, "draft_m") == pytest.approx(at(even, "draft_m"), rel=1e-5)
+
+
+MSL = Path(os.environ.get("PML_MSL", Path(__file__).resolve().parents[3] / "shared" / "msl-4.1.0"))
+
+
+@pytest.mark.skipif(not (MSL / "Modelica" / "package.mo").is_file(),
+                    reason=f"the real MSL 4.1.0 is not at {MSL} (set PML_MSL)")
+@pytest.mark.parametrize("concept", ["Concept1", "Concept2"])
+def test_the_boat_on_the_real_msl_gives_the_same_results(concept):
+    """With the real MSL 4.1.0 first on the path (issue 12), the boat's Modelica parts (pins,
+    resistors, inductors, EMF, inertias, dampers, sources) are the real library's, and the
+    results are the bundled library's: both were written from the same physics. (Their
+    equations differ in form: the real resistor has a heat port and R_actual; the two runs
+    differ by a few 1e-6 relative, the integration error at the experiment's tolerance 1e-6.)"""
+    m = pml.compile(SIM + concept, path=[MSL])
+    files = {Path(eq.span.file).resolve() for eq in m.flat.equations if eq.span is not None}
+    assert any(f.is_relative_to(MSL.resolve()) for f in files)  # equations from the real MSL
+    res = m.simulate()
+    _, ours = run(concept)
+    for k in ("velocity_m_s", "draft_m", "motor_speed_rpm", "thrust_N", "P_electric_W"):
+        assert at(res, k) == pytest.approx(at(ours, k), rel=3e-5), k
