@@ -636,7 +636,10 @@ def _cmd_animate(args: argparse.Namespace) -> int:
         save_figure(anim.draw_frame(frame), path)
         what = f"the frame at t = {anim.times[frame]:g} s"
     else:
-        anim = animate.animate(results, path, fps=args.fps, duration=args.duration)
+        anim = animate.animate(results, fps=args.fps, duration=args.duration)
+        if not args.quiet:
+            print(f"drawing {anim.frames} frames ...", file=sys.stderr, flush=True)
+        anim.save(path)
         what = f"{anim.frames} frames, {args.fps:g} fps"
     if not args.quiet:
         print(f"animation written to {path} ({what})")

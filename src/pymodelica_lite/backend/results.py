@@ -195,12 +195,15 @@ class SimResult:
 
     def animate(self, path: str | os.PathLike | None = None, *, others: Iterable[SimResult] = (),
                 fps: float = _animate.DEFAULT_FPS, duration: float | None = None,
-                titles: Iterable[str] | None = None, dpi: int = 80):
+                titles: Iterable[str] | None = None, size: tuple[float, float] | None = None,
+                dpi: int = 80):
         """The model's drawing over time (`pymodelica_lite.animate.animate`): this result
-        and `others` side by side on one time axis; written to `path` (.gif, .mp4) when
-        given. Returns an `Animation`, which displays in a notebook."""
+        and `others` side by side on one time axis, `fps` frames per second over
+        `duration` seconds (default: real time, at most 10 s); written to `path` (.gif,
+        .mp4) when given. Returns an `Animation`, which displays in a notebook."""
         return _animate.animate([self, *others], path, fps=fps, duration=duration,
-                                titles=list(titles) if titles is not None else None, dpi=dpi)
+                                titles=list(titles) if titles is not None else None,
+                                size=size, dpi=dpi)
 
 
 def save_figure(fig, path) -> None:
