@@ -94,9 +94,11 @@ def test_gif_has_the_frames_and_size_asked_for(pendulum, tmp_path):
     path = tmp_path / "pendulum.gif"
     anim = pendulum.animate(path, fps=4, duration=2)
     assert anim.frames == 9
+    w, h = anim.figure.get_size_inches() * 80
+    assert w == 5.6 * 80  # one column of 5.6 inches at 80 dpi, as high as the view needs
     with Image.open(path) as im:
         assert im.n_frames == 9
-        assert im.size == (round(5.6 * 80), round(3.6 * 80))
+        assert im.size == (round(w), round(h))
         im.seek(0)
         first = np.asarray(im.convert("RGB")).copy()
         im.seek(8)
@@ -157,7 +159,7 @@ def test_a_video_is_piped_to_ffmpeg_frame_by_frame(pendulum, tmp_path, monkeypat
     out = tmp_path / "p.mp4"
     anim = A.animate(pendulum, out, fps=4, duration=1)
     args, sent = out.read_text().split("\n")
-    w, h = round(5.6 * 80), round(3.6 * 80)
+    w, h = (round(x) for x in anim.figure.get_size_inches() * 80)
     assert f"-f rawvideo -pix_fmt rgba -s {w}x{h} -r 4 -i -" in args
     assert "-vcodec libx264 -pix_fmt yuv420p" in args
     assert int(sent) == anim.frames * w * h * 4 == 5 * w * h * 4
@@ -311,7 +313,7 @@ def test_pml_animate_solar_boat_end_to_end(tmp_path, capsys):
     assert f"animation written to {out} (7 frames, 2 fps)" in capsys.readouterr().out
     with Image.open(out) as im:
         assert im.n_frames == 7
-        assert im.size == (round(2 * 5.6 * 80), round(4.6 * 80))
+        assert im.size[0] == round(2 * 5.6 * 80) and 300 < im.size[1] < 500
     png = tmp_path / "still.png"
     assert cli.main(["animate", BOAT, "-o", str(png), "--stop-time", "4", "--at", "2"]) == 0
     assert "the frame at t = 2 s" in capsys.readouterr().out
@@ -319,3 +321,16 @@ def test_pml_animate_solar_boat_end_to_end(tmp_path, capsys):
         assert im.size[0] > 300
     assert cli.main(["animate", BOAT, "-o", str(tmp_path / "b.mp4x")]) == 2
     assert "the supported formats are" in capsys.readouterr().err
+
+
+def test_the_view_holds_the_motion_between_frames(pendulum):
+    # 3 frames (0, 1, 2 s) miss the lowest point of the swing; the view still shows it
+    anim = A.animate(pendulum, fps=1, duration=2)
+    assert anim.frames == 3
+    lowest = pendulum["body.frame_a.y"].min()
+    assert lowest < -0.99 and all(abs(pendulum["body.frame_a.y"][np.isin(
+        pendulum.time, anim.times)]) < 0.9 * abs(lowest))
+    (ax,) = [a for a in anim.figure.axes if a.get_title()]
+    assert ax.get_ylim()[0] < lowest - 1 / 18 and ax.get_ylim()[1] > 0
+    lo, hi = ax.get_xlim()
+    assert lo < -1 and hi > 1  # the swing goes from x = 1 to x = -1

@@ -45,7 +45,7 @@ equation
   // the force along the axis is the drive force
   {frame_a.fx, frame_a.fy}*e0 = f;
   annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi, visible = animate,
-    graphics = {Line(points = {{0, 0}, {e[1]*s, e[2]*s}}, color = {255, 128, 0}, thickness = 4),
+    graphics = {Line(points = {{0, 0}, {e[1]*s, e[2]*s}}, color = {230, 150, 60}, thickness = 1.5),
       Polygon(points = {
         {e[1]*(s - planarWorld.defaultJointLength/2) - e[2]*planarWorld.defaultJointWidth/2, e[2]*(s - planarWorld.defaultJointLength/2) + e[1]*planarWorld.defaultJointWidth/2},
         {e[1]*(s + planarWorld.defaultJointLength/2) - e[2]*planarWorld.defaultJointWidth/2, e[2]*(s + planarWorld.defaultJointLength/2) + e[1]*planarWorld.defaultJointWidth/2},

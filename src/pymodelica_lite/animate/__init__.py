@@ -18,6 +18,8 @@ import warnings
 from collections.abc import Sequence
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import AnimationError, SimulationWarning
 from ..flat import ir as F
 from .output import WRITERS, writer_of
@@ -29,9 +31,12 @@ from .scene import (
     ResultLike,
     Scene,
     check_drawn,
+    extent,
     frame_times,
     scene,
 )
+
+_VIEW_SAMPLES = 400
 
 __all__ = ["Animation", "DEFAULT_FPS", "DrawnPrimitive", "MAX_DURATION", "Scene", "WRITERS",
            "animate", "check_drawn", "check_writable", "frame_times", "scene"]
@@ -58,7 +63,10 @@ def animate(results: ResultLike | Sequence[ResultLike], path: str | os.PathLike 
         for message in getattr(r, "drawing", F.Drawing()).ignored:
             warnings.warn(SimulationWarning("F413", message), stacklevel=2)
     times = frame_times(rs, fps, duration)
-    anim = Animation([scene(r, times) for r in rs], fps, titles, size, dpi)
+    # the view holds everything the run shows, also between the frames
+    dense = np.linspace(times[0], times[-1], _VIEW_SAMPLES)
+    views = [extent(scene(r, dense)) for r in rs]
+    anim = Animation([scene(r, times) for r in rs], fps, titles, size, dpi, views)
     if path is not None:
         anim.save(path)
     return anim

@@ -26,6 +26,7 @@ _FILL = "#9ecae1"
 _LINE = "#333333"
 _FILLED = (F.PrimitiveKind.POLYGON, F.PrimitiveKind.RECTANGLE, F.PrimitiveKind.ELLIPSE)
 _LABELS = 8  # distance labels along a followed view
+_COLUMN = 5.6  # inches: the width of one result's drawing
 
 
 class Animation:
@@ -35,11 +36,14 @@ class Animation:
     simulated time of each frame."""
 
     def __init__(self, scenes: list[Scene], fps: float, titles: Sequence[str] | None,
-                 size: tuple[float, float] | None, dpi: int) -> None:
+                 size: tuple[float, float] | None, dpi: int,
+                 views: Sequence[tuple[float, float, float, float]] | None = None) -> None:
         self.scenes = scenes
         self.times = scenes[0].times
         self.fps = float(fps)
         self.dpi = dpi
+        # the views: given (from a denser sampling than the frames), or around the frames
+        self._views = list(views) if views is not None else [extent(s) for s in scenes]
         self._build(titles, size)
 
     @property
@@ -54,15 +58,18 @@ class Animation:
 
         n = len(self.scenes)
         has_trace = any(s.traces for s in self.scenes)
-        w, h = size or (5.6 * n, 4.6 if has_trace else 3.6)
-        fig = Figure(figsize=(w, h), dpi=self.dpi)
-        FigureCanvasAgg(fig)
-        rows = {"height_ratios": [3, 1]} if has_trace else {}
-        axes = fig.subplots(2 if has_trace else 1, n, squeeze=False, gridspec_kw=rows)
-        extents = [extent(s) for s in self.scenes]
+        extents = self._views
         # one scale for all: the same width and height of view in every column
         width = max(e[1] - e[0] for e in extents)
         height = max(e[3] - e[2] for e in extents)
+        # the drawing's height follows its shape (a long track is a low strip), within
+        # bounds; the trace under it gets a fixed height
+        scene_h = min(max(0.8 * _COLUMN * height / width, 1.6), 4.0)
+        w, h = size or (_COLUMN * n, scene_h + (1.4 if has_trace else 0.0) + 0.9)
+        fig = Figure(figsize=(w, h), dpi=self.dpi)
+        FigureCanvasAgg(fig)
+        rows = {"height_ratios": [scene_h, 1.0]} if has_trace else {}
+        axes = fig.subplots(2 if has_trace else 1, n, squeeze=False, gridspec_kw=rows)
         self._parts: list = []
         for col, sc in enumerate(self.scenes):
             x0, x1, y0, y1 = extents[col]
@@ -72,8 +79,8 @@ class Animation:
             self._parts.append(_SceneArtists(axes[0, col], sc, view, title))
             if has_trace:
                 self._parts.append(_TraceArtists(axes[1, col], sc, self.scenes))
-        fig.subplots_adjust(left=0.06 if n > 1 else 0.1, right=0.98, top=0.92, bottom=0.1,
-                            hspace=0.35, wspace=0.18)
+        fig.subplots_adjust(left=0.06 if n > 1 else 0.1, right=0.98, top=1 - 0.4 / h,
+                            bottom=0.45 / h, hspace=0.55 / (h - 0.85) * 2, wspace=0.18)
         self.figure = fig
 
     def _update(self, i: int) -> list:
