@@ -199,8 +199,9 @@ end Drawn;
         in drawing.ignored[0]
     res = model.simulate(stop_time=0.1)
     with pytest.warns(pml.errors.SimulationWarning, match="is not a primitive"), \
-            pytest.raises(AnimationError, match="nothing to animate"):
+            pytest.raises(AnimationError, match="nothing to animate") as e:
         res.animate()
+    assert e.value.diagnostics[0].hint.startswith("1 drawing was ignored: ")
 
 
 def test_drawings_do_not_change_the_model(boat_model):

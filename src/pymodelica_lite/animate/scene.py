@@ -189,13 +189,18 @@ class Scene:
 
 
 def check_drawn(model: str, drawing: F.Drawing | None) -> None:
-    """R720 unless the model `model` has a component that is drawn."""
+    """R720 unless the model `model` has a component that is drawn (naming the drawings
+    that were ignored, F413, if any)."""
     if drawing is None or not drawing.shapes:
-        raise AnimationError(
-            "R720", f"nothing to animate: no component of {model} is drawn",
-            hint="components are drawn from a __pml_shape annotation on their class "
-                 "(PlanarMechanics bodies, joints and rods have one; see 'Drawing "
-                 "components' in the README)")
+        ignored = drawing.ignored if drawing is not None else ()
+        hint = ("components are drawn from a __pml_shape annotation on their class "
+                "(PlanarMechanics bodies, joints and rods have one; see 'Animations' in "
+                "the README)")
+        if ignored:
+            hint = f"{len(ignored)} drawing{'s were' if len(ignored) > 1 else ' was'} " \
+                   f"ignored: {ignored[0]}"
+        raise AnimationError("R720", f"nothing to animate: no component of {model} is drawn",
+                             hint=hint)
 
 
 def scene(result: ResultLike, times: np.ndarray | None = None) -> Scene:

@@ -141,7 +141,7 @@ class DrawingCollector:
     def _warn(self, inst, message: str, span, hint) -> None:
         self._add(Diagnostic(
             "F413", f"the drawing of '{inst.path}' ({inst.full_name}) is ignored: {message}",
-            span, Severity.WARNING, hint or f"see 'Drawing components' in the README for "
+            span, Severity.WARNING, hint or f"see 'Animations' in the README for "
                                             f"the form of {SHAPE}"))
 
     def _add(self, d: Diagnostic) -> None:
