@@ -19,7 +19,7 @@ from .backend.results import SimResult, save_figure
 from .compare import read_csv
 from .diagnostics import PmlError, render
 from .errors import lookup
-from .flat.printer import print_flat
+from .flat.printer import print_drawing, print_flat
 from .syntax.dump import dump
 from .syntax.printer import print_stored_definition
 from .version import __version__
@@ -97,10 +97,10 @@ def _parser() -> argparse.ArgumentParser:
                                       "(aliases, incidence, index reduction, states) or the DAE "
                                       "handed to CasADi.")
     dump.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
-    dump.add_argument("--stage", choices=("flat", "structure", "dae"), default="flat",
+    dump.add_argument("--stage", choices=("flat", "structure", "dae", "drawing"), default="flat",
                       help="which form: the flat model (default), the structural analysis "
-                           "(aliases, incidence, differentiated equations, states) or the "
-                           "DAE given to CasADi")
+                           "(aliases, incidence, differentiated equations, states), the "
+                           "DAE given to CasADi, or the drawing pml animate draws")
     dump.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
     _add_redeclare_option(dump)
     _add_path_option(dump)
@@ -420,6 +420,11 @@ def _cmd_dump(args: argparse.Namespace) -> int:
         sys.stdout.write(print_flat(api.flatten(name, args.path, file=file,
                                                 cache=not args.no_cache, check=False,
                                                 redeclare=_redeclarations(args.redeclare))))
+        return EXIT_OK
+    if args.stage == "drawing":  # what pml animate draws, the names resolved
+        sys.stdout.write(print_drawing(api.flatten(
+            name, args.path, file=file, cache=not args.no_cache, check=False,
+            redeclare=_redeclarations(args.redeclare)).drawing))
         return EXIT_OK
     from .backend.dump import dump_dae, dump_structure  # lazy: CasADi (see api._LAZY)
 

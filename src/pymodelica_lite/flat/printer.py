@@ -210,3 +210,39 @@ def print_flat(model: F.FlatModel) -> str:
             out.extend(statement(st, "  "))
     out.append(f"end {model.name};")
     return "\n".join(out) + "\n"
+
+
+def _shape_attribute(a: F.ShapeAttribute) -> str:
+    """`name = value`, an array attribute written as nested braces."""
+    def nest(items, shape):
+        if not shape:
+            return expr(items[0])
+        step = len(items) // shape[0] if shape[0] else 0
+        return "{" + ", ".join(nest(items[k * step:(k + 1) * step], shape[1:])
+                               for k in range(shape[0])) + "}"
+
+    return f"{a.name} = {nest(a.items, a.shape)}"
+
+
+def print_drawing(drawing: F.Drawing) -> str:
+    """The drawing of a flat model (`pml dump --stage=drawing`): each drawn component
+    with its class, its frame and its primitives, the names resolved to flat names; then
+    the animation settings and the drawings that were ignored."""
+    out: list[str] = []
+    for s in drawing.shapes:
+        out.append(f"{s.component} ({s.class_name}): x = {expr(s.x)}, y = {expr(s.y)}, "
+                   f"phi = {expr(s.phi)}, visible = {expr(s.visible)}")
+        for p in s.primitives:
+            args = ", ".join(_shape_attribute(a) for a in p.attributes)
+            repeat = (f" for {p.repeat[0]} in 1:{expr(p.repeat[1])}"
+                      if p.repeat is not None else "")
+            out.append(f"  {p.kind.value}({args}){repeat}")
+    if drawing.follow_x is not None or drawing.follow_y is not None:
+        fx = expr(drawing.follow_x) if drawing.follow_x is not None else "-"
+        fy = expr(drawing.follow_y) if drawing.follow_y is not None else "-"
+        out.append(f"follow: x = {fx}, y = {fy}")
+    for label in drawing.trace_labels:
+        out.append(f"trace: {label}")
+    for message in drawing.ignored:
+        out.append(f"ignored: {message}")
+    return "\n".join(out) + "\n" if out else "(nothing is drawn)\n"

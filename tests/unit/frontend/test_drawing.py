@@ -115,3 +115,15 @@ def test_scene_geometry_and_repeats_from_a_parameter():
                                                                     ("3 * d.x + 1", "")]
     _label, _unit, t, y = sc.traces[1]
     np.testing.assert_allclose(y, 3 * t + 1, atol=1e-9)  # on the result's own time grid
+
+
+def test_the_drawing_is_printed_by_pml_dump(tmp_path, capsys):
+    from pymodelica_lite import cli
+
+    f = tmp_path / "M.mo"
+    f.write_text(_model("Line(points = {{0, 0}, {s, 0}}, colour = 1)"))
+    assert cli.main(["dump", "--stage=drawing", str(f)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == ("pair (M.Pair): x = 0.0, y = 0.0, phi = 0.0, visible = true")
+    assert out[1] == "  Line(points = {{pair.a.x, pair.a.y}, {pair.b.x, pair.b.y}})"
+    assert out[2].startswith("ignored: ") and f"{f}:9:" in out[2] and "'colour'" in out[2]
