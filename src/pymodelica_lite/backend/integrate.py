@@ -109,7 +109,7 @@ def state_at(st: RunState, t_a: float, x, xd, z, t: float, max_steps: int | None
         with _quiet():
             if v.explicit_w is not None:
                 out = f(x0=x0, p=par)
-                xf = _unscaled(v, np.array(out["xf"]).ravel())
+                xf = _unscaled(v, np.array(out["xf"]).ravel()) if v.nx else np.zeros(0)
                 zf = np.array(v.f_w(xf, st.p, st.c, t)).ravel()
             else:
                 out = f(x0=x0, z0=np.concatenate([xd, z]), p=par)

@@ -249,7 +249,10 @@ def build_variant(d: DaeSystem) -> Variant:
         # between events, where crossings are looked for, pre(v) is v
         ind = ca.substitute(ind, d.pre_p_sym, d.p_sym)
     out_index = _output_index(d)
-    explicit_w = explicit_solution(d) if nx else None
+    # without states too: then the "integration" only carries time, and the algebraic
+    # variables come from their explicit solution at each point (IDAS on a model without
+    # states iterated on them from its predictor: 0 for sin(x)/x's x at t > 0, a NaN)
+    explicit_w = explicit_solution(d)
     f_w = None if explicit_w is None else \
         ca.Function("algebraics", [d.x_sym, d.p_sym, d.c_sym, d.t], [explicit_w])
     return Variant(
@@ -513,8 +516,9 @@ def _integrator(v: Variant, m: int, tol: float, max_steps: int,
 
     if scale is not None:
         x = ca.SX.sym("x_scaled", v.nx)
-    if v.explicit_w is not None and not extra_state:
-        ode = h * ca.substitute(scaled(v.explicit_w[:v.nx]), d.t, t0 + tau * h)
+    if v.explicit_w is not None:
+        ode = h * ca.substitute(scaled(v.explicit_w[:v.nx]), d.t, t0 + tau * h) \
+            if not extra_state else h * ca.SX.ones(1)  # the clock: only time goes on
         if scale is not None:
             ode = ode / ca.DM(scale)
         return ca.integrator(f"cvodes{m}", "cvodes", {"x": x, "p": par, "t": tau, "ode": ode},

@@ -66,6 +66,10 @@ def _not_finite_at(st: RunState, xs, xds, zs, ts) -> None:
     v, t = st.variant, float(ts[k])
     d = v.dae
     x, w = xs[:, k], np.concatenate([xds[:, k], zs[:, k]])
+    if v.nx == 0 and v.explicit_w is not None:
+        # no states: the unknowns are functions of time alone, and where they stop being
+        # finite is found by bisection between the last good point and this one
+        t, w = _first_not_finite(st, float(ts[k - 1]) if k else st.t, t)
     names = [*d.xd, *d.z]
     plan = v.dae_plan()
     if plan is not None and np.all(np.isfinite(x)):
@@ -82,6 +86,28 @@ def _not_finite_at(st: RunState, xs, xds, zs, ts) -> None:
         raise_not_finite(st, d.x[i], x[i], (row.text, row.span), t, "during the integration")
     j = int(np.argmin(np.isfinite(w)))
     raise_not_finite(st, names[j], w[j], ("", None), t, "during the integration")
+
+
+def _first_not_finite(st: RunState, t_good: float, t_bad: float):
+    """(t, w): the earliest time in (t_good, t_bad] where the explicit solution of a model
+    without states is not finite (to 1e-12 of the interval), and the unknowns there."""
+    v = st.variant
+    x0 = np.zeros(0)
+
+    def at(t: float) -> np.ndarray:
+        return np.array(v.f_w(x0, st.p, st.c, t)).ravel()
+
+    w = at(t_bad)
+    for _ in range(60):
+        if t_bad - t_good <= 1e-12 * max(1.0, abs(t_bad)):
+            break
+        mid = 0.5 * (t_good + t_bad)
+        w_mid = at(mid)
+        if np.all(np.isfinite(w_mid)):
+            t_good = mid
+        else:
+            t_bad, w = mid, w_mid
+    return t_bad, w
 
 
 def _diverged(st: RunState, values: np.ndarray, ts: np.ndarray, bound: float) -> None:
