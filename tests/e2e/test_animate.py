@@ -12,6 +12,7 @@ nothing behind.
 
 from __future__ import annotations
 
+import base64
 import math
 import pickle
 
@@ -105,6 +106,12 @@ def test_gif_has_the_frames_and_size_asked_for(pendulum, tmp_path):
         last = np.asarray(im.convert("RGB"))
     assert (first != last).any()  # the pendulum moved
     assert [p.name for p in tmp_path.iterdir()] == ["pendulum.gif"]  # no temporary left
+    # shown in a notebook, the animation written is the file itself (not drawn again)
+    html = anim._repr_html_()
+    assert html.startswith('<img src="data:image/gif;base64,')
+    assert base64.b64decode(html.split(",", 1)[1][:-2]) == path.read_bytes()
+    path.write_bytes(b"changed since")
+    assert "<script" in anim._repr_html_()
 
 
 def test_a_failed_write_leaves_the_old_file_and_no_temporary(pendulum, tmp_path, monkeypatch):

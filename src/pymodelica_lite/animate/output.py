@@ -132,3 +132,13 @@ def jshtml(frames: Iterable[np.ndarray], fps: float, times: np.ndarray) -> str:
 }})();
 </script>
 </div>"""
+
+
+def embed(path: Path) -> str:
+    """HTML that shows a written animation file itself: a GIF as an image, a video with
+    the browser's controls."""
+    data = base64.b64encode(path.read_bytes()).decode("ascii")
+    if path.suffix.lower() == ".gif":
+        return f'<img src="data:image/gif;base64,{data}">'
+    return (f'<video controls loop autoplay muted>'
+            f'<source src="data:video/mp4;base64,{data}" type="video/mp4"></video>')

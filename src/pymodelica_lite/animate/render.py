@@ -44,6 +44,7 @@ class Animation:
         self.dpi = dpi
         # the views: given (from a denser sampling than the frames), or around the frames
         self._views = list(views) if views is not None else [extent(s) for s in scenes]
+        self._saved: tuple[Path, int] | None = None  # the file written last, its mtime
         self._build(titles, size)
 
     @property
@@ -119,13 +120,20 @@ class Animation:
         """Write the animation to `path` (.gif with Pillow; .mp4, .m4v, .mov with
         ffmpeg): to a temporary file beside it, renamed over it when complete."""
         kind = output.writer_of(Path(path))
-        return write_via(path, lambda tmp: output.write(kind, self.render(), tmp, self.fps))
+        target = write_via(path, lambda tmp: output.write(kind, self.render(), tmp, self.fps))
+        self._saved = (target, target.stat().st_mtime_ns)
+        return target
 
     def to_jshtml(self) -> str:
         """The animation as HTML with a JavaScript player (its frames as PNG images)."""
         return output.jshtml(self.render(), self.fps, self.times)
 
     def _repr_html_(self) -> str:
+        # written already (res.animate("boat.gif") as a notebook cell's last line): the
+        # file is shown as it is, not drawn a second time
+        saved = self._saved
+        if saved is not None and saved[0].exists() and saved[0].stat().st_mtime_ns == saved[1]:
+            return output.embed(saved[0])
         return self.to_jshtml()
 
 
