@@ -615,8 +615,9 @@ def _cmd_animate(args: argparse.Namespace) -> int:
     if not args.output.lower().endswith(".png"):
         animate.check_writable(args.output)  # ffmpeg for .mp4: before any simulation
     if args.result and len(args.result) != len(args.models):
-        raise _UsageError(f"--result: give one result file per MODEL ({len(args.models)} "
-                          f"models, {len(args.result)} files)")
+        n, k = len(args.models), len(args.result)
+        raise _UsageError(f"--result: give one result file per MODEL ({n} model"
+                          f"{'s' if n != 1 else ''}, {k} file{'s' if k != 1 else ''})")
     overrides = _overrides(args.override)
     redeclare = _redeclarations(args.redeclare)
     results = []

@@ -329,6 +329,17 @@ def test_pml_animate_solar_boat_end_to_end(tmp_path, capsys):
         assert im.size[0] > 300
     assert cli.main(["animate", BOAT, "-o", str(tmp_path / "b.mp4x")]) == 2
     assert "the supported formats are" in capsys.readouterr().err
+    # a result written before, animated without simulating again: the same frame
+    csv = tmp_path / "boat.csv"
+    assert cli.main(["simulate", BOAT, "--stop-time", "4", "-o", str(csv), "-q"]) == 0
+    again = tmp_path / "again.png"
+    assert cli.main(["animate", BOAT, "--result", str(csv), "-o", str(again), "--at", "2"]) == 0
+    with Image.open(png) as a, Image.open(again) as b:
+        diff = np.abs(np.asarray(a.convert("RGB"), float) - np.asarray(b.convert("RGB"), float))
+    assert diff.mean() < 1.0  # the CSV's 17 digits: the same picture
+    assert cli.main(["animate", BOAT, "--result", str(csv), "--result", str(csv), "-o",
+                     str(again)]) == 2
+    assert "one result file per MODEL (1 model, 2 files)" in capsys.readouterr().err
 
 
 def test_the_view_holds_the_motion_between_frames(pendulum):
