@@ -15,6 +15,8 @@ from __future__ import annotations
 import base64
 import math
 import pickle
+import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -353,3 +355,20 @@ def test_the_view_holds_the_motion_between_frames(pendulum):
     assert ax.get_ylim()[0] < lowest - 1 / 18 and ax.get_ylim()[1] > 0
     lo, hi = ax.get_xlim()
     assert lo < -1 and hi > 1  # the swing goes from x = 1 to x = -1
+
+
+@pytest.mark.skipif(output.ffmpeg() is None or shutil.which("ffprobe") is None,
+                    reason="ffmpeg (with ffprobe) is not installed: the video writer is "
+                           "checked with a stand-in above")
+def test_a_real_mp4_has_the_frames_asked_for(pendulum, tmp_path):
+    out = tmp_path / "p.mp4"
+    # an odd height (281 pixels): H.264's 4:2:0 frames need even sizes, so ffmpeg pads
+    anim = A.animate(pendulum, out, fps=5, duration=2, size=(5.6, 281 / 80))
+    probe = subprocess.run(
+        ["ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames",
+         "-show_entries", "stream=codec_name,width,height,nb_read_frames,r_frame_rate",
+         "-of", "default=nw=1", str(out)], capture_output=True, text=True, check=True)
+    info = dict(line.split("=", 1) for line in probe.stdout.split())
+    assert info == {"codec_name": "h264", "width": "448", "height": "282",
+                    "r_frame_rate": "5/1", "nb_read_frames": str(anim.frames)}
+    assert anim.frames == 11
