@@ -3,6 +3,7 @@
 
     python benchmarks/state_selection.py [--runs 5] [--sizes 10,100,1000] [--slow 30]
                                          [--cases relchain,pendulum,gear] [--json out.json]
+                                         [--clock cpu] [--compile-only]
 
 Run it against another tree with PYTHONPATH=<tree>/src to measure "before" in the same
 session (the table says which commit it measured).
@@ -270,6 +271,11 @@ def run(args) -> list[dict]:
                 print(f"[{time.strftime('%H:%M:%S')}] relchain N={n}", flush=True)
                 comp, model = timed(lambda f=f: pml_compile("RelChain.Test", f), args.runs,
                                     args.slow)
+                if args.compile_only:
+                    rows.append({"case": f"relchain N={n}", "compile": comp})
+                    print(f"    compile {fmt(med(comp))} (min {fmt(min(comp))}, n={len(comp)})",
+                          flush=True)
+                    continue
                 probes = [(k - 1, f"mass[{k}].s") for k in sorted({1, max(1, n // 2), n})]
                 row, _ = measure(f"relchain N={n}", model, INTERVALS, args,
                                  chain_baseline(n), probes)
@@ -319,7 +325,10 @@ def targets(rows: list[dict]) -> None:
     print("\nTargets (issue 9, section 1):")
     by = {r["case"]: r for r in rows}
     r = by.get("relchain N=1000")
-    if r:
+    if r and "sim" not in r:  # --compile-only
+        c = med(r["compile"])
+        print(f"  relchain N=1000 compile {c:.2f} s  {'PASS' if c < 2 else 'FAIL'} (< 2 s)")
+    elif r:
         same = med(r.get(f"base_{r['solver']}", []))
         ratio = med(r["sim"]) / same
         print(f"  relchain N=1000 simulate {ratio:.2f}x the hand ODE ({r['solver']}; "
@@ -366,6 +375,8 @@ def main() -> int:
     ap.add_argument("--cases", default="relchain,pendulum,gear")
     ap.add_argument("--slow", type=float, default=30.0)
     ap.add_argument("--json")
+    ap.add_argument("--compile-only", action="store_true",
+                    help="relchain: measure the compile only (issue 9's < 2 s at N = 1000)")
     ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
                     help="cpu: this process's CPU time (time.process_time), which time "
                          "slices given to other processes do not inflate; pml and the "

@@ -9,6 +9,7 @@ Pantelides index reduction -> dummy-derivative state selection -> symbolic reass
 
 from __future__ import annotations
 
+import gc
 import time
 from dataclasses import dataclass, field
 
@@ -56,7 +57,22 @@ class CompileTrace:
 
 
 def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) -> CompiledModel:
-    """Compile a flat model for simulation (parameters stay inputs of the functions)."""
+    """Compile a flat model for simulation (parameters stay inputs of the functions).
+
+    The cyclic garbage collector is paused meanwhile, as `api.compile` pauses it around
+    flattening and compiling: the phases build hundreds of thousands of acyclic objects,
+    and its full scans of them were a third of the compile of the relative-state chain
+    at N = 1000 (benchmarks/state_selection.py, 1.0 of 3.0 s CPU)."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _compile_flat(flat, parameters)
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None) -> CompiledModel:
     tr = CompileTrace(flat)
     t = time.perf_counter()
 

@@ -71,6 +71,12 @@ class SymbolContext:
 
 
 def to_sx(e: F.Expr, ctx: SymbolContext, span: Span | None = None, *, no_event: bool = False):
+    if type(e) is F.Var:  # most leaves: a look-up, cheaper than hashing the memo key
+        sym = ctx.symbols.get(e.name)
+        if sym is None:
+            raise CompileError("C603", f"unknown variable '{e.name}' in the compiled model",
+                               span)
+        return sym
     key = (e, no_event)
     hit = ctx._memo.get(key)
     if hit is not None:
