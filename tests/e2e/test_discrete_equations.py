@@ -154,7 +154,11 @@ def test_a_boolean_defined_with_its_own_pre_is_a_hysteresis():
     """
     r = pml.compile("H", source=src).simulate(stop_time=1.0, tolerance=1e-10)
     assert r["x"][-1] == pytest.approx(0.5, abs=1e-8)
-    assert r.stats.event_times == pytest.approx([1 / 12, 5 / 12, 7 / 12, 11 / 12], abs=1e-9)
+    # the crossings at 5/12 (u falls below 0.5 while pre(y) holds y) and 11/12 (u rises
+    # above -0.5 while y is off) change nothing: no events there, the relations take
+    # their new values on the way
+    assert r.stats.event_times == pytest.approx([1 / 12, 7 / 12], abs=1e-9)
+    assert r.stats.inert_crossings == 2
     r2 = pml.compile("H", source=src, parameters={"y0": True}).simulate(stop_time=1.0,
                                                                         tolerance=1e-10)
     # y0 = true: y is on from the start until t = 7/12 (and from 1/12 anyway)

@@ -201,3 +201,24 @@ def test_a_vector_when_condition_acts_when_any_element_rises():
     t, level = r.time, r["level"]
     assert np.all(level[t < 7 * math.pi / 6 - 1e-6] == 1.0)
     assert np.all(level[t > 7 * math.pi / 6 + 1e-6] == -1.0)
+
+
+# ---------------------------------------------------------------- crossings that change nothing
+
+
+@pytest.mark.slow
+def test_coupled_clutches_locates_only_the_events_that_change_a_mode():
+    """In CoupledClutches the break-away relations of a sliding clutch (`sa > tau0_max`)
+    cross without changing anything: those crossings are no events (issue 10: they were
+    27 of 53, each located and iterated). Every event located changes the mode of a
+    clutch between its left and right limits, and the relations crossed on the way are
+    counted apart."""
+    import pymodelica_lite as pml
+
+    m = pml.compile("Modelica.Mechanics.Rotational.Examples.CoupledClutches")
+    r = m.simulate(stop_time=1.5, interval=0.0005, tolerance=1e-6)
+    modes = np.vstack([r[f"clutch{k}.mode"] for k in (1, 2, 3)])
+    same_time = np.flatnonzero(np.diff(r.time) == 0.0)  # left and right limits of events
+    changed = [i for i in same_time if np.any(modes[:, i] != modes[:, i + 1])]
+    assert r.stats.events == len(same_time) == len(changed) >= 8
+    assert r.stats.inert_crossings >= 30

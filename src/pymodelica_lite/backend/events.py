@@ -54,7 +54,13 @@ def conditions_from(st: RunState, w: np.ndarray, t: float, c_old: np.ndarray | N
 
 def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None:
     """The first of the window's n output points where a relation differs from c (the
-    indicators at all points in one mapped call)."""
+    indicators at all points in one mapped call) in a way that matters. A crossing that
+    changes nothing at that point (`_inert`: the relation is read by no equation,
+    indicator, output or assertion, and the discrete definitions and when-conditions
+    keep their values with it: a break-away test `sa > tau0_max` of a clutch that is
+    sliding) is no event: the relation takes its new value there and the search goes
+    on. Locating it and running an event iteration that changes nothing cost about half
+    of CoupledClutches' run (27 of its 53 events)."""
     v = st.variant
     if v.nc == 0:
         return None
@@ -66,11 +72,67 @@ def first_event(st: RunState, xs, zs, t0: float, h: float, n: int) -> int | None
                     [xs, zs[:nx], zs[nx:], np.tile(st.p, (n, 1)).T, np.tile(st.c, (n, 1)).T,
                      ts.reshape(1, -1)], v.nc, n)
     noise = _near_zero(v, g)
-    changed = np.zeros(n, dtype=bool)
-    for k, r in enumerate(v.dae.relations):
-        changed |= (relation_values(r.op, g[k]) != st.c[k]) & ~noise[k]
-    hit = np.flatnonzero(changed)
-    return int(hit[0]) if len(hit) else None
+    values = np.array([relation_values(r.op, g[k]) for k, r in enumerate(v.dae.relations)])
+    start = 0
+    while True:
+        changed = ((values[:, start:] != st.c[:, None]) & ~noise[:, start:]).any(axis=0)
+        hit = np.flatnonzero(changed)
+        if not len(hit):
+            return None
+        k = start + int(hit[0])
+        flipped = (values[:, k] != st.c) & ~noise[:, k]
+        if not _inert(st, flipped, values[:, k], xs[:, k], zs[:nx, k], zs[nx:, k], ts[k]):
+            return k
+        st.c = st.c.copy()
+        st.c[flipped] = values[flipped, k]
+        st.stats.inert_crossings += int(np.count_nonzero(flipped))
+        start = k + 1
+
+
+def relation_use(v) -> tuple[np.ndarray, bool]:
+    """(which relations the residual, the indicators, the outputs or the assertions read
+    by their condition symbols; whether the discrete definitions or the when-conditions
+    read the continuous unknowns or time other than through relations), once per
+    variant."""
+    use = v.built.relation_use
+    if use is None:
+        d = v.dae
+        args = [d.x_sym, d.xd_sym, d.z_sym, d.p_sym, d.c_sym, d.t]
+        exprs = [v.f_res(*args), v.f_ind(*args), v.f_out(*args),
+                 *(a.condition(*args) for a in v.asserts)]
+        names = {s.name() for e in exprs for s in ca.symvar(e)}
+        read = np.array([r.symbol.name() in names for r in d.relations], dtype=bool)
+        continuous = {s.name() for s in ca.symvar(ca.vertcat(d.x_sym, d.xd_sym, d.z_sym,
+                                                               d.t))}
+        pre = ca.SX.sym("pre", d.p_sym.shape[0])
+        discrete = [w.condition(*args, pre) for w in v.whens]
+        if v.f_defs is not None:
+            discrete.append(v.f_defs(*args, pre))
+        direct = any(s.name() in continuous for e in discrete for s in ca.symvar(e))
+        use = v.built.relation_use = (read, direct)
+    return use
+
+
+def _inert(st: RunState, flipped: np.ndarray, c_new: np.ndarray, x, xd, z, t: float) -> bool:
+    """Whether the relations `flipped` taking the values `c_new` (the others as they are)
+    at the point (x, xd, z, t) change nothing: no equation, indicator, output or
+    assertion reads them, the discrete definitions keep their values, and no
+    when-condition rises (the event iteration there would end at once)."""
+    read, direct = relation_use(st.variant)
+    if direct or np.any(read & flipped):
+        return False
+    v = st.variant
+    c = np.where(flipped, c_new, st.c)
+    if v.f_defs is not None:
+        values = np.array(v.f_defs(x, xd, z, st.p, c, t, st.p)).ravel()
+        if not np.array_equal(values, st.p[v.def_rows]):
+            return False
+    for clause in v.whens:
+        was = _condition(clause, x, xd, z, st.p, st.c, t, st.p)
+        now = _condition(clause, x, xd, z, st.p, c, t, st.p)
+        if np.any(now != was):
+            return False
+    return True
 
 
 def handle_event(st: RunState, t_a: float, t_b: float) -> None:

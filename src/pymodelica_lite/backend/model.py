@@ -93,7 +93,8 @@ class _Built:
     """What a `Variant` makes on first use. The integrators and mapped functions are
     rebuilt after unpickling; the rootfinders are kept."""
 
-    __slots__ = ("integrators", "w_maps", "out_maps", "maps", "solvers", "linear_solver")
+    __slots__ = ("integrators", "w_maps", "out_maps", "maps", "solvers", "linear_solver",
+                 "relation_use")
 
     def __init__(self) -> None:
         self.integrators: dict[tuple, ca.Function] = {}  # (windows, tol, steps, step0)
@@ -102,6 +103,7 @@ class _Built:
         self.maps: dict[tuple, ca.Function] = {}  # (what, points) -> `Variant.mapped`
         self.solvers: dict[str, ca.Function | None] = {}
         self.linear_solver: str | None = None  # the integrators' (`_linear_solver`)
+        self.relation_use = None  # `events.relation_use`: computed on first use
 
     def __getstate__(self):
         return {"solvers": self.solvers, "linear_solver": self.linear_solver}

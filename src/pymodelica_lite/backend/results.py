@@ -23,6 +23,10 @@ class SimStats:
     steps: int = 0
     events: int = 0
     event_times: list[float] = field(default_factory=list)
+    # relation crossings that changed nothing (no equation, discrete variable or
+    # when-condition reads them at that point): the relation took its new value without
+    # an event being located (events.first_event)
+    inert_crossings: int = 0
     wall_time: float = 0.0
     integrator_calls: int = 0
     solver: str = ""
