@@ -93,12 +93,7 @@ EXAMPLES = {
 }
 
 # Examples that cannot pass yet, with the reason (strict: they must fail until it is fixed).
-TUBE_XFAIL = {
-    ANALOG + "CharacteristicIdealDiodes": (
-        "back end: IDAS fails (R706, error test) at the switching of the Ideal diode at "
-        "t = 0.5 when the three independent diode circuits are in one model (each circuit, "
-        "and any two of them, simulate fine); reproducer in the lib-analog report"),
-}
+TUBE_XFAIL: dict[str, str] = {}
 STATES_XFAIL = {
     TRANSL + "ElastoGap": (
         "state selection: pml keeps springDamper2.s_rel/v_rel and elastoGap2.s_rel/v_rel (one "

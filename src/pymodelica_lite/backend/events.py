@@ -136,8 +136,14 @@ def _inert(st: RunState, flipped: np.ndarray, c_new: np.ndarray, x, xd, z, t: fl
 
 
 def handle_event(st: RunState, t_a: float, t_b: float) -> None:
-    """Locate the first crossing in (t_a, t_b], then apply the event."""
+    """Locate the first crossing in (t_a, t_b], then apply the event. The search starts
+    from (xd, z) solved again at t_a: an output point of IDAS is interpolated, its
+    algebraic values consistent only to about the tolerance times their scale, and a
+    restart from there can fail its first error test for ever (CharacteristicIdealDiodes
+    at t = 0.5: the residual 6.5e-7, in a current of amplitude 1e4 passing zero)."""
     v = st.variant
+    if v.explicit_w is None:
+        resolve_algebraics(st)
     x_a, xd_a, z_a = st.x, st.xd, st.z
 
     def indicator_values(t):
