@@ -222,38 +222,3 @@ def test_coupled_clutches_locates_only_the_events_that_change_a_mode():
     changed = [i for i in same_time if np.any(modes[:, i] != modes[:, i + 1])]
     assert r.stats.events == len(same_time) == len(changed) >= 8
     assert r.stats.inert_crossings >= 30
-
-
-def test_crossings_are_located_on_the_dense_output():
-    """y = sin(t) crossing +-0.5: 13 events in 20 s at the analytic times. The search
-    narrows each output interval on the integrator's dense output (64 points a call)
-    before the secant steps: at most 7 integrator calls an event (it re-integrated from
-    the interval's start at every secant step: 8.6 an event here, 10.5 in Chua's
-    circuit)."""
-    import pymodelica_lite as pml
-
-    src = """
-    model Crossings
-      Real y(start = 0, fixed = true);
-      discrete Real up(start = 0, fixed = true);
-      discrete Real down(start = 0, fixed = true);
-    equation
-      der(y) = cos(time);
-      when y > 0.5 then
-        up = pre(up) + 1;
-      end when;
-      when y < -0.5 then
-        down = pre(down) + 1;
-      end when;
-    end Crossings;
-    """
-    r = pml.compile("Crossings", source=src).simulate(stop_time=20.0, intervals=50,
-                                                      tolerance=1e-10)
-    first = [math.pi / 6, 5 * math.pi / 6, 7 * math.pi / 6, 11 * math.pi / 6]
-    expected = sorted(t + 2 * math.pi * k for t in first for k in range(4) if
-                      t + 2 * math.pi * k < 20.0)
-    # to the integration's own error (y(20) is off by 8.5e-9 at this tolerance; a time
-    # error of 1.2e-8 where |y'| = 0.87, as with the old search)
-    assert r.stats.event_times == pytest.approx(expected, abs=2e-8)
-    assert r["up"][-1] == 4 and r["down"][-1] == 3
-    assert r.stats.search_calls <= 7 * r.stats.events

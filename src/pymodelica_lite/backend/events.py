@@ -21,7 +21,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import SimulationError, SimulationWarning
-from .integrate import state_at, window
+from .integrate import state_at
 from .model import call, call_padded
 from .record import record_point
 from .simulate import RunState
@@ -140,26 +140,14 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
     from (xd, z) solved again at t_a: an output point of IDAS is interpolated, its
     algebraic values consistent only to about the tolerance times their scale, and a
     restart from there can fail its first error test for ever (CharacteristicIdealDiodes
-    at t = 0.5: the residual 6.5e-7, in a current of amplitude 1e4 passing zero). The
-    interval is narrowed first on the integrator's dense output (`_narrow`), and each
-    state the secant search integrates to is kept: the state at the event is one of
-    them."""
+    at t = 0.5: the residual 6.5e-7, in a current of amplitude 1e4 passing zero)."""
     v = st.variant
-    calls = st.stats.integrator_calls
     if v.explicit_w is None:
         resolve_algebraics(st)
-    t_a, t_b, known = _narrow(st, t_a, t_b)
     x_a, xd_a, z_a = st.x, st.xd, st.z
-    states = {t_b: known} if known is not None else {}
-
-    def state(t):
-        s = states.get(t)
-        if s is None:
-            s = states[t] = state_at(st, t_a, x_a, xd_a, z_a, t)
-        return s
 
     def indicator_values(t):
-        x, xd, z = state(t)
+        x, xd, z = state_at(st, t_a, x_a, xd_a, z_a, t)
         return np.array(v.f_ind(x, xd, z, st.p, st.c, t)).ravel()
 
     g_a = np.array(v.f_ind(x_a, xd_a, z_a, st.p, st.c, t_a)).ravel()
@@ -171,9 +159,8 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
     best_t = t_b
     for i in flipped:
         best_t = min(best_t, _crossing(st, i, indicator_values, t_a, t_b, g_a[i], g_b[i]))
-    st.x, st.xd, st.z = state(best_t)
+    st.x, st.xd, st.z = state_at(st, t_a, x_a, xd_a, z_a, best_t)
     st.t = best_t
-    st.stats.search_calls += st.stats.integrator_calls - calls
     times = st.recording.times
     if not (times and best_t - times[-1] <= 1e-14 * max(1.0, abs(best_t))):
         record_point(st)  # left limit (an event at an output point has it already)
@@ -189,56 +176,6 @@ def handle_event(st: RunState, t_a: float, t_b: float) -> None:
     record_point(st)  # right limit
     st.stats.events += 1
     st.stats.event_times.append(best_t)
-
-
-# the dense output's narrowing of a crossing's interval: levels x points per level. A
-# call of the integrator costs about the same with 1 output point as with 64 (its set-up
-# and the call's conversions, 0.5 ms for Chua's circuit, outweigh its few steps), so
-# each level shrinks the interval 64-fold for the price of one secant step
-_NARROW_LEVELS = 2
-_NARROW_POINTS = 64
-
-
-def _narrow(st: RunState, t_a: float, t_b: float):
-    """(t_a, t_b, state at t_b or None) with the interval narrowed to the sub-interval of
-    the dense output where the first relation that matters changes (as `first_event`
-    finds it); the run's state moved to the new t_a. A level whose integration fails or
-    that sees no change (rounding at t_b) ends the narrowing where it is."""
-    v = st.variant
-    nx = v.nx
-    known = None
-    if v.nc:
-        # a relation at its switching point at t_a, or already on its far side (a
-        # restart just below a switching point, a ball at rest on the floor, h = 0):
-        # `_crossing` decides whether the event is at t_a itself
-        g = np.array(v.f_ind(st.x, st.xd, st.z, st.p, st.c, t_a)).ravel()
-        values = np.array([relation_value(r.op, gi) for r, gi in zip(v.dae.relations, g)])
-        if np.any((values != st.c) | _near_zero(v, g)):
-            return t_a, t_b, None
-    steps, window_steps = st.stats.steps, st.window_steps
-    try:
-        for _ in range(_NARROW_LEVELS):
-            h, m = t_b - t_a, _NARROW_POINTS
-            if h <= 1e-9 * max(1.0, abs(t_b)):
-                break
-            try:
-                xs, zs = window(st, t_a, h, m)
-            except SimulationError:
-                break
-            j = first_event(st, xs, zs, t_a, h, m)
-            if j is None:
-                break
-            known = (xs[:, j].copy(), zs[:nx, j].copy(), zs[nx:, j].copy())
-            if j:
-                st.t = t_a + h * j / m
-                st.x = xs[:, j - 1].copy()
-                st.xd, st.z = zs[:nx, j - 1].copy(), zs[nx:, j - 1].copy()
-                if v.explicit_w is None:
-                    resolve_algebraics(st)
-            t_a, t_b = t_a + h * j / m, t_a + h * (j + 1) / m
-    finally:  # the run's own step count (the search's integrations are extra)
-        st.stats.steps, st.window_steps = steps, window_steps
-    return t_a, t_b, known
 
 
 def _crossing(st: RunState, i: int, indicator_values, t_a: float, t_b: float,

@@ -27,8 +27,6 @@ class SimStats:
     # when-condition reads them at that point): the relation took its new value without
     # an event being located (events.first_event)
     inert_crossings: int = 0
-    # integrator calls spent locating the events (events.handle_event)
-    search_calls: int = 0
     wall_time: float = 0.0
     integrator_calls: int = 0
     solver: str = ""
