@@ -19,7 +19,9 @@ from .api import (
     simulate,
 )
 from .diagnostics import PmlError
+from .sweep import pareto_front, sweep
 from .version import __version__
 
 __all__ = ["__version__", "PmlError", "parse", "parse_file", "library", "check", "CheckReport",
-           "Library", "LibraryClass", "flatten", "compile", "simulate", "Model"]
+           "Library", "LibraryClass", "flatten", "compile", "simulate", "Model", "sweep",
+           "pareto_front"]

@@ -167,11 +167,78 @@ def _parser() -> argparse.ArgumentParser:
     _add_redeclare_option(cmp)
     _add_path_option(cmp)
 
+    _add_sweep_parser(sub)
+
     explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
                              description="Print the phase and the meaning of a diagnostic "
                                          "code such as P102 or F411.")
     explain.add_argument("code", metavar="CODE", help="a diagnostic code, e.g. F411")
     return ap
+
+
+def _add_sweep_parser(sub) -> None:
+    sw = sub.add_parser(
+        "sweep", help="simulate a model at many parameter points (on Dask) and tabulate outputs",
+        description="Simulate a model at many points (a grid, Latin hypercube or Sobol "
+                    "samples, or a CSV of points) on a local Dask cluster or an existing "
+                    "one, and write one row per point (parameters, outputs, status, error, "
+                    "wall time). TARGET is a model, or a TOML study file that describes the "
+                    "sweep (then only the run, simulation and plot options apply).")
+    sw.add_argument("target", metavar="MODEL-or-STUDY.toml",
+                    help=_MODEL_HELP + "; or a .toml study file")
+    sw.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
+    sw.add_argument("--param", "-P", action="append", default=[], metavar="NAME=VALUES",
+                    help="a swept parameter (repeatable): values 'k=1,2,3', a range "
+                         "'k=1.5:3.5' (sampled by lhs/sobol), 'k=1.5:3.5:5' (5 grid values), "
+                         "'k=1e-3:1e-1:log' or 'k=1e-3:1e-1:5:log' (log scale)")
+    sw.add_argument("--choose", action="append", default=[], metavar="COMPONENT=CLASS,...",
+                    help="a swept redeclaration (repeatable): the classes to try for a "
+                         "replaceable component, e.g. 'boat.energy.panel=Pkg.A,Pkg.B'")
+    _add_redeclare_option(sw)
+    sw.add_argument("--keep", action="append", default=[], metavar="NAME=EXPR",
+                    help="an output (repeatable): a variable name (its final value) or "
+                         "NAME=EXPRESSION, e.g. 'v=mean(velocity_m_s, stop - 5, stop)'; "
+                         "functions: final initial at mean integral max min rms std, abs "
+                         "sqrt exp log log10 sin cos tan tanh sign")
+    sw.add_argument("--design", choices=("grid", "lhs", "sobol", "points"),
+                    help="grid: every combination (default); lhs, sobol: --samples points; "
+                         "points: the rows of --points")
+    sw.add_argument("--samples", type=int, metavar="N", help="number of lhs/sobol samples")
+    sw.add_argument("--seed", type=int, metavar="S", help="seed of the lhs/sobol samples "
+                                                          "(default 0)")
+    sw.add_argument("--points", metavar="FILE.csv",
+                    help="a CSV of points: one column per parameter (a column of class "
+                         "names is a redeclaration)")
+    sw.add_argument("--start-time", type=float, metavar="T", help="start time of each run")
+    sw.add_argument("--stop-time", type=float, metavar="T", help="stop time of each run")
+    sw.add_argument("--tolerance", type=float, metavar="TOL", help="relative tolerance")
+    grid = sw.add_mutually_exclusive_group()
+    grid.add_argument("--interval", type=float, metavar="DT", help="output interval in s")
+    grid.add_argument("--intervals", type=int, metavar="N", help="number of output intervals")
+    sw.add_argument("--workers", "-j", type=int, metavar="N",
+                    help="processes of the local cluster (default: the number of cores, "
+                         "at most 8)")
+    sw.add_argument("--scheduler", metavar="ADDRESS",
+                    help="use a running Dask cluster (e.g. tcp://host:8786) instead of a "
+                         "local one")
+    sw.add_argument("--batch", type=int, metavar="N", help="points per task (default: "
+                                                           "several tasks per worker)")
+    sw.add_argument("-o", "--output", metavar="FILE",
+                    help="write the results to FILE (.parquet or .csv); if it exists, the "
+                         "points in it are skipped (the sweep resumes)")
+    sw.add_argument("--restart", action="store_true",
+                    help="ignore the points already in --output and run them all again")
+    sw.add_argument("--retry-failed", action="store_true",
+                    help="run the failed points of --output again")
+    sw.add_argument("--plot", metavar="FILE.png",
+                    help="scatter of two outputs (--axes) with the Pareto front, beside "
+                         "parallel coordinates of all columns")
+    sw.add_argument("--axes", nargs="+", metavar="COLUMN[:min|:max]",
+                    help="X Y [COLOR] of the plot; ':min'/':max' are the directions of the "
+                         "Pareto front (default: X min, Y max; COLOR counts when marked)")
+    sw.add_argument("--quiet", "-q", action="store_true",
+                    help="print only errors (no progress bar, no summary)")
+    _add_path_option(sw)
 
 
 _INTEGER = re.compile(r"[+-]?[0-9]+")
@@ -541,13 +608,19 @@ def _run_for_comparison(model, args: argparse.Namespace, overrides: dict):
     return res, at
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from . import sweep_cli  # the sweep's options and summary live beside the sweep
+
+    return sweep_cli.run(args)
+
+
 def _no_progress(t: float) -> None:
     """The progress callback of `pml compare` (no bar: several models run in turn)."""
 
 
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
              "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain,
-             "compare": _cmd_compare}
+             "compare": _cmd_compare, "sweep": _cmd_sweep}
 
 
 def _warning_text(message) -> str:

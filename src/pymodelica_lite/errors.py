@@ -28,7 +28,7 @@ from .diagnostics import PmlError, Severity
 __all__ = ["CODES", "ErrorCode", "SimulationWarning", "Phase", "lookup", "main", "markdown", "ParseError", "LoadError",
            "LookupError_", "InstantiationError", "FlattenError", "BalanceError",
            "StructureError", "CompileError", "SimulationError", "ParameterError",
-           "ArgumentError"]
+           "ArgumentError", "SweepError"]
 
 
 class Phase(enum.Enum):
@@ -152,6 +152,11 @@ _TABLE: tuple[tuple, ...] = (
     ("R713", "a value outside its min/max attributes at an output point", (Severity.WARNING,)),
     ("R714", "initialization converged far from the start values (perhaps another solution)",
      (Severity.WARNING,)),
+    ("R720", ("a sweep that cannot be run as described: its study file, parameters, values, "
+              "design or settings")),
+    ("R721", "an output expression of a sweep that cannot be parsed or names an unknown variable"),
+    ("R722", "a sweep's result file holds another study: it cannot be resumed"),
+    ("R723", "pml sweep needs packages that are not installed (dask, distributed, pandas, pyarrow)"),
 )
 
 _BY_LETTER = {p.letter: p for p in Phase}
@@ -299,6 +304,13 @@ class ArgumentError(PmlError):
         self.argument = argument
         self.name = name
         self.detail = detail
+
+
+class SweepError(PmlError):
+    """A sweep that cannot be run (R720-R723): its description, an output expression, a
+    result file of another study, or the missing packages it needs."""
+
+    phase = "simulate"
 
 
 if __name__ == "__main__":

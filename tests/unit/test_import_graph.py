@@ -33,8 +33,13 @@ ALLOWED = {
     "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare",
             "model_cache"},
     "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api",
-            "report"},
-    "init": {"base", "api", "cli"},
+            "report", "sweep_cli"},
+    "sweep_expr": {"base"},
+    "sweep_study": {"base", "sweep_expr"},
+    "sweep": {"base", "flat", "backend", "api", "sweep_expr", "sweep_study"},
+    "sweep_plot": {"base", "backend"},
+    "sweep_cli": {"base", "cli", "sweep", "sweep_study", "sweep_plot"},
+    "init": {"base", "api", "cli", "sweep"},
 }
 
 
