@@ -37,6 +37,7 @@ def executed(tmp_path_factory):
             cwd = tmp_path_factory.mktemp(path.stem)
             with pytest.MonkeyPatch.context() as mp:
                 mp.setenv("JUPYTER_PATH", str(prefix / "share" / "jupyter"))
+                mp.setenv("PML_SWEEP_POINTS", "16")  # design_space.ipynb: a small sweep
                 client = nbclient.NotebookClient(nb, kernel_name="python3", timeout=600,
                                                  startup_timeout=120,
                                                  resources={"metadata": {"path": str(cwd)}})
@@ -104,3 +105,18 @@ def test_pipeline_notebook_values(executed):
     assert "times each equation was differentiated: (1, 1, 0, 0, 2)" in structure
     assert "d^2/dt^2 of 'x ^ 2 + y ^ 2 = L ^ 2'" in structure
     assert "states:" in structure and "BLT:" in structure
+
+
+@pytest.mark.slow
+def test_design_space_notebook_values(executed):
+    """The design-space notebook: every point of its (small) sweep ran, and the best three
+    designs simulated again outside the sweep give the sweep's mean speeds."""
+    cells = code_cells(executed(NOTEBOOKS / "design_space.ipynb"))
+    text = "".join(text_of(c) for c in cells)
+    assert re.search(r"16 points: 16 ok, 0 failed", text), text[:2000]
+    again = re.findall(r"mean speed over the last 5 s ([0-9.]+) m/s \(the sweep: ([0-9.]+)\)",
+                       text)
+    assert len(again) == 3, text[-2000:]
+    for simulated, swept in again:
+        assert simulated == swept
+        assert 1.0 < float(swept) < 6.0  # a boat that moves, at a speed a solar boat has

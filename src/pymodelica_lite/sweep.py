@@ -273,21 +273,22 @@ class _Sweep:
             by_choice.setdefault(key, []).append(i)
         groups = []
         for choice, pts in by_choice.items():
-            variant = base if not choice else self._try_compile(None, dict(choice))
-            if isinstance(variant, str):
-                groups.append((variant, pts))
-                continue
-            self._check_names_in(variant, table, redeclared, dict(choice))
+            # the structural values classified on the base model's flat names (a swapped
+            # class has the same structural parameters as a rule; a run that finds one
+            # more compiles it on its worker, which is slower but right)
             by_mods: dict[tuple, list[int]] = {}
             for i in pts:
-                _, mods = api._split_values(variant.flat, _parameters(table, i, redeclared),
+                _, mods = api._split_values(base.flat, _parameters(table, i, redeclared),
                                             "parameters")
                 by_mods.setdefault(tuple(sorted(mods.items())), []).append(i)
             for mods, members in by_mods.items():
-                if _built_with(variant, dict(mods)):
-                    groups.append((variant, members))
+                if not choice and _built_with(base, dict(mods)):
+                    model = base
                 else:
-                    groups.append((self._try_compile(dict(mods), dict(choice)), members))
+                    model = self._try_compile(dict(mods), dict(choice))
+                if choice and not isinstance(model, str):
+                    self._check_names_in(model, table, redeclared, dict(choice))
+                groups.append((model, members))
         return groups
 
     def _check_names_in(self, variant, table, redeclared, choice) -> None:
