@@ -335,6 +335,13 @@ class Model:
 
     _modifiers: dict = {}
 
+    def __getstate__(self) -> dict:
+        # the models recompiled for other structural values are a cache: a pickle (a
+        # sweep sends one to every worker) carries this model alone
+        state = dict(self.__dict__)
+        state.pop("_variants", None)
+        return state
+
     def _recompiled(self, modifiers: dict) -> Model:
         key = tuple(sorted(modifiers.items()))
         cache = self.__dict__.setdefault("_variants", {})

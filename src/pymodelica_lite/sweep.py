@@ -366,8 +366,13 @@ class _Sweep:
         if isinstance(n, bool) or not isinstance(n, int) or n < 1:
             raise SweepError("R720", f"workers: a whole number of at least 1, got {n!r}")
         # one thread per process: CasADi and SUNDIALS hold the GIL while they integrate
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=40)
+        try:
+            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=40)
+        except RuntimeError as e:  # "Nanny failed to start": usually the script's guard
+            raise SweepError("R720", f"the local Dask cluster did not start: {e}", hint=(
+                "the workers are new processes that import the main script: in a script, "
+                "call pml.sweep under 'if __name__ == \"__main__\":'")) from None
         c = Client(cluster)
 
         def close():

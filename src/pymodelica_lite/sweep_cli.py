@@ -147,6 +147,9 @@ def run(args) -> int:
         print(format_summary(frame, study.model or str(args.target)))
         if output:
             print(f"results written to {output}")
+        else:
+            print("the rows were not written anywhere: give -o results.parquet (or .csv) "
+                  "to keep them (and to resume)")
         if plot:
             print(f"plot written to {plot}")
     return EXIT_USER if summary["points"] and summary["ok"] == 0 else EXIT_OK

@@ -301,8 +301,9 @@ def _key_span(file: str, text: str, key: str) -> Span | None:
     rx = re.compile(r'^\s*(?:"' + re.escape(key) + r'"|' + re.escape(key) + r")\s*=")
     for n, line in enumerate(text.splitlines(), 1):
         if rx.match(line):
-            col = line.index(key[0] if not line.lstrip().startswith('"') else '"') + 1
-            return Span(file, n, col, n, col + len(key))
+            quoted = line.lstrip().startswith('"')
+            col = len(line) - len(line.lstrip()) + 1
+            return Span(file, n, col, n, col + len(key) + (2 if quoted else 0))
     return None
 
 

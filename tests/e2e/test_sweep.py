@@ -191,3 +191,15 @@ def test_command_line(tmp_path, capsys):
     # usage errors name the option
     assert cli.main(["sweep", "SweepDecay", "-f", str(FILE), "-P", "k", "--keep", "s"]) == 2
     assert "--param expects NAME=VALUES" in capsys.readouterr().err
+
+
+def test_a_pickled_model_leaves_its_recompiled_variants_behind():
+    import pickle
+
+    m = pml.compile("SweepDecay", file=FILE)
+    alone = len(pickle.dumps(m))
+    res = m.simulate(parameters={"n": 4})  # compiles a variant with 4 states, kept in m
+    assert res.final("s") == pytest.approx(4 * math.exp(-1), rel=1e-6)
+    assert len(pickle.dumps(m)) == alone  # what a sweep sends to each worker
+    back = pickle.loads(pickle.dumps(m))
+    assert back.simulate(parameters={"n": 4}).final("s") == res.final("s")
