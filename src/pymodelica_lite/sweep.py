@@ -39,12 +39,21 @@ from . import api
 from .diagnostics import PmlError
 from .errors import SweepError
 from .flat import ir as F
+from .sweep_results import (
+    META_COLUMNS,
+    RESTART,
+    STATUS_FAILED,
+    STATUS_OK,
+    frame_of,
+    pareto_front,
+    read,
+    same_point,
+    write,
+)
 from .sweep_study import Study, load_study, make_points, make_study
 
 __all__ = ["sweep", "pareto_front", "Study", "make_study", "load_study"]
 
-STATUS_OK, STATUS_FAILED = "ok", "failed"
-META_COLUMNS = ("status", "error", "wall_time_s", "worker")
 _FORMATS = (".parquet", ".csv")
 _FLUSH_PERIOD = 2.0  # s between writes of the result file
 
@@ -140,6 +149,7 @@ class _Sweep:
         self.progress = progress
         self.compile_time = 0.0
         self.compiles = 0
+        self._labels = [e.label for e in study.outputs]
 
     def run(self):
         _need("pandas", "dask", "distributed")
@@ -156,9 +166,9 @@ class _Sweep:
         ran = {"ok": 0, "failed": 0}
         if todo:
             self._execute(groups, table, rows, ran, out, redeclared)
-        frame = _frame(table, rows, self.study)
+        frame = frame_of(table, rows, self._labels)
         if out is not None:
-            _write(frame, out)
+            write(frame, out)
         wall = time.perf_counter() - t_start
         frame.attrs["sweep"] = _summary(frame, len(done), ran, wall, self.compiles,
                                         self.compile_time, self.workers_used)
@@ -246,19 +256,19 @@ class _Sweep:
         unless retry_failed); R722 if the file holds another study."""
         if out is None or not out.exists() or not self.resume:
             return {}
-        old = _read(out)
+        old = read(out)
         labels = [e.label for e in self.study.outputs]
         expected = [*table.columns, *labels, *META_COLUMNS]
         if list(old.columns) != expected:
             raise SweepError("R722", f"the result file '{out}' has the columns "
                                      f"{', '.join(map(str, old.columns))}; this sweep writes "
-                                     f"{', '.join(expected)}", hint=_RESTART)
+                                     f"{', '.join(expected)}", hint=RESTART)
         rows = {}
         for point, row in old.iterrows():
-            if point not in table.index or not _same_point(row, table.loc[point]):
+            if point not in table.index or not same_point(row, table.loc[point]):
                 raise SweepError("R722", f"the result file '{out}' holds another study: its "
                                          f"point {point} is not this sweep's point {point}",
-                                 hint=_RESTART)
+                                 hint=RESTART)
             if row["status"] == STATUS_FAILED and self.retry_failed:
                 continue
             rows[int(point)] = {k: row[k] for k in (*labels, *META_COLUMNS)}
@@ -333,7 +343,7 @@ class _Sweep:
                     ran["ok" if r["status"] == STATUS_OK else "failed"] += 1
                 bar.update(ran)
                 if out is not None and time.perf_counter() - last_flush > _FLUSH_PERIOD:
-                    _write(_frame(table, rows, self.study), out)
+                    write(frame_of(table, rows, self._labels), out)
                     last_flush = time.perf_counter()
             self.run_time = time.perf_counter() - t_run
         finally:
@@ -342,7 +352,7 @@ class _Sweep:
             if pending:  # release the models too: a closing cluster then loses no data
                 client.cancel(pending)
             if out is not None and rows:
-                _write(_frame(table, rows, self.study), out)
+                write(frame_of(table, rows, self._labels), out)
             if close is not None:
                 close()
 
@@ -407,10 +417,6 @@ class _Sweep:
                 futures[client.submit(_run_batch, shared, work, outputs, options,
                                       pure=False)] = batch
         return futures
-
-
-_RESTART = ("give another result file, or start again (pml sweep --restart; in Python "
-            "resume=False)")
 
 
 def _built_with(model, mods: dict) -> bool:
@@ -492,72 +498,6 @@ def _message(e: PmlError) -> str:
     return text + (f" (hint: {d.hint})" if d.hint else "")
 
 
-# ---------------------------------------------------------------------- the result table
-def _frame(table, rows: dict, study: Study):
-    """The result table of the points done: parameters, outputs, status, error, wall time,
-    worker; indexed by point, in point order."""
-    import pandas as pd
-
-    labels = [e.label for e in study.outputs]
-    done = sorted(rows)
-    frame = table.loc[done].copy()
-    for label in labels:
-        frame[label] = [float(rows[i].get(label, np.nan)) for i in done]
-    frame["status"] = [rows[i]["status"] for i in done]
-    frame["error"] = [str(rows[i]["error"] or "") for i in done]
-    frame["wall_time_s"] = [float(rows[i]["wall_time_s"]) for i in done]
-    frame["worker"] = [str(rows[i]["worker"] or "") for i in done]
-    frame.index = pd.Index(done, name="point", dtype="int64")
-    return frame
-
-
-def _write(frame, path: Path) -> None:
-    """Write the table whole or not at all (to a temporary file beside `path`, renamed
-    over it)."""
-    import io
-
-    from .backend.results import _atomic_write  # lazy: the back end imports CasADi
-
-    if path.suffix.lower() == ".parquet":
-        buf = io.BytesIO()
-        frame.to_parquet(buf, index=True)
-        data = buf.getvalue()
-    else:
-        data = frame.to_csv(index=True).encode("utf-8")
-    _atomic_write(path, data)
-
-
-def _read(path: Path):
-    import pandas as pd
-
-    try:
-        if path.suffix.lower() == ".parquet":
-            frame = pd.read_parquet(path)
-        else:
-            frame = pd.read_csv(path, index_col="point", keep_default_na=False,
-                                na_values=[""])
-            frame["error"] = frame["error"].fillna("").astype(str)
-            frame["worker"] = frame["worker"].fillna("").astype(str)
-    except Exception as e:  # noqa: BLE001 - any unreadable file: say which and why
-        raise SweepError("R722", f"cannot read the result file '{path}' to resume: {e}",
-                         hint=_RESTART) from None
-    if frame.index.name != "point":
-        raise SweepError("R722", f"the result file '{path}' has no 'point' column",
-                         hint=_RESTART)
-    return frame
-
-
-def _same_point(row, point) -> bool:
-    for name, v in point.items():
-        w = row[name]
-        if isinstance(v, str) or isinstance(w, str):
-            if str(v) != str(w):
-                return False
-        elif not np.isclose(float(v), float(w), rtol=1e-12, atol=0.0):
-            return False
-    return True
-
-
 def _summary(frame, resumed: int, ran: dict, wall: float, compiles: int,
              compile_time: float, workers: int) -> dict:
     n_ran = ran["ok"] + ran["failed"]
@@ -604,33 +544,3 @@ class _Progress:
         if self.bar is not None:
             self.bar.stop()
             self.bar = None
-
-
-# ---------------------------------------------------------------------- Pareto front
-def pareto_front(frame, objectives: Mapping[str, str]):
-    """A boolean Series: True for the rows (status ok, finite objectives) that no other
-    row dominates. `objectives` maps columns to "min" or "max": `{"cost": "min",
-    "v": "max"}`. A row dominates another when it is at least as good in every objective
-    and better in one."""
-    import pandas as pd
-
-    for col, sense in objectives.items():
-        if sense not in ("min", "max"):
-            raise SweepError("R720", f"objective '{col}': 'min' or 'max', got {sense!r}")
-        if col not in frame.columns:
-            raise SweepError("R720", f"objective '{col}' is not a column of the results",
-                             hint="the columns are: " + ", ".join(map(str, frame.columns)))
-    cols = list(objectives)
-    values = frame[cols].to_numpy(dtype=float) * np.array(
-        [1.0 if objectives[c] == "min" else -1.0 for c in cols])  # all minimized
-    ok = np.isfinite(values).all(axis=1)
-    if "status" in frame.columns:
-        ok &= (frame["status"] == STATUS_OK).to_numpy()
-    front = np.zeros(len(frame), dtype=bool)
-    idx = np.flatnonzero(ok)
-    v = values[idx]
-    for k, row in enumerate(v):
-        better_eq = (v <= row).all(axis=1)
-        strictly = (v < row).any(axis=1)
-        front[idx[k]] = not (better_eq & strictly).any()
-    return pd.Series(front, index=frame.index, name="pareto")

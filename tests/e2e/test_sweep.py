@@ -203,3 +203,41 @@ def test_a_pickled_model_leaves_its_recompiled_variants_behind():
     assert len(pickle.dumps(m)) == alone  # what a sweep sends to each worker
     back = pickle.loads(pickle.dumps(m))
     assert back.simulate(parameters={"n": 4}).final("s") == res.final("s")
+
+
+@pytest.mark.slow
+def test_an_interrupted_command_leaves_a_whole_file_and_resumes(tmp_path):
+    """Ctrl-C in the middle of `pml sweep -o`: the file holds whole rows (written every
+    2 s and once more on the way out), and the same command then runs only the rest."""
+    import signal
+
+    out = tmp_path / "r.csv"
+    cmd = [sys.executable, "-m", "pymodelica_lite.cli", "sweep", "SweepDecay", "-f", str(FILE),
+           "-P", "k=0.1:3:300", "--keep", "s", "-j", "1", "--batch", "1", "-o", str(out)]
+    proc = subprocess.Popen(cmd, env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not out.exists():
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "no rows written in 2 minutes"
+            time.sleep(0.1)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    if proc.returncode == 0:
+        pytest.skip("the sweep finished before the interruption (a fast machine)")
+    assert proc.returncode == 130, err
+    first = pd.read_csv(out, index_col="point")
+    assert 0 < len(first) < 300 and (first["status"] == "ok").all()
+    again = subprocess.run(cmd, env=_env(), capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0, again.stderr
+    assert f"({len(first)} from the result file)" in again.stdout
+    assert f"ran {300 - len(first)} points" in again.stdout
+    full = pd.read_csv(out, index_col="point")
+    assert len(full) == 300 and full.index.tolist() == list(range(300))
+    k = full["k"].to_numpy()
+    assert full["s"].to_numpy() == pytest.approx(2 * np.exp(-k), rel=1e-6)
+    pd.testing.assert_series_equal(full.loc[first.index, "s"], first["s"])
