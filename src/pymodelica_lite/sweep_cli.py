@@ -194,9 +194,10 @@ def format_summary(frame, model: str) -> str:
     lines = [f"{model}: {s['points']} points, {s['ok']} ok, {s['failed']} failed"
              + (f" ({s['resumed']} from the result file)" if s["resumed"] else "")]
     if s["ran"]:
-        lines.append(f"  ran {s['ran']} points in {s['wall_time_s']:.1f} s "
-                     f"({s['points_per_s']:.2f} points/s on {s['workers']} workers; "
-                     f"{s['compiles']} compiles, {s['compile_time_s']:.1f} s)")
+        run = s.get("run_time_s") or s["wall_time_s"]
+        lines.append(f"  ran {s['ran']} points in {s['wall_time_s']:.1f} s: {s['compiles']} "
+                     f"compiles in {s['compile_time_s']:.1f} s, then {s['ran'] / run:.2f} "
+                     f"points/s on {s['workers']} workers")
     failed = frame[frame["status"] != "ok"]
     if len(failed):
         lines.append("  failures:")

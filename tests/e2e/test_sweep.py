@@ -235,7 +235,7 @@ def test_an_interrupted_command_leaves_a_whole_file_and_resumes(tmp_path):
     again = subprocess.run(cmd, env=_env(), capture_output=True, text=True, timeout=600)
     assert again.returncode == 0, again.stderr
     assert f"({len(first)} from the result file)" in again.stdout
-    assert f"ran {300 - len(first)} points" in again.stdout
+    assert f"ran {300 - len(first)} points in" in again.stdout
     full = pd.read_csv(out, index_col="point")
     assert len(full) == 300 and full.index.tolist() == list(range(300))
     k = full["k"].to_numpy()
