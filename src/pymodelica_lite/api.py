@@ -346,7 +346,9 @@ class Model:
         key = tuple(sorted(modifiers.items()))
         cache = self.__dict__.setdefault("_variants", {})
         if key not in cache:
+            # with the parameter values it was compiled with (they are not modifiers)
             cache[key] = compile(self.name, self._lib_path, file=self._file, source=self._source,
+                                 parameters=dict(self.compiled.overrides),
                                  modifiers=modifiers, redeclare=self.redeclare)
         return cache[key]
 

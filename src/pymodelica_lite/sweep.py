@@ -120,9 +120,13 @@ def sweep(model, parameters: Mapping | None = None, outputs=None, *,
         study = model
     elif isinstance(model, (str, os.PathLike)) and str(model).endswith(".toml"):
         study, run, _ = load_study(model)
+    elif isinstance(model, api.Model):  # its groups compile as it was compiled
+        study = make_study(model.name, parameters, outputs,
+                           redeclare={**model.redeclare, **(redeclare or {})}, design=design,
+                           samples=samples, seed=seed, points=points, file=model._file,
+                           path=model._lib_path, simulate=simulate)
     else:
-        name = model.name if isinstance(model, api.Model) else model
-        study = make_study(name, parameters, outputs, redeclare=redeclare, design=design,
+        study = make_study(model, parameters, outputs, redeclare=redeclare, design=design,
                            samples=samples, seed=seed, points=points, file=file, path=path,
                            simulate=simulate)
     compiled = model if isinstance(model, api.Model) else None
@@ -142,6 +146,7 @@ class _Sweep:
                  retry_failed: bool, progress: bool | None) -> None:
         self.study = study
         self.base = model
+        self.given = model  # a compiled model given: its source and modifiers
         self.settings = settings
         self.client = client
         self.resume = resume
@@ -198,8 +203,14 @@ class _Sweep:
     def _compile(self, parameters: Mapping | None = None, redeclare: Mapping | None = None):
         s = self.study
         t0 = time.perf_counter()
+        given = self.given
         try:
-            return api.compile(s.model, s.path, file=s.file, parameters=dict(parameters or {}),
+            return api.compile(s.model, s.path, file=s.file,
+                               source=given._source if given is not None else None,
+                               parameters={**(dict(given.compiled.overrides)
+                                              if given is not None else {}),
+                                           **(given._modifiers if given is not None else {}),
+                                           **(parameters or {})},
                                redeclare={**s.redeclare, **(redeclare or {})},
                                cache_model=True)
         finally:

@@ -241,3 +241,17 @@ def test_an_interrupted_command_leaves_a_whole_file_and_resumes(tmp_path):
     k = full["k"].to_numpy()
     assert full["s"].to_numpy() == pytest.approx(2 * np.exp(-k), rel=1e-6)
     pd.testing.assert_series_equal(full.loc[first.index, "s"], first["s"])
+
+
+def test_a_compiled_model_from_source_is_swept_with_its_structure(client):
+    src = FILE.read_text().replace("model SweepDecay", "model Src").replace(
+        "end SweepDecay", "end Src")
+    m = pml.compile("Src", source=src, parameters={"x0": 2.0})
+    frame = pml.sweep(m, {"n": [2, 5]}, {"s": "s"}, client=client)
+    assert frame["status"].tolist() == ["ok", "ok"]
+    # n = 5 compiled from the same source text; the model's x0 = 2 kept in both
+    assert frame["s"].tolist() == pytest.approx([2 * 2 * math.exp(-1), 5 * 2 * math.exp(-1)],
+                                                rel=1e-6)
+    # and Model.simulate itself, recompiling for n = 5, keeps x0 = 2 too
+    assert m.simulate(parameters={"n": 5}).final("s") == pytest.approx(10 * math.exp(-1),
+                                                                       rel=1e-6)
