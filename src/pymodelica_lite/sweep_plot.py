@@ -87,7 +87,9 @@ def _label(col: str, senses: Mapping[str, str]) -> str:
 
 def _numeric(values) -> np.ndarray:
     """A column as numbers: text (class names) by their order of first appearance."""
-    if values.dtype == object:
+    from pandas.api.types import is_bool_dtype, is_numeric_dtype
+
+    if not (is_numeric_dtype(values) or is_bool_dtype(values)):
         codes = {v: k for k, v in enumerate(dict.fromkeys(values))}
         return np.array([codes[v] for v in values], dtype=float)
     return values.to_numpy(dtype=float)

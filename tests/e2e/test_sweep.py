@@ -191,6 +191,35 @@ def test_command_line(tmp_path, capsys):
     # usage errors name the option
     assert cli.main(["sweep", "SweepDecay", "-f", str(FILE), "-P", "k", "--keep", "s"]) == 2
     assert "--param expects NAME=VALUES" in capsys.readouterr().err
+    # a study file: the same sweep kept to rerun (paths relative to the file)
+    (tmp_path / "study.toml").write_text(f"""
+model = "SweepDecay"
+file = "{FILE}"
+[design]
+kind = "sobol"
+samples = 4
+[parameters]
+k = {{ min = 0.5, max = 2 }}
+n = [1, 3]
+[outputs]
+s = "final(s)"
+[simulate]
+stop_time = 0.5
+[run]
+workers = 1
+output = "study.parquet"
+[plot]
+file = "study.png"
+axes = ["k:min", "s:max"]
+""")
+    assert cli.main(["sweep", str(tmp_path / "study.toml")]) == 0, capsys.readouterr().err
+    frame = pd.read_parquet(tmp_path / "study.parquet")
+    assert len(frame) == 4 and (frame["status"] == "ok").all()
+    assert frame["s"].to_numpy() == pytest.approx(
+        frame["n"].to_numpy() * np.exp(-0.5 * frame["k"].to_numpy()), rel=1e-6)
+    assert (tmp_path / "study.png").stat().st_size > 0
+    assert cli.main(["sweep", str(tmp_path / "study.toml"), "-P", "k=1,2"]) == 2
+    assert "describe the sweep in the file" in capsys.readouterr().err
 
 
 def test_a_pickled_model_leaves_its_recompiled_variants_behind():
