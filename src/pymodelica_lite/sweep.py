@@ -397,8 +397,17 @@ class _Sweep:
         c = Client(cluster)
 
         def close():
-            c.close()
-            cluster.close()
+            import logging
+
+            # closing after Ctrl-C, the scheduler logs the comms it finds closed: noise
+            log = logging.getLogger("distributed")
+            level = log.level
+            log.setLevel(logging.CRITICAL)
+            try:
+                c.close()
+                cluster.close()
+            finally:
+                log.setLevel(level)
 
         return c, close
 

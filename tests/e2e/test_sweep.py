@@ -242,7 +242,8 @@ def test_an_interrupted_command_leaves_a_whole_file_and_resumes(tmp_path):
 
     out = tmp_path / "r.csv"
     cmd = [sys.executable, "-m", "pymodelica_lite.cli", "sweep", "SweepDecay", "-f", str(FILE),
-           "-P", "k=0.1:3:300", "--keep", "s", "-j", "1", "--batch", "1", "-o", str(out)]
+           "-P", "k=0.1:3:300", "--keep", "s", "-j", "1", "--batch", "1", "-o", str(out),
+           "--stop-time", "60"]  # 6000 output points: each run takes a while
     proc = subprocess.Popen(cmd, env=_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     try:
@@ -268,7 +269,8 @@ def test_an_interrupted_command_leaves_a_whole_file_and_resumes(tmp_path):
     full = pd.read_csv(out, index_col="point")
     assert len(full) == 300 and full.index.tolist() == list(range(300))
     k = full["k"].to_numpy()
-    assert full["s"].to_numpy() == pytest.approx(2 * np.exp(-k), rel=1e-6)
+    # the states' absolute tolerance is 1e-9 (tolerance/10): s decays far below it
+    assert full["s"].to_numpy() == pytest.approx(2 * np.exp(-60 * k), rel=1e-5, abs=1e-8)
     pd.testing.assert_series_equal(full.loc[first.index, "s"], first["s"])
 
 
