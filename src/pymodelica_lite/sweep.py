@@ -82,7 +82,7 @@ def sweep(model, parameters: Mapping | None = None, outputs=None, *,
           simulate: Mapping | None = None, workers: int | None = None, client=None,
           scheduler: str | None = None, result: str | os.PathLike | None = None,
           resume: bool = True, retry_failed: bool = False, batch_size: int | None = None,
-          progress: bool | None = None):
+          progress: bool | None = None, cache: bool = True):
     """Simulate `model` at many points and return a DataFrame of their outputs.
 
     `model`: a model name (with `file` and `path` as in `compile`), a compiled `Model`, a
@@ -110,7 +110,8 @@ def sweep(model, parameters: Mapping | None = None, outputs=None, *,
     the rows as they come; when it exists, its points are skipped (`resume=False` starts
     again; `retry_failed=True` runs its failed points again). `batch_size`: points per
     task (default: enough tasks for every worker to get several). `progress`: a progress
-    bar on stderr (default: when stderr is a terminal).
+    bar on stderr (default: when stderr is a terminal). `cache=False` compiles without
+    the on-disk parse and model caches.
 
     The DataFrame's `attrs["sweep"]` holds the summary (points, ok, failed, wall time,
     rate, compiles). Raises `SweepError` (R720-R723) for a sweep that cannot run.
@@ -136,14 +137,14 @@ def sweep(model, parameters: Mapping | None = None, outputs=None, *,
         if value is None:
             settings[key] = run.get({"result": "output", "batch_size": "batch"}.get(key, key))
     return _Sweep(study, compiled, settings, client=client, resume=resume,
-                  retry_failed=retry_failed, progress=progress).run()
+                  retry_failed=retry_failed, progress=progress, cache=cache).run()
 
 
 class _Sweep:
     """One sweep from its study to its DataFrame: the steps of `run`, in order."""
 
     def __init__(self, study: Study, model, settings: dict, *, client, resume: bool,
-                 retry_failed: bool, progress: bool | None) -> None:
+                 retry_failed: bool, progress: bool | None, cache: bool = True) -> None:
         self.study = study
         self.base = model
         self.given = model  # a compiled model given: its source and modifiers
@@ -152,6 +153,7 @@ class _Sweep:
         self.resume = resume
         self.retry_failed = retry_failed
         self.progress = progress
+        self.cache = bool(cache)
         self.compile_time = 0.0
         self.compiles = 0
         self._labels = [e.label for e in study.outputs]
@@ -212,7 +214,7 @@ class _Sweep:
                                            **(given._modifiers if given is not None else {}),
                                            **(parameters or {})},
                                redeclare={**s.redeclare, **(redeclare or {})},
-                               cache_model=True)
+                               cache=self.cache, cache_model=self.cache)
         finally:
             self.compile_time += time.perf_counter() - t0
             self.compiles += 1

@@ -139,7 +139,7 @@ def run(args) -> int:
                   scheduler=args.scheduler or run_opts.get("scheduler"),
                   result=output, resume=not args.restart, retry_failed=args.retry_failed,
                   batch_size=args.batch or run_opts.get("batch"),
-                  progress=None if not args.quiet else False)
+                  progress=None if not args.quiet else False, cache=not args.no_cache)
     summary = frame.attrs["sweep"]
     if plot and axes:
         _plot(frame, axes, plot, study.model)

@@ -72,7 +72,7 @@ def test_rows_equal_serial_runs(client):
 
 def test_a_failing_point_is_recorded_and_the_others_complete(client):
     frame = _sweep(client, parameters={"a": [1.0, -1.0, 4.0]},
-                   outputs={"y": "final(y)"})
+                   outputs={"y": "final(y)"}, cache=False)  # (no on-disk caches either)
     assert frame["status"].tolist() == ["ok", "failed", "ok"]
     bad = frame.loc[1]
     assert bad["error"].startswith("R704: initialization failed") and "y * y = a" in \
