@@ -335,11 +335,20 @@ class Model:
 
     _modifiers: dict = {}
 
+    def __getstate__(self) -> dict:
+        # the models recompiled for other structural values are a cache: a pickle (a
+        # sweep sends one to every worker) carries this model alone
+        state = dict(self.__dict__)
+        state.pop("_variants", None)
+        return state
+
     def _recompiled(self, modifiers: dict) -> Model:
         key = tuple(sorted(modifiers.items()))
         cache = self.__dict__.setdefault("_variants", {})
         if key not in cache:
+            # with the parameter values it was compiled with (they are not modifiers)
             cache[key] = compile(self.name, self._lib_path, file=self._file, source=self._source,
+                                 parameters=dict(self.compiled.overrides),
                                  modifiers=modifiers, redeclare=self.redeclare)
         return cache[key]
 

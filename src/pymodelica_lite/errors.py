@@ -28,7 +28,7 @@ from .diagnostics import PmlError, Severity
 __all__ = ["CODES", "ErrorCode", "SimulationWarning", "Phase", "lookup", "main", "markdown", "ParseError", "LoadError",
            "LookupError_", "InstantiationError", "FlattenError", "BalanceError",
            "StructureError", "CompileError", "SimulationError", "ParameterError",
-           "ArgumentError", "AnimationError"]
+           "ArgumentError", "AnimationError", "SweepError"]
 
 
 class Phase(enum.Enum):
@@ -155,6 +155,11 @@ _TABLE: tuple[tuple, ...] = (
      (Severity.WARNING,)),
     ("R720", "nothing to animate (no component has a __pml_shape), or a drawing not evaluable"),
     ("R721", "an animation that cannot be written: unknown file type, or no writer (ffmpeg)"),
+    ("R730", ("a sweep that cannot be run as described: its study file, parameters, values, "
+              "design or settings")),
+    ("R731", "an output expression of a sweep that cannot be parsed or names an unknown variable"),
+    ("R732", "a sweep's result file holds another study: it cannot be resumed"),
+    ("R733", "pml sweep needs packages that are not installed (dask, distributed, pandas, pyarrow)"),
 )
 
 _BY_LETTER = {p.letter: p for p in Phase}
@@ -306,6 +311,13 @@ class ArgumentError(PmlError):
 
 class AnimationError(PmlError):
     """An animation of a result that cannot be drawn or written (R720, R721)."""
+
+    phase = "simulate"
+
+
+class SweepError(PmlError):
+    """A sweep that cannot be run (R730-R733): its description, an output expression, a
+    result file of another study, or the missing packages it needs."""
 
     phase = "simulate"
 

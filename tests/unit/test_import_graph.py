@@ -34,8 +34,14 @@ ALLOWED = {
     "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare",
             "model_cache"},
     "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api",
-            "report", "animate"},
-    "init": {"base", "api", "cli", "animate"},
+            "report", "animate", "sweep_cli"},
+    "sweep_expr": {"base"},
+    "sweep_study": {"base", "sweep_expr"},
+    "sweep_results": {"base", "backend"},
+    "sweep": {"base", "flat", "backend", "api", "sweep_expr", "sweep_study", "sweep_results"},
+    "sweep_plot": {"base", "backend"},
+    "sweep_cli": {"base", "cli", "sweep", "sweep_study", "sweep_plot"},
+    "init": {"base", "api", "cli", "animate", "sweep"},
 }
 
 
