@@ -445,6 +445,9 @@ class _Flattener:
                         f"({', '.join(map(str, counts))} and {_count(else_eqs)} in 'else')",
                 eq.span, hint="with a condition that changes during simulation every branch "
                               "must have the same number of equations (add an 'else')")
+        if not in_when and any(isinstance(x, F.FlatIfEquation)
+                               for body in (*(b for _, b in branches), else_eqs) for x in body):
+            return _unnested(branches, else_eqs, origin, eq.span)
         return [F.FlatIfEquation(tuple(branches), tuple(else_eqs), origin, eq.span)]
 
     def _is_parameter_expr(self, e: F.Expr) -> bool:
@@ -455,6 +458,8 @@ class _Flattener:
             comp = entry[0]
             if comp.prefix.variability not in (A.Variability.PARAMETER, A.Variability.CONSTANT):
                 return False
+            if _computed_at_initialization(comp):
+                return False  # its value is known after initialization, not now
         return not _has_dynamic_call(e)
 
     def _call_equation(self, call: A.Call, env: Env, origin, span: Span, in_when: bool):
@@ -586,6 +591,49 @@ def _scalar_attr(v: Value, name: str, comp: InstComponent) -> F.Expr:
     return v
 
 
+def _unnested(branches, else_eqs, origin, span) -> list[F.AnyEquation]:
+    """An if-equation with if-equations in its branches as one if-equation per equation
+    place, the conditions joined: `if a then (if b then e1 else e2) else e3` is
+    `if a and b then e1 elseif a then e2 else e3` (the k-th equations of the branches
+    form the k-th equation, as for any if-equation). Other items of the branches (asserts)
+    stay in an if-equation of their own."""
+    out: list[F.AnyEquation] = []
+    others = [(c, tuple(x for x in body if not isinstance(x, (F.FlatEquation,
+                                                             F.FlatIfEquation))))
+              for c, body in branches]
+    other_else = tuple(x for x in else_eqs if not isinstance(x, (F.FlatEquation,
+                                                               F.FlatIfEquation)))
+    if other_else or any(b for _, b in others):
+        out.append(F.FlatIfEquation(tuple(others), other_else, origin, span))
+    for chain, last in _joined(branches, else_eqs):
+        out.append(F.FlatIfEquation(tuple((c, (e,)) for c, e in chain), (last,), origin,
+                                    span))
+    return out
+
+
+def _places(body):
+    """The equation places of an if-equation's branch: for each equation, the chain of
+    (condition, equation) that gives it and the equation when no condition holds."""
+    for x in body:
+        if isinstance(x, F.FlatEquation):
+            yield [], x
+        elif isinstance(x, F.FlatIfEquation):
+            yield from _joined(x.branches, x.else_body)
+
+
+def _joined(branches, else_body):
+    """The places of an if-equation (see `_places`), its branches' places joined."""
+    places = [list(_places(list(b))) for _, b in branches]
+    for k, (conds, last) in enumerate(_places(list(else_body))):
+        chain = []
+        for (c, _), ps in zip(branches, places):
+            inner, inner_last = ps[k]
+            chain.extend((F.Binary("and", c, d), e) for d, e in inner)
+            chain.append((c, inner_last))
+        chain.extend(conds)
+        yield chain, last
+
+
 def _count(eqs) -> int:
     n = 0
     for e in eqs:
@@ -596,6 +644,18 @@ def _count(eqs) -> int:
         elif isinstance(e, F.FlatWhenEquation):
             n += _count(e.branches[0][1]) if e.branches else 0
     return n
+
+
+def _computed_at_initialization(comp) -> bool:
+    """A parameter without binding whose `fixed = false`: initialization computes it (its
+    initial equations or initial algorithm), so the flat model cannot use its value (spec
+    8.6); an if-equation on it stays an if-equation, constant during the run."""
+    if comp.prefix.variability is not A.Variability.PARAMETER or comp.mod.binding is not None:
+        return False
+    fixed = comp.mod.sub("fixed")
+    if fixed is None or fixed.binding is None:
+        return False
+    return isinstance(fixed.binding.expr, A.BoolLit) and fixed.binding.expr.value is False
 
 
 def _var_names(e) -> list[str]:

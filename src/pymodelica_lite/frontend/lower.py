@@ -249,10 +249,29 @@ class ExpressionLowering:
             result = self.lower(expr.else_value, env)
         for c, v in reversed(pending):
             if shape_of(v) != shape_of(result):
-                raise FlattenError("F401", "the branches of an if-expression have different "
-                                           "sizes", expr.span)
+                # branches of different sizes: the condition must be a parameter expression,
+                # and only the branch it takes is the value
+                result = v if self._size_condition(c, expr) else result
+                continue
             result = array_map(lambda t, e, c=c: F.IfExp(c, t, e), v, result)
         return result
+
+    def _size_condition(self, c: F.Expr, expr: A.IfExpr) -> bool:
+        """The value of the condition `c` of an if-expression whose branches differ in
+        size (a parameter expression: the parameters it reads become structural)."""
+        try:
+            x = self.fold(c, expr.span, "the condition of an if-expression whose branches "
+                                        "have different sizes")
+        except InstantiationError as e:
+            raise FlattenError("F401", "the branches of an if-expression have different sizes "
+                                       "and its condition is not known at translation: "
+                                       + e.diagnostics[0].message, expr.span,
+                               hint="branches of different sizes need a parameter condition "
+                                    "(Modelica spec, if-expressions)") from None
+        if not isinstance(x, bool):
+            raise FlattenError("F404", f"the condition of an if-expression must be a Boolean, "
+                                       f"found {x!r}", expr.span)
+        return x
 
     def _range(self, expr: A.Range, env: Env) -> Value:
         start = self._bound(expr.start, env, "the start of a range")

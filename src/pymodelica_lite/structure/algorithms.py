@@ -53,12 +53,19 @@ def algorithms_as_equations(model: F.FlatModel) -> F.FlatModel:
                 alg = dataclasses.replace(alg, statements=rest)
                 if not rest:
                     continue
-            fn, eqs = _as_function(alg, f"{_NAME}{tag}{i}", variables)
+            fn, eqs = _as_function(alg, f"{_NAME}{tag}{i}", variables, initial=bool(tag))
             functions.append(fn)
             target.extend(eqs)
     return dataclasses.replace(model, equations=tuple(equations),
                                initial_equations=tuple(initial), functions=tuple(functions),
                                algorithms=(), initial_algorithms=())
+
+
+def _computed_at_initialization(v: F.FlatVar) -> bool:
+    """A parameter without binding and with `fixed = false` (initialization computes it)."""
+    fixed = v.attribute("fixed")
+    return v.variability is F.Variability.PARAMETER and v.binding is None and \
+        isinstance(fixed, F.Lit) and fixed.value is False
 
 
 def _whens(alg: F.FlatAlgorithm, variables: dict):
@@ -94,7 +101,8 @@ def _whens(alg: F.FlatAlgorithm, variables: dict):
     return whens, rest
 
 
-def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
+def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict, *,
+                 initial: bool = False):
     assigned: dict[str, object] = {}  # name -> span of its first assignment
     read: list[F.Expr] = []
     asserts: dict[str, F.FlatCallStatement] = {}  # the output standing for each assert
@@ -104,6 +112,8 @@ def _as_function(alg: F.FlatAlgorithm, name: str, variables: dict):
         v = variables.get(n)
         if n in asserts:
             continue
+        if initial and v is not None and _computed_at_initialization(v):
+            continue  # an initial algorithm computes a fixed = false parameter (spec 8.6)
         if v is None or v.variability not in (F.Variability.CONTINUOUS,
                                               F.Variability.DISCRETE):
             raise StructureError(

@@ -1,0 +1,110 @@
+"""Front-end rules the real MSL's examples need (issue 12), each on a small model with an
+analytic result: if-expressions whose branches differ in size under a parameter condition,
+parameters computed by initialization (`fixed = false`) in the condition of an if-equation,
+nested if-equations."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import pymodelica_lite as pml
+from pymodelica_lite.errors import PmlError
+
+IF_SIZES = """
+model IfSizes
+  parameter Integer n = 0;
+  parameter Real table[:] = if n > 0 then {1.0, 2.0, 3.0} else {5.0};
+  Real x(start = 1, fixed = true);
+equation
+  der(x) = -table[size(table, 1)]*x;
+end IfSizes;
+"""
+
+
+@pytest.mark.parametrize("n, rate", [(0, 5.0), (2, 3.0)])
+def test_if_expression_branches_of_different_sizes_take_the_parameter_branch(n, rate):
+    res = pml.compile("IfSizes", source=IF_SIZES, parameters={"n": n}).simulate(
+        stop_time=1, tolerance=1e-8)
+    np.testing.assert_allclose(res["x"], np.exp(-rate * res["time"]), rtol=1e-5)
+
+
+def test_if_expression_branches_of_different_sizes_need_a_parameter_condition():
+    src = """
+model Bad
+  Real y[:] = if time > 0.5 then {1.0, 2.0} else {3.0};
+end Bad;
+"""
+    with pytest.raises(PmlError) as info:
+        pml.compile("Bad", source=src)
+    d = info.value.diagnostics[0]
+    assert d.code == "F401"
+    assert "not known at translation" in d.message and "time" in d.message
+    assert d.span.line == 3
+
+
+COMPUTED = """
+model Computed
+  parameter Real P0 = 2;
+  Real v;
+protected
+  parameter Boolean big(fixed = false);
+  parameter Real lim(fixed = false);
+initial algorithm
+  lim := 2*P0;
+  big := false;
+  if lim > 3 then
+    big := true;
+  end if;
+equation
+  if big then
+    v = lim*time;
+  else
+    v = -time;
+  end if;
+end Computed;
+"""
+
+
+@pytest.mark.parametrize("p0, slope", [(2.0, 4.0), (1.0, -1.0)])
+def test_fixed_false_parameters_of_an_initial_algorithm_decide_an_if_equation(p0, slope):
+    res = pml.compile("Computed", source=COMPUTED, parameters={"P0": p0}).simulate(
+        stop_time=1)
+    np.testing.assert_allclose(res["v"], slope * res["time"], rtol=1e-9, atol=1e-12)
+
+
+NESTED = """
+model Nested
+  Real v;
+  Real w;
+  Boolean a = time > 0.5;
+  Boolean b = time > 0.2;
+equation
+  if a then
+    w = 10;
+    if b then
+      v = 1;
+    else
+      v = 2;
+    end if;
+  else
+    if b then
+      v = 3;
+    else
+      v = 4;
+    end if;
+    w = 20;
+  end if;
+end Nested;
+"""
+
+
+def test_nested_if_equations():
+    res = pml.compile("Nested", source=NESTED).simulate(stop_time=1, intervals=100)
+    t = res["time"]
+    inner = (t > 0.21) & (t < 0.49)
+    np.testing.assert_array_equal(res["v"][t < 0.19], 4)
+    np.testing.assert_array_equal(res["v"][inner], 3)
+    np.testing.assert_array_equal(res["v"][t > 0.51], 1)
+    np.testing.assert_array_equal(res["w"][t < 0.49], 20)
+    np.testing.assert_array_equal(res["w"][t > 0.51], 10)
