@@ -108,3 +108,62 @@ def test_nested_if_equations():
     np.testing.assert_array_equal(res["v"][t > 0.51], 1)
     np.testing.assert_array_equal(res["w"][t < 0.49], 20)
     np.testing.assert_array_equal(res["w"][t > 0.51], 10)
+
+
+VALUE_SIZES = """
+package V
+  function ramp "{1, 2, ..., n}, built by calling itself"
+    input Integer n;
+    output Real y[n];
+  algorithm
+    if n == 1 then
+      y[1] := 1;
+    else
+      y[1:n - 1] := ramp(n - 1);
+      y[n] := n;
+    end if;
+  end ramp;
+  function two
+    input Integer n;
+    output Real a[n];
+    output Real b[2*n];
+  algorithm
+    for i in 1:n loop
+      a[i] := i^2;
+      b[2*i - 1] := i;
+      b[2*i] := -i;
+    end for;
+  end two;
+  model M
+    parameter Integer m = 3;
+    Real x[m](each start = 0, each fixed = true);
+    Real a[m];
+    Real b[2*m];
+  equation
+    der(x) = ramp(m);
+    (a, b) = two(m);
+  end M;
+  model Bad
+    Real y[2] = ramp(integer(1 + time));
+  end Bad;
+end V;
+"""
+
+
+def test_output_sizes_from_input_values_are_run_at_translation():
+    res = pml.compile("V.M", source=VALUE_SIZES).simulate(stop_time=1, intervals=10)
+    t = res["time"]
+    for k in (1, 2, 3):
+        np.testing.assert_allclose(res[f"x[{k}]"], k * t, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(res[f"a[{k}]"], k * k)
+        np.testing.assert_allclose(res[f"b[{2 * k - 1}]"], k)
+        np.testing.assert_allclose(res[f"b[{2 * k}]"], -k)
+
+
+def test_output_sizes_from_a_variable_input_are_refused_naming_it():
+    with pytest.raises(PmlError) as info:
+        pml.compile("V.Bad", source=VALUE_SIZES)
+    d = info.value.diagnostics[0]
+    assert d.code == "F409"
+    assert "the size of 'y'" in d.message and "argument 'n'" in d.message
+    assert d.span.line == 35

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from ..errors import FlattenError
+from ..diagnostics import Note
+from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
@@ -29,6 +30,7 @@ from .values import (
     RecordVal,
     Value,
     array_map,
+    from_python,
     from_rows,
     index_tuples,
     shape_of,
@@ -203,12 +205,19 @@ class CallLowering(ExpressionLowering):
         g = env.scope
         flat_args = tuple(x for p, a in zip(ins, args)
                           for x in self._leaf_args(p, a, g, call.span))
-        if outputs is None and all(_is_literal(a) for a in flat_args) and not any(
-                isinstance(a, (InstRef, RecordVal)) for a in args):
-            result = self.ev.interpret(ref, list(args), call.span)
+        plain = not any(isinstance(a, (InstRef, RecordVal)) for a in args)
+        if plain and all(_is_literal(a) for a in flat_args):
+            result = self.ev.interpret(ref, list(args), call.span, outputs)
             if result is not None:
                 return result
-        sig: Signature = self.ev.specialize(ref, tuple(shape_of(a) for a in args))
+        try:
+            sig: Signature = self.ev.specialize(ref, tuple(shape_of(a) for a in args))
+        except FlattenError as e:
+            if not plain or "is not known from the sizes" not in e.diagnostics[0].message:
+                raise
+            # an output's size depends on an input's value (spec 12.4.4): the arguments
+            # must be known at translation (parameters become structural), the call is run
+            return self._run_now(ref, ins, args, call, outputs, e)
         # the outputs in terms of their leaves; each leaf is one call (the back end runs
         # the body once per call site): an array element `y[2]` or a record field `h.L`
         where: dict[str, tuple[int, str]] = {}
@@ -221,6 +230,30 @@ class CallLowering(ExpressionLowering):
         values = [_map_leaves(v, lambda n: F.Call(sig.name, flat_args, *where[n]))
                   for v in sig.results[:1 if outputs is None else outputs]]
         return values[0] if outputs is None else values
+
+    def _run_now(self, ref: ClassRef, ins, args: list[Value], call: A.Call,
+                 outputs: int | None, why: FlattenError):
+        """The value of a call whose output sizes depend on its inputs' values: run on the
+        arguments' values (F409 `why`, said more fully, when they are not known)."""
+        d = why.diagnostics[0]
+        known = []
+        for p, a in zip(ins, args):
+            try:
+                known.append(from_python(self.fold(a, call.span, f"the argument '{p.name}'")))
+            except InstantiationError as e:
+                raise FlattenError(
+                    "F409", f"{d.message}: they depend on the value of the argument "
+                            f"'{p.name}', which is not known at translation "
+                            f"({e.diagnostics[0].message})", call.span,
+                    hint="pass parameters or constants to a function whose output sizes "
+                         "depend on its inputs' values",
+                    notes=[Note("the size is declared here", d.span)]) from None
+        result = self.ev.interpret(ref, known, call.span, outputs)
+        if result is None:
+            raise FlattenError("F409", f"{d.message}, and pml cannot run the function while "
+                                       f"translating", call.span, hint=d.hint,
+                               notes=[Note("the size is declared here", d.span)])
+        return result
 
     def _leaf_args(self, param: ComponentElement, value: Value, g: LookupScope,
                    span) -> list[F.Expr]:

@@ -37,8 +37,10 @@ class Evaluator(Protocol):
     def condition(self, expr: Any, env: Any, what: str) -> bool:
         """The value of a structural Boolean (a conditional component's condition)."""
 
-    def interpret(self, ref: Any, args: list[Value], span: Span | None) -> Value | None:
-        """A Modelica function on literal arguments, or None when it cannot be run now."""
+    def interpret(self, ref: Any, args: list[Value], span: Span | None,
+                  outputs: int | None = None) -> Value | list[Value] | None:
+        """A Modelica function on literal arguments (its first output, or with `outputs`
+        a list of that many), or None when it cannot be run now."""
 
     def specialize(self, ref: Any, shapes: tuple[tuple[int, ...], ...]) -> Any:
         """The signature of the function `ref` for array arguments of `shapes`

@@ -14,17 +14,19 @@ parameters stay symbolic in the flat model.
 
 from __future__ import annotations
 
+import itertools
 from typing import TYPE_CHECKING
 
 from ..diagnostics import Note, Span
 from ..errors import InstantiationError
 from ..flat import ir as F
+from ..flat.builtins import BuiltinType
 from ..syntax import ast as A
 from .calls import Signature, function_signature
 from .constant import cannot, fold
 from .functions import FunctionBuilder
 from .modifiers import Binding
-from .scope import ClassRef, Env, LookupScope
+from .scope import ClassRef, Env, LookupScope, lookup_class, resolve_type
 from .statements import Lowering
 from .values import ArrayVal, InstRef, RecordVal, Value, as_python, from_python
 
@@ -32,6 +34,7 @@ if TYPE_CHECKING:
     from .instance import InstComponent
 
 _MAX_LOOP = 1_000_000
+_MAX_DEPTH = 64  # nested calls of one function run while flattening
 
 
 class StructuralEvaluator:
@@ -117,8 +120,9 @@ class StructuralEvaluator:
     def specialize(self, ref: ClassRef, shapes: tuple[tuple[int, ...], ...]) -> Signature:
         return self.functions.signature(ref, shapes)
 
-    def interpret(self, ref: ClassRef, args: list[Value], span: Span | None) -> Value | None:
-        return _Interpreter(self.lw).call(ref, args, self._evaluating)
+    def interpret(self, ref: ClassRef, args: list[Value], span: Span | None,
+                  outputs: int | None = None) -> Value | list[Value] | None:
+        return _Interpreter(self.lw).call(ref, args, self._evaluating, outputs)
 
     # ------------------------------------------------------------------ bindings
     def binding_value(self, b: Binding) -> Value:
@@ -242,16 +246,22 @@ class _NotRunnable(Exception):
 
 class _Interpreter:
     """Runs a function's algorithm on literal values; gives up (None) on anything it does
-    not run, and the call then stays a call."""
+    not run, and the call then stays a call. Arrays are literal `ArrayVal`s: a variable
+    declared with sizes (known from the inputs' values, `output Real y[n]`, spec 12.4.4)
+    starts as an array of zeros, and an assignment to `y[i]`, `y[2:n]` or `y[:, j]`
+    replaces those elements. A function may call itself (to depth `_MAX_DEPTH`)."""
 
     def __init__(self, lw: Lowering) -> None:
         self.lw = lw
         self._inputs: set[str] = set()
 
-    def call(self, ref: ClassRef, args: list[Value], evaluating: set) -> Value | None:
-        key = ("call", ref.full_name)
-        if key in evaluating:
-            return None  # recursion: leave it to run time
+    def call(self, ref: ClassRef, args: list[Value], evaluating: set,
+             outputs: int | None = None) -> Value | list[Value] | None:
+        depth = sum(1 for k in evaluating if isinstance(k, tuple) and k[:2] == ("call",
+                                                                              ref.full_name))
+        if depth >= _MAX_DEPTH:
+            return None  # deep recursion: leave it to run time
+        key = ("call", ref.full_name, depth)
         ins, outs = function_signature(ref)
         self._inputs = {p.name for p in ins}
         inst = (ref.env.scope if isinstance(ref.env, Env) else ref.env).package_instance(ref)
@@ -260,8 +270,12 @@ class _Interpreter:
         evaluating.add(key)
         try:
             for el in inst.component_elements():
-                if el.name not in local and el.mod.binding is not None:
+                if el.name in local:
+                    continue
+                if el.mod.binding is not None:
                     local[el.name] = self._literal(self._lower(el.mod.binding.expr, env, local))
+                else:
+                    self._declare(el, env, local)
             for section in inst.sections:
                 if isinstance(section.node, A.AlgorithmSection) and not section.node.initial:
                     try:
@@ -274,7 +288,26 @@ class _Interpreter:
             return None
         finally:
             evaluating.discard(key)
-        return local.get(outs[0].name)
+        if outputs is None:
+            return local.get(outs[0].name)
+        results = [local.get(o.name) for o in outs[:outputs]]
+        return None if any(r is None for r in results) else results
+
+    def _declare(self, el, env: Env, local: dict[str, Value]) -> None:
+        """A variable without binding: an array of zeros of its declared sizes (when they
+        are known here), a scalar is unset until assigned."""
+        dims = self.lw.declared_sizes(el, _bound(env, local))
+        if not dims or None in dims:
+            return
+        base = resolve_type(lookup_class(el.clause.type_name, el.env)).base.definition
+        if not isinstance(base, BuiltinType):
+            return  # records and enumerations: only whole assignments
+        zero = {F.BaseType.INTEGER: 0, F.BaseType.BOOLEAN: False,
+                F.BaseType.STRING: ""}.get(base.base, 0.0)
+        n = 1
+        for d in dims:
+            n *= d
+        local[el.name] = ArrayVal(tuple(dims), (F.Lit(zero),) * n)
 
     def _lower(self, expr: A.Expr, env: Env, local: dict[str, Value]) -> Value:
         return self.lw.lower(expr, _bound(env, local))
@@ -289,14 +322,46 @@ class _Interpreter:
     def _truth(self, expr: A.Expr, env: Env, local) -> bool:
         return bool(as_python(self._literal(self._lower(expr, env, local))))
 
+    def _assign(self, target: A.ComponentRef, value: Value, env: Env, local) -> None:
+        if len(target.parts) != 1 or target.parts[0].name in self._inputs:
+            raise _NotRunnable()  # an input assigned: F412 when its body is built
+        part = target.parts[0]
+        if not part.subscripts:
+            local[part.name] = value
+            return
+        old = local.get(part.name)
+        if not isinstance(old, ArrayVal) or len(part.subscripts) > len(old.shape):
+            raise _NotRunnable()
+        benv = _bound(env, local)
+        selections = [self.lw._selection(sub, n, benv)
+                      for sub, n in zip(part.subscripts, old.shape, strict=False)]
+        selections += [(list(range(1, n + 1)), True) for n in old.shape[len(selections):]]
+        shape = tuple(len(ix) for ix, keep in selections if keep)
+        if (value.shape if isinstance(value, ArrayVal) else ()) != shape:
+            raise _NotRunnable()  # a size mismatch: reported when the body is built
+        items = list(old.items)
+        new = value.items if isinstance(value, ArrayVal) else (value,)
+        for k, idx in enumerate(itertools.product(*(ix for ix, _ in selections))):
+            flat = 0
+            for i, d in zip(idx, old.shape):
+                flat = flat * d + (i - 1)
+            items[flat] = new[k]
+        local[part.name] = ArrayVal(old.shape, tuple(items))
+
     def _run(self, stmts, env: Env, local: dict[str, Value]) -> None:
         for st in stmts:
             match st:
                 case A.Assignment(target=target, value=value):
-                    if len(target.parts) != 1 or target.parts[0].subscripts or \
-                            target.parts[0].name in self._inputs:
-                        raise _NotRunnable()  # an input assigned: F412 when its body is built
-                    local[target.parts[0].name] = self._literal(self._lower(value, env, local))
+                    self._assign(target, self._literal(self._lower(value, env, local)), env,
+                                 local)
+                case A.TupleAssignment(targets=outs, value=call):
+                    values = self.lw.lower_outputs(call, _bound(env, local), len(outs.targets))
+                    for t, v in zip(outs.targets, values):
+                        if t is None:
+                            continue
+                        if not isinstance(t, A.ComponentRef):
+                            raise _NotRunnable()
+                        self._assign(t, self._literal(v), env, local)
                 case A.IfStatement(branches=branches, else_body=else_body):
                     for cond, body in branches:
                         if self._truth(cond, env, local):

@@ -1,0 +1,78 @@
+"""Examples of the real MSL 4.1.0 that the front-end fixes of issue 12 unblock, checked
+against the physics they model. The MSL is `../shared/msl-4.1.0` next to the checkout, or
+`$PML_MSL`; without it these tests skip."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import pymodelica_lite as pml
+
+ROOT = Path(__file__).resolve().parents[2]
+MSL = Path(os.environ.get("PML_MSL", ROOT.parent / "shared" / "msl-4.1.0"))
+
+pytestmark = [
+    pytest.mark.skipif(not (MSL / "Modelica" / "package.mo").is_file(),
+                       reason=f"the real MSL 4.1.0 is not at {MSL} (set PML_MSL)"),
+    pytest.mark.slow,
+]
+
+
+def _simulate(name: str, source: str | None = None, **kwargs):
+    return pml.compile(name, [MSL], source=source).simulate(**kwargs)
+
+
+def test_demo_power_supply_switches_between_its_three_regimes():
+    """DCPowerSupply (fixed = false parameters of an initial algorithm decide its
+    if-equation): constant voltage V0 - Rcv*(-i), then constant power P0, then constant
+    current I0 - Gcc*v, as the load conductance rises from 1e-3 to 1e3 S."""
+    res = _simulate("Modelica.Electrical.Analog.Examples.DemoPowerSupply")
+    v, i = res["dcPowerSupply.v"], res["dcPowerSupply.i"]
+    v0, i0, p0 = 60.0, 50.0, 1200.0
+    rcv = gcc = 1e-3
+    cv = (-i) <= res["dcPowerSupply.iLim"]
+    cc = v <= res["dcPowerSupply.vLim"]
+    # the limits of the constant-power regime, from the initial algorithm's formulas
+    np.testing.assert_allclose(res["dcPowerSupply.vLim"][0],
+                               (i0 - np.sqrt(i0**2 - 4 * gcc * p0)) / (2 * gcc), rtol=1e-12)
+    np.testing.assert_allclose(res["dcPowerSupply.iLim"][0],
+                               (v0 - np.sqrt(v0**2 - 4 * rcv * p0)) / (2 * rcv), rtol=1e-12)
+    np.testing.assert_allclose(v[cv], v0 - rcv * (-i[cv]), rtol=1e-5)
+    cp = ~cv & ~cc
+    assert cp.sum() > 10 and cc.sum() > 10 and cv.sum() > 10
+    np.testing.assert_allclose(v[cp] * -i[cp], p0, rtol=1e-5)
+    np.testing.assert_allclose(-i[~cv & cc], i0 - gcc * v[~cv & cc], rtol=1e-5)
+
+
+BESSEL = """
+model BesselCut
+  Modelica.Blocks.Sources.Sine sine(f = 2);
+  Modelica.Blocks.Continuous.Filter filter(
+    analogFilter = Modelica.Blocks.Types.AnalogFilter.Bessel, order = 3, f_cut = 2);
+equation
+  connect(sine.y, filter.u);
+end BesselCut;
+"""
+
+
+def test_bessel_filter_coefficients_put_minus_3_db_at_the_cut_off_frequency():
+    """Filter.base.Bessel (output sizes from the input `order`, run while flattening): a
+    normalized filter passes a sine at f_cut with amplitude 1/sqrt(2)."""
+    res = _simulate("BesselCut", BESSEL, stop_time=6, intervals=6000, tolerance=1e-8)
+    late = res["time"] > 4
+    amplitude = np.max(np.abs(res["filter.y"][late]))
+    np.testing.assert_allclose(amplitude, 1 / np.sqrt(2), rtol=2e-3)
+
+
+def test_filter_with_differentiation_simulates():
+    """The example FilterWithDifferentiation: a Bessel filter of order 3 (coefficients run
+    while flattening) settles on the step's height 0.1 + 1 by 0.9 s, and the integral of
+    its differentiated output der1.y is the filter output's change."""
+    res = _simulate("Modelica.Blocks.Examples.FilterWithDifferentiation")
+    t, y = res["time"], res["Bessel.y"]
+    np.testing.assert_allclose(y[-1], 1.1, rtol=1e-3)
+    np.testing.assert_allclose(np.trapezoid(res["der1.y"], t), y[-1] - y[0], rtol=2e-3)
