@@ -167,3 +167,60 @@ def test_output_sizes_from_a_variable_input_are_refused_naming_it():
     assert d.code == "F409"
     assert "the size of 'y'" in d.message and "argument 'n'" in d.message
     assert d.span.line == 35
+
+
+RETURNS = """
+package R
+  function clip "2 x up to x = 0.5; 1 beyond, by an early return"
+    input Real x;
+    output Real y;
+  algorithm
+    y := x;
+    if x > 0.5 then
+      y := 1;
+      return;
+    end if;
+    y := 2*y;
+  end clip;
+  function firstAbove "the first index of v above lim (0 if none), returned from a loop"
+    input Real v[4];
+    input Real lim;
+    output Real k;
+  algorithm
+    k := 0;
+    for i in 1:4 loop
+      if v[i] > lim then
+        k := i;
+        return;
+      end if;
+    end for;
+    k := -1;
+  end firstAbove;
+  function constantReturn
+    input Real x;
+    output Real y;
+  algorithm
+    y := x;
+    return;
+    y := 0;
+  end constantReturn;
+  model M
+    parameter Real lim = 0.5;
+    Real y = clip(time);
+    Real k = firstAbove({0.1, 0.3, 0.6, 0.9}, lim);
+    Real c = constantReturn(time);
+  end M;
+end R;
+"""
+
+
+@pytest.mark.parametrize("lim, first", [(0.5, 3), (0.0, 1), (0.95, -1)])
+def test_return_in_function_bodies(lim, first):
+    """The back end runs a body past a return only where it has not returned: a return
+    under a condition of run-time values, in a loop, and unconditional."""
+    res = pml.compile("R.M", source=RETURNS, parameters={"lim": lim}).simulate(
+        stop_time=1, intervals=100)
+    t = res["time"]
+    np.testing.assert_allclose(res["y"], np.where(t > 0.5, 1.0, 2 * t), atol=1e-6)
+    np.testing.assert_array_equal(res["k"], first)
+    np.testing.assert_allclose(res["c"], t, rtol=1e-12)

@@ -295,6 +295,7 @@ def _execute(fn: F.FlatFunction, args: list, ctx: SymbolContext, span) -> dict[s
     for p in (*fn.outputs, *fn.protected):
         for n in _names(p):
             local.setdefault(n, ca.SX(float("nan")))
+    local[_RETURNED] = ca.SX(0)
     # the body's own context: the calls in it are remembered across its statements (the
     # elements of an array output assigned one by one run the call once), keyed by the
     # versions of the locals they read
@@ -321,12 +322,31 @@ def _assigned(ctx: SymbolContext, name: str) -> None:
         ctx.versions[name] = ctx.versions.get(name, 0) + 1
 
 
+# the local that says whether the body has returned (a `return` statement): 0 or 1, or a
+# symbolic condition after a return in an if-statement whose condition is symbolic; an
+# assignment after it keeps the old value where it holds, and the body stops where it is 1
+_RETURNED = "$returned"
+
+
+def _has_returned(local: dict) -> bool:
+    r = local.get(_RETURNED)
+    return r is not None and r.is_constant() and float(r) != 0.0
+
+
 def _run(stmts, local: dict, ctx: SymbolContext, fn, span) -> None:
     for st in stmts:
+        if _has_returned(local):
+            return
         match st:
             case F.FlatAssign(target=F.Var(name=n), value=v):
-                local[n] = to_sx(v, _local_ctx(local, ctx, fn), span)
+                value = to_sx(v, _local_ctx(local, ctx, fn), span)
+                r = local.get(_RETURNED)
+                if r is not None and not (r.is_constant() and float(r) == 0.0):
+                    value = ca.if_else(r, local[n], value)
+                local[n] = value
                 _assigned(ctx, n)
+            case F.FlatReturn():
+                local[_RETURNED] = ca.SX(1)
             case F.FlatIfStatement(branches=branches, else_body=else_body):
                 _if(list(branches), else_body, local, ctx, fn, span)
             case F.FlatCallStatement(call=F.Call(func="assert" | "terminate")):
@@ -389,6 +409,8 @@ def _loop(index: str, bounds, body, local: dict, ctx: SymbolContext, fn, span) -
         local[index] = ca.SX(k)
         _assigned(ctx, index)
         _run(body, local, ctx, fn, span)
+        if _has_returned(local):
+            break
         k += step
         n += 1
         if n > 100000:
@@ -407,7 +429,7 @@ def _while(cond, body, local: dict, ctx: SymbolContext, fn, span) -> None:
             raise CompileError("C602", f"{_what(fn)}: a while-loop whose condition depends on "
                                        f"values known only during simulation cannot be "
                                        f"simulated yet", span)
-        if float(c) == 0.0:
+        if float(c) == 0.0 or _has_returned(local):
             return
         _run(body, local, ctx, fn, span)
     raise CompileError("C602", f"{_what(fn)}: a while-loop did not end", span)
