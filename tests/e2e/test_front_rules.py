@@ -146,6 +146,11 @@ package V
   model Bad
     Real y[2] = ramp(integer(1 + time));
   end Bad;
+  model SameName "the model's n is not the functions' input n"
+    parameter Integer n = 2;
+    Real x[3] = ramp(3);
+    Real z[n] = ramp(n);
+  end SameName;
 end V;
 """
 
@@ -158,6 +163,14 @@ def test_output_sizes_from_input_values_are_run_at_translation():
         np.testing.assert_allclose(res[f"a[{k}]"], k * k)
         np.testing.assert_allclose(res[f"b[{2 * k - 1}]"], k)
         np.testing.assert_allclose(res[f"b[{2 * k}]"], -k)
+
+
+def test_function_sizes_read_the_functions_inputs_not_model_variables_of_their_name():
+    res = pml.compile("V.SameName", source=VALUE_SIZES).simulate(stop_time=1, intervals=2)
+    for k in (1, 2, 3):
+        np.testing.assert_array_equal(res[f"x[{k}]"], k)
+    for k in (1, 2):
+        np.testing.assert_array_equal(res[f"z[{k}]"], k)
 
 
 def test_output_sizes_from_a_variable_input_are_refused_naming_it():
@@ -224,3 +237,30 @@ def test_return_in_function_bodies(lim, first):
     np.testing.assert_allclose(res["y"], np.where(t > 0.5, 1.0, 2 * t), atol=1e-6)
     np.testing.assert_array_equal(res["k"], first)
     np.testing.assert_allclose(res["c"], t, rtol=1e-12)
+
+
+NO_OUTPUT = """
+package W
+  function check "a function without outputs: its effect is its assert"
+    input Real x;
+    input Real limit = 0.5;
+  algorithm
+    assert(x <= limit, "x is above its limit");
+  end check;
+  model M
+    Real y;
+  algorithm
+    check(time);
+    y := 2*time;
+  end M;
+end W;
+"""
+
+
+def test_a_call_statement_of_a_function_without_outputs_runs_its_asserts():
+    model = pml.compile("W.M", source=NO_OUTPUT)
+    res = model.simulate(stop_time=0.4, intervals=4)
+    np.testing.assert_allclose(res["y"], 2 * res["time"])
+    with pytest.raises(PmlError) as info:
+        model.simulate(stop_time=1)
+    assert "x is above its limit" in str(info.value)

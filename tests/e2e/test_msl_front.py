@@ -48,21 +48,24 @@ def test_demo_power_supply_switches_between_its_three_regimes():
     np.testing.assert_allclose(-i[~cv & cc], i0 - gcc * v[~cv & cc], rtol=1e-5)
 
 
-BESSEL = """
-model BesselCut
+CUT = """
+model Cut
   Modelica.Blocks.Sources.Sine sine(f = 2);
   Modelica.Blocks.Continuous.Filter filter(
-    analogFilter = Modelica.Blocks.Types.AnalogFilter.Bessel, order = 3, f_cut = 2);
+    analogFilter = Modelica.Blocks.Types.AnalogFilter.KIND, order = ORDER, f_cut = 2);
 equation
   connect(sine.y, filter.u);
-end BesselCut;
+end Cut;
 """
 
 
-def test_bessel_filter_coefficients_put_minus_3_db_at_the_cut_off_frequency():
-    """Filter.base.Bessel (output sizes from the input `order`, run while flattening): a
+@pytest.mark.parametrize("kind, order", [("Bessel", 3), ("Butterworth", 4),
+                                         ("CriticalDamping", 3), ("ChebyshevI", 3)])
+def test_filter_coefficients_put_minus_3_db_at_the_cut_off_frequency(kind, order):
+    """Filter.base.<kind> (output sizes from the input `order`, run while flattening): a
     normalized filter passes a sine at f_cut with amplitude 1/sqrt(2)."""
-    res = _simulate("BesselCut", BESSEL, stop_time=6, intervals=6000, tolerance=1e-8)
+    source = CUT.replace("KIND", kind).replace("ORDER", str(order))
+    res = _simulate("Cut", source, stop_time=6, intervals=6000, tolerance=1e-8)
     late = res["time"] > 4
     amplitude = np.max(np.abs(res["filter.y"][late]))
     np.testing.assert_allclose(amplitude, 1 / np.sqrt(2), rtol=2e-3)
@@ -76,3 +79,14 @@ def test_filter_with_differentiation_simulates():
     t, y = res["time"], res["Bessel.y"]
     np.testing.assert_allclose(y[-1], 1.1, rtol=1e-3)
     np.testing.assert_allclose(np.trapezoid(res["der1.y"], t), y[-1] - y[0], rtol=2e-3)
+
+
+def test_filter_example_starts_steady_and_follows_the_step():
+    """Modelica.Blocks.Examples.Filter (Streams.error in solveOneNonlinearEquation, a
+    function without outputs called as a statement): every filter starts in steady
+    state at the step's offset 0.1; the two without overshoot end at its height 1.1."""
+    res = _simulate("Modelica.Blocks.Examples.Filter")
+    for name in ("CriticalDamping", "Bessel", "Butterworth", "ChebyshevI"):
+        np.testing.assert_allclose(res[f"{name}.y"][0], 0.1, rtol=1e-9)
+    for name in ("CriticalDamping", "Bessel"):
+        np.testing.assert_allclose(res[f"{name}.y"][-1], 1.1, rtol=1e-3)

@@ -299,18 +299,25 @@ class CallLowering(ExpressionLowering):
         return RecordVal(ref.full_name, tuple((f.name, v) for f, v in zip(fields, values)))
 
     # ------------------------------------------------------------------ sizes
-    def declared_sizes(self, el: ComponentElement, env: Env, *,
-                       strict: bool = False) -> tuple[int | None, ...]:
+    def declared_sizes(self, el: ComponentElement, env: Env, *, strict: bool = False,
+                       local_names: frozenset[str] = frozenset()) -> tuple[int | None, ...]:
         """The declared sizes of a function variable (None for ':' or a size that cannot be
-        evaluated here, such as one given by an input's value); `strict`: an error in the
-        size expression itself (an unknown name, say) is reported, not taken as unknown."""
+        evaluated here, such as one given by an input's value: a size that reads one of
+        the function's `local_names` is not a model variable of that name); `strict`: an
+        error in the size expression itself (an unknown name, say) is reported, not taken
+        as unknown."""
         out: list[int | None] = []
         for s in (*el.clause.type_subscripts, *el.decl.subscripts):
             if isinstance(s, A.Colon):
                 out.append(None)
                 continue
             try:
-                n = self.evaluate(s, with_locals(el.env, env), f"the size of '{el.name}'")
+                v = self.lower(s, with_locals(el.env, env))
+                if local_names and not isinstance(v, ArrayVal) and \
+                        F.variable_names(v) & local_names:
+                    out.append(None)
+                    continue
+                n = self.fold(v, s.span, f"the size of '{el.name}'")
                 if isinstance(n, bool) or not isinstance(n, int) or n < 0:
                     raise FlattenError("F404", f"the size of '{el.name}' must be a non-negative "
                                                f"Integer, found {n!r}", s.span)

@@ -70,14 +70,16 @@ class FunctionBuilder:
         shape_of_input = {el.name: sh for el, sh in zip(public_ins, shapes)}
         local_env = inst.env
         leaves_of: dict[str, list] = {}
+        names = frozenset(el.name for el in inst.component_elements())
         for el in inst.component_elements():
             c = el.clause.type_prefix.causality
             if c is A.Causality.INPUT and el.name in shape_of_input:
                 dims = shape_of_input[el.name]
             elif c is A.Causality.INPUT:
-                dims = tuple(d or 0 for d in self.lw.declared_sizes(el, local_env))
+                dims = tuple(d or 0 for d in self.lw.declared_sizes(el, local_env,
+                                                                    local_names=names))
             else:
-                dims = self._dims(el, local_env, ref.full_name)
+                dims = self._dims(el, local_env, ref.full_name, local_names=names)
             value, leaves_of[el.name] = self._local(el.name, el, dims, g, ref.full_name)
             local_env = local_env.with_iterator(el.name, value)
         groups: dict[A.Causality, list[F.FunctionParam]] = {c: [] for c in A.Causality}
@@ -95,10 +97,12 @@ class FunctionBuilder:
             tuple(groups[A.Causality.INPUT]), tuple(groups[A.Causality.NONE]), local_env,
             scalar_inputs)
 
-    def _dims(self, el, env, fname: str, what: str | None = None) -> tuple[int, ...]:
+    def _dims(self, el, env, fname: str, what: str | None = None, *,
+              local_names: frozenset[str] = frozenset()) -> tuple[int, ...]:
         """The sizes of a function's output or protected variable (or of the field `what`
-        of a record variable), in `env` (the inputs bound, so that `size(u, 1)` is known)."""
-        out = self.lw.declared_sizes(el, env, strict=True)
+        of a record variable), in `env` (the inputs bound, so that `size(u, 1)` is known;
+        a size that reads a scalar input's value is not known)."""
+        out = self.lw.declared_sizes(el, env, strict=True, local_names=local_names)
         if None in out:
             raise FlattenError("F409", f"the size of '{what or el.name}' in the function "
                                        f"'{fname}' is not known from the sizes of the "

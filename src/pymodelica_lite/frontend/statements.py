@@ -11,7 +11,8 @@ from __future__ import annotations
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..syntax import ast as A
-from .calls import CallLowering
+from .calls import CallLowering, function_signature, with_locals
+from .lower import lookup_function
 from .scope import Env
 from .values import ArrayVal, InstRef, RecordVal, Value
 
@@ -90,6 +91,9 @@ class Lowering(CallLowering):
                     return [F.FlatCallStatement(F.Call("reinit", (self.lower(call.args[0], env),
                                                                   self.lower(call.args[1], env))),
                                                 st.span)]
+                effect = self._effect(call, env)
+                if effect is not None:
+                    return effect
                 value = self.lower(call, env)
                 return [F.FlatCallStatement(value if isinstance(value, F.Call) else
                                             F.Call("noop", ()), st.span)]
@@ -110,6 +114,35 @@ class Lowering(CallLowering):
                 return [F.FlatReturn(st.span)]
         raise FlattenError("F409", f"{type(st).__name__} is outside the subset", st.span)
 
+
+    def _effect(self, call: A.Call, env: Env) -> list[F.Statement] | None:
+        """A call statement of a function without outputs: its body inlined, the inputs
+        bound to the arguments (its effects are its asserts: `Streams.error(message)` is
+        `assert(false, message)`); `Streams.print` (the C function
+        `ModelicaInternal_print`) prints nothing in pml. None for any other call."""
+        target = lookup_function(call.func, env)
+        if isinstance(target, str):
+            return None
+        d = target.definition
+        if not isinstance(d, A.ClassDef) or not isinstance(d.specifier, A.LongClassSpecifier):
+            return None
+        x = d.specifier.external
+        if x is not None:
+            return [] if x.function == "ModelicaInternal_print" else None
+        ins, outs = function_signature(target)
+        inst = env.scope.package_instance(target)
+        if outs or len(inst.component_elements()) != len(ins):
+            return None  # outputs or protected variables: lowered as a call (or refused)
+        args = self.match_arguments(ins, call, env, f"'{target.full_name}'")
+        local = inst.env
+        for p, a in zip(ins, args):
+            local = local.with_iterator(p.name, a)
+        out: list[F.Statement] = []
+        for section in inst.sections:
+            if isinstance(section.node, A.AlgorithmSection):
+                out.extend(self.lower_statements(section.node.statements,
+                                                 with_locals(section.env, local)))
+        return out
 
     def _for(self, indices, body, env: Env) -> list[F.Statement]:
         it = indices[0]
