@@ -264,3 +264,29 @@ def test_a_call_statement_of_a_function_without_outputs_runs_its_asserts():
     with pytest.raises(PmlError) as info:
         model.simulate(stop_time=1)
     assert "x is above its limit" in str(info.value)
+
+
+INSTANCE_NAMES = """
+package G
+  block B
+    parameter String name = getInstanceName();
+    Real y = if name == "G.M.b" then 1 else if name == "G.M.c.b" then 2 else -1;
+  end B;
+  model C
+    B b;
+  end C;
+  model M
+    B b;
+    C c;
+    parameter String top = getInstanceName();
+    Real t = if top == "G.M" then 3 else -1;
+  end M;
+end G;
+"""
+
+
+def test_get_instance_name_is_the_model_and_the_instance_path_where_it_is_written():
+    res = pml.compile("G.M", source=INSTANCE_NAMES).simulate(stop_time=1, intervals=2)
+    np.testing.assert_array_equal(res["b.y"], 1)
+    np.testing.assert_array_equal(res["c.b.y"], 2)
+    np.testing.assert_array_equal(res["t"], 3)

@@ -301,6 +301,7 @@ _ENTRIES = (
     _operator("smooth", 2, 2, "3.7.5"),
     _operator("homotopy", 2, 2, "3.7.4", params=("actual", "simplified"),
               defaults=(None, None)),
+    Builtin("getInstanceName", 0, 0, Kind.CONVERSION, "3.7.4"),  # a String, while flattening
     _operator("sample", 2, 2, "3.7.5", dynamic=True, runs=False),
     _operator("delay", 2, 3, "3.7.4", dynamic=True, runs=False),
     _operator("cardinality", 1, 1, "3.7.4", runs=False),

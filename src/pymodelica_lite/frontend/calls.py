@@ -81,6 +81,8 @@ class CallLowering(ExpressionLowering):
         if not b.runs:
             raise FlattenError("F409", f"{name}() is outside the subset: pml cannot simulate it "
                                        f"yet (spec {b.spec})", call.span)
+        if name == "getInstanceName":
+            return F.Lit(_instance_name(env))
         if name == "smooth":
             order = self.lower(call.args[0], env)
             return array_map(lambda e: F.Call("smooth", (order, e)),
@@ -398,6 +400,19 @@ def _literal_syntax(value, span) -> A.Expr:
     if isinstance(value, int):
         return A.IntegerLit(value=value, span=span)
     return A.RealLit(text=repr(float(value)), span=span)
+
+
+def _instance_name(env: Env) -> str:
+    """getInstanceName() where `env`'s code is (spec 3.7.4): the name of the model being
+    translated, then the path of the instance the call is written in ("Model.a.b"); in a
+    function, the function's name."""
+    inst = env.instance
+    if inst.path is None:
+        return inst.full_name
+    root = inst
+    while root.owner is not None:
+        root = root.owner.owner
+    return f"{root.full_name}.{inst.path}" if inst.path else root.full_name
 
 
 def _conversion(name: str, args: list[Value]) -> Value:
