@@ -324,3 +324,52 @@ def test_a_type_whose_body_extends_a_predefined_type_is_that_type():
     assert v["l[2]"].attribute("start").value == 1
     res = pml.compile("TX.M", source=LONG_TYPES).simulate(stop_time=1, tolerance=1e-8)
     np.testing.assert_allclose(res["x"], 2 * np.exp(-3 * res["time"]), rtol=1e-5)
+
+
+SHORT_FUNCTIONS = """
+package FM
+  function g
+    input Real r;
+    input Real k = 1;
+    output Real y;
+  algorithm
+    y := k*r;
+  end g;
+  model W
+    parameter Real kk = 3;
+    function acc = FM.g(k = kk);
+  end W;
+  model M
+    W world;
+    Real x(start = 1, fixed = true);
+  equation
+    der(x) = -world.acc(x);
+  end M;
+end FM;
+package FM2
+  function g
+    input Real r;
+    input Real k = 1;
+    output Real y;
+  algorithm
+    y := k*r;
+  end g;
+  function acc = FM2.g(k = 3);
+  model M
+    Real x(start = 1, fixed = true);
+  equation
+    der(x) = -acc(x);
+  end M;
+end FM2;
+"""
+
+
+@pytest.mark.parametrize("name, params, rate", [("FM2.M", {}, 3.0), ("FM.M", {}, 3.0),
+                                                ("FM.M", {"world.kk": 2.0}, 2.0)])
+def test_short_function_class_modifiers_and_calls_through_a_component(name, params, rate):
+    """`function acc = g(k = 3)` gives the input k the default 3 (it was silently 1);
+    `world.acc(x)` calls the function of the component's class, its modifier read in
+    the component (spec 5.3.2: MultiBody's world.gravityAcceleration)."""
+    res = pml.compile(name, source=SHORT_FUNCTIONS, parameters=params).simulate(
+        stop_time=1, tolerance=1e-8)
+    np.testing.assert_allclose(res["x"], np.exp(-rate * res["time"]), rtol=1e-5)
