@@ -62,7 +62,7 @@ class CallLowering(ExpressionLowering):
         if kind not in (A.Restriction.FUNCTION, A.Restriction.OPERATOR_FUNCTION):
             raise FlattenError("F404", f"'{call.func.dotted}' is a {kind.value}, not a function",
                                call.span)
-        return self._function_call(rt.base, call, env, mod=rt.mod)
+        return self._function_call(rt.base, call, env)
 
     # ------------------------------------------------------------------ built-ins
     def _builtin(self, name: str, call: A.Call, env: Env) -> Value:
@@ -149,10 +149,8 @@ class CallLowering(ExpressionLowering):
 
     # ------------------------------------------------------------------ functions
     def match_arguments(self, params: list[ComponentElement], call: A.Call, env: Env,
-                        what: str, mod=None) -> list[Value]:
-        """Positional, then named, then default arguments (spec 12.4.1); a default is the
-        binding `mod` (a short function class's modification) gives the input, else its
-        declaration's."""
+                        what: str) -> list[Value]:
+        """Positional, then named, then default arguments (spec 12.4.1)."""
         slots: list[Value | None] = [None] * len(params)
         if len(call.args) > len(params):
             raise FlattenError("F404", f"{what} takes {len(params)} argument(s), "
@@ -172,9 +170,7 @@ class CallLowering(ExpressionLowering):
         # defaults may refer to earlier arguments: lower them with those bound
         for k, p in enumerate(params):
             if slots[k] is None:
-                given = mod.sub(p.name) if mod is not None else None
-                b = given.binding if given is not None and given.binding is not None \
-                    else p.mod.binding
+                b = p.mod.binding
                 if b is None:
                     raise FlattenError("F404", f"{what}: no value for argument '{p.name}'",
                                        call.span)
@@ -197,18 +193,16 @@ class CallLowering(ExpressionLowering):
         if n > len(outs):
             raise FlattenError("F404", f"'{rt.base.full_name}' has {len(outs)} output(s), the "
                                        f"left side has {n} places", call.span)
-        return self._function_call(rt.base, call, env, outputs=n, mod=rt.mod)
+        return self._function_call(rt.base, call, env, outputs=n)
 
-    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None,
-                       mod=None):
+    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None):
         """The value of the call (its first output), or with `outputs` a list of the first
-        that many outputs; `mod` is the modification of a short function class
-        (`function f = g(k = 3)`): the defaults it gives the inputs."""
+        that many outputs."""
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
                                        f"cannot be used in an expression", call.span)
-        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'", mod)
+        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'")
         self.check_argument_shapes(ref, ins, args, call.span)
         g = env.scope
         flat_args = tuple(x for p, a in zip(ins, args)

@@ -586,8 +586,6 @@ def lookup_function(name: A.ComponentRef, env: Env) -> ClassRef | str:
         if found is None:
             raise LookupError_("L210", f"unknown function '{dotted}'", name.span,
                                hint=did_you_mean(dotted, [*BUILTINS, *visible_names(env)]))
-        if len(parts) > 1 and found.instance is not None and found.component is not None:
-            return _function_of_component(found.instance, parts, name)
         raise LookupError_("L213", f"'{dotted}' is a component, not a function", name.span)
     ref = found.cls
     if isinstance(ref.definition, BuiltinType) and len(parts) == 1 and dotted in BUILTINS:
@@ -595,27 +593,3 @@ def lookup_function(name: A.ComponentRef, env: Env) -> ClassRef | str:
     for p in parts[1:]:
         ref = member_class(ref, p.name, env.scope, name.span)
     return ref
-
-
-def _function_of_component(inst, parts, name: A.ComponentRef) -> ClassRef:
-    """`a.b.f(...)`: the function `f` of the class of the component `a.b` (spec 5.3.2),
-    looked up in the component's instance, so that the modifiers of a short function
-    class there (`function f = g(k = k0)`) read that instance's `k0` (MultiBody's
-    `world.gravityAcceleration(r)`). The components on the way must be scalars."""
-    for i, part in enumerate(parts[:-1]):
-        el = inst.element(part.name)
-        if not isinstance(el, ComponentElement):
-            break
-        comp = inst.component(part.name)
-        comp = comp.outer_target or comp
-        if part.subscripts or comp.dims:
-            raise FlattenError("F409", f"calling a function through the array component "
-                                       f"'{part.name}' is outside the subset", part.span)
-        if comp.is_builtin:
-            break
-        inst = comp.instance(())
-    else:
-        el = inst.element(parts[-1].name)
-        if isinstance(el, ClassElement):
-            return el.ref()
-    raise LookupError_("L213", f"'{name.dotted}' is a component, not a function", name.span)
