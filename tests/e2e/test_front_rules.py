@@ -290,37 +290,3 @@ def test_get_instance_name_is_the_model_and_the_instance_path_where_it_is_writte
     np.testing.assert_array_equal(res["b.y"], 1)
     np.testing.assert_array_equal(res["c.b.y"], 2)
     np.testing.assert_array_equal(res["t"], 3)
-
-
-LONG_TYPES = """
-package TX
-  type Len "a long type extending Real"
-    extends Real(unit = "m", min = 0);
-  end Len;
-  type Count
-    extends Integer;
-  end Count;
-  type Lens = Len[2](each start = 1);
-  model M
-    Len x(start = 2, fixed = true);
-    Lens l;
-    parameter Count n = 3;
-  equation
-    der(x) = -n*x;
-    der(l) = -l;
-  end M;
-end TX;
-"""
-
-
-def test_a_type_whose_body_extends_a_predefined_type_is_that_type():
-    """`type Len extends Real(unit = "m", min = 0); end Len;` is `type Len = Real(...)`
-    (the MSL's Icons.TypeReal and TypeInteger)."""
-    flat = pml.flatten("TX.M", source=LONG_TYPES)
-    v = {x.name: x for x in flat.variables}
-    for name in ("x", "l[1]", "l[2]"):
-        assert v[name].attribute("unit").value == "m"
-        assert v[name].attribute("min").value == 0
-    assert v["l[2]"].attribute("start").value == 1
-    res = pml.compile("TX.M", source=LONG_TYPES).simulate(stop_time=1, tolerance=1e-8)
-    np.testing.assert_allclose(res["x"], 2 * np.exp(-3 * res["time"]), rtol=1e-5)

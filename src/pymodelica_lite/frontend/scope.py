@@ -503,15 +503,6 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
             enum = EnumerationType(cur.full_name, tuple(lit.name for lit in spec.literals))
             cur = ClassRef(enum, cur.env, cur.full_name)
             break
-        if isinstance(spec, A.LongClassSpecifier):
-            base = _extended_predefined(cd, cur.env)
-            if base is None:
-                break
-            # `type T extends Real(...); end T;` is `type T = Real(...)` (spec 4.9)
-            mod = merge(mod, from_class_modification(base[0].modification, cur.env), cd.name)
-            cur = base[1]
-            mod = merge(mod, cur.mod)
-            break
         if not isinstance(spec, A.ShortClassSpecifier):
             break
         if id(cd) in seen:
@@ -528,22 +519,6 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
         mod = merge(mod, cur.mod)
     mod = merge(mod, ref.inner_mod)
     return ResolvedType(base=cur, named=named, mod=mod, dims=tuple(dims), causality=causality)
-
-
-def _extended_predefined(cd: A.ClassDef, env) -> tuple[A.ExtendsClause, ClassRef] | None:
-    """The extends clause and base of a type whose body only extends a predefined type
-    (`type TypeReal extends Real; end TypeReal;`), else None."""
-    spec = cd.specifier
-    if cd.restriction is not A.Restriction.TYPE or spec.external is not None or \
-            len(spec.elements) != 1 or any(not isinstance(s, A.ElementSection)
-                                           for s in spec.sections):
-        return None
-    ext = spec.elements[0]
-    if not isinstance(ext, A.ExtendsClause) or len(ext.name.parts) != 1 or \
-            ext.name.parts[0] not in BUILTIN_TYPES:
-        return None
-    base = lookup_class(ext.name, env)
-    return (ext, base) if not isinstance(base.definition, A.ClassDef) else None
 
 
 __all__ = [
