@@ -290,3 +290,37 @@ def test_get_instance_name_is_the_model_and_the_instance_path_where_it_is_writte
     np.testing.assert_array_equal(res["b.y"], 1)
     np.testing.assert_array_equal(res["c.b.y"], 2)
     np.testing.assert_array_equal(res["t"], 3)
+
+
+BUS = """
+package Bus
+  expandable connector B
+    Real used "connected: present";
+    Real unused "declared, connected nowhere: only potentially present";
+    Integer alsoUnused;
+  end B;
+  block Source
+    B bus;
+    Modelica.Blocks.Interfaces.RealOutput y = 2*time;
+  equation
+    connect(y, bus.used);
+  end Source;
+  model M
+    Source s;
+    B bus;
+    Real z;
+  equation
+    connect(s.bus, bus);
+    z = bus.used + 1;
+  end M;
+end Bus;
+"""
+
+
+def test_unconnected_signals_of_an_expandable_connector_are_not_present():
+    flat = pml.flatten("Bus.M", source=BUS)
+    names = {v.name for v in flat.variables}
+    assert {"bus.used", "s.bus.used"} <= names
+    assert not names & {"bus.unused", "s.bus.unused", "bus.alsoUnused", "s.bus.alsoUnused"}
+    res = pml.compile("Bus.M", source=BUS).simulate(stop_time=1, intervals=10)
+    np.testing.assert_allclose(res["z"], 2 * res["time"] + 1, rtol=1e-12)

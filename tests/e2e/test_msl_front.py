@@ -90,3 +90,17 @@ def test_filter_example_starts_steady_and_follows_the_step():
         np.testing.assert_allclose(res[f"{name}.y"][0], 0.1, rtol=1e-9)
     for name in ("CriticalDamping", "Bessel"):
         np.testing.assert_allclose(res[f"{name}.y"][-1], 1.1, rtol=1e-3)
+
+
+@pytest.mark.xfail(strict=True, reason="needs discrete alias equations oriented by what "
+                                       "defines them (branch mslevents): S501 on "
+                                       "part.subControlBus.myBooleanSignal = ...")
+def test_bus_usage_passes_its_signals_through_expandable_connectors():
+    """Blocks.Examples.BusUsage: the declared signals of the expandable ControlBus that
+    nothing connects (realSignal2) are not present (spec 9.1.3); the connected ones carry
+    their sources' values: the sub-bus's myRealSignal is time, booleanSignal the step."""
+    res = _simulate("Modelica.Blocks.Examples.BusUsage")
+    t = res["time"]
+    np.testing.assert_allclose(res["controlBus.subControlBus.myRealSignal"], t, atol=1e-9)
+    np.testing.assert_allclose(res["gain.y"], res["controlBus.realSignal1"], atol=1e-9)
+    assert "controlBus.realSignal2" not in res.names

@@ -27,6 +27,11 @@ def _vars_of(e, out: set[str]) -> None:
     out |= F.variable_names(e)
 
 
+def equation_variables(eq, out: set[str]) -> None:
+    """The names of the variables in a flat equation (of any kind), into `out`."""
+    _equation_vars(eq, out)
+
+
 def _equation_vars(eq, out: set[str]) -> None:
     match eq:
         case F.FlatEquation(lhs=l, rhs=r):

@@ -22,6 +22,7 @@ from ..diagnostics import Diagnostic, Note, Span, register_source
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
+from ..flat.balance import equation_variables
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
 from .connections import ConnectStatement, connection_equations
@@ -182,6 +183,7 @@ class _Flattener:
                                    created=lambda inst: setattr(env, "instance", inst))
         self.instance(top, _Prefix())
         self.equations.extend(connection_equations(self.connects, self.flow_vars, self.lw))
+        self._present_bus_signals()
         functions = self.ev.functions.collect([
             *self.variables, *self.equations, *self.initial_equations, *self.algorithms,
             *self.initial_algorithms])
@@ -194,6 +196,52 @@ class _Flattener:
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
             structural_parameters=tuple(sorted(self.ev.structural)),
         )
+
+    def _present_bus_signals(self) -> None:
+        """Drop the signals declared in expandable connectors that are only potentially
+        present (spec 9.1.3): those whose connection set (the connects between buses)
+        holds no variable of another connector and that no other equation, algorithm or
+        binding uses; their connection equations go with them."""
+        bus = set()
+        for v in self.variables:
+            entry = self.ev.leaves.get(v.name)
+            comp = entry[0] if entry is not None else None
+            if comp is not None and comp.owner is not None and \
+                    comp.owner.definition.restriction is A.Restriction.EXPANDABLE_CONNECTOR \
+                    and comp.prefix.variability not in (A.Variability.PARAMETER,
+                                                        A.Variability.CONSTANT):
+                bus.add(v.name)
+        if not bus:
+            return
+        parent: dict[str, str] = {}
+
+        def root(n: str) -> str:
+            while parent.get(n, n) != n:
+                n = parent[n]
+            return n
+
+        links, used = [], set()
+        for eq in self.equations:
+            if isinstance(eq, F.FlatEquation) and eq.origin.kind is \
+                    F.OriginKind.CONNECT_EQUALITY and isinstance(eq.lhs, F.Var) and \
+                    isinstance(eq.rhs, F.Var):
+                links.append(eq)
+                parent[root(eq.lhs.name)] = root(eq.rhs.name)
+            else:
+                equation_variables(eq, used)
+        for eq in self.initial_equations:
+            equation_variables(eq, used)
+        for alg in (*self.algorithms, *self.initial_algorithms):
+            _statement_variables(alg.statements, used)
+        for v in self.variables:
+            if v.binding is not None:
+                used |= F.variable_names(v.binding)
+        linked = {n for eq in links for n in (eq.lhs.name, eq.rhs.name)}
+        present = {root(n) for n in linked | used if n not in bus or n in used}
+        gone = {n for n in bus if root(n) not in present}
+        self.variables = [v for v in self.variables if v.name not in gone]
+        dropped = {id(eq) for eq in links if eq.lhs.name in gone}
+        self.equations = [eq for eq in self.equations if id(eq) not in dropped]
 
     # ------------------------------------------------------------------ components
     def instance(self, inst: ClassInstance, prefix: _Prefix) -> None:
@@ -644,6 +692,31 @@ def _count(eqs) -> int:
         elif isinstance(e, F.FlatWhenEquation):
             n += _count(e.branches[0][1]) if e.branches else 0
     return n
+
+
+def _statement_variables(stmts, out: set[str]) -> None:
+    """The names of the variables that algorithm statements read or assign, into `out`."""
+    for st in stmts:
+        match st:
+            case F.FlatAssign(target=t, value=v):
+                out |= F.variable_names(t) | F.variable_names(v)
+            case F.FlatCallStatement(call=c):
+                out |= F.variable_names(c)
+            case F.FlatIfStatement(branches=bs, else_body=eb):
+                for c, body in bs:
+                    out |= F.variable_names(c)
+                    _statement_variables(body, out)
+                _statement_variables(eb, out)
+            case F.FlatWhenStatement(branches=bs):
+                for c, body in bs:
+                    out |= F.variable_names(c)
+                    _statement_variables(body, out)
+            case F.FlatForStatement(range=r, body=body):
+                out |= F.variable_names(r)
+                _statement_variables(body, out)
+            case F.FlatWhileStatement(condition=c, body=body):
+                out |= F.variable_names(c)
+                _statement_variables(body, out)
 
 
 def _computed_at_initialization(comp) -> bool:
