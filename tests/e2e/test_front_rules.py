@@ -324,3 +324,71 @@ def test_unconnected_signals_of_an_expandable_connector_are_not_present():
     assert not names & {"bus.unused", "s.bus.unused", "bus.alsoUnused", "s.bus.alsoUnused"}
     res = pml.compile("Bus.M", source=BUS).simulate(stop_time=1, intervals=10)
     np.testing.assert_allclose(res["z"], 2 * res["time"] + 1, rtol=1e-12)
+
+
+FUNCTION_ARGUMENTS = """
+package FP
+  partial function Integrand
+    input Real u;
+    output Real y;
+  end Integrand;
+  function trapezoid "the trapezoid rule for f over [a, b] in n steps"
+    input Integrand f;
+    input Real a;
+    input Real b;
+    input Integer n = 1000;
+    output Real s = 0;
+  protected
+    Real h = (b - a)/n;
+  algorithm
+    for i in 0:n loop
+      s := s + (if i == 0 or i == n then 0.5 else 1.0)*h*f(a + i*h);
+    end for;
+  end trapezoid;
+  function twice "passes its function argument on"
+    input Integrand g;
+    input Real a;
+    input Real b;
+    output Real s;
+  algorithm
+    s := 2*trapezoid(g, a, b);
+  end twice;
+  function power
+    extends Integrand;
+    input Real k = 1;
+    input Real c = 1;
+  algorithm
+    y := c*u^k;
+  end power;
+  model M
+    parameter Real k = 2;
+    parameter Real area = trapezoid(function power(k = k, c = 3), 0, 1);
+    parameter Real area2 = twice(function power(), 0, 2);
+    Real x(start = 0, fixed = true);
+  equation
+    der(x) = area;
+  end M;
+  model Bad
+    Real v = trapezoid(function power(k = time), 0, 1);
+  end Bad;
+end FP;
+"""
+
+
+@pytest.mark.parametrize("k, area", [(2, 1.0), (3, 0.75)])
+def test_function_arguments_partial_application_and_passing_on(k, area):
+    """`trapezoid(function power(k = k, c = 3), 0, 1)` (spec 12.4.2): 3 * integral of
+    u^k over [0, 1]; `twice(function power(), 0, 2)` passes its functional input on."""
+    res = pml.compile("FP.M", source=FUNCTION_ARGUMENTS, parameters={"k": k}).simulate(
+        stop_time=1, intervals=2)
+    np.testing.assert_allclose(res["area"], area, rtol=2e-6)  # 3/(k + 1)
+    np.testing.assert_allclose(res["area2"], 4.0, rtol=1e-12)
+    np.testing.assert_allclose(res["x"][-1], res["area"][-1], rtol=1e-9)
+
+
+def test_function_arguments_bound_to_variables_are_refused():
+    with pytest.raises(PmlError) as info:
+        pml.compile("FP.Bad", source=FUNCTION_ARGUMENTS)
+    d = info.value.diagnostics[0]
+    assert d.code == "F409"
+    assert "takes a function argument" in d.message and "'k'" in d.message

@@ -104,3 +104,32 @@ def test_bus_usage_passes_its_signals_through_expandable_connectors():
     np.testing.assert_allclose(res["controlBus.subControlBus.myRealSignal"], t, atol=1e-9)
     np.testing.assert_allclose(res["gain.y"], res["controlBus.realSignal1"], atol=1e-9)
     assert "controlBus.realSignal2" not in res.names
+
+
+def test_quadrature_lobatto_of_a_partially_applied_function():
+    """Math.Nonlinear.Examples.QuadratureLobatto3: s = integral of A*sin(ws*u) over [0, 1]
+    by quadratureLobatto(function fun7(A = A, w = ws), 0, 1) = (1 - cos 2)/2; x = s*q for
+    the oscillator q = cos(sqrt(3) t)."""
+    res = _simulate("Modelica.Math.Nonlinear.Examples.QuadratureLobatto3", tolerance=1e-8)
+    np.testing.assert_allclose(res["s"], (1 - np.cos(2)) / 2, rtol=1e-12)
+    t = res["time"]
+    np.testing.assert_allclose(res["x"], res["s"] * np.cos(np.sqrt(3) * t), rtol=1e-4,
+                               atol=1e-6)
+
+
+ROOT_FINDING = """
+model Root
+  parameter Real w = 3;
+  final parameter Real u = Modelica.Math.Nonlinear.solveOneNonlinearEquation(
+    function Modelica.Math.Nonlinear.Examples.UtilityFunctions.fun2(w = w), 0, 1);
+  Real residue = 3*u - sin(w*u) - 1;
+end Root;
+"""
+
+
+def test_solve_one_nonlinear_equation_of_a_partially_applied_function():
+    """Math.Nonlinear.solveOneNonlinearEquation (Brent's method, with Streams.error in its
+    body) on fun2(w = 3): 3 u - sin(3 u) - 1 = 0 in [0, 1]."""
+    res = _simulate("Root", ROOT_FINDING, stop_time=1, intervals=2)
+    assert 0 < res["u"][0] < 1
+    np.testing.assert_allclose(res["residue"], 0, atol=1e-12)

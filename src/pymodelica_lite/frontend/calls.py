@@ -26,6 +26,7 @@ from .operators import binary
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
 from .values import (
     ArrayVal,
+    FunctionVal,
     InstRef,
     RecordVal,
     Value,
@@ -52,6 +53,10 @@ class CallLowering(ExpressionLowering):
     """Expressions with calls (see the module docstring)."""
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
+        if not call.func.is_global and len(call.func.parts) == 1:
+            fv = env.iterators.get(call.func.parts[0].name)
+            if isinstance(fv, FunctionVal):  # a functional input called (spec 12.4.2)
+                return self._function_call(fv.ref, call, env, bound=fv.bound)
         target = lookup_function(call.func, env)
         if isinstance(target, str):
             return self._builtin(target, call, env)
@@ -63,6 +68,30 @@ class CallLowering(ExpressionLowering):
             raise FlattenError("F404", f"'{call.func.dotted}' is a {kind.value}, not a function",
                                call.span)
         return self._function_call(rt.base, call, env)
+
+    def function_argument(self, func: A.Name, named, env: Env, span) -> FunctionVal:
+        """`function g(p = v)` as an argument (spec 12.4.2.1): the function `g` with the
+        inputs named bound to their values; they must be inputs of `g`."""
+        cref = A.ComponentRef(parts=tuple(A.RefPart(name=n, span=func.span)
+                                          for n in func.parts),
+                              is_global=func.is_global, span=func.span)
+        target = lookup_function(cref, env)
+        if isinstance(target, str):
+            raise FlattenError("F409", f"the built-in '{target}' cannot be passed as a function "
+                                       f"argument", span, hint="wrap it in a Modelica function")
+        ref = resolve_type(target).base
+        if ref.restriction not in (A.Restriction.FUNCTION, A.Restriction.OPERATOR_FUNCTION):
+            raise FlattenError("F404", f"'{func}' is a {ref.restriction.value}, not a "
+                                       f"function", span)
+        ins, _ = function_signature(ref)
+        names = [p.name for p in ins]
+        bound = []
+        for na in named:
+            if na.name not in names:
+                raise FlattenError("F404", f"'{ref.full_name}' has no input '{na.name}'",
+                                   na.span, hint="its inputs are: " + ", ".join(names))
+            bound.append((na.name, self.lower(na.value, env)))
+        return FunctionVal(ref, tuple(bound))
 
     # ------------------------------------------------------------------ built-ins
     def _builtin(self, name: str, call: A.Call, env: Env) -> Value:
@@ -149,15 +178,19 @@ class CallLowering(ExpressionLowering):
 
     # ------------------------------------------------------------------ functions
     def match_arguments(self, params: list[ComponentElement], call: A.Call, env: Env,
-                        what: str) -> list[Value]:
-        """Positional, then named, then default arguments (spec 12.4.1)."""
+                        what: str, bound=()) -> list[Value]:
+        """Positional, then named, then default arguments (spec 12.4.1); `bound` are the
+        (name, value) of the inputs a function argument binds (spec 12.4.2.1)."""
         slots: list[Value | None] = [None] * len(params)
-        if len(call.args) > len(params):
-            raise FlattenError("F404", f"{what} takes {len(params)} argument(s), "
-                                       f"{len(call.args)} given", call.span)
-        for i, a in enumerate(call.args):
-            slots[i] = self.lower(a, env)
         names = [p.name for p in params]
+        for n, v in bound:
+            slots[names.index(n)] = v
+        free = [i for i, x in enumerate(slots) if x is None]
+        if len(call.args) > len(free):
+            raise FlattenError("F404", f"{what} takes {len(free)} argument(s), "
+                                       f"{len(call.args)} given", call.span)
+        for i, a in zip(free, call.args):
+            slots[i] = self.lower(a, env)
         for na in call.named:
             if na.name not in names:
                 raise FlattenError("F404", f"{what} has no argument '{na.name}'", na.span,
@@ -195,14 +228,17 @@ class CallLowering(ExpressionLowering):
                                        f"left side has {n} places", call.span)
         return self._function_call(rt.base, call, env, outputs=n)
 
-    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None):
+    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None,
+                       bound=()):
         """The value of the call (its first output), or with `outputs` a list of the first
-        that many outputs."""
+        that many outputs; `bound` as for `match_arguments`."""
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
                                        f"cannot be used in an expression", call.span)
-        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'")
+        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'", bound)
+        if any(isinstance(a, FunctionVal) for a in args):
+            return self._with_function_arguments(ref, ins, args, call, outputs)
         self.check_argument_shapes(ref, ins, args, call.span)
         g = env.scope
         flat_args = tuple(x for p, a in zip(ins, args)
@@ -232,6 +268,33 @@ class CallLowering(ExpressionLowering):
         values = [_map_leaves(v, lambda n: F.Call(sig.name, flat_args, *where[n]))
                   for v in sig.results[:1 if outputs is None else outputs]]
         return values[0] if outputs is None else values
+
+    def _with_function_arguments(self, ref: ClassRef, ins, args: list[Value], call: A.Call,
+                                 outputs: int | None):
+        """A call with functions among its arguments (spec 12.4.2): run while flattening,
+        on the arguments' values (parameters become structural); pml compiles no function
+        that takes a function."""
+        def known(v: Value, what: str) -> Value:
+            if isinstance(v, FunctionVal):
+                return FunctionVal(v.ref, tuple((n, known(x, f"the argument '{n}' of "
+                                                             f"'{v.ref.full_name}'"))
+                                               for n, x in v.bound))
+            try:
+                return from_python(self.fold(v, call.span, what))
+            except InstantiationError as e:
+                raise FlattenError(
+                    "F409", f"'{ref.full_name}' takes a function argument, so pml runs it "
+                            f"while translating, and {what} is not known then "
+                            f"({e.diagnostics[0].message})", call.span,
+                    hint="pass parameters or constants to a function that takes a "
+                         "function") from None
+
+        values = [known(a, f"the argument '{p.name}'") for p, a in zip(ins, args)]
+        result = self.ev.interpret(ref, values, call.span, outputs)
+        if result is None:
+            raise FlattenError("F409", f"pml cannot run '{ref.full_name}', which takes a "
+                                       f"function argument, while translating", call.span)
+        return result
 
     def _run_now(self, ref: ClassRef, ins, args: list[Value], call: A.Call,
                  outputs: int | None, why: FlattenError):

@@ -100,6 +100,8 @@ class ExpressionLowering:
             match expr:  # the most frequent first
                 case A.ComponentRef():
                     return self.lower_ref(expr, env)
+                case A.FunctionPartial(func=func, named=named):
+                    return self.function_argument(func, named, env, expr.span)
                 case A.BinaryOp():
                     return self._binary(expr, env)
                 case A.IntegerLit(value=v):
@@ -142,6 +144,10 @@ class ExpressionLowering:
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
         """A call (implemented by `frontend.calls.CallLowering`)."""
+        raise NotImplementedError
+
+    def function_argument(self, func: A.Name, named, env: Env, span) -> Value:
+        """A function partial application (implemented by `frontend.calls.CallLowering`)."""
         raise NotImplementedError
 
     # ------------------------------------------------------------------ evaluation

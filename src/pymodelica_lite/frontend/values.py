@@ -77,7 +77,16 @@ class RecordVal:
         raise KeyError(name)
 
 
-Value = Any  # F.Expr | ArrayVal | InstRef | RecordVal
+@dataclass(frozen=True, slots=True, eq=False)
+class FunctionVal:
+    """A function passed as an argument (spec 12.4.2): `function g(p = 1)` is `g` with its
+    input `p` bound, by name, to a value."""
+
+    ref: Any  # scope.ClassRef of the function
+    bound: tuple[tuple[str, Any], ...] = ()
+
+
+Value = Any  # F.Expr | ArrayVal | InstRef | RecordVal | FunctionVal
 
 
 def shape_of(v: Value) -> tuple[int, ...]:
