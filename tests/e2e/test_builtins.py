@@ -591,7 +591,28 @@ def _check_string(m: pml.Model) -> None:
     _close(r, "x", np.exp(-r.time), STATE)
 
 
+_INSTANCE_NAME = """
+model M
+  block B
+    parameter String name = getInstanceName();
+    Real y = if name == "M.b" then 1 else 0;
+  end B;
+  B b;
+  parameter String top = getInstanceName();
+  Real y = if top == "M" then 2 else 0;
+end M;
+"""
+
+
+def _check_instance_name(m: pml.Model) -> None:
+    """The model's name, then the path of the instance the call is written in."""
+    r = _run(m)
+    _close(r, "y", 2.0)
+    _close(r, "b.y", 1.0)
+
+
 OPERATOR_CASES = {
+    "getInstanceName": Case(_INSTANCE_NAME, _check_instance_name),
     "der": Case(_DER, _check_der),
     "pre": Case(_PRE, _check_pre),
     "edge": Case(_EDGE_BODY.format(op="edge"), _check_edge_body),

@@ -392,3 +392,41 @@ def test_function_arguments_bound_to_variables_are_refused():
     d = info.value.diagnostics[0]
     assert d.code == "F409"
     assert "takes a function argument" in d.message and "'k'" in d.message
+
+
+REDECLARED_CONDITION = """
+package RC
+  model Heater
+    parameter Real q = 1;
+    Real p;
+  equation
+    p = q;
+  end Heater;
+  model StrongHeater
+    extends Heater(q = 5);
+  end StrongHeater;
+  model Base
+    parameter Boolean internal = true;
+    replaceable Heater heater if internal;
+    Real total(start = 0, fixed = true);
+  equation
+    der(total) = if internal then 1 else 2;
+  end Base;
+  model M
+    extends Base(internal = false, redeclare StrongHeater heater);
+  end M;
+  model On
+    extends Base(redeclare StrongHeater heater);
+  end On;
+end RC;
+"""
+
+
+def test_a_redeclared_conditional_component_keeps_its_condition():
+    """`redeclare StrongHeater heater` keeps `if internal` of the declaration it replaces
+    (spec 7.3): with internal = false there is no heater (the MSL's DC machines'
+    thermalAmbient with useThermalPort = true)."""
+    names = {v.name for v in pml.flatten("RC.M", source=REDECLARED_CONDITION).variables}
+    assert "heater.p" not in names and "total" in names
+    on = {v.name: v for v in pml.flatten("RC.On", source=REDECLARED_CONDITION).variables}
+    assert on["heater.q"].binding.value == 5

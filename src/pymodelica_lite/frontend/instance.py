@@ -648,12 +648,12 @@ class InstComponent:
     def enabled(self) -> bool:
         """False for a conditional component whose condition is false (spec 4.4.5)."""
         if self._enabled is None:
-            cond = self.element.decl.condition
+            cond = self.element.condition()
             if cond is None:
                 self._enabled = True
             else:
                 self._enabled = self.owner.ctx.evaluator.condition(
-                    cond, self.element.env, f"the condition of '{self.path}'")
+                    cond[0], cond[1], f"the condition of '{self.path}'")
         return self._enabled
 
     def indices(self) -> list[tuple[int, ...]]:
@@ -680,7 +680,7 @@ class InstComponent:
         is neither conditional nor an array (nothing can end it), and else after
         _MAX_NESTING repetitions (a condition or size on a parameter that decreases)."""
         decl, seen = self.element.decl, 0
-        bounded = decl.condition is not None or bool(self.element.subscripts())
+        bounded = self.element.condition() is not None or bool(self.element.subscripts())
         comp = self.owner.owner
         while comp is not None:
             if comp.element.decl is decl:

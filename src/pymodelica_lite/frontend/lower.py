@@ -430,7 +430,7 @@ class ExpressionLowering:
                 "F406", f"'{comp.path}' is a conditional component that is not present "
                         f"(its condition is false)", cref.span,
                 hint="a disabled conditional component may only appear in connect equations")
-        if comp.element.decl.condition is not None and not self._in_connect:
+        if comp.element.condition() is not None and not self._in_connect:
             raise FlattenError(
                 "F406", f"'{comp.path}' is a conditional component: it may only be modified or "
                         f"used in connect equations (spec 4.4.5), not in expressions", cref.span,

@@ -124,6 +124,14 @@ class ComponentElement:
     def prefixes(self) -> A.ElementPrefixes:
         return self.clause.prefixes
 
+    def condition(self) -> tuple[A.Expr, Env] | None:
+        """The condition of a conditional component and the scope it is evaluated in; a
+        redeclaration (which cannot have one) keeps the condition of the element it
+        replaces, in that element's scope (spec 7.3)."""
+        if self.decl.condition is not None:
+            return self.decl.condition, self.env
+        return self.original.condition() if self.original is not None else None
+
     def subscripts(self) -> list[tuple[A.Subscript, Env]]:
         """The array dimensions with the scope each is evaluated in: the declaration's own
         (type subscripts first), or, for a redeclaration without any, those of the
