@@ -133,3 +133,22 @@ def test_solve_one_nonlinear_equation_of_a_partially_applied_function():
     res = _simulate("Root", ROOT_FINDING, stop_time=1, intervals=2)
     assert 0 < res["u"][0] < 1
     np.testing.assert_allclose(res["residue"], 0, atol=1e-12)
+
+
+def test_dc_machine_with_a_thermal_port_has_no_internal_ambient():
+    """Machines.Examples.DCMachines.DCPM_Temperature (useThermalPort = true: the
+    redeclared thermalAmbient keeps its condition 'if not useThermalPort' and is absent):
+    the armature's power is the mechanical power, the rotor's kinetic power, the power
+    stored in the armature inductance and the losses at every point, and the losses heat
+    the winding from the ambient 20 degC."""
+    res = _simulate("Modelica.Electrical.Machines.Examples.DCMachines.DCPM_Temperature")
+    assert not [n for n in res.names if n.startswith("dcpm.thermalAmbient.")]
+    pb = "dcpm.powerBalance."
+    total = res[pb + "powerMechanical"] + res[pb + "powerInertiaRotor"] + \
+        res[pb + "powerInertiaStator"] + res[pb + "lossPowerTotal"] + \
+        res["dcpm.la.v"] * res["dcpm.la.i"]
+    np.testing.assert_allclose(res[pb + "powerArmature"], total, rtol=0,
+                               atol=1e-9 * np.max(np.abs(total)))
+    T = res["dcpm.ra.T_heatPort"]
+    np.testing.assert_allclose(T[0], 293.15, rtol=1e-9)
+    assert T[-1] > 340 and np.all(np.diff(T) > -1e-6)
