@@ -430,3 +430,47 @@ def test_a_redeclared_conditional_component_keeps_its_condition():
     assert "heater.p" not in names and "total" in names
     on = {v.name: v for v in pml.flatten("RC.On", source=REDECLARED_CONDITION).variables}
     assert on["heater.q"].binding.value == 5
+
+
+SIZES_FROM_CALLS = """
+package SC
+  function points "the smallest power of 2 at or above n"
+    input Real n;
+    output Integer m = 1;
+  algorithm
+    while m < n loop
+      m := 2*m;
+    end while;
+  end points;
+  function check "no outputs, a local variable: run while translating"
+    input Real t[:];
+  protected
+    Integer k = size(t, 1);
+  algorithm
+    for i in 2:k loop
+      assert(t[i] >= t[i - 1], "not increasing");
+    end for;
+  end check;
+  model M
+    parameter Real f = 5;
+    parameter Real t[3] = {0, 1, 2};
+    final parameter Integer ns = points(f);
+    Real buf[ns](each start = 1, each fixed = true);
+  initial algorithm
+    check(t);
+  equation
+    der(buf) = -buf;
+  end M;
+end SC;
+"""
+
+
+@pytest.mark.parametrize("f, n", [(5, 8), (9, 16)])
+def test_an_array_size_from_a_parameter_bound_to_a_function_call(f, n):
+    """`ns = points(f)` of a parameter f, used as a size: the call is run when the size is
+    needed (MSL's RealFFT: ns = realFFTsamplePoints(f_max, f_res)); `check(t)`, without
+    outputs but with a local variable, is run while translating."""
+    res = pml.compile("SC.M", source=SIZES_FROM_CALLS, parameters={"f": f}).simulate(
+        stop_time=1, intervals=2)
+    assert f"buf[{n}]" in res.names and f"buf[{n + 1}]" not in res.names
+    np.testing.assert_allclose(res[f"buf[{n}]"], np.exp(-res["time"]), rtol=1e-4)

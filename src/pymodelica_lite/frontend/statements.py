@@ -14,7 +14,7 @@ from ..syntax import ast as A
 from .calls import CallLowering, function_signature, with_locals
 from .lower import lookup_function
 from .scope import Env
-from .values import ArrayVal, InstRef, RecordVal, Value
+from .values import ArrayVal, InstRef, RecordVal, Value, from_python
 
 
 def _targets(v, span) -> list[F.Expr]:
@@ -130,10 +130,12 @@ class Lowering(CallLowering):
         if x is not None:
             return [] if x.function == "ModelicaInternal_print" else None
         ins, outs = function_signature(target)
+        if outs:
+            return None
         inst = env.scope.package_instance(target)
-        if outs or len(inst.component_elements()) != len(ins):
-            return None  # outputs or protected variables: lowered as a call (or refused)
         args = self.match_arguments(ins, call, env, f"'{target.full_name}'")
+        if len(inst.component_elements()) != len(ins):
+            return self._run_without_outputs(target, args, call)
         local = inst.env
         for p, a in zip(ins, args):
             local = local.with_iterator(p.name, a)
@@ -143,6 +145,21 @@ class Lowering(CallLowering):
                 out.extend(self.lower_statements(section.node.statements,
                                                  with_locals(section.env, local)))
         return out
+
+    def _run_without_outputs(self, target, args, call: A.Call) -> list[F.Statement]:
+        """A function without outputs but with protected variables (the MSL's
+        `BooleanTable.isValidTable(table)`): run now, on the arguments' values (parameters
+        become structural); it leaves nothing to the model."""
+        try:
+            known = [from_python(self.fold(a, call.span, "an argument")) for a in args]
+        except InstantiationError as e:
+            raise FlattenError("F409", f"'{target.full_name}' has no outputs but local "
+                                       f"variables: pml runs such a call while translating, "
+                                       f"and {e.diagnostics[0].message}", call.span) from None
+        if self.ev.interpret(target, known, call.span, 0) is None:
+            raise FlattenError("F409", f"pml cannot run '{target.full_name}' (no outputs, "
+                                       f"local variables) while translating", call.span)
+        return []
 
     def _for(self, indices, body, env: Env) -> list[F.Statement]:
         it = indices[0]

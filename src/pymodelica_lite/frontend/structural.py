@@ -65,7 +65,33 @@ class StructuralEvaluator:
                               "expressions",
                          notes=[Note(f"'{name}' is declared here", comp.span)])
         with self._guard(name, what, span, f"the value of '{name}' depends on itself"):
-            return fold(self.parameter_value(comp, idx, span, what), span, what, self)
+            value = self.parameter_value(comp, idx, span, what)
+            return fold(self._calls_run(value, span, what), span, what, self)
+
+    def _calls_run(self, v: Value, span, what: str) -> Value:
+        """`v` with its calls of Modelica functions on arguments known now replaced by
+        their results (a parameter bound to `f(p)` of parameters p was left a call when
+        it was lowered: `ns = realFFTsamplePoints(f_max, f_res)` as an array size)."""
+        run = lambda x: self._calls_run(x, span, what)  # noqa: E731
+        match v:
+            case ArrayVal(shape=shape, items=items):
+                return ArrayVal(shape, tuple(run(x) for x in items))
+            case F.Call(func=f, args=args, index=1, part=""):
+                ref = self.functions.function_of(f)
+                if ref is None:
+                    return F.Call(f, tuple(run(a) for a in args))
+                known = [from_python(fold(run(a), span, what, self)) for a in args]
+                result = self.interpret(ref, known, span)
+                return result if result is not None else v
+            case F.Binary(op=op, left=a, right=b):
+                return F.Binary(op, run(a), run(b))
+            case F.Unary(op=op, operand=a):
+                return F.Unary(op, run(a))
+            case F.IfExp(condition=c, then=t, else_=e):
+                return F.IfExp(run(c), run(t), run(e))
+            case F.ArrayLit(elements=els):
+                return F.ArrayLit(tuple(run(x) for x in els))
+        return v
 
     def constant_value(self, comp: InstComponent, idx: tuple[int, ...],
                        span: Span | None) -> Value:
