@@ -4,7 +4,7 @@ model FixedTranslation "Massless rigid rod: a fixed translation between two fram
   parameter SI.Length r[2] = {1, 0}
     "Vector from frame_a to frame_b, resolved in frame_a";
   final parameter SI.Length l = sqrt(r*r) "Length of the rod";
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   parameter SI.Length zPosition = planarWorld.defaultZPosition "z position of the rod (animation)";
   SI.Position r0[2] "Vector from frame_a to frame_b, resolved in the world frame";
   Real R[2, 2] "Rotation matrix from frame_a to the world frame";
@@ -21,4 +21,6 @@ equation
   frame_a.fx + frame_b.fx = 0;
   frame_a.fy + frame_b.fy = 0;
   frame_a.t + frame_b.t + r0[1]*frame_b.fy - r0[2]*frame_b.fx = 0;
+  annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi, visible = animate,
+    graphics = {Line(points = {{0, 0}, {r[1], r[2]}}, color = {100, 100, 100}, thickness = 3)}));
 end FixedTranslation;

@@ -12,7 +12,7 @@ model SpringDamper "Linear spring and damper between two frames, along the world
   parameter SI.Position s_relx0 = 0 "Unstretched spring length in x direction";
   parameter SI.Position s_rely0 = 0 "Unstretched spring length in y direction";
   parameter SI.Angle phi_rel0 = 0 "Unstretched spring angle";
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   SI.Position s_relx(final stateSelect=stateSelect) "Distance from frame_a to frame_b along x";
   SI.Position s_rely(final stateSelect=stateSelect) "Distance from frame_a to frame_b along y";
   SI.Angle phi_rel(final stateSelect=stateSelect, start=0) "Angle of frame_b relative to frame_a";
@@ -42,7 +42,9 @@ equation
   frame_b.t = tau;
   // massless: the torques balance about frame_a, with the lever of the force at frame_b
   frame_a.t + frame_b.t + s_relx*frame_b.fy - s_rely*frame_b.fx = 0;
-  annotation(Documentation(info="<html><p>The spring and damper act along the axes of the
+  annotation(__pml_shape(visible = animate,
+    graphics = {Line(points = {{frame_a.x, frame_a.y}, {frame_b.x, frame_b.y}}, color = {0, 160, 0}, thickness = 1.5)}),
+    Documentation(info="<html><p>The spring and damper act along the axes of the
 world frame. Unlike a pure torque pair, the reaction torque on frame_a includes the moment of
 the force pair (the element is massless and free of torque as a whole).</p></html>"));
 end SpringDamper;
