@@ -14,7 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from ..errors import FlattenError
+from ..diagnostics import Note
+from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
@@ -25,10 +26,12 @@ from .operators import binary
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
 from .values import (
     ArrayVal,
+    FunctionVal,
     InstRef,
     RecordVal,
     Value,
     array_map,
+    from_python,
     from_rows,
     index_tuples,
     shape_of,
@@ -50,6 +53,10 @@ class CallLowering(ExpressionLowering):
     """Expressions with calls (see the module docstring)."""
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
+        if not call.func.is_global and len(call.func.parts) == 1:
+            fv = env.iterators.get(call.func.parts[0].name)
+            if isinstance(fv, FunctionVal):  # a functional input called (spec 12.4.2)
+                return self._function_call(fv.ref, call, env, bound=fv.bound)
         target = lookup_function(call.func, env)
         if isinstance(target, str):
             return self._builtin(target, call, env)
@@ -61,6 +68,30 @@ class CallLowering(ExpressionLowering):
             raise FlattenError("F404", f"'{call.func.dotted}' is a {kind.value}, not a function",
                                call.span)
         return self._function_call(rt.base, call, env)
+
+    def function_argument(self, func: A.Name, named, env: Env, span) -> FunctionVal:
+        """`function g(p = v)` as an argument (spec 12.4.2.1): the function `g` with the
+        inputs named bound to their values; they must be inputs of `g`."""
+        cref = A.ComponentRef(parts=tuple(A.RefPart(name=n, span=func.span)
+                                          for n in func.parts),
+                              is_global=func.is_global, span=func.span)
+        target = lookup_function(cref, env)
+        if isinstance(target, str):
+            raise FlattenError("F409", f"the built-in '{target}' cannot be passed as a function "
+                                       f"argument", span, hint="wrap it in a Modelica function")
+        ref = resolve_type(target).base
+        if ref.restriction not in (A.Restriction.FUNCTION, A.Restriction.OPERATOR_FUNCTION):
+            raise FlattenError("F404", f"'{func}' is a {ref.restriction.value}, not a "
+                                       f"function", span)
+        ins, _ = function_signature(ref)
+        names = [p.name for p in ins]
+        bound = []
+        for na in named:
+            if na.name not in names:
+                raise FlattenError("F404", f"'{ref.full_name}' has no input '{na.name}'",
+                                   na.span, hint="its inputs are: " + ", ".join(names))
+            bound.append((na.name, self.lower(na.value, env)))
+        return FunctionVal(ref, tuple(bound))
 
     # ------------------------------------------------------------------ built-ins
     def _builtin(self, name: str, call: A.Call, env: Env) -> Value:
@@ -79,6 +110,8 @@ class CallLowering(ExpressionLowering):
         if not b.runs:
             raise FlattenError("F409", f"{name}() is outside the subset: pml cannot simulate it "
                                        f"yet (spec {b.spec})", call.span)
+        if name == "getInstanceName":
+            return F.Lit(_instance_name(env))
         if name == "smooth":
             order = self.lower(call.args[0], env)
             return array_map(lambda e: F.Call("smooth", (order, e)),
@@ -145,15 +178,19 @@ class CallLowering(ExpressionLowering):
 
     # ------------------------------------------------------------------ functions
     def match_arguments(self, params: list[ComponentElement], call: A.Call, env: Env,
-                        what: str) -> list[Value]:
-        """Positional, then named, then default arguments (spec 12.4.1)."""
+                        what: str, bound=()) -> list[Value]:
+        """Positional, then named, then default arguments (spec 12.4.1); `bound` are the
+        (name, value) of the inputs a function argument binds (spec 12.4.2.1)."""
         slots: list[Value | None] = [None] * len(params)
-        if len(call.args) > len(params):
-            raise FlattenError("F404", f"{what} takes {len(params)} argument(s), "
-                                       f"{len(call.args)} given", call.span)
-        for i, a in enumerate(call.args):
-            slots[i] = self.lower(a, env)
         names = [p.name for p in params]
+        for n, v in bound:
+            slots[names.index(n)] = v
+        free = [i for i, x in enumerate(slots) if x is None]
+        if len(call.args) > len(free):
+            raise FlattenError("F404", f"{what} takes {len(free)} argument(s), "
+                                       f"{len(call.args)} given", call.span)
+        for i, a in zip(free, call.args):
+            slots[i] = self.lower(a, env)
         for na in call.named:
             if na.name not in names:
                 raise FlattenError("F404", f"{what} has no argument '{na.name}'", na.span,
@@ -191,24 +228,34 @@ class CallLowering(ExpressionLowering):
                                        f"left side has {n} places", call.span)
         return self._function_call(rt.base, call, env, outputs=n)
 
-    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None):
+    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None,
+                       bound=()):
         """The value of the call (its first output), or with `outputs` a list of the first
-        that many outputs."""
+        that many outputs; `bound` as for `match_arguments`."""
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
                                        f"cannot be used in an expression", call.span)
-        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'")
+        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'", bound)
+        if any(isinstance(a, FunctionVal) for a in args):
+            return self._with_function_arguments(ref, ins, args, call, outputs)
         self.check_argument_shapes(ref, ins, args, call.span)
         g = env.scope
         flat_args = tuple(x for p, a in zip(ins, args)
                           for x in self._leaf_args(p, a, g, call.span))
-        if outputs is None and all(_is_literal(a) for a in flat_args) and not any(
-                isinstance(a, (InstRef, RecordVal)) for a in args):
-            result = self.ev.interpret(ref, list(args), call.span)
+        plain = not any(isinstance(a, (InstRef, RecordVal)) for a in args)
+        if plain and all(_is_literal(a) for a in flat_args):
+            result = self.ev.interpret(ref, list(args), call.span, outputs)
             if result is not None:
                 return result
-        sig: Signature = self.ev.specialize(ref, tuple(shape_of(a) for a in args))
+        try:
+            sig: Signature = self.ev.specialize(ref, tuple(shape_of(a) for a in args))
+        except FlattenError as e:
+            if not plain or "is not known from the sizes" not in e.diagnostics[0].message:
+                raise
+            # an output's size depends on an input's value (spec 12.4.4): the arguments
+            # must be known at translation (parameters become structural), the call is run
+            return self._run_now(ref, ins, args, call, outputs, e)
         # the outputs in terms of their leaves; each leaf is one call (the back end runs
         # the body once per call site): an array element `y[2]` or a record field `h.L`
         where: dict[str, tuple[int, str]] = {}
@@ -221,6 +268,57 @@ class CallLowering(ExpressionLowering):
         values = [_map_leaves(v, lambda n: F.Call(sig.name, flat_args, *where[n]))
                   for v in sig.results[:1 if outputs is None else outputs]]
         return values[0] if outputs is None else values
+
+    def _with_function_arguments(self, ref: ClassRef, ins, args: list[Value], call: A.Call,
+                                 outputs: int | None):
+        """A call with functions among its arguments (spec 12.4.2): run while flattening,
+        on the arguments' values (parameters become structural); pml compiles no function
+        that takes a function."""
+        def known(v: Value, what: str) -> Value:
+            if isinstance(v, FunctionVal):
+                return FunctionVal(v.ref, tuple((n, known(x, f"the argument '{n}' of "
+                                                             f"'{v.ref.full_name}'"))
+                                               for n, x in v.bound))
+            try:
+                return from_python(self.fold(v, call.span, what))
+            except InstantiationError as e:
+                raise FlattenError(
+                    "F409", f"'{ref.full_name}' takes a function argument, so pml runs it "
+                            f"while translating, and {what} is not known then "
+                            f"({e.diagnostics[0].message})", call.span,
+                    hint="pass parameters or constants to a function that takes a "
+                         "function") from None
+
+        values = [known(a, f"the argument '{p.name}'") for p, a in zip(ins, args)]
+        result = self.ev.interpret(ref, values, call.span, outputs)
+        if result is None:
+            raise FlattenError("F409", f"pml cannot run '{ref.full_name}', which takes a "
+                                       f"function argument, while translating", call.span)
+        return result
+
+    def _run_now(self, ref: ClassRef, ins, args: list[Value], call: A.Call,
+                 outputs: int | None, why: FlattenError):
+        """The value of a call whose output sizes depend on its inputs' values: run on the
+        arguments' values (F409 `why`, said more fully, when they are not known)."""
+        d = why.diagnostics[0]
+        known = []
+        for p, a in zip(ins, args):
+            try:
+                known.append(from_python(self.fold(a, call.span, f"the argument '{p.name}'")))
+            except InstantiationError as e:
+                raise FlattenError(
+                    "F409", f"{d.message}: they depend on the value of the argument "
+                            f"'{p.name}', which is not known at translation "
+                            f"({e.diagnostics[0].message})", call.span,
+                    hint="pass parameters or constants to a function whose output sizes "
+                         "depend on its inputs' values",
+                    notes=[Note("the size is declared here", d.span)]) from None
+        result = self.ev.interpret(ref, known, call.span, outputs)
+        if result is None:
+            raise FlattenError("F409", f"{d.message}, and pml cannot run the function while "
+                                       f"translating", call.span, hint=d.hint,
+                               notes=[Note("the size is declared here", d.span)])
+        return result
 
     def _leaf_args(self, param: ComponentElement, value: Value, g: LookupScope,
                    span) -> list[F.Expr]:
@@ -266,18 +364,25 @@ class CallLowering(ExpressionLowering):
         return RecordVal(ref.full_name, tuple((f.name, v) for f, v in zip(fields, values)))
 
     # ------------------------------------------------------------------ sizes
-    def declared_sizes(self, el: ComponentElement, env: Env, *,
-                       strict: bool = False) -> tuple[int | None, ...]:
+    def declared_sizes(self, el: ComponentElement, env: Env, *, strict: bool = False,
+                       local_names: frozenset[str] = frozenset()) -> tuple[int | None, ...]:
         """The declared sizes of a function variable (None for ':' or a size that cannot be
-        evaluated here, such as one given by an input's value); `strict`: an error in the
-        size expression itself (an unknown name, say) is reported, not taken as unknown."""
+        evaluated here, such as one given by an input's value: a size that reads one of
+        the function's `local_names` is not a model variable of that name); `strict`: an
+        error in the size expression itself (an unknown name, say) is reported, not taken
+        as unknown."""
         out: list[int | None] = []
         for s in (*el.clause.type_subscripts, *el.decl.subscripts):
             if isinstance(s, A.Colon):
                 out.append(None)
                 continue
             try:
-                n = self.evaluate(s, with_locals(el.env, env), f"the size of '{el.name}'")
+                v = self.lower(s, with_locals(el.env, env))
+                if local_names and not isinstance(v, ArrayVal) and \
+                        F.variable_names(v) & local_names:
+                    out.append(None)
+                    continue
+                n = self.fold(v, s.span, f"the size of '{el.name}'")
                 if isinstance(n, bool) or not isinstance(n, int) or n < 0:
                     raise FlattenError("F404", f"the size of '{el.name}' must be a non-negative "
                                                f"Integer, found {n!r}", s.span)
@@ -358,6 +463,19 @@ def _literal_syntax(value, span) -> A.Expr:
     if isinstance(value, int):
         return A.IntegerLit(value=value, span=span)
     return A.RealLit(text=repr(float(value)), span=span)
+
+
+def _instance_name(env: Env) -> str:
+    """getInstanceName() where `env`'s code is (spec 3.7.4): the name of the model being
+    translated, then the path of the instance the call is written in ("Model.a.b"); in a
+    function, the function's name."""
+    inst = env.instance
+    if inst.path is None:
+        return inst.full_name
+    root = inst
+    while root.owner is not None:
+        root = root.owner.owner
+    return f"{root.full_name}.{inst.path}" if inst.path else root.full_name
 
 
 def _conversion(name: str, args: list[Value]) -> Value:

@@ -22,6 +22,7 @@ from ..diagnostics import Diagnostic, Note, Span, register_source
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
+from ..flat.balance import equation_variables
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
 from .connections import ConnectStatement, connection_equations
@@ -184,6 +185,7 @@ class _Flattener:
                                    created=lambda inst: setattr(env, "instance", inst))
         self.instance(top, _Prefix())
         self.equations.extend(connection_equations(self.connects, self.flow_vars, self.lw))
+        self._present_bus_signals()
         functions = self.ev.functions.collect([
             *self.variables, *self.equations, *self.initial_equations, *self.algorithms,
             *self.initial_algorithms])
@@ -197,6 +199,52 @@ class _Flattener:
             structural_parameters=tuple(sorted(self.ev.structural)),
             drawing=self.drawing.drawing(top),
         )
+
+    def _present_bus_signals(self) -> None:
+        """Drop the signals declared in expandable connectors that are only potentially
+        present (spec 9.1.3): those whose connection set (the connects between buses)
+        holds no variable of another connector and that no other equation, algorithm or
+        binding uses; their connection equations go with them."""
+        bus = set()
+        for v in self.variables:
+            entry = self.ev.leaves.get(v.name)
+            comp = entry[0] if entry is not None else None
+            if comp is not None and comp.owner is not None and \
+                    comp.owner.definition.restriction is A.Restriction.EXPANDABLE_CONNECTOR \
+                    and comp.prefix.variability not in (A.Variability.PARAMETER,
+                                                        A.Variability.CONSTANT):
+                bus.add(v.name)
+        if not bus:
+            return
+        parent: dict[str, str] = {}
+
+        def root(n: str) -> str:
+            while parent.get(n, n) != n:
+                n = parent[n]
+            return n
+
+        links, used = [], set()
+        for eq in self.equations:
+            if isinstance(eq, F.FlatEquation) and eq.origin.kind is \
+                    F.OriginKind.CONNECT_EQUALITY and isinstance(eq.lhs, F.Var) and \
+                    isinstance(eq.rhs, F.Var):
+                links.append(eq)
+                parent[root(eq.lhs.name)] = root(eq.rhs.name)
+            else:
+                equation_variables(eq, used)
+        for eq in self.initial_equations:
+            equation_variables(eq, used)
+        for alg in (*self.algorithms, *self.initial_algorithms):
+            _statement_variables(alg.statements, used)
+        for v in self.variables:
+            if v.binding is not None:
+                used |= F.variable_names(v.binding)
+        linked = {n for eq in links for n in (eq.lhs.name, eq.rhs.name)}
+        present = {root(n) for n in linked | used if n not in bus or n in used}
+        gone = {n for n in bus if root(n) not in present}
+        self.variables = [v for v in self.variables if v.name not in gone]
+        dropped = {id(eq) for eq in links if eq.lhs.name in gone}
+        self.equations = [eq for eq in self.equations if id(eq) not in dropped]
 
     # ------------------------------------------------------------------ components
     def instance(self, inst: ClassInstance, prefix: _Prefix) -> None:
@@ -450,6 +498,9 @@ class _Flattener:
                         f"({', '.join(map(str, counts))} and {_count(else_eqs)} in 'else')",
                 eq.span, hint="with a condition that changes during simulation every branch "
                               "must have the same number of equations (add an 'else')")
+        if not in_when and any(isinstance(x, F.FlatIfEquation)
+                               for body in (*(b for _, b in branches), else_eqs) for x in body):
+            return _unnested(branches, else_eqs, origin, eq.span)
         return [F.FlatIfEquation(tuple(branches), tuple(else_eqs), origin, eq.span)]
 
     def _is_parameter_expr(self, e: F.Expr) -> bool:
@@ -460,6 +511,8 @@ class _Flattener:
             comp = entry[0]
             if comp.prefix.variability not in (A.Variability.PARAMETER, A.Variability.CONSTANT):
                 return False
+            if _computed_at_initialization(comp):
+                return False  # its value is known after initialization, not now
         return not _has_dynamic_call(e)
 
     def _call_equation(self, call: A.Call, env: Env, origin, span: Span, in_when: bool):
@@ -591,6 +644,49 @@ def _scalar_attr(v: Value, name: str, comp: InstComponent) -> F.Expr:
     return v
 
 
+def _unnested(branches, else_eqs, origin, span) -> list[F.AnyEquation]:
+    """An if-equation with if-equations in its branches as one if-equation per equation
+    place, the conditions joined: `if a then (if b then e1 else e2) else e3` is
+    `if a and b then e1 elseif a then e2 else e3` (the k-th equations of the branches
+    form the k-th equation, as for any if-equation). Other items of the branches (asserts)
+    stay in an if-equation of their own."""
+    out: list[F.AnyEquation] = []
+    others = [(c, tuple(x for x in body if not isinstance(x, (F.FlatEquation,
+                                                             F.FlatIfEquation))))
+              for c, body in branches]
+    other_else = tuple(x for x in else_eqs if not isinstance(x, (F.FlatEquation,
+                                                               F.FlatIfEquation)))
+    if other_else or any(b for _, b in others):
+        out.append(F.FlatIfEquation(tuple(others), other_else, origin, span))
+    for chain, last in _joined(branches, else_eqs):
+        out.append(F.FlatIfEquation(tuple((c, (e,)) for c, e in chain), (last,), origin,
+                                    span))
+    return out
+
+
+def _places(body):
+    """The equation places of an if-equation's branch: for each equation, the chain of
+    (condition, equation) that gives it and the equation when no condition holds."""
+    for x in body:
+        if isinstance(x, F.FlatEquation):
+            yield [], x
+        elif isinstance(x, F.FlatIfEquation):
+            yield from _joined(x.branches, x.else_body)
+
+
+def _joined(branches, else_body):
+    """The places of an if-equation (see `_places`), its branches' places joined."""
+    places = [list(_places(list(b))) for _, b in branches]
+    for k, (conds, last) in enumerate(_places(list(else_body))):
+        chain = []
+        for (c, _), ps in zip(branches, places):
+            inner, inner_last = ps[k]
+            chain.extend((F.Binary("and", c, d), e) for d, e in inner)
+            chain.append((c, inner_last))
+        chain.extend(conds)
+        yield chain, last
+
+
 def _count(eqs) -> int:
     n = 0
     for e in eqs:
@@ -601,6 +697,43 @@ def _count(eqs) -> int:
         elif isinstance(e, F.FlatWhenEquation):
             n += _count(e.branches[0][1]) if e.branches else 0
     return n
+
+
+def _statement_variables(stmts, out: set[str]) -> None:
+    """The names of the variables that algorithm statements read or assign, into `out`."""
+    for st in stmts:
+        match st:
+            case F.FlatAssign(target=t, value=v):
+                out |= F.variable_names(t) | F.variable_names(v)
+            case F.FlatCallStatement(call=c):
+                out |= F.variable_names(c)
+            case F.FlatIfStatement(branches=bs, else_body=eb):
+                for c, body in bs:
+                    out |= F.variable_names(c)
+                    _statement_variables(body, out)
+                _statement_variables(eb, out)
+            case F.FlatWhenStatement(branches=bs):
+                for c, body in bs:
+                    out |= F.variable_names(c)
+                    _statement_variables(body, out)
+            case F.FlatForStatement(range=r, body=body):
+                out |= F.variable_names(r)
+                _statement_variables(body, out)
+            case F.FlatWhileStatement(condition=c, body=body):
+                out |= F.variable_names(c)
+                _statement_variables(body, out)
+
+
+def _computed_at_initialization(comp) -> bool:
+    """A parameter without binding whose `fixed = false`: initialization computes it (its
+    initial equations or initial algorithm), so the flat model cannot use its value (spec
+    8.6); an if-equation on it stays an if-equation, constant during the run."""
+    if comp.prefix.variability is not A.Variability.PARAMETER or comp.mod.binding is not None:
+        return False
+    fixed = comp.mod.sub("fixed")
+    if fixed is None or fixed.binding is None:
+        return False
+    return isinstance(fixed.binding.expr, A.BoolLit) and fixed.binding.expr.value is False
 
 
 def _var_names(e) -> list[str]:

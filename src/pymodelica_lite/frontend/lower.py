@@ -100,6 +100,8 @@ class ExpressionLowering:
             match expr:  # the most frequent first
                 case A.ComponentRef():
                     return self.lower_ref(expr, env)
+                case A.FunctionPartial(func=func, named=named):
+                    return self.function_argument(func, named, env, expr.span)
                 case A.BinaryOp():
                     return self._binary(expr, env)
                 case A.IntegerLit(value=v):
@@ -142,6 +144,10 @@ class ExpressionLowering:
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
         """A call (implemented by `frontend.calls.CallLowering`)."""
+        raise NotImplementedError
+
+    def function_argument(self, func: A.Name, named, env: Env, span) -> Value:
+        """A function partial application (implemented by `frontend.calls.CallLowering`)."""
         raise NotImplementedError
 
     # ------------------------------------------------------------------ evaluation
@@ -249,10 +255,29 @@ class ExpressionLowering:
             result = self.lower(expr.else_value, env)
         for c, v in reversed(pending):
             if shape_of(v) != shape_of(result):
-                raise FlattenError("F401", "the branches of an if-expression have different "
-                                           "sizes", expr.span)
+                # branches of different sizes: the condition must be a parameter expression,
+                # and only the branch it takes is the value
+                result = v if self._size_condition(c, expr) else result
+                continue
             result = array_map(lambda t, e, c=c: F.IfExp(c, t, e), v, result)
         return result
+
+    def _size_condition(self, c: F.Expr, expr: A.IfExpr) -> bool:
+        """The value of the condition `c` of an if-expression whose branches differ in
+        size (a parameter expression: the parameters it reads become structural)."""
+        try:
+            x = self.fold(c, expr.span, "the condition of an if-expression whose branches "
+                                        "have different sizes")
+        except InstantiationError as e:
+            raise FlattenError("F401", "the branches of an if-expression have different sizes "
+                                       "and its condition is not known at translation: "
+                                       + e.diagnostics[0].message, expr.span,
+                               hint="branches of different sizes need a parameter condition "
+                                    "(Modelica spec, if-expressions)") from None
+        if not isinstance(x, bool):
+            raise FlattenError("F404", f"the condition of an if-expression must be a Boolean, "
+                                       f"found {x!r}", expr.span)
+        return x
 
     def _range(self, expr: A.Range, env: Env) -> Value:
         start = self._bound(expr.start, env, "the start of a range")
@@ -405,7 +430,7 @@ class ExpressionLowering:
                 "F406", f"'{comp.path}' is a conditional component that is not present "
                         f"(its condition is false)", cref.span,
                 hint="a disabled conditional component may only appear in connect equations")
-        if comp.element.decl.condition is not None and not self._in_connect:
+        if comp.element.condition() is not None and not self._in_connect:
             raise FlattenError(
                 "F406", f"'{comp.path}' is a conditional component: it may only be modified or "
                         f"used in connect equations (spec 4.4.5), not in expressions", cref.span,
@@ -457,6 +482,11 @@ class ExpressionLowering:
             return self.ev.constant_value(comp, idx, span)
         name = N.element(comp.path, idx)
         self.ev.leaves[name] = (comp, idx)
+        if comp.prefix.variability is A.Variability.PARAMETER and \
+                comp.type.base.full_name == "String" and comp.mod.binding is not None:
+            # a String parameter is known while flattening (the compiled model has no
+            # strings): `Strings.isEmpty(fileName)` runs then (the MSL's table blocks)
+            return F.Lit(self.ev.variable_value(name, span, f"the String parameter '{name}'"))
         return F.Var(name)
 
     def leaves_of(self, comp: InstComponent, span: Span | None) -> Value:
