@@ -14,15 +14,25 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from ..diagnostics import PmlError
 from ..errors import FlattenError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
 from ..syntax import ast as A
 from . import arrays
+from . import connection_graph as graph
 from .lower import ExpressionLowering, lookup_function
 from .operators import binary
-from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
+from .scope import (
+    ClassRef,
+    ComponentElement,
+    Env,
+    LookupScope,
+    lookup_class,
+    lookup_first,
+    resolve_type,
+)
 from .values import (
     ArrayVal,
     InstRef,
@@ -50,6 +60,9 @@ class CallLowering(ExpressionLowering):
     """Expressions with calls (see the module docstring)."""
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
+        query = _graph_query(call, env)
+        if query is not None:
+            return self._graph_query(query, call, env)
         target = lookup_function(call.func, env)
         if isinstance(target, str):
             return self._builtin(target, call, env)
@@ -61,6 +74,17 @@ class CallLowering(ExpressionLowering):
             raise FlattenError("F404", f"'{call.func.dotted}' is a {kind.value}, not a function",
                                call.span)
         return self._function_call(rt.base, call, env)
+
+    def _graph_query(self, kind: str, call: A.Call, env: Env) -> Value:
+        """`Connections.isRoot(A.R)`, `Connections.rooted(A.R)` (spec 9.4.1) or
+        `cardinality(c)`: a placeholder answered once all connect equations are known."""
+        if len(call.args) != 1 or call.named:
+            what = "a connector" if kind == graph.CARDINALITY else \
+                "an overdetermined record or type in a connector"
+            raise FlattenError("F404", f"{kind}() takes one argument, {what}", call.span)
+        self.graph_queries = True
+        return graph.query(kind, graph.node_name(self.lower(call.args[0], env),
+                                                 call.args[0].span))
 
     # ------------------------------------------------------------------ built-ins
     def _builtin(self, name: str, call: A.Call, env: Env) -> Value:
@@ -199,13 +223,24 @@ class CallLowering(ExpressionLowering):
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
                                        f"cannot be used in an expression", call.span)
         args = self.match_arguments(ins, call, env, f"'{ref.full_name}'")
-        self.check_argument_shapes(ref, ins, args, call.span)
-        g = env.scope
+        return self.apply_function(ref, args, env.scope, call.span, outputs)
+
+    def apply_function(self, ref: ClassRef, args: list[Value], g: LookupScope, span,
+                       outputs: int | None = None):
+        """The call of the function `ref` with the values of all its inputs, in order
+        (as `_function_call`; also used for the generated `equalityConstraint` calls of
+        broken connections, spec 9.4.2)."""
+        ins, _ = function_signature(ref)
+        if outputs is None:
+            mapped = self._vectorized(ref, ins, args, g, span)
+            if mapped is not None:
+                return mapped
+        self.check_argument_shapes(ref, ins, args, span)
         flat_args = tuple(x for p, a in zip(ins, args)
-                          for x in self._leaf_args(p, a, g, call.span))
+                          for x in self._leaf_args(p, a, g, span))
         if outputs is None and all(_is_literal(a) for a in flat_args) and not any(
                 isinstance(a, (InstRef, RecordVal)) for a in args):
-            result = self.ev.interpret(ref, list(args), call.span)
+            result = self.ev.interpret(ref, list(args), span)
             if result is not None:
                 return result
         sig: Signature = self.ev.specialize(ref, tuple(shape_of(a) for a in args))
@@ -221,6 +256,30 @@ class CallLowering(ExpressionLowering):
         values = [_map_leaves(v, lambda n: F.Call(sig.name, flat_args, *where[n]))
                   for v in sig.results[:1 if outputs is None else outputs]]
         return values[0] if outputs is None else values
+
+    def _vectorized(self, ref: ClassRef, ins, args: list[Value], g: LookupScope, span):
+        """A function of scalar inputs called with arrays for some of them is applied
+        element by element (spec 12.4.6), or None where it is not such a call."""
+        if not any(isinstance(a, ArrayVal) for a in args):
+            return None
+        shape = None
+        for el, a in zip(ins, args):
+            if not isinstance(a, ArrayVal) or self.declared_sizes(el, el.env) != () \
+                    or record_type(el) is not None:
+                continue
+            if shape is not None and a.shape != shape:
+                raise FlattenError("F401", f"the arguments of the vectorized call of "
+                                           f"'{ref.full_name}' have different sizes", span)
+            shape = a.shape
+        if shape is None:
+            return None
+        mapped = [i for i, (el, a) in enumerate(zip(ins, args)) if isinstance(a, ArrayVal)
+                  and a.shape == shape and self.declared_sizes(el, el.env) == ()]
+        items = []
+        for k in range(len(index_tuples(shape))):
+            items.append(self.apply_function(
+                ref, [a.items[k] if i in mapped else a for i, a in enumerate(args)], g, span))
+        return ArrayVal(shape, tuple(items))
 
     def _leaf_args(self, param: ComponentElement, value: Value, g: LookupScope,
                    span) -> list[F.Expr]:
@@ -272,12 +331,14 @@ class CallLowering(ExpressionLowering):
         evaluated here, such as one given by an input's value); `strict`: an error in the
         size expression itself (an unknown name, say) is reported, not taken as unknown."""
         out: list[int | None] = []
-        for s in (*el.clause.type_subscripts, *el.decl.subscripts):
+        own = [(s, with_locals(el.env, env)) for s in (*el.clause.type_subscripts,
+                                                       *el.decl.subscripts)]
+        for s, senv in [*own, *_type_dims(el)]:
             if isinstance(s, A.Colon):
                 out.append(None)
                 continue
             try:
-                n = self.evaluate(s, with_locals(el.env, env), f"the size of '{el.name}'")
+                n = self.evaluate(s, senv, f"the size of '{el.name}'")
                 if isinstance(n, bool) or not isinstance(n, int) or n < 0:
                     raise FlattenError("F404", f"the size of '{el.name}' must be a non-negative "
                                                f"Integer, found {n!r}", s.span)
@@ -309,6 +370,33 @@ class CallLowering(ExpressionLowering):
 # operators whose argument must be a variable (spec 3.7.4, 3.7.5: pre, edge and change
 # name a variable's value before an event; der of an expression is outside the subset)
 _OF_A_VARIABLE = frozenset({"der", "pre", "edge", "change"})
+
+
+def _type_dims(el: ComponentElement) -> list:
+    """The array dimensions a function variable's type brings (`type Orientation =
+    Real[3, 3]`), with the scope each is evaluated in; after the declaration's own."""
+    if not el.clause.type_name.parts or el.clause.type_name.parts[0] in _PREDEFINED:
+        return []
+    try:
+        rt = resolve_type(lookup_class(el.clause.type_name, el.env))
+    except PmlError:  # an unknown type is reported where the variable is declared
+        return []
+    return list(rt.dims)
+
+
+_PREDEFINED = frozenset({"Real", "Integer", "Boolean", "String"})
+
+
+def _graph_query(call: A.Call, env: Env) -> str | None:
+    """The graph query a call is (spec 9.4.1; `rooted` alone is the deprecated form, unless
+    the name is declared), or `cardinality` (spec 3.7.4.3, answered with the connects),
+    or None."""
+    name = call.func.dotted
+    if name in graph.QUERIES and (name != graph.CARDINALITY or lookup_first(name, env) is None):
+        return name
+    if name == "rooted" and lookup_first("rooted", env) is None:
+        return graph.ROOTED
+    return None
 
 
 def _check_variables(name: str, v: Value, call: A.Call) -> None:

@@ -23,7 +23,8 @@ from ..flat import ir as F
 from ..flat import names as N
 from ..syntax import ast as A
 from .operators import signed_sum
-from .scope import Env, lookup_first
+from .connection_graph import GraphStatement, OptionalEdge, SpanningForest, span_forest
+from .scope import ClassElement, ClassRef, Env, lookup_first
 from .statements import Lowering
 from .values import ArrayVal, InstRef
 
@@ -45,21 +46,55 @@ class _Primitive:
     flow: bool
     stream: bool
     causality: A.Causality
+    node: str | None = None  # the rel of the overdetermined instance it is part of
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class _Node:
+    """An instance of an overdetermined record or type inside a connector (spec 9.4): a
+    node of the virtual connection graph."""
+
+    rel: str  # relative to the connected connector: ".R"
+    name: str  # the flat name: "rev.frame_a.R"
+    value: object  # its lowered value (an InstRef, or a Var of an overdetermined type)
+    constraint: ClassRef  # its equalityConstraint function
 
 
 def connection_equations(connects: list[ConnectStatement],
                          flow_vars: dict[str, tuple[str, Span]],
-                         lw: Lowering) -> list[F.FlatEquation]:
-    """The equations of the connection sets (see the module docstring); `flow_vars` are
-    the flow variables of the model with the flat name and span of their connector."""
+                         lw: Lowering,
+                         graph_statements: list[GraphStatement] = ()) -> tuple[
+                             list[F.FlatEquation], SpanningForest, dict[str, int]]:
+    """The equations of the connection sets (see the module docstring), the spanning
+    trees of the virtual connection graph (spec 9.4) that decided them, and the number
+    of connects of each connector (by flat name, for `cardinality`); `flow_vars` are the
+    flow variables of the model with the flat name and span of their connector,
+    `graph_statements` the model's `Connections.branch/root/potentialRoot`."""
     leaves = lw.ev.leaves
     order = {name: i for i, name in enumerate(leaves)}
     graph = nx.Graph()
     seen_span: dict[tuple[str, str], Span] = {}
     causal: dict[tuple[str, str], tuple[A.Causality, Span]] = {}
-    for st in connects:
-        pairs = _expand(st, lw)
+    expanded = [(st, *_expand(st, lw)) for st in connects]
+    edges: list[OptionalEdge] = []
+    joined: list[tuple[ConnectStatement, _Node, _Node]] = []
+    for st, _, nodes, _ in expanded:
+        for na, nb in nodes:
+            edges.append(OptionalEdge(na.name, nb.name, len(edges), st.span))
+            joined.append((st, na, nb))
+    forest = span_forest([], edges, list(graph_statements))
+    cardinality: dict[str, int] = {}
+    for _, _, _, ends in expanded:
+        for end in ends:
+            cardinality[end] = cardinality.get(end, 0) + 1
+    broken = {(id(joined[i][0]), joined[i][1].rel) for i in forest.broken}
+    out: list[F.FlatEquation] = []
+    for i in sorted(forest.broken):
+        out.extend(_equality_constraint(*joined[i], lw))
+    for st, pairs, _, _ in expanded:
         for (pa, sa), (pb, sb) in pairs:
+            if pa.node is not None and (id(st), pa.node) in broken:
+                continue  # replaced by the equalityConstraint equations
             na, nb = (pa.var, sa), (pb.var, sb)
             graph.add_edge(na, nb)
             seen_span.setdefault(na, st.span)
@@ -70,7 +105,6 @@ def connection_equations(connects: list[ConnectStatement],
     for name in flow_vars:
         graph.add_node((name, INSIDE))
     flows = flow_vars
-    out: list[F.FlatEquation] = []
     sets = sorted((sorted(c, key=lambda n: (order.get(n[0], 0), n[1])) for c in
                    nx.connected_components(graph)), key=lambda s: (order.get(s[0][0], 0), s[0][1]))
     for members in sets:
@@ -79,7 +113,17 @@ def connection_equations(connects: list[ConnectStatement],
         else:
             _check_causality(members, causal)
             out.extend(_equalities(members, seen_span))
-    return out
+    return out, forest, cardinality
+
+
+def _equality_constraint(st: ConnectStatement, a: _Node, b: _Node,
+                         lw: Lowering) -> list[F.FlatEquation]:
+    """`0 = R.equalityConstraint(a, b)` for a connect edge outside the spanning trees
+    (spec 9.4.2), one equation per residue."""
+    value = lw.apply_function(a.constraint, [a.value, b.value], st.env.scope, st.span)
+    items = value.items if isinstance(value, ArrayVal) else (value,)
+    origin = F.EquationOrigin(F.OriginKind.DECLARED, f"equalityConstraint({a.name}, {b.name})")
+    return [F.FlatEquation(F.Lit(0.0), x, origin, st.span) for x in items]
 
 
 def _flow_sum(members, spans, flow_vars: dict[str, tuple[str, Span]]) -> F.FlatEquation:
@@ -161,7 +205,7 @@ def _expand(st: ConnectStatement, lw: Lowering):
         vb = lw.lower_connector(st.b, st.env)
     except FlattenError as e:
         if e.code == "F406":
-            return []  # a connect to a disabled conditional component is removed (4.4.5)
+            return [], [], ()  # a connect to a disabled conditional component is removed (4.4.5)
         raise
     sa, sb = _side(st.a, st.env), _side(st.b, st.env)
     for v, cref in ((va, st.a), (vb, st.b)):
@@ -177,6 +221,7 @@ def _expand(st: ConnectStatement, lw: Lowering):
             hint="arrays of connectors are connected element by element and must have the "
                  "same sizes")
     pa, pb = _primitives(va, "", lw), _primitives(vb, "", lw)
+    nodes_a, nodes_b = _nodes(va, "", lw), _nodes(vb, "", lw)
     ka, kb = {p.rel: p for p in pa}, {p.rel: p for p in pb}
     if set(ka) != set(kb):
         only_a = sorted(set(ka) - set(kb))
@@ -201,7 +246,26 @@ def _expand(st: ConnectStatement, lw: Lowering):
         if p.var == q.var and sa == sb:
             continue
         pairs.append(((p, sa), (q, sb)))
-    return pairs
+    by_rel = {n.rel: n for n in nodes_b}
+    node_pairs = []
+    for n in nodes_a:
+        m = by_rel.get(n.rel)
+        if m is None or m.constraint.full_name != n.constraint.full_name:
+            raise FlattenError(
+                "F420", f"'{n.name}' and '{m.name if m else st.b.dotted + n.rel}' cannot be "
+                        f"connected: they are not of the same overdetermined type", st.span,
+                hint="the overdetermined records of connected connectors must have the same "
+                     "type (spec 9.4.1)")
+        if n.name != m.name:
+            node_pairs.append((n, m))
+    return pairs, node_pairs, tuple(_end_name(v) for v in (va, vb) if _end_name(v))
+
+
+def _end_name(v) -> str | None:
+    """The flat name of a connected connector (for `cardinality`)."""
+    if isinstance(v, InstRef):
+        return v.path
+    return v.name if isinstance(v, F.Var) else None
 
 
 def _rel(r: str) -> str:
@@ -237,20 +301,22 @@ def _is_connector_value(v, leaves) -> bool:
     return False
 
 
-def _primitives(v, rel: str, lw: Lowering) -> list[_Primitive]:
+def _primitives(v, rel: str, lw: Lowering, node: str | None = None) -> list[_Primitive]:
     if isinstance(v, ArrayVal):
         out = []
         for i, item in enumerate(v.items, 1):
-            out.extend(_primitives(item, f"{rel}[{i}]", lw))
+            out.extend(_primitives(item, f"{rel}[{i}]", lw, node))
         return out
     if isinstance(v, F.Var):
         comp, _ = lw.ev.leaves[v.name]
         if comp.prefix.variability in (A.Variability.PARAMETER, A.Variability.CONSTANT):
             return []
         return [_Primitive(rel, v.name, comp.prefix.connector is A.Connector.FLOW,
-                           comp.prefix.connector is A.Connector.STREAM, comp.causality)]
+                           comp.prefix.connector is A.Connector.STREAM, comp.causality, node)]
     if isinstance(v, InstRef):
         inst = v.instance
+        if node is None and equality_constraint(inst) is not None:
+            node = rel
         out = []
         for el in inst.component_elements():
             comp = inst.component(el.name)
@@ -259,6 +325,37 @@ def _primitives(v, rel: str, lw: Lowering) -> list[_Primitive]:
                 continue
             for idx in (comp.indices() if comp.dims else [()]):
                 sub = N.element(f"{rel}.{el.name}", idx)
-                out.extend(_primitives(lw.leaf(comp, idx, comp.span), sub, lw))
+                out.extend(_primitives(lw.leaf(comp, idx, comp.span), sub, lw, node))
         return out
     return []
+
+
+def _nodes(v, rel: str, lw: Lowering) -> list[_Node]:
+    """The instances of overdetermined records in the connector value `v`."""
+    if isinstance(v, ArrayVal):
+        return [n for i, item in enumerate(v.items, 1) for n in _nodes(item, f"{rel}[{i}]", lw)]
+    if not isinstance(v, InstRef):
+        return []
+    inst = v.instance
+    constraint = equality_constraint(inst)
+    if constraint is not None:
+        return [_Node(rel, v.path, v, constraint)]
+    out = []
+    for el in inst.component_elements():
+        comp = inst.component(el.name)
+        if comp.is_builtin or not comp.enabled or el.clause.type_prefix.variability in (
+                A.Variability.PARAMETER, A.Variability.CONSTANT):
+            continue
+        for idx in (comp.indices() if comp.dims else [()]):
+            out.extend(_nodes(lw.leaf(comp, idx, comp.span), N.element(f"{rel}.{el.name}", idx),
+                              lw))
+    return out
+
+
+def equality_constraint(inst) -> ClassRef | None:
+    """The `equalityConstraint` function of an overdetermined record instance (spec
+    9.4.1), or None for any other class instance."""
+    if inst.definition.restriction not in (A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD):
+        return None
+    el = inst.element("equalityConstraint")
+    return el.ref() if isinstance(el, ClassElement) else None

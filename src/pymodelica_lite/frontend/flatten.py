@@ -22,7 +22,9 @@ from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
-from .connections import ConnectStatement, connection_equations
+from .connection_graph import GraphStatement, SpanningForest, has_query, node_name, resolve_queries
+from .calls import function_signature
+from .connections import ConnectStatement, connection_equations, equality_constraint
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
 from .modifiers import EMPTY, Binding, Mod, Redeclaration, merge
@@ -149,6 +151,7 @@ class _Flattener:
         self.algorithms: list[F.FlatAlgorithm] = []
         self.initial_algorithms: list[F.FlatAlgorithm] = []
         self.connects: list[ConnectStatement] = []
+        self.graph_statements: list[GraphStatement] = []
         # flow variable -> (flat name, span) of its connector
         self.flow_vars: dict[str, tuple[str, Span]] = {}
         self.checked_connectors: set[str] = set()
@@ -179,7 +182,11 @@ class _Flattener:
         top = ClassInstance.create(ref, mod, path="", owner=None, ctx=self.ctx,
                                    created=lambda inst: setattr(env, "instance", inst))
         self.instance(top, _Prefix())
-        self.equations.extend(connection_equations(self.connects, self.flow_vars, self.lw))
+        connected, forest, cardinality = connection_equations(
+            self.connects, self.flow_vars, self.lw, self.graph_statements)
+        self.equations.extend(connected)
+        if self.lw.graph_queries:
+            self._answer_graph_queries(forest, cardinality)
         functions = self.ev.functions.collect([
             *self.variables, *self.equations, *self.initial_equations, *self.algorithms,
             *self.initial_algorithms])
@@ -191,6 +198,17 @@ class _Flattener:
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
             structural_parameters=tuple(sorted(self.ev.structural)),
         )
+
+    def _answer_graph_queries(self, forest: SpanningForest, cardinality: dict[str, int]) -> None:
+        """Connections.isRoot/rooted answered from the spanning trees, cardinality from the
+        connects; the if-equations they decide resolved (spec 9.4, 8.3.4)."""
+        def fold(c, span):
+            return self.lw.fold(c, span, "the condition of an if-equation")
+
+        spans = {st.nodes[0]: st.span for st in self.graph_statements}
+        for eqs in (self.equations, self.initial_equations):
+            eqs[:] = resolve_queries(eqs, forest, spans, cardinality, self._is_parameter_expr,
+                                     fold)
 
     # ------------------------------------------------------------------ components
     def instance(self, inst: ClassInstance, prefix: _Prefix) -> None:
@@ -230,7 +248,7 @@ class _Flattener:
                 inst.definition.restriction is A.Restriction.EXPANDABLE_CONNECTOR:
             return
         self.checked_connectors.add(inst.full_name)
-        flows, potentials = _connector_counts(inst)
+        flows, potentials = _connector_counts(inst, self._residue_size)
         if potentials and flows != len(potentials) or flows and not potentials:
             raise FlattenError(
                 "F411", f"the connector '{inst.full_name}' is not balanced: it has {flows} flow "
@@ -239,6 +257,19 @@ class _Flattener:
                 hint="a physical connector pairs each potential variable (e.g. a position) "
                      "with one flow variable (e.g. a force); signals are declared input or "
                      "output", notes=[Note(f"used by '{comp.path}'", comp.span)])
+
+    def _residue_size(self, constraint: ClassRef) -> int:
+        """The size of the output of an equalityConstraint function (spec 9.4.1: a
+        constant)."""
+        _, outs = function_signature(constraint)
+        sizes = self.lw.declared_sizes(outs[0], outs[0].env, strict=True) if outs else None
+        if not outs or len(outs) != 1 or any(n is None for n in sizes) or len(sizes) != 1:
+            raise FlattenError(
+                "F420", f"'{constraint.full_name}' must have one output, a vector 'residue[n]' "
+                        f"of a constant size n", constraint.span,
+                hint="the equalityConstraint of an overdetermined record returns the "
+                     "non-redundant residuals of R1 = R2 (spec 9.4.1)")
+        return sizes[0]
 
     def _prefix(self, outer: _Prefix, comp: InstComponent, inst: ClassInstance) -> _Prefix:
         var = _VARIABILITY[comp.prefix.variability]
@@ -380,7 +411,8 @@ class _Flattener:
                 return _equate(self.lw.lower(lhs, env), self.lw.lower(rhs, env), origin,
                                eq.span, self.lw)
             case A.CallEquation(call=call):
-                return [self._call_equation(call, env, origin, eq.span, in_when)]
+                done = self._call_equation(call, env, origin, eq.span, in_when)
+                return [] if done is None else [done]
             case A.ConnectEquation(a=a, b=b):
                 if in_when:
                     raise FlattenError("F407", "connect cannot be used inside a when-equation",
@@ -417,7 +449,8 @@ class _Flattener:
 
     def _if(self, eq: A.IfEquation, env: Env, origin, in_when: bool) -> list[F.AnyEquation]:
         conds = [self.lw.lower(c, env) for c, _ in eq.branches]
-        if all(self._is_parameter_expr(c) for c in conds):
+        asks_graph = any(has_query(c) for c in conds)  # decided once the graph is built
+        if not asks_graph and all(self._is_parameter_expr(c) for c in conds):
             # a parameter if-equation is resolved now (spec 8.3.4)
             for (cond, body), c in zip(eq.branches, conds):
                 if self.lw.fold(c, cond.span, "the condition of an if-equation"):
@@ -436,7 +469,7 @@ class _Flattener:
             counts.append(_count(eqs))
         else_eqs = [x for e in eq.else_body for x in self._equation(e, env, origin,
                                                                     in_when=in_when)]
-        if not in_when and any(n != _count(else_eqs) for n in counts):
+        if not in_when and not asks_graph and any(n != _count(else_eqs) for n in counts):
             raise FlattenError(
                 "F408", "the branches of this if-equation have different numbers of equations "
                         f"({', '.join(map(str, counts))} and {_count(else_eqs)} in 'else')",
@@ -470,16 +503,47 @@ class _Flattener:
                                       origin, span)
         if name in ("assert", "terminate"):
             return F.FlatCallEquation(self.lw.lower_assert_like(call, env), origin, span)
+        if name in _GRAPH_STATEMENTS:
+            if in_when:
+                raise FlattenError("F420", f"{name} cannot be used inside a when-equation", span)
+            self.graph_statements.append(self._graph_statement(call, env, span))
+            return None
         raise FlattenError("F404", f"'{name}(...)' cannot stand alone as an equation", span,
                            hint="a call used as an equation must be assert, terminate or reinit")
+
+
+    def _graph_statement(self, call: A.Call, env: Env, span: Span) -> GraphStatement:
+        """`Connections.branch(a, b)`, `root(a)` or `potentialRoot(a, priority=p)`."""
+        kind = call.func.dotted.split(".")[1]
+        n = 2 if kind == "branch" else 1
+        extra = list(call.args[n:]) + [na.value for na in call.named if na.name == "priority"]
+        bad = [na.name for na in call.named if na.name != "priority" or kind != "potentialRoot"]
+        if len(call.args) < n or bad or len(extra) > (1 if kind == "potentialRoot" else 0):
+            raise FlattenError("F404", f"wrong arguments of {call.func.dotted}: it takes "
+                                       f"{'two records' if n == 2 else 'one record'}"
+                                       f"{' and priority=p' if kind == 'potentialRoot' else ''}",
+                               span)
+        nodes = tuple(node_name(self.lw.lower(a, env), a.span) for a in call.args[:n])
+        priority = 0
+        if extra:
+            priority = self.lw.evaluate(extra[0], env, "the priority of a potential root")
+            if not isinstance(priority, int) or isinstance(priority, bool) or priority < 0:
+                raise FlattenError("F404", "the priority of Connections.potentialRoot must be an "
+                                           "Integer >= 0", extra[0].span)
+        return GraphStatement(kind, nodes, span, priority)
 
 
 # ---------------------------------------------------------------------------------------
 # Helpers
 
+_GRAPH_STATEMENTS = frozenset({"Connections.branch", "Connections.root",
+                               "Connections.potentialRoot"})
 
-def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
-    """(scalar flow variables, names of non-causal potential variables) of a connector."""
+
+def _connector_counts(inst: ClassInstance, residues) -> tuple[int, list[str]]:
+    """(scalar flow variables, names of non-causal potential variables) of a connector; an
+    overdetermined record counts as the size of its equalityConstraint's residue
+    (`residues(function)`, spec 9.3.1)."""
     flows, potentials = 0, []
     for el in inst.component_elements():
         comp = inst.component(el.name)
@@ -491,7 +555,12 @@ def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
             n *= d
         if not comp.is_builtin:
             for idx in (comp.indices() if comp.dims else [()]):
-                f, p = _connector_counts(comp.instance(idx))
+                sub = comp.instance(idx)
+                constraint = equality_constraint(sub)
+                if constraint is not None:
+                    potentials += [N.element(el.name, idx)] * residues(constraint)
+                    continue
+                f, p = _connector_counts(sub, residues)
                 flows += f
                 potentials += [f"{el.name}.{x}" for x in p]
             continue

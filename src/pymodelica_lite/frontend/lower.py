@@ -87,6 +87,7 @@ class ExpressionLowering:
         self.ev = ev
         self._depth = 0  # nesting of the expression being lowered
         self._in_connect = False  # lowering the arguments of a connect equation
+        self.graph_queries = False  # a Connections.isRoot/rooted was lowered (spec 9.4)
 
     def lower(self, expr: A.Expr, env: Env) -> Value:
         """The value of `expr` in `env` (see the module docstring)."""

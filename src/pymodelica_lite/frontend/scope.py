@@ -504,6 +504,21 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
             cur = ClassRef(enum, cur.env, cur.full_name)
             break
         if not isinstance(spec, A.ShortClassSpecifier):
+            ext = _type_extends(cd)
+            if ext is None or id(cd) in seen:
+                break
+            # `type T extends Real(...); ... end T` is the short `type T = Real(...)`
+            # (spec 4.8; the MSL's Icons.TypeReal, overdetermined types, spec 9.4.1)
+            seen.add(id(cd))
+            base = resolve_type(lookup_class(ext.name, cur.env), ext.name.span)
+            if not base.base.is_builtin:
+                break
+            mod = merge(mod, from_class_modification(ext.modification, cur.env), cd.name)
+            mod = merge(mod, base.mod)
+            dims.extend(base.dims)
+            if base.causality is not A.Causality.NONE and causality is A.Causality.NONE:
+                causality = base.causality
+            cur = base.base
             break
         if id(cd) in seen:
             raise InstantiationError("I312", f"the short class '{cd.name}' is defined in "
@@ -519,6 +534,21 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
         mod = merge(mod, cur.mod)
     mod = merge(mod, ref.inner_mod)
     return ResolvedType(base=cur, named=named, mod=mod, dims=tuple(dims), causality=causality)
+
+
+def _type_extends(cd: A.ClassDef) -> A.ExtendsClause | None:
+    """The one extends clause of a long `type` class without components, or None."""
+    if cd.restriction is not A.Restriction.TYPE:
+        return None
+    found = None
+    for el in _long_elements(cd):
+        if isinstance(el, A.ExtendsClause):
+            if found is not None:
+                return None
+            found = el
+        elif not isinstance(el, (A.ClassDef, A.ImportClause)):
+            return None
+    return found
 
 
 __all__ = [
