@@ -23,6 +23,7 @@ from ..syntax import ast as A
 from . import arrays
 from . import connection_graph as graph
 from .lower import ExpressionLowering, lookup_function
+from .modifiers import EMPTY, Mod
 from .operators import binary
 from .scope import (
     ClassRef,
@@ -73,7 +74,7 @@ class CallLowering(ExpressionLowering):
         if kind not in (A.Restriction.FUNCTION, A.Restriction.OPERATOR_FUNCTION):
             raise FlattenError("F404", f"'{call.func.dotted}' is a {kind.value}, not a function",
                                call.span)
-        return self._function_call(rt.base, call, env)
+        return self._function_call(rt.base, call, env, defaults=rt.mod)
 
     def _graph_query(self, kind: str, call: A.Call, env: Env) -> Value:
         """`Connections.isRoot(A.R)`, `Connections.rooted(A.R)` (spec 9.4.1) or
@@ -169,8 +170,10 @@ class CallLowering(ExpressionLowering):
 
     # ------------------------------------------------------------------ functions
     def match_arguments(self, params: list[ComponentElement], call: A.Call, env: Env,
-                        what: str) -> list[Value]:
-        """Positional, then named, then default arguments (spec 12.4.1)."""
+                        what: str, defaults: Mod = EMPTY) -> list[Value]:
+        """Positional, then named, then default arguments (spec 12.4.1); a binding in
+        `defaults` (the modification of a short function class) comes before the
+        declaration's own default."""
         slots: list[Value | None] = [None] * len(params)
         if len(call.args) > len(params):
             raise FlattenError("F404", f"{what} takes {len(params)} argument(s), "
@@ -190,7 +193,8 @@ class CallLowering(ExpressionLowering):
         # defaults may refer to earlier arguments: lower them with those bound
         for k, p in enumerate(params):
             if slots[k] is None:
-                b = p.mod.binding
+                given = defaults.sub(p.name) if defaults.subs else None
+                b = given.binding if given is not None and given.binding else p.mod.binding
                 if b is None:
                     raise FlattenError("F404", f"{what}: no value for argument '{p.name}'",
                                        call.span)
@@ -215,14 +219,16 @@ class CallLowering(ExpressionLowering):
                                        f"left side has {n} places", call.span)
         return self._function_call(rt.base, call, env, outputs=n)
 
-    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None):
+    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None,
+                       defaults: Mod = EMPTY):
         """The value of the call (its first output), or with `outputs` a list of the first
-        that many outputs."""
+        that many outputs; `defaults` are the input values a short function class gives
+        (`function f = g(k = 2)`, the World's `gravityAcceleration`)."""
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
                                        f"cannot be used in an expression", call.span)
-        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'")
+        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'", defaults)
         return self.apply_function(ref, args, env.scope, call.span, outputs)
 
     def apply_function(self, ref: ClassRef, args: list[Value], g: LookupScope, span,

@@ -371,10 +371,28 @@ class ExpressionLowering:
         if len(subs) > len(value.shape):
             raise FlattenError("F403", f"{len(subs)} subscripts for an array with "
                                        f"{len(value.shape)} dimensions", span)
-        selections = [self._selection(s, n, env) for s, n in
-                      zip(subs, value.shape, strict=False)]
+        selections, dynamic = [], {}
+        for pos, (s, n) in enumerate(zip(subs, value.shape, strict=False)):
+            try:
+                selections.append(self._selection(s, n, env))
+            except InstantiationError as e:
+                index = self._dynamic_index(s, n, env, e)
+                dynamic[pos] = index
+                selections.append(([1], False))  # stands for the element chosen at run time
         selections += [(list(range(1, n + 1)), True) for n in value.shape[len(subs):]]
+        if dynamic:
+            return _gather(lambda idx: _choose(value, list(idx), dynamic, span), selections)
         return _gather(lambda idx: value.at(idx), selections)
+
+    def _dynamic_index(self, sub, size: int, env: Env, error: InstantiationError) -> F.Expr:
+        """A scalar subscript known only at run time (an Integer input of a function,
+        `R.T[sequence[3], :]`): its expression, else the error that it cannot be folded."""
+        if error.code != "I306" or isinstance(sub, A.Colon):
+            raise error
+        v = self.lower(sub, env.with_iterator(END_MARK, F.Lit(size)))
+        if isinstance(v, ArrayVal) or not F.variable_names(v):
+            raise error
+        return v
 
     def _selection(self, sub, size: int, env: Env) -> tuple[list[int], bool]:
         """The indices one subscript selects, and whether it keeps its dimension."""
@@ -539,6 +557,26 @@ def did_you_mean(name: str, candidates: list[str]) -> str | None:
     return ("did you mean " + " or ".join(f"'{c}'" for c in close) + "?") if close else None
 
 
+def _choose(value: ArrayVal, idx: list[int], dynamic: dict[int, F.Expr], span) -> Value:
+    """The element `idx` of `value` where the positions in `dynamic` are chosen at run
+    time: `if i == 1 then v[1] elseif i == 2 then v[2] ...` (each a scalar expression)."""
+    if not dynamic:
+        item = value.at(tuple(idx))
+        if isinstance(item, (InstRef, RecordVal, ArrayVal)):
+            raise FlattenError("F409", "a subscript known only at run time must select "
+                                       "numbers, not records", span)
+        return item
+    pos = min(dynamic)
+    rest = {k: v for k, v in dynamic.items() if k != pos}
+    index = dynamic[pos]
+    n = value.shape[pos]
+    out = _choose(value, idx[:pos] + [n] + idx[pos + 1:], rest, span)
+    for k in range(n - 1, 0, -1):
+        out = F.IfExp(F.Binary("==", index, F.Lit(k)),
+                      _choose(value, idx[:pos] + [k] + idx[pos + 1:], rest, span), out)
+    return out
+
+
 def _gather(get, selections: list[tuple[list[int], bool]]) -> Value:
     shape = tuple(len(s) for s, keep in selections if keep)
     items = tuple(get(idx) for idx in itertools.product(*(s for s, _ in selections)))
@@ -563,6 +601,9 @@ def lookup_function(name: A.ComponentRef, env: Env) -> ClassRef | str:
         if found is None:
             raise LookupError_("L210", f"unknown function '{dotted}'", name.span,
                                hint=did_you_mean(dotted, [*BUILTINS, *visible_names(env)]))
+        member = _component_function(found, parts) if len(parts) > 1 else None
+        if member is not None:
+            return member
         raise LookupError_("L213", f"'{dotted}' is a component, not a function", name.span)
     ref = found.cls
     if isinstance(ref.definition, BuiltinType) and len(parts) == 1 and dotted in BUILTINS:
@@ -570,3 +611,23 @@ def lookup_function(name: A.ComponentRef, env: Env) -> ClassRef | str:
     for p in parts[1:]:
         ref = member_class(ref, p.name, env.scope, name.span)
     return ref
+
+
+def _component_function(found, parts) -> ClassRef | None:
+    """The function `c.f` named through a scalar component `c` whose class declares it
+    (spec 5.3.2: the MultiBody World's `world.gravityAcceleration`), as a class of that
+    component's instance, so that its modifications refer to the component's values."""
+    if found.component is None or found.instance is None:
+        return None
+    comp = found.instance.component(parts[0].name)
+    for i, part in enumerate(parts[1:], 1):
+        comp = comp.outer_target or comp
+        if comp.is_builtin or comp.dims or part.subscripts or parts[i - 1].subscripts:
+            return None
+        el = comp.instance(()).element(part.name)
+        if isinstance(el, ClassElement) and i == len(parts) - 1:
+            return el.ref()
+        if not isinstance(el, ComponentElement):
+            return None
+        comp = comp.instance(()).component(part.name)
+    return None
