@@ -548,6 +548,57 @@ def _check_terminate(m: pml.Model) -> None:
     _close(r, "x", np.exp(-r.time), STATE)
 
 
+_CARDINALITY = """
+model M
+  connector Pin
+    Real v;
+    flow Real i;
+  end Pin;
+  model Resistor
+    Pin p, n;
+  equation
+    p.i + n.i = 0;
+    p.v - n.v = p.i;
+  end Resistor;
+  model Ground
+    Pin p;
+  equation
+    p.v = 0;
+  end Ground;
+  model Tip "a current source where connected, a grounded pin where not"
+    Pin p;
+    Real k;
+  equation
+    k = cardinality(p);
+    if cardinality(p) == 0 then
+      p.v = 0;
+    else
+      p.i = -time;
+    end if;
+  end Tip;
+  Tip src, free;
+  Resistor r1, r2;
+  Ground g;
+  Real y;
+equation
+  connect(src.p, r1.p);
+  connect(src.p, r2.p);
+  connect(r1.n, g.p);
+  connect(r2.n, g.p);
+  y = cardinality(r1.p) + 10*cardinality(g.p);
+end M;
+"""
+
+
+def _check_cardinality(m: pml.Model) -> None:
+    r = _run(m)
+    # src.p is in two connects, r1.p in one, g.p in two; free.p in none
+    assert r["src.k"][-1] == 2 and r["free.k"][-1] == 0
+    assert r["y"][-1] == 21
+    assert np.all(r["free.p.v"] == 0)
+    _close(r, "src.p.v", r.time/2)  # the current time through two 1-ohm resistors
+
+
 _INTEGER = """
 model M
   type Colour = enumeration(red, green, blue);
@@ -605,6 +656,7 @@ OPERATOR_CASES = {
     "assert": Case(_ASSERT, _check_assert),
     "terminate": Case(_TERMINATE, _check_terminate),
     "Integer": Case(_INTEGER, _check_integer),
+    "cardinality": Case(_CARDINALITY, _check_cardinality),
     "String": Case(_STRING.format(bound="0.1"), _check_string),
 }
 
@@ -651,19 +703,6 @@ model M
 equation
   der(clock) = 1;
   y = actualStream(clock);
-end M;
-""",
-    "cardinality": """
-model M
-  connector Pin
-    Real v;
-    flow Real i;
-  end Pin;
-  Pin p;
-  Real y;
-equation
-  p.v = 1;
-  y = cardinality(p);
 end M;
 """,
 }

@@ -303,7 +303,8 @@ _ENTRIES = (
               defaults=(None, None)),
     _operator("sample", 2, 2, "3.7.5", dynamic=True, runs=False),
     _operator("delay", 2, 3, "3.7.4", dynamic=True, runs=False),
-    _operator("cardinality", 1, 1, "3.7.4", runs=False),
+    # answered from the connect equations once they are all known (frontend.connections)
+    _operator("cardinality", 1, 1, "3.7.4"),
     _operator("inStream", 1, 1, "15.2", elementwise=True, runs=False),
     _operator("actualStream", 1, 1, "15.3", elementwise=True, runs=False),
     Builtin("reinit", 2, 2, Kind.STATEMENT, "8.3.6"),
