@@ -49,6 +49,7 @@ from .scope import (
     lookup_class,
     lookup_extends_base,
     resolve_type,
+    type_extends,
 )
 
 _MAX_NESTING = 64  # the same declaration nested deeper than this is a cycle
@@ -92,9 +93,12 @@ class InstanceContext:
             if inst is not None:
                 return inst
             try:
-                inst = ClassInstance.create(
-                    ref, EMPTY, path=None, owner=None, ctx=self,
-                    created=lambda i: self._creating.__setitem__(ref.full_name, i))
+                if type_extends(ref.definition) is not None:
+                    inst = ClassInstance.type_namespace(ref, self)
+                else:
+                    inst = ClassInstance.create(
+                        ref, EMPTY, path=None, owner=None, ctx=self,
+                        created=lambda i: self._creating.__setitem__(ref.full_name, i))
             finally:
                 self._creating.pop(ref.full_name, None)
             self._packages[ref.full_name] = inst
@@ -153,6 +157,15 @@ class ClassInstance:
         inst._check_modified_names(inst.mod, span)
         return inst
 
+    @classmethod
+    def type_namespace(cls, ref: ClassRef, ctx: InstanceContext) -> ClassInstance:
+        """A `type T extends Real; function equalityConstraint ... end T` class as a
+        namespace: its local classes, without the predefined type it extends (spec 9.4.1:
+        `Quaternions.Orientation.equalityConstraint`)."""
+        inst = cls(ref, ResolvedType(base=ref, named=ref, mod=EMPTY), EMPTY, None, None, ctx)
+        inst._expand(ref.definition, ref.env, EMPTY, chain=(ref.full_name,))
+        return inst
+
     def _expand(self, cd: A.ClassDef, parent_env, mod: Mod, chain: tuple[str, ...]) -> None:
         spec = cd.specifier
         if not isinstance(spec, A.LongClassSpecifier):
@@ -204,6 +217,9 @@ class ClassInstance:
         base = lookup_extends_base(ext.name, env)
         rtype = resolve_type(base, ext.name.span)
         b = rtype.base
+        if not isinstance(b.definition, A.ClassDef) and self.path is None \
+                and type_extends(self.definition) is not None:
+            return  # a type's namespace (type_namespace): only its local classes
         if not isinstance(b.definition, A.ClassDef):
             raise InstantiationError("I305", f"extending the predefined type '{b.full_name}' "
                                              f"is outside the subset", ext.name.span)

@@ -504,7 +504,7 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
             cur = ClassRef(enum, cur.env, cur.full_name)
             break
         if not isinstance(spec, A.ShortClassSpecifier):
-            ext = _type_extends(cd)
+            ext = type_extends(cd)
             if ext is None or id(cd) in seen:
                 break
             # `type T extends Real(...); ... end T` is the short `type T = Real(...)`
@@ -536,7 +536,7 @@ def resolve_type(ref: ClassRef, span: Span | None = None) -> ResolvedType:
     return ResolvedType(base=cur, named=named, mod=mod, dims=tuple(dims), causality=causality)
 
 
-def _type_extends(cd: A.ClassDef) -> A.ExtendsClause | None:
+def type_extends(cd: A.ClassDef) -> A.ExtendsClause | None:
     """The one extends clause of a long `type` class without components, or None."""
     if cd.restriction is not A.Restriction.TYPE:
         return None
@@ -555,5 +555,6 @@ __all__ = [
     "LookupError_", "ClassRef", "ClassElement", "ComponentElement", "Element", "Env",
     "LookupScope", "Found", "lookup_first", "lookup_class", "lookup_extends_base",
     "resolve_global", "member_class", "resolve_type", "ResolvedType", "visible_names",
+    "type_extends",
     "Note",
 ]
