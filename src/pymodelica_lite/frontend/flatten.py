@@ -347,7 +347,7 @@ class _Flattener:
         for idx in (index_tuples(dims) if dims else [()]):
             name = N.element(comp.path, idx)
             self.ev.leaves[name] = (comp, idx)
-            attrs = tuple((n, _scalar_attr(element_of(v, idx, comp.span, comp.path), n, comp))
+            attrs = tuple((n, self._attr(n, element_of(v, idx, comp.span, comp.path), comp))
                           for n, v in attr_values)
             value = element_of(binding, idx, comp.span, comp.path) if binding is not None else None
             if isinstance(value, (ArrayVal, InstRef, RecordVal)):
@@ -370,6 +370,16 @@ class _Flattener:
                 self.equations.append(F.FlatEquation(
                     F.Var(name), value, F.EquationOrigin(F.OriginKind.BINDING, name),
                     mod.binding.span))
+
+    def _attr(self, name: str, v: Value, comp: InstComponent) -> F.Expr:
+        """An attribute's scalar value; `fixed` is a parameter expression (spec 4.9.4),
+        evaluated now, as the later phases read it as a literal."""
+        e = _scalar_attr(v, name, comp)
+        if name == "fixed" and not isinstance(e, F.Lit):
+            value = self.lw.fold(e, comp.span, f"the fixed attribute of '{comp.path}'")
+            if isinstance(value, bool):
+                return F.Lit(value)
+        return e
 
     def _structured_binding(self, comp: InstComponent, idx, sub: ClassInstance,
                             p: _Prefix) -> None:

@@ -252,7 +252,7 @@ class ExpressionLowering:
             if shape_of(v) != shape_of(result):
                 raise FlattenError("F401", "the branches of an if-expression have different "
                                            "sizes", expr.span)
-            result = array_map(lambda t, e, c=c: F.IfExp(c, t, e), v, result)
+            result = _if_value(c, v, result, expr.span)
         return result
 
     def _range(self, expr: A.Range, env: Env) -> Value:
@@ -555,6 +555,23 @@ def _check_range_size(n: int, span: Span | None) -> None:
 def did_you_mean(name: str, candidates: list[str]) -> str | None:
     close = difflib.get_close_matches(name, candidates, n=3, cutoff=0.6)
     return ("did you mean " + " or ".join(f"'{c}'" for c in close) + "?") if close else None
+
+
+def _if_value(c: F.Expr, then: Value, else_: Value, span) -> Value:
+    """`if c then then else else_` element by element, and field by field for records
+    (the MSL's `R_rel = if ... then Frames.planarRotation(...) else ...`)."""
+    if isinstance(then, RecordVal) and isinstance(else_, RecordVal):
+        names = [n for n, _ in then.fields]
+        if names != [n for n, _ in else_.fields]:
+            raise FlattenError("F401", "the branches of an if-expression are records with "
+                                       "different fields", span)
+        return RecordVal(then.type_name, tuple(
+            (n, _if_value(c, a, b, span)) for (n, a), (_, b) in zip(then.fields, else_.fields)))
+    if isinstance(then, ArrayVal) and isinstance(else_, ArrayVal) and any(
+            isinstance(x, RecordVal) for x in then.items):
+        return ArrayVal(then.shape, tuple(_if_value(c, a, b, span)
+                                          for a, b in zip(then.items, else_.items)))
+    return array_map(lambda t, e: F.IfExp(c, t, e), then, else_)
 
 
 def _choose(value: ArrayVal, idx: list[int], dynamic: dict[int, F.Expr], span) -> Value:
