@@ -122,6 +122,8 @@ _TABLE: tuple[tuple, ...] = (
     ("F410", "the model is not balanced: more or fewer equations than unknowns"),
     ("F411", "connector not balanced: flow and potential variables differ in number"),
     ("F412", "an input of a function assigned in its body"),
+    ("F420", ("invalid use of overdetermined connectors: a connection graph without a root, "
+              "a loop of branches")),
     ("S501", "structurally singular: the over- and under-determined parts are named"),
     ("S504", "index reduction failed"),
     ("S505", "state selection impossible: stateSelect attributes cannot be honoured"),

@@ -105,7 +105,7 @@ def span_forest(nodes: list[str], edges: list[OptionalEdge],
     parts.add_nodes_from(sorted(set(part_of.values()), key=order.__getitem__))
     for e in edges:
         parts.add_edge(part_of[e.a], part_of[e.b], key=e.index)
-    roots = _select_roots(parts, part_of, order, statements)
+    roots = _select_roots(parts, part_of, order, statements, edges)
     tree_edges = _grow(parts, roots, part_of, order, edges)
     broken = frozenset(e.index for e in edges if e.index not in tree_edges)
     depth = _depths(roots, statements, [e for e in edges if e.index in tree_edges], order)
@@ -157,7 +157,7 @@ def _merge_required(order: dict[str, int], statements: list[GraphStatement]) -> 
 
 
 def _select_roots(parts: nx.MultiGraph, part_of: dict[str, str], order: dict[str, int],
-                  statements: list[GraphStatement]) -> set[str]:
+                  statements: list[GraphStatement], edges: list[OptionalEdge]) -> set[str]:
     definite: dict[str, GraphStatement] = {}
     potential: dict[str, list[tuple[int, int, str]]] = {}
     for st in statements:
@@ -189,7 +189,7 @@ def _select_roots(parts: nx.MultiGraph, part_of: dict[str, str], order: dict[str
             raise FlattenError(
                 "F420", f"the virtual connection graph of {_list(names)} has no root: none of "
                         f"them is declared with Connections.root or Connections.potentialRoot",
-                _first_span(statements, names),
+                _first_span(statements, edges, names),
                 hint="every part of the graph needs a root, e.g. a World, Fixed or Body "
                      "component connected to it (spec 9.4.2)")
         roots.add(candidates[0][2])
@@ -238,9 +238,12 @@ def _list(names: list[str]) -> str:
     return shown + (f" and {len(names) - 4} more" if len(names) > 4 else "")
 
 
-def _first_span(statements: list[GraphStatement], names: list[str]) -> Span | None:
+def _first_span(statements: list[GraphStatement], edges: list[OptionalEdge],
+                names: list[str]) -> Span | None:
+    """Where the first of `names` is used: a Connections statement, else a connect."""
     wanted = set(names)
-    return next((st.span for st in statements if wanted & set(st.nodes)), None)
+    found = next((st.span for st in statements if wanted & set(st.nodes)), None)
+    return found or next((e.span for e in edges if {e.a, e.b} & wanted), None)
 
 
 # ---------------------------------------------------------------------------------------
