@@ -2,7 +2,28 @@
 spec 9.4), against closed forms and invariants since there are no reference results for
 them: the pendulum's small-angle period and its energy without the damper, the free body's
 energy (springs, gravity, translation and rotation) and its orientation matrix staying a
-rotation. Skipped, saying why, where the MSL is not at `../shared/msl-4.1.0` or `$PML_MSL`."""
+rotation, the spring-mass system's two force laws. Skipped, saying why, where the MSL is not
+at `../shared/msl-4.1.0` or `$PML_MSL`.
+
+Where each of the 21 Elementary examples stands (branch overdet, measured with
+`pml simulate --path ../shared/msl-4.1.0`, animation on):
+- simulate (9): Pendulum, FreeBody, ForceAndTorque, PointGravity,
+  PointGravityWithPointMasses, UserDefinedGravityField, SpringDamperSystem,
+  SpringMassSystem, SpringWithMass;
+- R704, the initial system singular (4: DoublePendulum, DoublePendulumInitTip,
+  InitSpringConstant, PendulumWithSpringDamper): the static state selection keeps a
+  z-velocity of a body as a fifth state of the planar double pendulum. In planar motion
+  the z-components are constant, but the incidence sees every argument of the Frames
+  functions (resolve1, planarRotation) and the joints' axis n (Evaluate=true in the MSL) is
+  not folded, so a structurally valid, numerically singular set of dummy derivatives is
+  chosen (structure/, not the connection graph: the same chain with a BodyBox runs);
+- S505 (RollingWheel): stateSelect=always leaves too few dummy derivatives;
+- F404 (RollingWheelSetPulling): the tableID of an ExternalObject table (the tables work);
+- F409 (Surfaces): a function output whose size is an input's value
+  (Vectors.relNodePositions(nNodes));
+- R710 (ThreeSprings): a spring's e_a = r_rel_a/s is infinite at the initial guess;
+- no result within 400 s on the shared machine (4, not diagnosed): HeatLosses,
+  LineForceWithTwoMasses, PointGravityWithPointMasses2, RollingWheelSetDriving."""
 
 from __future__ import annotations
 
@@ -87,3 +108,15 @@ def test_free_body_on_two_springs_keeps_its_energy(msl):
     energy = kinetic + potential
     assert np.ptp(kinetic) > 0.1
     np.testing.assert_allclose(energy, energy[0], atol=1e-5)
+
+
+def test_spring_mass_system_both_force_laws_give_the_closed_form(msl):
+    # a 1 kg body on a c = 30 N/m spring (unstretched 0.1 m) along the world's gravity,
+    # released at s = 0.1 from rest: once through the prismatic joint's flanges (p1), once
+    # by a line force between the frames (p2)
+    r = pml.compile(EX + "SpringMassSystem", path=msl).simulate(tolerance=1e-9,
+                                                                intervals=500)
+    omega, s_eq = math.sqrt(30.0), 0.1 + G/30.0
+    closed = s_eq - (s_eq - 0.1)*np.cos(omega*r.time)
+    np.testing.assert_allclose(r["p1.s"], closed, atol=1e-6)
+    np.testing.assert_allclose(r["p2.s"], closed, atol=1e-6)
