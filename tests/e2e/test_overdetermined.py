@@ -313,3 +313,17 @@ def test_connector_balance_counts_an_overdetermined_record_as_its_residue():
         pml.flatten("Od.Loop", source=lib)
     d = info.value.diagnostic
     assert d.code == "F411" and "1 flow variable and 2 potential variables" in d.message
+
+
+@pytest.mark.slow
+def test_graph_queries_are_answered_in_algorithms_and_bindings():
+    r = _compile("Probe", """
+  model Probe
+    extends Loop;
+    Real a;
+    parameter Real p = if Connections.isRoot(m.flange.R) then 1 else 2;
+  algorithm
+    a := if Connections.isRoot(f.flange.R) then 1 else 0;
+  end Probe;
+""").simulate(stop_time=0.1)
+    assert np.all(r["a"] == 1) and np.all(r["p"] == 2)

@@ -306,6 +306,15 @@ def resolve_queries(equations: list, forest: SpanningForest, spans: dict[str, Sp
     return out
 
 
+def answer_elsewhere(variables: list, algorithms: list, forest: SpanningForest,
+                     spans: dict[str, Span], cardinality: dict[str, int]) -> tuple[list, list]:
+    """The variables (their bindings) and algorithms with every query answered."""
+    answers = _Answers(forest, spans, cardinality)
+    return ([replace(v, binding=answers.expr(v.binding)) if v.binding is not None
+             and has_query(v.binding) else v for v in variables],
+            [answers.algorithm(a) for a in algorithms])
+
+
 def _resolve(eq, answers: _Answers, is_parameter, fold) -> list:
     if isinstance(eq, F.FlatIfEquation) and any(has_query(c) for c, _ in eq.branches):
         conds = [answers.expr(c) for c, _ in eq.branches]

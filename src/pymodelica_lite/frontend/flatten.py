@@ -24,7 +24,14 @@ from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
-from .connection_graph import GraphStatement, SpanningForest, has_query, node_name, resolve_queries
+from .connection_graph import (
+    GraphStatement,
+    SpanningForest,
+    answer_elsewhere,
+    has_query,
+    node_name,
+    resolve_queries,
+)
 from .calls import function_signature
 from .connections import ConnectStatement, connection_equations, equality_constraint
 from .instance import ClassInstance, InstanceContext, InstComponent
@@ -212,6 +219,10 @@ class _Flattener:
         for eqs in (self.equations, self.initial_equations):
             eqs[:] = resolve_queries(eqs, forest, spans, cardinality, self._is_parameter_expr,
                                      fold)
+        self.variables, self.algorithms = answer_elsewhere(
+            self.variables, self.algorithms, forest, spans, cardinality)
+        _, self.initial_algorithms = answer_elsewhere(
+            [], self.initial_algorithms, forest, spans, cardinality)
 
     # ------------------------------------------------------------------ components
     def instance(self, inst: ClassInstance, prefix: _Prefix) -> None:
