@@ -14,16 +14,26 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from ..diagnostics import Note
+from ..diagnostics import Note, PmlError
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
 from ..syntax import ast as A
 from . import arrays
+from . import connection_graph as graph
 from .lower import ExpressionLowering, lookup_function
+from .modifiers import EMPTY, Mod
 from .operators import binary
-from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
+from .scope import (
+    ClassRef,
+    ComponentElement,
+    Env,
+    LookupScope,
+    lookup_class,
+    lookup_first,
+    resolve_type,
+)
 from .values import (
     ArrayVal,
     FunctionVal,
@@ -57,6 +67,9 @@ class CallLowering(ExpressionLowering):
             fv = env.iterators.get(call.func.parts[0].name)
             if isinstance(fv, FunctionVal):  # a functional input called (spec 12.4.2)
                 return self._function_call(fv.ref, call, env, bound=fv.bound)
+        query = _graph_query(call, env)
+        if query is not None:
+            return self._graph_query(query, call, env)
         target = lookup_function(call.func, env)
         if isinstance(target, str):
             return self._builtin(target, call, env)
@@ -67,7 +80,18 @@ class CallLowering(ExpressionLowering):
         if kind not in (A.Restriction.FUNCTION, A.Restriction.OPERATOR_FUNCTION):
             raise FlattenError("F404", f"'{call.func.dotted}' is a {kind.value}, not a function",
                                call.span)
-        return self._function_call(rt.base, call, env)
+        return self._function_call(rt.base, call, env, defaults=rt.mod)
+
+    def _graph_query(self, kind: str, call: A.Call, env: Env) -> Value:
+        """`Connections.isRoot(A.R)`, `Connections.rooted(A.R)` (spec 9.4.1) or
+        `cardinality(c)`: a placeholder answered once all connect equations are known."""
+        if len(call.args) != 1 or call.named:
+            what = "a connector" if kind == graph.CARDINALITY else \
+                "an overdetermined record or type in a connector"
+            raise FlattenError("F404", f"{kind}() takes one argument, {what}", call.span)
+        self.graph_queries = True
+        return graph.query(kind, graph.node_name(self.lower(call.args[0], env),
+                                                 call.args[0].span))
 
     def function_argument(self, func: A.Name, named, env: Env, span) -> FunctionVal:
         """`function g(p = v)` as an argument (spec 12.4.2.1): the function `g` with the
@@ -178,9 +202,11 @@ class CallLowering(ExpressionLowering):
 
     # ------------------------------------------------------------------ functions
     def match_arguments(self, params: list[ComponentElement], call: A.Call, env: Env,
-                        what: str, bound=()) -> list[Value]:
+                        what: str, bound=(), defaults: Mod = EMPTY) -> list[Value]:
         """Positional, then named, then default arguments (spec 12.4.1); `bound` are the
-        (name, value) of the inputs a function argument binds (spec 12.4.2.1)."""
+        (name, value) of the inputs a function argument binds (spec 12.4.2.1); a binding in
+        `defaults` (the modification of a short function class) comes before the
+        declaration's own default."""
         slots: list[Value | None] = [None] * len(params)
         names = [p.name for p in params]
         for n, v in bound:
@@ -203,7 +229,8 @@ class CallLowering(ExpressionLowering):
         # defaults may refer to earlier arguments: lower them with those bound
         for k, p in enumerate(params):
             if slots[k] is None:
-                b = p.mod.binding
+                given = defaults.sub(p.name) if defaults.subs else None
+                b = given.binding if given is not None and given.binding else p.mod.binding
                 if b is None:
                     raise FlattenError("F404", f"{what}: no value for argument '{p.name}'",
                                        call.span)
@@ -229,23 +256,36 @@ class CallLowering(ExpressionLowering):
         return self._function_call(rt.base, call, env, outputs=n)
 
     def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None,
-                       bound=()):
+                       bound=(), defaults: Mod = EMPTY):
         """The value of the call (its first output), or with `outputs` a list of the first
-        that many outputs; `bound` as for `match_arguments`."""
+        that many outputs; `bound` as for `match_arguments`; `defaults` are the input values
+        a short function class gives (`function f = g(k = 2)`, the World's
+        `gravityAcceleration`)."""
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
                                        f"cannot be used in an expression", call.span)
-        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'", bound)
+        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'", bound, defaults)
         if any(isinstance(a, FunctionVal) for a in args):
             return self._with_function_arguments(ref, ins, args, call, outputs)
-        self.check_argument_shapes(ref, ins, args, call.span)
-        g = env.scope
+        return self.apply_function(ref, args, env.scope, call.span, outputs)
+
+    def apply_function(self, ref: ClassRef, args: list[Value], g: LookupScope, span,
+                       outputs: int | None = None):
+        """The call of the function `ref` with the values of all its inputs, in order
+        (as `_function_call`; also used for the generated `equalityConstraint` calls of
+        broken connections, spec 9.4.2)."""
+        ins, _ = function_signature(ref)
+        if outputs is None:
+            mapped = self._vectorized(ref, ins, args, g, span)
+            if mapped is not None:
+                return mapped
+        self.check_argument_shapes(ref, ins, args, span)
         flat_args = tuple(x for p, a in zip(ins, args)
-                          for x in self._leaf_args(p, a, g, call.span))
+                          for x in self._leaf_args(p, a, g, span))
         plain = not any(isinstance(a, (InstRef, RecordVal)) for a in args)
         if plain and all(_is_literal(a) for a in flat_args):
-            result = self.ev.interpret(ref, list(args), call.span, outputs)
+            result = self.ev.interpret(ref, list(args), span, outputs)
             if result is not None:
                 return result
         try:
@@ -255,7 +295,7 @@ class CallLowering(ExpressionLowering):
                 raise
             # an output's size depends on an input's value (spec 12.4.4): the arguments
             # must be known at translation (parameters become structural), the call is run
-            return self._run_now(ref, ins, args, call, outputs, e)
+            return self._run_now(ref, ins, args, span, outputs, e)
         # the outputs in terms of their leaves; each leaf is one call (the back end runs
         # the body once per call site): an array element `y[2]` or a record field `h.L`
         where: dict[str, tuple[int, str]] = {}
@@ -296,7 +336,7 @@ class CallLowering(ExpressionLowering):
                                        f"function argument, while translating", call.span)
         return result
 
-    def _run_now(self, ref: ClassRef, ins, args: list[Value], call: A.Call,
+    def _run_now(self, ref: ClassRef, ins, args: list[Value], span,
                  outputs: int | None, why: FlattenError):
         """The value of a call whose output sizes depend on its inputs' values: run on the
         arguments' values (F409 `why`, said more fully, when they are not known)."""
@@ -304,21 +344,45 @@ class CallLowering(ExpressionLowering):
         known = []
         for p, a in zip(ins, args):
             try:
-                known.append(from_python(self.fold(a, call.span, f"the argument '{p.name}'")))
+                known.append(from_python(self.fold(a, span, f"the argument '{p.name}'")))
             except InstantiationError as e:
                 raise FlattenError(
                     "F409", f"{d.message}: they depend on the value of the argument "
                             f"'{p.name}', which is not known at translation "
-                            f"({e.diagnostics[0].message})", call.span,
+                            f"({e.diagnostics[0].message})", span,
                     hint="pass parameters or constants to a function whose output sizes "
                          "depend on its inputs' values",
                     notes=[Note("the size is declared here", d.span)]) from None
-        result = self.ev.interpret(ref, known, call.span, outputs)
+        result = self.ev.interpret(ref, known, span, outputs)
         if result is None:
             raise FlattenError("F409", f"{d.message}, and pml cannot run the function while "
-                                       f"translating", call.span, hint=d.hint,
+                                       f"translating", span, hint=d.hint,
                                notes=[Note("the size is declared here", d.span)])
         return result
+
+    def _vectorized(self, ref: ClassRef, ins, args: list[Value], g: LookupScope, span):
+        """A function of scalar inputs called with arrays for some of them is applied
+        element by element (spec 12.4.6), or None where it is not such a call."""
+        if not any(isinstance(a, ArrayVal) for a in args):
+            return None
+        shape = None
+        for el, a in zip(ins, args):
+            if not isinstance(a, ArrayVal) or self.declared_sizes(el, el.env) != () \
+                    or record_type(el) is not None:
+                continue
+            if shape is not None and a.shape != shape:
+                raise FlattenError("F401", f"the arguments of the vectorized call of "
+                                           f"'{ref.full_name}' have different sizes", span)
+            shape = a.shape
+        if shape is None:
+            return None
+        mapped = [i for i, (el, a) in enumerate(zip(ins, args)) if isinstance(a, ArrayVal)
+                  and a.shape == shape and self.declared_sizes(el, el.env) == ()]
+        items = []
+        for k in range(len(index_tuples(shape))):
+            items.append(self.apply_function(
+                ref, [a.items[k] if i in mapped else a for i, a in enumerate(args)], g, span))
+        return ArrayVal(shape, tuple(items))
 
     def _leaf_args(self, param: ComponentElement, value: Value, g: LookupScope,
                    span) -> list[F.Expr]:
@@ -372,12 +436,14 @@ class CallLowering(ExpressionLowering):
         error in the size expression itself (an unknown name, say) is reported, not taken
         as unknown."""
         out: list[int | None] = []
-        for s in (*el.clause.type_subscripts, *el.decl.subscripts):
+        own = [(s, with_locals(el.env, env)) for s in (*el.clause.type_subscripts,
+                                                       *el.decl.subscripts)]
+        for s, senv in [*own, *_type_dims(el)]:
             if isinstance(s, A.Colon):
                 out.append(None)
                 continue
             try:
-                v = self.lower(s, with_locals(el.env, env))
+                v = self.lower(s, senv)
                 if local_names and not isinstance(v, ArrayVal) and \
                         F.variable_names(v) & local_names:
                     out.append(None)
@@ -414,6 +480,33 @@ class CallLowering(ExpressionLowering):
 # operators whose argument must be a variable (spec 3.7.4, 3.7.5: pre, edge and change
 # name a variable's value before an event; der of an expression is outside the subset)
 _OF_A_VARIABLE = frozenset({"der", "pre", "edge", "change"})
+
+
+def _type_dims(el: ComponentElement) -> list:
+    """The array dimensions a function variable's type brings (`type Orientation =
+    Real[3, 3]`), with the scope each is evaluated in; after the declaration's own."""
+    if not el.clause.type_name.parts or el.clause.type_name.parts[0] in _PREDEFINED:
+        return []
+    try:
+        rt = resolve_type(lookup_class(el.clause.type_name, el.env))
+    except PmlError:  # an unknown type is reported where the variable is declared
+        return []
+    return list(rt.dims)
+
+
+_PREDEFINED = frozenset({"Real", "Integer", "Boolean", "String"})
+
+
+def _graph_query(call: A.Call, env: Env) -> str | None:
+    """The graph query a call is (spec 9.4.1; `rooted` alone is the deprecated form, unless
+    the name is declared), or `cardinality` (spec 3.7.4.3, answered with the connects),
+    or None."""
+    name = call.func.dotted
+    if name in graph.QUERIES and (name != graph.CARDINALITY or lookup_first(name, env) is None):
+        return name
+    if name == "rooted" and lookup_first("rooted", env) is None:
+        return graph.ROOTED
+    return None
 
 
 def _check_variables(name: str, v: Value, call: A.Call) -> None:
