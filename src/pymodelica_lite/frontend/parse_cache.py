@@ -36,16 +36,19 @@ from collections.abc import Iterable
 from functools import cache
 from pathlib import Path
 
+import lark
+
 from .. import syntax as syntax_package
 from ..diagnostics import Span
 from ..errors import LoadError
 from ..resources import user_cache_dir
 from ..syntax import ast as A
+from ..syntax.fastparse import LazyAnnotation
 from ..syntax.grammar import grammar_text
 from ..syntax.parser import parse
 from ..version import __version__
 
-_FORMAT = "pml-ast-2"  # 2: lazy class bodies, CRC-checked head and blobs
+_FORMAT = "pml-ast-3"  # 2: lazy class bodies, CRC-checked head and blobs; 3: annotations as text
 
 __all__ = ["ParseCache", "is_lazy", "nested_class_names", "parse_file", "read_text"]
 
@@ -53,7 +56,7 @@ __all__ = ["ParseCache", "is_lazy", "nested_class_names", "parse_file", "read_te
 # The modules whose code decides what AST a text parses to. In a source checkout the version
 # stays the same while they change, so their text is part of the key: an edit to the
 # transformer must make the old entries stale, not serve ASTs of the old code.
-_AST_MODULES = ("ast.py", "transformer.py", "parser.py", "grammar.py")
+_AST_MODULES = ("ast.py", "transformer.py", "parser.py", "grammar.py", "fastparse.py")
 
 
 def _code_digest(directory: Path, names: tuple[str, ...] = _AST_MODULES) -> bytes:
@@ -87,7 +90,8 @@ class no_gc:  # noqa: N801 - a context manager used like a function
 @cache
 def _salt() -> bytes:
     h = hashlib.sha256()
-    for part in (_FORMAT, __version__, grammar_text(), _CONSTANTS_SIGNATURE):
+    # lark's version too: a lazy annotation is parsed later from lark's tables
+    for part in (_FORMAT, __version__, lark.__version__, grammar_text(), _CONSTANTS_SIGNATURE):
         h.update(part.encode("utf-8"))
         h.update(b"\0")
     h.update(_code_digest(Path(syntax_package.__file__).parent))
@@ -288,7 +292,7 @@ def _constant_list() -> list:
             out.append(obj)
             if issubclass(obj, enum.Enum):
                 out.extend(obj)
-    out += [Span, _LazyClassDef, object.__new__, tuple.__new__]
+    out += [Span, _LazyClassDef, LazyAnnotation, object.__new__, tuple.__new__]
     return out
 
 
@@ -358,6 +362,8 @@ class _Pickler(pickle.Pickler):
             return self._stub(obj)
         if t is _LazyClassDef:  # a stub not loaded yet: stored as it is, without origin
             return _new_object, (_LazyClassDef,), _state(obj, None, "_origin")
+        if t is LazyAnnotation:  # an annotation not parsed yet: its text and position
+            return _new_object, (LazyAnnotation,), dict(obj.__dict__)
         defaults = _DEFAULTS.get(t)
         if defaults is not None:
             return copyreg.__newobj__, (t,), _state(obj, defaults)

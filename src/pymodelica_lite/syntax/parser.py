@@ -21,6 +21,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 from ..diagnostics import Span, register_source
 from ..errors import ParseError
 from . import ast as A
+from . import fastparse
 from .grammar import build_parser
 from .messages import KEYWORDS, explain_character, explain_token
 
@@ -31,9 +32,10 @@ _CLOSED_STRING = re.compile(r'"(?:[^"\\]|\\[\s\S])*"')
 _ESCAPE = re.compile(r"\\([\s\S])")
 _VALID_ESCAPES = frozenset("'\"?\\abfnrtv")
 
-_lock = threading.Lock()
+_lock = threading.RLock()  # re-entrant: a lazy annotation may be read while parsing
 _parser = None
 _builder = None
+_fast = None  # the fast driver of the same tables (syntax.fastparse), or None
 
 
 # ---------------------------------------------------------------------------------------
@@ -84,10 +86,25 @@ _LEXER_CALLBACKS = {"STRING": _check_string, "BLOCK_COMMENT": _check_comment,
 
 
 def _get_parser():
-    global _parser, _builder
+    global _parser, _builder, _fast
     if _parser is None:
-        _parser, _builder = build_parser(_LEXER_CALLBACKS)
+        parser, builder = build_parser(_LEXER_CALLBACKS)
+        try:
+            fast = fastparse.FastParser(parser, builder)
+        except fastparse.FastPathFailed:
+            fast = None
+        _parser, _builder, _fast = parser, builder, fast
+        if fast is not None:
+            fastparse.install(fast, _lock)
     return _parser
+
+
+def fast_parser():
+    """The fast driver (syntax.fastparse), building the parser if needed; None if the
+    grammar has something it does not drive."""
+    with _lock:
+        _get_parser()
+        return _fast
 
 
 # ---------------------------------------------------------------------------------------
@@ -100,6 +117,11 @@ def parse(text: str, filename: str = "<string>") -> A.StoredDefinition:
     with _lock:
         parser = _get_parser()
         _builder.begin(filename)
+        if _fast is not None:
+            try:
+                return _fast.parse(text)
+            except Exception:  # noqa: BLE001 - lark parses again and reports, as before
+                _builder.begin(filename)
         try:
             return parser.parse(text)
         except UnexpectedCharacters as e:
