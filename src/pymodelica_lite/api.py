@@ -91,6 +91,7 @@ def check(target: str, path: Iterable[str | os.PathLike] = (), *, cache: bool = 
                 redeclare)
             return CheckReport(str(p), names, lib.files_loaded, models, warnings)
     root = lib.find(target)
+    lib.prefetch(root)  # a cold directory package is parsed in parallel into the cache
     classes = list(lib.walk(root))
     models, warnings = _check_models(lib, [c.dotted for c in classes if _is_model(c.definition)],
                                      redeclare)

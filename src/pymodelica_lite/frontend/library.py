@@ -34,7 +34,7 @@ from ..errors import LoadError
 from ..resources import library_dir
 from ..syntax import ast as A
 from ..syntax.parser import parse
-from .parse_cache import ParseCache, _read_all, nested_class_names, parse_file, read_text
+from .parse_cache import ParseCache, _read_all, nested_class_names, parse_file, prime, read_text
 
 EXTENSIONS = (".nmo", ".mo")
 
@@ -331,6 +331,20 @@ class Library:
         for top in dict.fromkeys([*added, *self.top_level_names()]):
             visit((top,), None)
         return out
+
+    def prefetch(self, cls: LibraryClass, jobs: int | None = None) -> int:
+        """Before a walk of the directory package `cls`: parse the files of its directory
+        tree that the cache does not hold yet, in parallel processes (`parse_cache.prime`),
+        so that the walk loads them from the cache; the number of files parsed. Nothing
+        for a class in a single file, without a disk cache, or with one job."""
+        if cls._directory is None or self.cache.directory is None:
+            return 0
+        files = []
+        for root, dirs, names in os.walk(os.fspath(cls._directory)):
+            dirs.sort()
+            files.extend(_join(root, n) for n in sorted(names)
+                         if os.path.splitext(n)[1] in EXTENSIONS and _join(root, n) not in self._files)
+        return prime(files, self.cache, jobs)
 
     def walk(self, cls: LibraryClass) -> Iterable[LibraryClass]:
         """`cls` and every class inside it, depth first. This loads every file of the

@@ -50,7 +50,7 @@ from ..version import __version__
 
 _FORMAT = "pml-ast-3"  # 2: lazy class bodies, CRC-checked head and blobs; 3: annotations as text
 
-__all__ = ["ParseCache", "is_lazy", "nested_class_names", "parse_file", "read_text"]
+__all__ = ["ParseCache", "is_lazy", "nested_class_names", "parse_file", "prime", "read_text"]
 
 
 # The modules whose code decides what AST a text parses to. In a source checkout the version
@@ -570,3 +570,86 @@ def parse_file(path: str | os.PathLike, cache_: ParseCache | None = None) -> A.S
     if key is not None:
         cache_.put(key, sd)
     return sd
+
+
+# ---------------------------------------------------------------------------------------
+# Parsing many files in parallel, into the cache
+
+_PRIME_MIN_BYTES = 256_000  # below this, starting processes costs more than it saves
+
+
+def jobs_default() -> int:
+    """How many processes parse in parallel: `PML_JOBS` if set (1 turns it off), else the
+    number of CPUs this process may use."""
+    env = os.environ.get("PML_JOBS", "").strip()
+    if env:
+        try:
+            return max(1, int(env))
+        except ValueError:
+            pass
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def prime(files: Iterable[str], cache_: ParseCache, jobs: int | None = None) -> int:
+    """Parse the files among `files` that have no entry in `cache_` yet in `jobs` worker
+    processes, which store their ASTs in the cache (so that the loads that follow are
+    warm); the number of files parsed. Nothing is reported here: a file that does not
+    parse (or cannot be read) is left out, and its load in this process reports it as
+    before. Too little to parse, one job, or no cache directory: nothing is done."""
+    if cache_.directory is None:
+        return 0
+    jobs = jobs_default() if jobs is None else jobs
+    if jobs < 2:
+        return 0
+    todo: list[tuple[int, str]] = []
+    for f in files:
+        try:
+            content = _read_all(f)
+        except OSError:
+            continue
+        if not os.path.exists(cache_._entry(_key(f, content))):  # noqa: SLF001
+            todo.append((len(content), f))
+    if sum(n for n, _ in todo) < _PRIME_MIN_BYTES:
+        return 0
+    todo.sort(reverse=True)  # the largest first: the workers finish together
+    import concurrent.futures
+    import multiprocessing
+
+    try:
+        context = multiprocessing.get_context("fork")  # the parser's tables come along
+    except ValueError:
+        context = multiprocessing.get_context("spawn")
+    directory = os.fspath(cache_.directory)
+    # one task per group of files, about jobs * 8 tasks of about equal size
+    groups: list[list[str]] = [[] for _ in range(min(len(todo), jobs * 8))]
+    sizes = [0] * len(groups)
+    for n, f in todo:
+        i = sizes.index(min(sizes))
+        groups[i].append(f)
+        sizes[i] += n
+    done = 0
+    try:
+        with concurrent.futures.ProcessPoolExecutor(max_workers=min(jobs, len(groups)),
+                                                    mp_context=context) as pool:
+            for n in pool.map(_prime_worker, [(directory, g) for g in groups if g]):
+                done += n
+    except (OSError, RuntimeError, concurrent.futures.process.BrokenProcessPool):
+        pass  # no processes here: the files are parsed one by one as they are loaded
+    return done
+
+
+def _prime_worker(task: tuple[str, list[str]]) -> int:
+    """In a worker: parse the files into the cache at `directory`; how many parsed."""
+    directory, files = task
+    cache_ = ParseCache(Path(directory))
+    n = 0
+    for f in files:
+        try:
+            parse_file(f, cache_)
+            n += 1
+        except Exception:  # noqa: BLE001 - reported by the load in the main process
+            pass
+    return n

@@ -22,13 +22,19 @@ the nodes and spans an eager parse gives (they were checked then).
 
 from __future__ import annotations
 
+import functools
 import re
 import sys
 import threading
 
 from lark import Token
 from lark.lexer import PatternRE, PatternStr
-from lark.parse_tree_builder import ExpandSingleChild
+from lark.parse_tree_builder import (
+    ChildFilterLALR,
+    ChildFilterLALR_NoPlaceholders,
+    ExpandSingleChild,
+    maybe_create_child_filter,
+)
 
 from ..diagnostics import Span
 from ..errors import ParseError
@@ -83,6 +89,9 @@ class FastParser:
         callbacks = lalr.callbacks
         if any(isinstance(k, str) for k in callbacks):  # token callbacks: not supported
             raise FastPathFailed("token callbacks")
+        compiled = _compile_callbacks(lark_obj.rules, builder)
+        if compiled is not None:
+            callbacks = compiled
         # actions[state][terminal] = target state (int: shift) or a reduction tuple
         # (size, callback, rule name); gotos[state][rule name] = target state
         self.actions: dict[int, dict[str, object]] = {}
@@ -104,7 +113,7 @@ class FastParser:
                         size = len(arg.expansion)
                         # a one-symbol expansion of an inlined rule (`?rule`): lark's
                         # ExpandSingleChild hands the child on; the loop does it inline
-                        unit = size == 1 and isinstance(cb, ExpandSingleChild)
+                        unit = size == 1 and (cb is _UNIT or isinstance(cb, ExpandSingleChild))
                         r = reductions[arg] = (size, None if unit else cb,
                                                _plain(arg.origin.name))
                     a[sym] = r
@@ -373,6 +382,77 @@ class FastParser:
                     # the next token is seen: a wrong next token is still an error after it)
                     del stack[-red[0]:]
                     return pos, line, line_start, lpar, (end, line, end - line_start + 1)
+
+
+_UNIT = object()  # a compiled callback that hands its one child on
+
+
+def _default_callback(builder, name, children):
+    return builder.__default__(name, children, None)
+
+
+def _compile_callbacks(rules, builder) -> dict | None:
+    """The rule callbacks of lark's tree builder (syntax.grammar's options: LALR, inline
+    transformer, maybe_placeholders) written out per rule as one small function each:
+    lark's chain (child filter, then ExpandSingleChild, then the builder's method) is three
+    Python calls and a loop per reduction, and a helper rule (`_rule`, `x*`) builds a Tree
+    that its parent unpacks; here the filter is one list display and a helper's value is
+    the list itself. The same children reach the same methods, in the same order (the
+    tests compare the ASTs). None when a rule falls outside what is written out here."""
+    out: dict = {}
+    factories: dict[str, object] = {}
+    for rule in rules:
+        opts = rule.options
+        name = rule.alias or opts.template_source or rule.origin.name
+        user = getattr(builder, name, None)
+        helper = rule.origin.name.startswith("_")
+        if opts.keep_all_tokens or (helper and user is not None):
+            return None
+        if user is None and not helper:  # lark's default: a Tree (for `?rule`s, never built
+            # in this grammar: their unaliased expansions have one child, handed on)
+            user = functools.partial(_default_callback, builder, name)
+        expand1 = bool(opts.expand1 and not rule.alias)
+        filt = maybe_create_child_filter(rule.expansion, False, False, opts.empty_indices)
+        if filt is None:
+            include, append_none = [(i, False, 0) for i in range(len(rule.expansion))], 0
+        elif filt.func is ChildFilterLALR:
+            include, append_none = filt.args
+        elif filt.func is ChildFilterLALR_NoPlaceholders:
+            include, append_none = [(i, x, 0) for i, x in filt.args[0]], 0
+        else:
+            return None
+        if filt is None and expand1 and len(rule.expansion) == 1:
+            out[rule] = _UNIT
+            continue
+        parts: list[str] = []
+        for i, to_expand, add_none in include:
+            parts += ["None"] * add_none
+            parts.append(f"*c[{i}]" if to_expand else f"c[{i}]")
+        parts += ["None"] * append_none
+        body = []
+        if parts and parts[0].startswith("*"):  # left recursion: extend the child's list
+            first = parts[0][1:]
+            body.append(f"    f = {first}")
+            if len(parts) > 1:
+                body.append(f"    f += ({', '.join(p[1:] if p.startswith('*') else p for p in parts[1:])},)"
+                            if not any(p.startswith("*") for p in parts[1:])
+                            else f"    f = [*f, {', '.join(parts[1:])}]")
+        elif filt is None:
+            body.append("    f = c")
+        else:
+            body.append(f"    f = [{', '.join(parts)}]")
+        if expand1:
+            body.append("    if len(f) == 1:\n        return f[0]")
+        body.append("    return f" if helper else "    return u(f)")
+        src = "def make(u):\n  def cb(c):\n" + "\n".join("  " + b for b in body) + \
+            "\n  return cb\n"
+        make = factories.get(src)
+        if make is None:
+            ns: dict = {}
+            exec(compile(src, "<pml rule callback>", "exec"), ns)  # noqa: S102 - our own text
+            make = factories[src] = ns["make"]
+        out[rule] = make(user)
+    return out
 
 
 def _plain(name) -> str:
