@@ -30,6 +30,7 @@ import dataclasses
 import gc
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -47,16 +48,24 @@ class Row:
     what: str
     nbytes: int = 0
     times: list[float] = dataclasses.field(default_factory=list)
+    cpu: list[float] = dataclasses.field(default_factory=list)  # CPU seconds, all processes
 
     @property
     def median(self) -> float:
         return statistics.median(self.times)
 
+    @property
+    def cpu_median(self) -> float | None:
+        return statistics.median(self.cpu) if self.cpu else None
+
     def line(self, base: Row | None = None) -> str:
         kbs = f"{self.nbytes / KB / self.median:8.0f}" if self.nbytes else " " * 8
         ratio = f"{base.median / self.median:6.2f}x" if base is not None else ""
+        cpu = f"{self.cpu_median:8.2f}s" if self.cpu else " " * 9
+        cratio = (f"{base.cpu_median / self.cpu_median:6.2f}x"
+                  if base is not None and self.cpu and base.cpu else "")
         return (f"{self.what:<64} {self.median:8.2f}s {min(self.times):8.2f}s "
-                f"{max(self.times):8.2f}s {kbs} {ratio:>7}")
+                f"{max(self.times):8.2f}s {kbs} {ratio:>7} {cpu} {cratio:>7}")
 
 
 def _annotations(sd):
@@ -130,13 +139,21 @@ def main() -> int:
         finally:
             fast.annotation_state = state
 
-    def timed(fn) -> float:
+    def cpu_now() -> float:
+        """CPU seconds of this process and of its finished children (the workers)."""
+        me = resource.getrusage(resource.RUSAGE_SELF)
+        kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+
+    def timed(fn, row: Row) -> None:
         gc.collect()
         gc.disable()
         try:
+            c0 = cpu_now()
             t0 = time.perf_counter()
             fn()
-            return time.perf_counter() - t0
+            row.times.append(time.perf_counter() - t0)
+            row.cpu.append(cpu_now() - c0)
         finally:
             gc.enable()
 
@@ -147,9 +164,9 @@ def main() -> int:
     }
     for r in range(args.runs):
         print(f"run {r + 1}/{args.runs}", flush=True)
-        rows["lark"].times.append(timed(run_lark))
-        rows["fast"].times.append(timed(run_fast))
-        rows["eager"].times.append(timed(run_eager))
+        timed(run_lark, rows["lark"])
+        timed(run_fast, rows["fast"])
+        timed(run_eager, rows["eager"])
 
     tmp = Path(tempfile.mkdtemp(prefix="pml-msl-bench-"))
     try:
@@ -164,10 +181,13 @@ def main() -> int:
                 def one(cache1=cache1):
                     for f in files:
                         parse_file(f, cache1)
-                rows["cold1"].times.append(timed(one))
-                t0 = time.perf_counter()
-                n = prime(files, ParseCache(dn), jobs)
-                rows["coldN"].times.append(time.perf_counter() - t0)
+                timed(one, rows["cold1"])
+                n = 0
+
+                def many(dn=dn):
+                    nonlocal n
+                    n = prime(files, ParseCache(dn), jobs)
+                timed(many, rows["coldN"])
                 assert n == len(files) or jobs < 2, (n, len(files))
                 shutil.rmtree(d1, ignore_errors=True)
                 if r < args.runs - 1:
@@ -193,7 +213,7 @@ def main() -> int:
         rows["warm"] = Row(f"find and walk {args.target} warm ({n_classes} classes, "
                            f"{lib.files_loaded} files)")
         for _ in range(args.runs):
-            rows["warm"].times.append(timed(walk))
+            timed(walk, rows["warm"])
         code = ("import sys, time\n"
                 "from pathlib import Path\n"
                 "from pymodelica_lite.frontend.library import Library\n"
@@ -210,7 +230,8 @@ def main() -> int:
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
-    hdr = f"{'what':<64} {'median':>9} {'min':>9} {'max':>9} {'KB/s':>8} {'ratio':>7}"
+    hdr = (f"{'what':<64} {'median':>9} {'min':>9} {'max':>9} {'KB/s':>8} {'ratio':>7} "
+           f"{'CPU':>9} {'ratio':>7}")
     print()
     print(hdr)
     print("-" * len(hdr))
@@ -219,7 +240,8 @@ def main() -> int:
             rows.get("cold1") if k == "coldN" else None)
         print(r.line(base))
     print(f"(median of {args.runs}; ratio: time of lark's parse / this one on the sample rows, "
-          "1 process / N processes on the cold rows)")
+          "1 process / N processes on the cold rows; CPU: seconds of CPU of every process, "
+          "which the load of a shared machine changes less than the wall time)")
     targets = []
     if "coldN" in rows:
         targets.append(("whole library parses cold in under 20 s", rows["coldN"].median < 20,

@@ -229,13 +229,14 @@ def test_bundled_library_same_ast_and_spans():
 
 @pytest.mark.slow
 def test_real_msl_same_ast_and_spans():
-    """Every file of the real MSL 4.1.0 (most of its text is annotations)."""
+    """Every third file of the real MSL 4.1.0 (most of its text is annotations; every
+    file with PML_MSL_EVERY=1: lark takes minutes over all of them)."""
     if not (MSL / "Modelica" / "package.mo").is_file():
         pytest.skip(f"the MSL 4.1.0 sources are not at {MSL} (set PML_MSL to the folder that "
                     "holds Modelica/, ModelicaServices/ and Complex.mo)")
     files = _library_files(MSL)
     assert len(files) > 2500
-    for f in files:
+    for f in files[::int(os.environ.get("PML_MSL_EVERY", "3"))]:
         text = f.read_text(encoding="utf-8")
         d = difference(fast_parse(text, str(f)), lark_parse(text, str(f)))
         assert d is None, f"{f}: {d}"

@@ -158,8 +158,15 @@ class FastParser:
                         raise FastPathFailed("flags")  # lark would keep both: unsupported
                     embedded.add(st.name)
         kept = [t for t in terminals if t.name not in embedded]
-        self.master = re.compile("|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in kept),
-                                 lexer.g_regex_flags)
+        alternatives = "|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in kept)
+        # the ignored whitespace terminal is taken in front of every token (possessively:
+        # no terminal but WS starts with a blank), so that blanks cost no turn of the loop
+        ws = lexer.terminals_by_name.get("WS")
+        if ws is None or "WS" not in lexer.ignore_types:
+            raise FastPathFailed("no ignored WS terminal")
+        ws_re = ws.pattern.to_regexp()
+        self.master = re.compile(f"(?:{ws_re})?+(?:{alternatives})", lexer.g_regex_flags)
+        self.blank = re.compile(ws_re, lexer.g_regex_flags)
         self.ignore = frozenset(map(_plain, lexer.ignore_types))
         self.newline = frozenset(map(_plain, lexer.newline_types))
         # the checks of syntax.parser's lexer callbacks (failures go to lark, which reports)
@@ -200,35 +207,33 @@ class FastParser:
             if pos < n:
                 m = scan(text, pos)
                 if m is None:
+                    if self._blank_to_end(text, pos):
+                        pos = n
+                        continue
                     raise FastPathFailed("lex")
                 tt = m.lastgroup
                 end = m.end()
-                if tt in newline:
-                    value = m.group()
-                    k = value.count("\n")
+                tstart = m.start(tt)
+                if tstart != pos:  # the blanks in front
+                    k = text.count("\n", pos, tstart)
                     if k:
-                        if tt in ignore:
-                            if tt == "BLOCK_COMMENT" and (len(value) < 4 or not value.endswith("*/")):
-                                raise FastPathFailed("comment")
+                        line += k
+                        line_start = text.rindex("\n", pos, tstart) + 1
+                value = text[tstart:end]
+                if tt in ignore:
+                    if tt == "BLOCK_COMMENT" and (len(value) < 4 or not value.endswith("*/")):
+                        raise FastPathFailed("comment")
+                    if tt in newline:
+                        k = value.count("\n")
+                        if k:
                             line += k
-                            line_start = pos + value.rindex("\n") + 1
-                            pos = end
-                            continue
-                        eline = line + k
-                        estart = pos + value.rindex("\n") + 1
-                    else:
-                        if tt in ignore:
-                            if tt == "BLOCK_COMMENT" and (len(value) < 4 or not value.endswith("*/")):
-                                raise FastPathFailed("comment")
-                            pos = end
-                            continue
-                        eline = line
-                        estart = line_start
-                elif tt in ignore:
+                            line_start = tstart + value.rindex("\n") + 1
                     pos = end
                     continue
+                if tt in newline and "\n" in value:
+                    eline = line + value.count("\n")
+                    estart = tstart + value.rindex("\n") + 1
                 else:
-                    value = m.group()
                     eline = line
                     estart = line_start
                 if tt in retype:
@@ -242,9 +247,9 @@ class FastParser:
                 tok = _new_token(Token, value)
                 tok.type = tt
                 tok.value = value
-                tok.start_pos = pos
+                tok.start_pos = tstart
                 tok.line = line
-                tok.column = pos - line_start + 1
+                tok.column = tstart - line_start + 1
                 tok.end_line = eline
                 tok.end_column = end - estart + 1
                 tok.end_pos = end
@@ -299,6 +304,11 @@ class FastParser:
                 append_v(_LazyMod(text[lpar[0]:rend[0]], lpar[1], lpar[2],
                                   Span(file, lpar[1], lpar[2], rend[1], rend[2])))
 
+    def _blank_to_end(self, text: str, pos: int) -> bool:
+        """Whether only blanks are left from `pos` (the master regex needs a token)."""
+        b = self.blank.match(text, pos)
+        return b is not None and b.end() == len(text)
+
     def _skip(self, text, pos, line, line_start, stack):  # noqa: C901, PLR0912
         """After `annotation`: the tokens of its class modification, with the LALR moves
         on `stack` (a syntax error there is found as in an eager parse) and no values.
@@ -312,31 +322,31 @@ class FastParser:
         array = _NUMERIC_ARRAY.match
         depth = len(stack)
         append_s = stack.append
-        n = len(text)
         scan = self.master.match
         lpar = None
         while True:
-            if pos >= n:
-                raise FastPathFailed("end of file in an annotation")
             m = scan(text, pos)
             if m is None:
-                raise FastPathFailed("lex")
+                raise FastPathFailed("lex, or the end of the file in an annotation")
             tt = m.lastgroup
             end = m.end()
+            tstart = m.start(tt)
+            if tstart != pos:  # the blanks in front
+                k = text.count("\n", pos, tstart)
+                if k:
+                    line += k
+                    line_start = text.rindex("\n", pos, tstart) + 1
             if tt in newline:
-                value = m.group()
+                value = text[tstart:end]
                 k = value.count("\n")
+                if k:
+                    line += k
+                    line_start = tstart + value.rindex("\n") + 1
                 if tt in ignore:
                     if tt == "BLOCK_COMMENT" and (len(value) < 4 or not value.endswith("*/")):
                         raise FastPathFailed("comment")
-                    if k:
-                        line += k
-                        line_start = pos + value.rindex("\n") + 1
                     pos = end
                     continue
-                if k:
-                    line += k
-                    line_start = pos + value.rindex("\n") + 1
             elif tt in ignore:
                 pos = end
                 continue
@@ -348,16 +358,16 @@ class FastParser:
                 if not _GOOD_STRING.fullmatch(value):
                     raise FastPathFailed("string")
             elif tt == "UNSIGNED_NUMBER":
-                if not _NUMBER.fullmatch(m.group()):
+                if not _NUMBER.fullmatch(text, tstart, end):
                     raise FastPathFailed("number")
-            elif tt == "LBRACE" and (arr := array(text, pos)) is not None:
+            elif tt == "LBRACE" and (arr := array(text, tstart)) is not None:
                 tt = "UNSIGNED_NUMBER"  # a whole numeric array, as one primary
                 end = arr.end()
                 value = arr.group()
                 k = value.count("\n")
                 if k:
                     line += k
-                    line_start = pos + value.rindex("\n") + 1
+                    line_start = tstart + value.rindex("\n") + 1
             while True:
                 act = actions[stack[-1]].get(tt)
                 if act is None:
@@ -373,7 +383,7 @@ class FastParser:
                     del stack[-size:]
                 append_s(gotos[stack[-1]][origin])
             if lpar is None:  # the first token is the '(' (no line break in it)
-                lpar = (pos, line, pos - line_start + 1)
+                lpar = (tstart, line, tstart - line_start + 1)
             pos = end
             if tt == "RPAR":
                 red = final.get(stack[-1])

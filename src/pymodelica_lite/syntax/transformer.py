@@ -47,18 +47,6 @@ class _Tagged:
         self.kind, self.value, self.span = kind, value, span
 
 
-def _pos(c):
-    """(line, col, end_line, end_col) of a child, or None if it has no position."""
-    if c is None:
-        return None
-    if isinstance(c, Token):
-        return (c.line, c.column, c.end_line, c.end_column)
-    sp = getattr(c, "span", None)
-    if sp is None:
-        return None
-    return (sp.line, sp.col, sp.end_line, sp.end_col)
-
-
 class AstBuilder(Transformer):
     """The callbacks, one per rule or alias of grammars/nmo.lark. `file` is set by the
     parser before each parse (spans name it)."""
@@ -81,23 +69,35 @@ class AstBuilder(Transformer):
 
     # ------------------------------------------------------------------ span helpers
     def _span(self, children) -> Span | None:
-        first = last = None
+        # `_pos` of the first and the last positioned child, written out (a hot path)
         for head in children:
-            first = _pos(head)
-            if first is not None:
+            if head is None:
+                continue
+            if isinstance(head, Token):
+                line, col = head.line, head.column
                 break
-        if first is None:
+            sp = getattr(head, "span", None)
+            if sp is not None:
+                line, col = sp[1], sp[2]
+                break
+        else:
             return None
         for tail in reversed(children):
-            last = _pos(tail)
-            if last is not None:
+            if tail is None:
+                continue
+            if isinstance(tail, Token):
+                end_line, end_col = tail.end_line, tail.end_column
+                break
+            sp = getattr(tail, "span", None)
+            if sp is not None:
+                end_line, end_col = sp[3], sp[4]
                 break
         if self._parens:  # a first or last child written in parentheses
             if (hit := self._parens.get(id(head))) is not None:
-                first = (hit[1].line, hit[1].col)
+                line, col = hit[1].line, hit[1].col
             if (hit := self._parens.get(id(tail))) is not None:
-                last = (0, 0, hit[1].end_line, hit[1].end_col)
-        return Span(self.file, first[0], first[1], last[2], last[3])
+                end_line, end_col = hit[1].end_line, hit[1].end_col
+        return Span(self.file, line, col, end_line, end_col)
 
     def _outer(self, node) -> Span:
         """The span of `node` with the parentheses written around it, if any."""
