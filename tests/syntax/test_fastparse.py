@@ -56,6 +56,8 @@ def difference(a, b, path: str = "") -> str | None:
     for x in (a, b):
         if F.is_lazy_annotation(x):
             x.modification  # noqa: B018 - parses it
+        elif F.is_lazy_modification(x):
+            x.arguments  # noqa: B018 - parses it
         elif isinstance(x, A.ClassDef) and is_lazy(x):
             x.specifier  # noqa: B018 - loads the body from the cache's blob
     if type(a) is not type(b):
@@ -86,7 +88,7 @@ def nodes(x):
             stack.extend(n)
         elif dataclasses.is_dataclass(n):
             yield n
-            if F.is_lazy_annotation(n):
+            if F.is_lazy_annotation(n) or F.is_lazy_modification(n):
                 continue
             stack.extend(getattr(n, f.name) for f in dataclasses.fields(n))
 
@@ -143,6 +145,17 @@ def test_lazy_annotation_parsed_on_first_read():
     assert isinstance(ann, A.Annotation)  # it is an annotation before it is parsed
     assert ann.span == Span("a.mo", 11, 3, 13, 54)
     eager = lark_parse(ANNOTATED, "a.mo").classes[0].specifier.annotation
+    # reading it builds its arguments; theirs stay text until read
+    icon, experiment, documentation = ann.modification.arguments
+    assert [str(a.name) for a in ann.modification.arguments] == ["Icon", "experiment",
+                                                                 "Documentation"]
+    assert all(F.is_lazy_modification(a.modification.class_modification)
+               for a in (icon, experiment, documentation))
+    stop_time = experiment.modification.class_modification.arguments[0]
+    assert not F.is_lazy_modification(experiment.modification.class_modification)
+    assert F.is_lazy_modification(icon.modification.class_modification)
+    assert (str(stop_time.name), stop_time.modification.binding.value) == ("StopTime", 10)
+    assert stop_time.span == Span("a.mo", 12, 51, 12, 64)
     assert ann.modification == eager.modification
     assert not F.is_lazy_annotation(ann) and type(ann) is A.Annotation
     assert difference(ann, eager) is None

@@ -43,7 +43,7 @@ from ..diagnostics import Span
 from ..errors import LoadError
 from ..resources import user_cache_dir
 from ..syntax import ast as A
-from ..syntax.fastparse import LazyAnnotation
+from ..syntax.fastparse import LazyAnnotation, LazyModification
 from ..syntax.grammar import grammar_text
 from ..syntax.parser import parse
 from ..version import __version__
@@ -292,7 +292,8 @@ def _constant_list() -> list:
             out.append(obj)
             if issubclass(obj, enum.Enum):
                 out.extend(obj)
-    out += [Span, _LazyClassDef, LazyAnnotation, object.__new__, tuple.__new__]
+    out += [Span, _LazyClassDef, LazyAnnotation, LazyModification, object.__new__,
+            tuple.__new__]
     return out
 
 
@@ -362,8 +363,8 @@ class _Pickler(pickle.Pickler):
             return self._stub(obj)
         if t is _LazyClassDef:  # a stub not loaded yet: stored as it is, without origin
             return _new_object, (_LazyClassDef,), _state(obj, None, "_origin")
-        if t is LazyAnnotation:  # an annotation not parsed yet: its text and position
-            return _new_object, (LazyAnnotation,), dict(obj.__dict__)
+        if t is LazyAnnotation or t is LazyModification:  # not parsed yet: text, position
+            return _new_object, (t,), dict(obj.__dict__)
         defaults = _DEFAULTS.get(t)
         if defaults is not None:
             return copyreg.__newobj__, (t,), _state(obj, defaults)

@@ -40,7 +40,8 @@ from ..diagnostics import Span
 from ..errors import ParseError
 from . import ast as A
 
-__all__ = ["FastParser", "FastPathFailed", "LazyAnnotation", "is_lazy_annotation"]
+__all__ = ["FastParser", "FastPathFailed", "LazyAnnotation", "LazyModification",
+           "is_lazy_annotation", "is_lazy_modification"]
 
 
 class FastPathFailed(Exception):
@@ -74,6 +75,24 @@ def _numeric_array() -> re.Pattern:
 
 
 _NUMERIC_ARRAY = _numeric_array()
+
+# what can hold a parenthesis that does not count: strings, quoted names, comments
+_PAREN_SCAN = re.compile(r'"(?:[^"\\]|\\[\s\S])*"' r"|'(?:[^'\\]|\\[\s\S])*'"
+                         r"|//[^\n]*|/\*(?:[^*]|\*(?!/))*\*/|[()]")
+
+
+def _closing_paren(text: str, pos: int) -> int:
+    """The position after the ')' that closes the '(' at `pos`, in text that lexes."""
+    depth = 0
+    for m in _PAREN_SCAN.finditer(text, pos):
+        c = m.group()
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0:
+                return m.end()
+    raise FastPathFailed("no closing parenthesis")
 
 
 class FastParser:
@@ -136,6 +155,18 @@ class FastParser:
                     self.final[state] = (red[0], red[1])
         if not self.final:
             self.annotation_state = None
+        # the state after the '(' of a class modification (the same after `annotation`):
+        # on ')' it moves to a final state. With more than one, nested modifications of an
+        # annotation are built with it
+        opening = set()
+        for a in self.actions.values():
+            t = a.get("LPAR")
+            if type(t) is int and self.final.get(self.actions[t].get("RPAR")) is not None:
+                opening.add(t)
+        self.open_state = opening.pop() if len(opening) == 1 else None
+        if self.annotation_state is not None and self.open_state is not None and \
+                self.actions[self.annotation_state].get("LPAR") != self.open_state:
+            self.open_state = None
 
     def _build_lexer(self, lexer) -> None:
         """The master regex of lark's basic lexer: its terminals in its order, the string
@@ -194,6 +225,8 @@ class FastParser:
         ignore = self.ignore
         newline = self.newline
         ann_state = self.annotation_state if stop is None else None
+        nested_open = self.open_state if stop is not None else None
+        skipped = False
         file = self.builder.file
         end_state = self.end_state
         append_s = stack.append
@@ -267,6 +300,24 @@ class FastParser:
                 if act is None:
                     raise FastPathFailed("syntax")
                 if type(act) is int:
+                    if act == nested_open and tt == "LPAR" and len(stack) > 1:
+                        # inside an annotation being read: a nested class modification
+                        # (`Icon(...)`) is kept as text too, until its arguments are read.
+                        # The text passed the LALR moves when its file was parsed: here
+                        # only its ')' is looked for
+                        lpar = (tstart, line, tstart - line_start + 1)
+                        pos = _closing_paren(text, tstart)
+                        k = text.count("\n", tstart, pos)
+                        if k:
+                            line += k
+                            line_start = text.rindex("\n", tstart, pos) + 1
+                        rend = (pos, line, pos - line_start + 1)
+                        append_s(gotos[stack[-1]]["class_modification"])
+                        append_v(_lazy_modification(
+                            text[lpar[0]:rend[0]], lpar[1], lpar[2],
+                            Span(file, lpar[1], lpar[2], rend[1], rend[2])))
+                        skipped = True
+                        break
                     append_s(act)
                     append_v(tok)
                     break
@@ -292,6 +343,9 @@ class FastParser:
                     return values[-1]
             if tt == "$END":
                 raise FastPathFailed("end")
+            if skipped:
+                skipped = False
+                continue
             pos = end
             if eline != line:
                 line = eline
@@ -310,9 +364,10 @@ class FastParser:
         return b is not None and b.end() == len(text)
 
     def _skip(self, text, pos, line, line_start, stack):  # noqa: C901, PLR0912
-        """After `annotation`: the tokens of its class modification, with the LALR moves
-        on `stack` (a syntax error there is found as in an eager parse) and no values.
-        Returns the position after it and where its '(' and ')' are."""
+        """The tokens of a class modification from its '(' at `pos` (after `annotation`, or
+        nested in an annotation being read), with the LALR moves on `stack` (a syntax error
+        there is found as in an eager parse) and no values. Returns the position after it
+        and where its '(' and ')' are."""
         actions = self.actions
         gotos = self.gotos
         retype = self.retype
@@ -525,6 +580,66 @@ class LazyAnnotation(A.Annotation):
     def __repr__(self):
         _materialize(self)
         return repr(self)
+
+
+class _LazyArguments:
+    """`LazyModification.arguments`, as `_LazyModification` is for annotations."""
+
+    def __get__(self, node, owner=None):
+        if node is None:
+            return self
+        return _materialize_arguments(node)
+
+
+class LazyModification(A.ClassModification):
+    """A `ClassModification` nested in an annotation (`Icon(...)` in `annotation(Icon(...),
+    experiment(...))`) whose arguments are still source text (`_src`, `_at` as in
+    `LazyAnnotation`): reading an annotation builds its top-level arguments only. The first
+    read of `arguments` (or a comparison, hash or repr) parses it and makes it an
+    `A.ClassModification`."""
+
+    __slots__ = ()
+    arguments = _LazyArguments()
+
+    def __eq__(self, other):
+        _materialize_arguments(self)
+        if type(other) is LazyModification:
+            _materialize_arguments(other)
+        return self == other
+
+    def __hash__(self):
+        _materialize_arguments(self)
+        return hash(self)
+
+    def __repr__(self):
+        _materialize_arguments(self)
+        return repr(self)
+
+
+def _lazy_modification(src: str, line: int, col: int, span: Span) -> LazyModification:
+    node = object.__new__(LazyModification)
+    d = node.__dict__
+    d["span"] = span
+    d["_src"] = src
+    d["_at"] = (line, col)
+    return node
+
+
+def is_lazy_modification(node) -> bool:
+    """True while the arguments of `node` are still source text."""
+    return type(node) is LazyModification and "arguments" not in node.__dict__
+
+
+def _materialize_arguments(node: LazyModification) -> tuple:
+    d = node.__dict__
+    args = d.get("arguments")
+    if args is None:
+        args = _parse_lazy(d.get("_src"), d.get("_at"), d.get("span")).arguments
+        args = d.setdefault("arguments", args)
+    d.pop("_src", None)
+    d.pop("_at", None)
+    object.__setattr__(node, "__class__", A.ClassModification)
+    return args
 
 
 def _lazy_annotation(mod: _LazyMod, span: Span) -> LazyAnnotation:
