@@ -87,7 +87,7 @@ _TABLE: tuple[tuple, ...] = (
     ("L204", "a file does not define exactly the class it is named after"),
     ("L205", "class defined twice in one package"),
     ("L206", "file cannot be read (I/O error, or not UTF-8)"),
-    ("L207", "a cached class body cannot be used (damaged, or its file changed meanwhile)"),
+    ("L207", "a cached class body or annotation cannot be used (damaged, or its file changed meanwhile)"),
     ("L210", "unknown name, or a name made ambiguous by two unqualified imports"),
     ("L211", "unknown member of a class, package, enumeration or component"),
     ("L213", "not a class: a component where a class or function is expected"),

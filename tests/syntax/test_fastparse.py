@@ -167,6 +167,18 @@ def test_lazy_annotation_parsed_on_first_read():
         assert type(fresh) is A.Annotation
 
 
+def test_damaged_annotation_text_is_a_load_error():
+    """Text that does not parse (a damaged cache entry: the cache checks CRCs, so only
+    by hand here) is reported as a damaged cache, never as a traceback."""
+    from pymodelica_lite.errors import LoadError
+
+    ann = P.parse(ANNOTATED, "a.mo").classes[0].specifier.annotation
+    ann.__dict__["_src"] = "(x = )"
+    with pytest.raises(LoadError) as e:
+        ann.modification  # noqa: B018
+    assert e.value.code == "L207" and e.value.diagnostics[0].span == ann.span
+
+
 def test_lazy_annotation_pickles_as_text(tmp_path):
     sd = P.parse(ANNOTATED, "a.mo")
     back = pickle.loads(pickle.dumps(sd))

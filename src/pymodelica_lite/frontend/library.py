@@ -170,6 +170,8 @@ class Library:
         # name -> True for a directory, False for a file
         self._listings: dict[str, dict[str, bool]] = {}
         self._probed: set[str] = set()  # directories a class file was looked for in
+        self._names: dict[str, list[str]] = {}  # directory -> `_names_on_disk`
+        self._orders: dict[str, list[str]] = {}  # directory -> its package.order
 
     def dependencies(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
         """(the files read, the directories listed or probed for class files) so far: what
@@ -265,10 +267,13 @@ class Library:
         if cls._directory is None:
             return nested
         directory = os.fspath(cls._directory)
-        listed = []
-        if self._listing(directory).get("package.order") is False:
-            order_file = _join(directory, "package.order")
-            listed = [ln.strip() for ln in read_text(order_file).splitlines() if ln.strip()]
+        listed = self._orders.get(directory)
+        if listed is None:
+            listed = []
+            if self._listing(directory).get("package.order") is False:
+                order_file = _join(directory, "package.order")
+                listed = [ln.strip() for ln in read_text(order_file).splitlines() if ln.strip()]
+            self._orders[directory] = listed  # read once, like the listing
         on_disk = sorted(n for n in set(self._names_on_disk(directory)) if n != "package")
         # package.order orders the nested classes of package.mo too (spec 13.4.2.2); the
         # classes it does not list follow, nested ones first, in source order.
@@ -381,8 +386,12 @@ class Library:
     def _names_on_disk(self, directory: str) -> list[str]:
         """The classes `directory` holds as files or package directories, in the order of
         the sorted file names."""
+        known = self._names.get(directory)
+        if known is not None:
+            return known
         entries = self._listing(directory)
         names = []
+        self._names[directory] = names
         for fn in sorted(entries):
             if entries[fn]:
                 if _package_file(self._listing(_join(directory, fn))) is not None:

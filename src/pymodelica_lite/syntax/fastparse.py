@@ -37,7 +37,7 @@ from lark.parse_tree_builder import (
 )
 
 from ..diagnostics import Span
-from ..errors import ParseError
+from ..errors import LoadError
 from . import ast as A
 
 __all__ = ["FastParser", "FastPathFailed", "LazyAnnotation", "LazyModification",
@@ -538,12 +538,15 @@ class _LazyMod:
 # Lazy annotations
 
 _lock = threading.RLock()
-_fast: list = [None]  # the FastParser, set by syntax.parser (and its lock)
+# how to get the FastParser: set by syntax.parser when it is imported (it builds the
+# parser on first use); with its lock
+_provider: list = [lambda: None]
 
 
-def install(fast: FastParser, lock) -> None:
+def install(provider, lock) -> None:
+    """Called by syntax.parser: `provider()` gives the FastParser (or None)."""
     global _lock
-    _fast[0] = fast
+    _provider[0] = provider
     _lock = lock
 
 
@@ -669,23 +672,24 @@ def _materialize(node: LazyAnnotation) -> A.ClassModification:
 
 
 def _parse_lazy(src, at, span) -> A.ClassModification:
-    fast = _fast[0]
-    if fast is None:
-        from . import parser  # noqa: F401 - builds the parser, which installs itself
-        fast = _fast[0] if _fast[0] is not None else parser.fast_parser()
+    fast = _provider[0]()
     file = span.file if isinstance(span, Span) else "<string>"
+    if fast is None:
+        raise LoadError("L207", "this annotation was stored as text, and this pml cannot parse "
+                        "it lazily", span,
+                        hint="delete the cache directory, or load with --no-cache")
     with _lock:
         b = fast.builder
         saved = (b.file, b._parens)  # noqa: SLF001 - a parse in progress is left as it was
         b.file, b._parens = file, {}  # noqa: SLF001
         try:
             mod = fast.parse_annotation(src, at[0], at[1])
-        except (FastPathFailed, TypeError, IndexError, KeyError) as e:
-            raise ParseError("P101", "this annotation could not be read again (its stored text "
-                             "is damaged)", span,
-                             hint="delete the cache directory, or load with --no-cache") from e
+        except (FastPathFailed, TypeError, IndexError, KeyError, AttributeError) as e:
+            raise LoadError("L207", "the stored text of this annotation is damaged", span,
+                            hint="delete the cache directory, or load with --no-cache") from e
         finally:
             b.file, b._parens = saved  # noqa: SLF001
     if not isinstance(mod, A.ClassModification):
-        raise ParseError("P101", "this annotation could not be read again", span)
+        raise LoadError("L207", "the stored text of this annotation is damaged", span,
+                        hint="delete the cache directory, or load with --no-cache")
     return mod

@@ -94,8 +94,6 @@ def _get_parser():
         except fastparse.FastPathFailed:
             fast = None
         _parser, _builder, _fast = parser, builder, fast
-        if fast is not None:
-            fastparse.install(fast, _lock)
     return _parser
 
 
@@ -105,6 +103,9 @@ def fast_parser():
     with _lock:
         _get_parser()
         return _fast
+
+
+fastparse.install(fast_parser, _lock)  # lazy annotations are parsed with it
 
 
 # ---------------------------------------------------------------------------------------
