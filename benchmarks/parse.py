@@ -34,6 +34,10 @@ runs; the first-call cost of building our LALR parser is measured separately, in
 interpreters, with lark's grammar cache absent and present. KB = 1000 bytes. The garbage
 collector stays on (as in real use); `gc.collect()` runs before each timed call.
 
+The real MSL 4.1.0 (issue 12: lark's parser against the fast driver on the same files, the
+whole library cold in one and in several processes, the warm walk of a package) is measured
+by benchmarks/msl_parse.py, when the MSL is present.
+
 With --profile, one cold parse of the generated file is profiled (cProfile, top 15 by
 tottime) and the time is split into lark, our callbacks and node construction.
 """

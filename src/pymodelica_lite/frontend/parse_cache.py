@@ -613,7 +613,7 @@ def prime(files: Iterable[str], cache_: ParseCache, jobs: int | None = None) -> 
             continue
         if not os.path.exists(cache_._entry(_key(f, content))):  # noqa: SLF001
             todo.append((len(content), f))
-    if sum(n for n, _ in todo) < _PRIME_MIN_BYTES:
+    if not todo or sum(n for n, _ in todo) < _PRIME_MIN_BYTES:
         return 0
     todo.sort(reverse=True)  # the largest first: the workers finish together
     import concurrent.futures
