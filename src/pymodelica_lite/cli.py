@@ -14,10 +14,12 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
-from . import api, report
+from . import animate, api, report
+from .backend.results import SimResult, save_figure
+from .compare import read_csv
 from .diagnostics import PmlError, render
 from .errors import lookup
-from .flat.printer import print_flat
+from .flat.printer import print_drawing, print_flat
 from .syntax.dump import dump
 from .syntax.printer import print_stored_definition
 from .version import __version__
@@ -95,10 +97,10 @@ def _parser() -> argparse.ArgumentParser:
                                       "(aliases, incidence, index reduction, states) or the DAE "
                                       "handed to CasADi.")
     dump.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
-    dump.add_argument("--stage", choices=("flat", "structure", "dae"), default="flat",
+    dump.add_argument("--stage", choices=("flat", "structure", "dae", "drawing"), default="flat",
                       help="which form: the flat model (default), the structural analysis "
-                           "(aliases, incidence, differentiated equations, states) or the "
-                           "DAE given to CasADi")
+                           "(aliases, incidence, differentiated equations, states), the "
+                           "DAE given to CasADi, or the drawing pml animate draws")
     dump.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
     _add_redeclare_option(dump)
     _add_path_option(dump)
@@ -166,6 +168,8 @@ def _parser() -> argparse.ArgumentParser:
     _add_override_option(cmp)
     _add_redeclare_option(cmp)
     _add_path_option(cmp)
+
+    _add_animate_parser(sub)
 
     explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
                              description="Print the phase and the meaning of a diagnostic "
@@ -417,6 +421,11 @@ def _cmd_dump(args: argparse.Namespace) -> int:
                                                 cache=not args.no_cache, check=False,
                                                 redeclare=_redeclarations(args.redeclare))))
         return EXIT_OK
+    if args.stage == "drawing":  # what pml animate draws, the names resolved
+        sys.stdout.write(print_drawing(api.flatten(
+            name, args.path, file=file, cache=not args.no_cache, check=False,
+            redeclare=_redeclarations(args.redeclare)).drawing))
+        return EXIT_OK
     from .backend.dump import dump_dae, dump_structure  # lazy: CasADi (see api._LAZY)
 
     model = api.compile(name, args.path, file=file, cache=not args.no_cache,
@@ -545,9 +554,107 @@ def _no_progress(t: float) -> None:
     """The progress callback of `pml compare` (no bar: several models run in turn)."""
 
 
+def _add_animate_parser(sub) -> None:
+    ani = sub.add_parser(
+        "animate", help="simulate one or more models and animate their drawings side by side",
+        description="Simulate each model (its experiment, or --stop-time) and write the "
+                    "animation of its drawing (the components' __pml_shape annotations): "
+                    "several models side by side on one time axis. .gif needs Pillow "
+                    "(installed with matplotlib), .mp4 needs ffmpeg; .png writes the one "
+                    "frame at --at.")
+    ani.add_argument("models", metavar="MODEL", nargs="+", help=_MODEL_HELP)
+    ani.add_argument("--file", "-f", metavar="FILE", help="the file that defines the models")
+    ani.add_argument("-o", "--output", metavar="FILE", required=True,
+                     help="the animation: .gif, .mp4 (ffmpeg), or .png for one frame")
+    ani.add_argument("--fps", type=float, default=animate.DEFAULT_FPS, metavar="N",
+                     help=f"frames per second of playback (default {animate.DEFAULT_FPS:g})")
+    ani.add_argument("--duration", type=float, metavar="S",
+                     help=f"length of the animation in s (default: the simulated time, at "
+                          f"most {animate.MAX_DURATION:g} s: a longer run plays faster)")
+    ani.add_argument("--result", action="append", default=[], metavar="RES.csv",
+                     help="animate a result written before (pml simulate -o RES.csv, all "
+                          "variables) instead of simulating: one per MODEL, in order; the "
+                          "model gives the drawing")
+    ani.add_argument("--at", type=float, metavar="T",
+                     help="the time of the frame a .png shows (default: the stop time)")
+    ani.add_argument("--stop-time", type=float, metavar="T",
+                     help="stop time in s (default: the experiment annotation, else 1)")
+    ani.add_argument("--tolerance", type=float, metavar="TOL",
+                     help="relative tolerance of the integrator")
+    _add_override_option(ani)
+    _add_redeclare_option(ani)
+    ani.add_argument("--quiet", "-q", action="store_true", help="print only errors")
+    _add_path_option(ani)
+
+
+_ANIMATION_FORMATS = (*sorted(animate.WRITERS), ".png")
+
+
+def _saved_result(path: str, model) -> SimResult:
+    """A result CSV written by `pml simulate -o` as a result of `model` (which gives the
+    units and the drawing)."""
+    try:
+        header, data = read_csv(path)
+    except OSError as e:
+        raise _UsageError(f"--result: cannot read '{path}': {e.strerror or e}") from None
+    except (ValueError, StopIteration):
+        raise _UsageError(f"--result: '{path}' is not a result CSV (a header of quoted "
+                          f"names, then rows of numbers)") from None
+    if not header or header[0] != "time" or data.ndim != 2 or len(data) < 2:
+        raise _UsageError(f"--result: '{path}' is not a result CSV with a time column and "
+                          f"two or more rows")
+    return SimResult(model.name, data[:, 0], header[1:], data[:, 1:].T,
+                     units=model.compiled.dae.units, drawing=model.flat.drawing)
+
+
+def _cmd_animate(args: argparse.Namespace) -> int:
+    _writable("-o/--output", args.output, _ANIMATION_FORMATS)
+    for option, value in (("--fps", args.fps), ("--duration", args.duration)):
+        if value is not None and not value > 0:
+            raise _UsageError(f"{option} must be positive, not {value:g}")
+    if not args.output.lower().endswith(".png"):
+        animate.check_writable(args.output)  # ffmpeg for .mp4: before any simulation
+    if args.result and len(args.result) != len(args.models):
+        n, k = len(args.models), len(args.result)
+        raise _UsageError(f"--result: give one result file per MODEL ({n} model"
+                          f"{'s' if n != 1 else ''}, {k} file{'s' if k != 1 else ''})")
+    overrides = _overrides(args.override)
+    redeclare = _redeclarations(args.redeclare)
+    results = []
+    for k, name in enumerate(args.models):
+        file = args.file
+        if api.looks_like_file(name):
+            name, file = "", name
+        model = api.compile(name, args.path, file=file, cache=not args.no_cache,
+                            parameters=overrides or None, redeclare=redeclare,
+                            cache_model=not args.no_cache)
+        animate.check_drawn(model.name, model.flat.drawing)  # before the run, not after
+        if args.result:
+            results.append(_saved_result(args.result[k], model))
+            continue
+        results.append(model.simulate(stop_time=args.stop_time, tolerance=args.tolerance,
+                                      parameters=overrides or None, progress=_no_progress))
+    path = Path(args.output)
+    if path.suffix.lower() == ".png":
+        t = args.at if args.at is not None else max(r.time[-1] for r in results)
+        anim = animate.animate(results, fps=args.fps, duration=args.duration)
+        frame = int(abs(anim.times - t).argmin())
+        save_figure(anim.draw_frame(frame), path)
+        what = f"the frame at t = {anim.times[frame]:g} s"
+    else:
+        anim = animate.animate(results, fps=args.fps, duration=args.duration)
+        if not args.quiet:
+            print(f"drawing {anim.frames} frames ...", file=sys.stderr, flush=True)
+        anim.save(path)
+        what = f"{anim.frames} frames, {args.fps:g} fps"
+    if not args.quiet:
+        print(f"animation written to {path} ({what})")
+    return EXIT_OK
+
+
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
              "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain,
-             "compare": _cmd_compare}
+             "compare": _cmd_compare, "animate": _cmd_animate}
 
 
 def _warning_text(message) -> str:

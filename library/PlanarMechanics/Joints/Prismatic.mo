@@ -4,7 +4,7 @@ model Prismatic "Prismatic joint: frame_b translates along the direction r fixed
   parameter Boolean useFlange = false
     "= true, if the 1-dim. translational flange and support are enabled, otherwise the joint force is 0"
     annotation(Evaluate=true, HideResult=true);
-  parameter Boolean animate = true "= true, if animation shall be enabled (no animation in pymodelica_lite)";
+  parameter Boolean animate = true "= true, if animation shall be enabled (pml animate draws the component)";
   parameter StateSelect stateSelect = StateSelect.default
     "Priority to use s and v as states" annotation(HideResult=true);
   parameter SI.Position r[2](start={1, 0})
@@ -44,4 +44,12 @@ equation
   frame_a.t + frame_b.t + r0[1]*frame_b.fy - r0[2]*frame_b.fx = 0;
   // the force along the axis is the drive force
   {frame_a.fx, frame_a.fy}*e0 = f;
+  annotation(__pml_shape(x = frame_a.x, y = frame_a.y, phi = frame_a.phi, visible = animate,
+    graphics = {Line(points = {{0, 0}, {e[1]*s, e[2]*s}}, color = {230, 150, 60}, thickness = 1.5),
+      Polygon(points = {
+        {e[1]*(s - planarWorld.defaultJointLength/2) - e[2]*planarWorld.defaultJointWidth/2, e[2]*(s - planarWorld.defaultJointLength/2) + e[1]*planarWorld.defaultJointWidth/2},
+        {e[1]*(s + planarWorld.defaultJointLength/2) - e[2]*planarWorld.defaultJointWidth/2, e[2]*(s + planarWorld.defaultJointLength/2) + e[1]*planarWorld.defaultJointWidth/2},
+        {e[1]*(s + planarWorld.defaultJointLength/2) + e[2]*planarWorld.defaultJointWidth/2, e[2]*(s + planarWorld.defaultJointLength/2) - e[1]*planarWorld.defaultJointWidth/2},
+        {e[1]*(s - planarWorld.defaultJointLength/2) + e[2]*planarWorld.defaultJointWidth/2, e[2]*(s - planarWorld.defaultJointLength/2) - e[1]*planarWorld.defaultJointWidth/2}},
+        fillColor = {255, 128, 0}, lineColor = {128, 64, 0})}));
 end Prismatic;
