@@ -34,7 +34,7 @@ from ..errors import LoadError
 from ..resources import library_dir
 from ..syntax import ast as A
 from ..syntax.parser import parse
-from .parse_cache import ParseCache, _read_all, nested_class_names, parse_file, read_text
+from .parse_cache import ParseCache, _read_all, nested_class_names, parse_file, prime, read_text
 
 EXTENSIONS = (".nmo", ".mo")
 
@@ -170,6 +170,8 @@ class Library:
         # name -> True for a directory, False for a file
         self._listings: dict[str, dict[str, bool]] = {}
         self._probed: set[str] = set()  # directories a class file was looked for in
+        self._names: dict[str, list[str]] = {}  # directory -> `_names_on_disk`
+        self._orders: dict[str, list[str]] = {}  # directory -> its package.order
 
     def dependencies(self) -> tuple[tuple[str, ...], tuple[str, ...]]:
         """(the files read, the directories listed or probed for class files) so far: what
@@ -265,10 +267,13 @@ class Library:
         if cls._directory is None:
             return nested
         directory = os.fspath(cls._directory)
-        listed = []
-        if self._listing(directory).get("package.order") is False:
-            order_file = _join(directory, "package.order")
-            listed = [ln.strip() for ln in read_text(order_file).splitlines() if ln.strip()]
+        listed = self._orders.get(directory)
+        if listed is None:
+            listed = []
+            if self._listing(directory).get("package.order") is False:
+                order_file = _join(directory, "package.order")
+                listed = [ln.strip() for ln in read_text(order_file).splitlines() if ln.strip()]
+            self._orders[directory] = listed  # read once, like the listing
         on_disk = sorted(n for n in set(self._names_on_disk(directory)) if n != "package")
         # package.order orders the nested classes of package.mo too (spec 13.4.2.2); the
         # classes it does not list follow, nested ones first, in source order.
@@ -332,6 +337,20 @@ class Library:
             visit((top,), None)
         return out
 
+    def prefetch(self, cls: LibraryClass, jobs: int | None = None) -> int:
+        """Before a walk of the directory package `cls`: parse the files of its directory
+        tree that the cache does not hold yet, in parallel processes (`parse_cache.prime`),
+        so that the walk loads them from the cache; the number of files parsed. Nothing
+        for a class in a single file, without a disk cache, or with one job."""
+        if cls._directory is None or self.cache.directory is None:
+            return 0
+        files = []
+        for root, dirs, names in os.walk(os.fspath(cls._directory)):
+            dirs.sort()
+            files.extend(_join(root, n) for n in sorted(names)
+                         if os.path.splitext(n)[1] in EXTENSIONS and _join(root, n) not in self._files)
+        return prime(files, self.cache, jobs)
+
     def walk(self, cls: LibraryClass) -> Iterable[LibraryClass]:
         """`cls` and every class inside it, depth first. This loads every file of the
         subtree; of a class read from the cache, the body loads only when it is used (or
@@ -367,8 +386,12 @@ class Library:
     def _names_on_disk(self, directory: str) -> list[str]:
         """The classes `directory` holds as files or package directories, in the order of
         the sorted file names."""
+        known = self._names.get(directory)
+        if known is not None:
+            return known
         entries = self._listing(directory)
         names = []
+        self._names[directory] = names
         for fn in sorted(entries):
             if entries[fn]:
                 if _package_file(self._listing(_join(directory, fn))) is not None:

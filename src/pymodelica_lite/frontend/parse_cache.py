@@ -36,24 +36,27 @@ from collections.abc import Iterable
 from functools import cache
 from pathlib import Path
 
+import lark
+
 from .. import syntax as syntax_package
 from ..diagnostics import Span
 from ..errors import LoadError
 from ..resources import user_cache_dir
 from ..syntax import ast as A
+from ..syntax.fastparse import LazyAnnotation, LazyModification
 from ..syntax.grammar import grammar_text
 from ..syntax.parser import parse
 from ..version import __version__
 
-_FORMAT = "pml-ast-2"  # 2: lazy class bodies, CRC-checked head and blobs
+_FORMAT = "pml-ast-3"  # 2: lazy class bodies, CRC-checked head and blobs; 3: annotations as text
 
-__all__ = ["ParseCache", "is_lazy", "nested_class_names", "parse_file", "read_text"]
+__all__ = ["ParseCache", "is_lazy", "nested_class_names", "parse_file", "prime", "read_text"]
 
 
 # The modules whose code decides what AST a text parses to. In a source checkout the version
 # stays the same while they change, so their text is part of the key: an edit to the
 # transformer must make the old entries stale, not serve ASTs of the old code.
-_AST_MODULES = ("ast.py", "transformer.py", "parser.py", "grammar.py")
+_AST_MODULES = ("ast.py", "transformer.py", "parser.py", "grammar.py", "fastparse.py")
 
 
 def _code_digest(directory: Path, names: tuple[str, ...] = _AST_MODULES) -> bytes:
@@ -87,7 +90,8 @@ class no_gc:  # noqa: N801 - a context manager used like a function
 @cache
 def _salt() -> bytes:
     h = hashlib.sha256()
-    for part in (_FORMAT, __version__, grammar_text(), _CONSTANTS_SIGNATURE):
+    # lark's version too: a lazy annotation is parsed later from lark's tables
+    for part in (_FORMAT, __version__, lark.__version__, grammar_text(), _CONSTANTS_SIGNATURE):
         h.update(part.encode("utf-8"))
         h.update(b"\0")
     h.update(_code_digest(Path(syntax_package.__file__).parent))
@@ -288,7 +292,8 @@ def _constant_list() -> list:
             out.append(obj)
             if issubclass(obj, enum.Enum):
                 out.extend(obj)
-    out += [Span, _LazyClassDef, object.__new__, tuple.__new__]
+    out += [Span, _LazyClassDef, LazyAnnotation, LazyModification, object.__new__,
+            tuple.__new__]
     return out
 
 
@@ -358,6 +363,8 @@ class _Pickler(pickle.Pickler):
             return self._stub(obj)
         if t is _LazyClassDef:  # a stub not loaded yet: stored as it is, without origin
             return _new_object, (_LazyClassDef,), _state(obj, None, "_origin")
+        if t is LazyAnnotation or t is LazyModification:  # not parsed yet: text, position
+            return _new_object, (t,), dict(obj.__dict__)
         defaults = _DEFAULTS.get(t)
         if defaults is not None:
             return copyreg.__newobj__, (t,), _state(obj, defaults)
@@ -564,3 +571,86 @@ def parse_file(path: str | os.PathLike, cache_: ParseCache | None = None) -> A.S
     if key is not None:
         cache_.put(key, sd)
     return sd
+
+
+# ---------------------------------------------------------------------------------------
+# Parsing many files in parallel, into the cache
+
+_PRIME_MIN_BYTES = 256_000  # below this, starting processes costs more than it saves
+
+
+def jobs_default() -> int:
+    """How many processes parse in parallel: `PML_JOBS` if set (1 turns it off), else the
+    number of CPUs this process may use."""
+    env = os.environ.get("PML_JOBS", "").strip()
+    if env:
+        try:
+            return max(1, int(env))
+        except ValueError:
+            pass
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def prime(files: Iterable[str], cache_: ParseCache, jobs: int | None = None) -> int:
+    """Parse the files among `files` that have no entry in `cache_` yet in `jobs` worker
+    processes, which store their ASTs in the cache (so that the loads that follow are
+    warm); the number of files parsed. Nothing is reported here: a file that does not
+    parse (or cannot be read) is left out, and its load in this process reports it as
+    before. Too little to parse, one job, or no cache directory: nothing is done."""
+    if cache_.directory is None:
+        return 0
+    jobs = jobs_default() if jobs is None else jobs
+    if jobs < 2:
+        return 0
+    todo: list[tuple[int, str]] = []
+    for f in files:
+        try:
+            content = _read_all(f)
+        except OSError:
+            continue
+        if not os.path.exists(cache_._entry(_key(f, content))):  # noqa: SLF001
+            todo.append((len(content), f))
+    if not todo or sum(n for n, _ in todo) < _PRIME_MIN_BYTES:
+        return 0
+    todo.sort(reverse=True)  # the largest first: the workers finish together
+    import concurrent.futures
+    import multiprocessing
+
+    try:
+        context = multiprocessing.get_context("fork")  # the parser's tables come along
+    except ValueError:
+        context = multiprocessing.get_context("spawn")
+    directory = os.fspath(cache_.directory)
+    # one task per group of files, about jobs * 8 tasks of about equal size
+    groups: list[list[str]] = [[] for _ in range(min(len(todo), jobs * 8))]
+    sizes = [0] * len(groups)
+    for n, f in todo:
+        i = sizes.index(min(sizes))
+        groups[i].append(f)
+        sizes[i] += n
+    done = 0
+    try:
+        with concurrent.futures.ProcessPoolExecutor(max_workers=min(jobs, len(groups)),
+                                                    mp_context=context) as pool:
+            for n in pool.map(_prime_worker, [(directory, g) for g in groups if g]):
+                done += n
+    except (OSError, RuntimeError, concurrent.futures.process.BrokenProcessPool):
+        pass  # no processes here: the files are parsed one by one as they are loaded
+    return done
+
+
+def _prime_worker(task: tuple[str, list[str]]) -> int:
+    """In a worker: parse the files into the cache at `directory`; how many parsed."""
+    directory, files = task
+    cache_ = ParseCache(Path(directory))
+    n = 0
+    for f in files:
+        try:
+            parse_file(f, cache_)
+            n += 1
+        except Exception:  # noqa: BLE001 - reported by the load in the main process
+            pass
+    return n
