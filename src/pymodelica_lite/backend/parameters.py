@@ -19,6 +19,7 @@ import casadi as ca
 
 from ..diagnostics import Note
 from ..errors import ParameterError
+from ..externals import EXTERNALS
 from ..flat import ir as F
 from ..flat.evaluate import Undefined, evaluate
 from .symbolic import SymbolContext, to_sx
@@ -54,6 +55,7 @@ def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None =
     values: dict[str, float] = {}
     state: dict[str, int] = {}
     fn_table = {f.name: f for f in (functions if functions is not None else model.functions)}
+    objects = dict(model.external_objects)
 
     def value_of(name: str) -> float:
         if name in values:
@@ -102,7 +104,7 @@ def evaluate_parameters(model: F.FlatModel, overrides: dict[str, float] | None =
             if not _calls_a_function(e, fn_table):
                 raise ParameterError("R701", f"cannot evaluate the value of '{v.name}': {exc}",
                                      v.span) from None
-            x = _eval_through_functions(e, v, variable, fn_table)
+            x = _eval_through_functions(e, v, variable, fn_table, objects)
         if math.isnan(x):
             raise ParameterError("R701", f"the value of parameter '{v.name}' is not a number",
                                  v.span)
@@ -117,13 +119,14 @@ def _calls_a_function(e: F.Expr, fn_table) -> bool:
     stack = [e]
     while stack:
         x = stack.pop()
-        if isinstance(x, F.Call) and x.func in fn_table:
+        if isinstance(x, F.Call) and (x.func in fn_table or x.func in EXTERNALS):
             return True
         stack.extend(F.subexpressions(x))
     return False
 
 
-def _eval_through_functions(e: F.Expr, v: F.FlatVar, variable, fn_table) -> float:
+def _eval_through_functions(e: F.Expr, v: F.FlatVar, variable, fn_table,
+                            objects=None) -> float:
     """A binding that calls Modelica functions: their bodies run as the model's equations
     do, symbolically (backend/symbolic.py, inline_call), then the expression is evaluated.
     The binding is made a CasADi function of the parameters it uses once per expression
@@ -132,12 +135,13 @@ def _eval_through_functions(e: F.Expr, v: F.FlatVar, variable, fn_table) -> floa
     naval boat)."""
     names = tuple(sorted(F.variable_names(e)))
     values = [variable(d) for d in names]
-    f = _compiled(e, names, fn_table, v)
+    f = _compiled(e, names, fn_table, v, objects)
     try:
         if f is not None:
             return float(f(values))
         symbols = {d: ca.SX(x) for d, x in zip(names, values)}
-        sx = to_sx(e, SymbolContext(symbols, fn_table, events=False), v.span)
+        sx = to_sx(e, SymbolContext(symbols, fn_table, events=False, objects=objects or {}),
+                   v.span)
         return float(ca.evalf(sx))
     except Exception as exc:  # noqa: BLE001 - casadi raises RuntimeError variants
         raise ParameterError("R701", f"cannot evaluate the value of '{v.name}': {exc}",
@@ -147,7 +151,7 @@ def _eval_through_functions(e: F.Expr, v: F.FlatVar, variable, fn_table) -> floa
 _COMPILED: dict[int, tuple[F.Expr, ca.Function | None]] = {}
 
 
-def _compiled(e: F.Expr, names: tuple[str, ...], fn_table, v: F.FlatVar):
+def _compiled(e: F.Expr, names: tuple[str, ...], fn_table, v: F.FlatVar, objects=None):
     """The binding `e` as a CasADi function of the vector of `names`, built once per
     expression (held with it, so that the id is not reused); None when the body cannot
     run on symbols (a loop bound or a while-condition that needs numbers): then it is
@@ -160,7 +164,8 @@ def _compiled(e: F.Expr, names: tuple[str, ...], fn_table, v: F.FlatVar):
     x = ca.SX.sym("p", len(names))
     symbols = {d: x[i] for i, d in enumerate(names)}
     try:
-        sx = to_sx(e, SymbolContext(symbols, fn_table, events=False), v.span)
+        sx = to_sx(e, SymbolContext(symbols, fn_table, events=False, objects=objects or {}),
+                   v.span)
         f = ca.Function("binding", [x], [sx])
     except Exception:  # noqa: BLE001 - not symbolic: evaluated with numbers instead
         f = None

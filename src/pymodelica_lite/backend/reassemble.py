@@ -54,7 +54,7 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     symbols.update(zip(p_names, p_syms))
     symbols.update(zip(names, syms))
     ctx = SymbolContext(symbols, {f.name: f for f in model.functions}, initial=p_syms[-2],
-                        terminal=p_syms[-1])
+                        terminal=p_syms[-1], objects=dict(model.external_objects))
 
     residuals: list[ca.SX] = []
     rows: list[Row] = []
@@ -103,13 +103,14 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
     # the actions of when-clauses read pre(v) of a discrete variable as its value before
     # the event; elsewhere pre(v) is v (they are equal between events)
     action_ctx = SymbolContext(symbols, ctx.functions, relations=ctx.relations,
-                               initial=ctx.initial, terminal=ctx.terminal,
+                               initial=ctx.initial, terminal=ctx.terminal, objects=ctx.objects,
                                pre=lambda n: pre_p[index_of[n]] if n in index_of
                                else symbols[n])
     # when-conditions read pre(v) too (edge(b) = b and not pre(b)); their relations are
     # the model's (one condition symbol per relation)
     cond_ctx = SymbolContext(symbols, ctx.functions, relations=ctx.relations,
                              initial=ctx.initial, terminal=ctx.terminal, pre=action_ctx.pre,
+                             objects=ctx.objects,
                              _rel_memo=ctx._rel_memo)
     whens = _compile_whens(system.when_equations, cond_ctx, action_ctx,
                            [names[j] for j in states], p_names)
@@ -117,6 +118,12 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         tuple((index_of[d.name], to_sx(d.value, cond_ctx, d.span)) for d in system.definitions),
         p_syms)
     asserts = _compile_asserts(system.assertions, ctx)
+    if ctx.relations and p_syms:
+        # a when-condition's relation on pre(v) (`time >= pre(nextTimeEvent)`, the MSL's
+        # CombiTimeTable) crosses zero between events, where pre(v) is v
+        for r in ctx.relations:
+            if ca.depends_on(r.indicator, pre_p):
+                r.indicator = ca.substitute(r.indicator, pre_p, ca.vertcat(*p_syms))
     pre_starts: dict[str, F.Expr] = {}
     inits = _initial_conditions(model, ctx, names, pre_starts)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
@@ -259,7 +266,7 @@ def _start_values(model: F.FlatModel, params: dict[str, float],
     psyms = [ctx.symbols[n] for n in usable]
     # symbols are compared by name: ca.symvar returns new Python objects for them
     pnames = {s.name() for s in psyms}
-    nctx = SymbolContext(ctx.symbols, ctx.functions, events=False)
+    nctx = SymbolContext(ctx.symbols, ctx.functions, events=False, objects=ctx.objects)
     names, exprs = [], []
     for v in model.variables:
         s = v.attribute("start")
@@ -289,7 +296,7 @@ def _bounds(original: F.FlatModel, ctx) -> tuple:
     """(name, min, max) of the continuous and discrete variables that have min or max
     attributes, each an SX of the parameters or None (checked at output points)."""
     out = []
-    nctx = SymbolContext(ctx.symbols, ctx.functions, events=False)
+    nctx = SymbolContext(ctx.symbols, ctx.functions, events=False, objects=ctx.objects)
     for v in original.variables:
         if v.variability in (F.Variability.PARAMETER, F.Variability.CONSTANT) \
                 or v.type is F.BaseType.STRING:

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..diagnostics import Span
 from ..errors import CompileError
+from ..externals import EXTERNALS, ExternalError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, step_bounds, step_value
@@ -68,6 +69,8 @@ class SymbolContext:
     # inside a function body: how often each local was assigned, so that a call is run
     # once per value of its arguments, not once per statement (inline_call, below)
     versions: dict | None = None
+    # external objects by flat name (FlatModel.external_objects), for external C calls
+    objects: Mapping[str, object] = field(default_factory=dict)
 
 
 def to_sx(e: F.Expr, ctx: SymbolContext, span: Span | None = None, *, no_event: bool = False):
@@ -228,6 +231,8 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
     if f == "terminal":
         return ctx.terminal if ctx.terminal is not None else ca.SX(0.0)
     builtin = BUILTINS.get(f)
+    if builtin is None and f in EXTERNALS and f not in ctx.functions:
+        return _external(e, EXTERNALS[f], ctx, span, no_event)
     if builtin is not None and builtin.expand is not None:
         return to_sx(builtin.expand(*args), ctx, span, no_event=no_event)
     xs = [to_sx(a, ctx, span, no_event=no_event) for a in args]
@@ -243,6 +248,26 @@ def _call(e: F.Call, ctx: SymbolContext, span, no_event: bool):
             key += tuple(sorted((n, ctx.versions.get(n, 0)) for n in names))
         return inline_call(fn, xs, ctx, span, e.index, e.part, key=key)
     raise CompileError("C601", f"the function '{f}' cannot be simulated yet", span)
+
+
+def _external(e: F.Call, impl, ctx: SymbolContext, span, no_event: bool):
+    """A call of an implemented external C function (pymodelica_lite.externals): its
+    external-object arguments (String literals naming them) are passed as the objects, the
+    others as SX. Relations inside make no events (the function is one expression)."""
+    args = []
+    for i, a in enumerate(e.args):
+        if i in impl.objects:
+            obj = ctx.objects.get(a.value) if isinstance(a, F.Lit) else None
+            if obj is None:
+                raise CompileError("C601", f"'{e.func}': argument {i + 1} is not an external "
+                                           f"object of the model", span)
+            args.append(obj)
+        else:
+            args.append(to_sx(a, ctx, span, no_event=no_event))
+    try:
+        return impl.symbolic(*args)
+    except ExternalError as x:
+        raise CompileError("C601", f"'{e.func}': {x.message}", span, hint=x.hint) from None
 
 
 # ---------------------------------------------------------------------------------------
@@ -311,9 +336,10 @@ def _local_ctx(local: dict, ctx: SymbolContext, fn: F.FlatFunction | None = None
     if fn is not None and fn.kind is F.FunctionKind.ALGORITHM:
         return SymbolContext(symbols, ctx.functions, events=ctx.events,
                              relations=ctx.relations, pre=ctx.pre, initial=ctx.initial,
-                             terminal=ctx.terminal, _calls=ctx._calls, versions=ctx.versions)
+                             terminal=ctx.terminal, _calls=ctx._calls, versions=ctx.versions,
+                             objects=ctx.objects)
     return SymbolContext(symbols, ctx.functions, events=False, _calls=ctx._calls,
-                         versions=ctx.versions)
+                         versions=ctx.versions, objects=ctx.objects)
 
 
 def _assigned(ctx: SymbolContext, name: str) -> None:

@@ -77,7 +77,12 @@ def binary_value(op: str, x, y):
     """`x op y` on Python values, or None where it is undefined (division by zero, a
     complex power, an overflow, or operands that are not numbers)."""
     if isinstance(x, str) or isinstance(y, str):
-        return x + y if op == "+" and isinstance(x, str) and isinstance(y, str) else None
+        if not (isinstance(x, str) and isinstance(y, str)):
+            return None
+        if op in _RELATIONS:  # Strings compare lexicographically (spec 3.5)
+            return {"==": x == y, "<>": x != y, "<": x < y, "<=": x <= y, ">": x > y,
+                    ">=": x >= y}[op]
+        return x + y if op == "+" else None
     try:
         match op:
             case "+":

@@ -350,6 +350,10 @@ class FlatModel:
     # for one of them needs a new flattening
     structural_parameters: tuple[str, ...] = ()
     reference: Reference | None = field(compare=False, default=None)
+    # external objects (spec 12.9.7) by flat name: data built while flattening (tables:
+    # `pymodelica_lite.externals.tables`), passed to external functions as the String
+    # literal of the name
+    external_objects: tuple[tuple[str, object], ...] = ()
 
     def variable(self, name: str) -> FlatVar | None:
         for v in self.variables:

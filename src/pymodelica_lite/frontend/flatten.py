@@ -23,6 +23,7 @@ from ..flat import names as N
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
 from .connections import ConnectStatement, connection_equations
+from .externals import is_external_object, object_of
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
 from .modifiers import EMPTY, Binding, Mod, Redeclaration, merge
@@ -190,6 +191,7 @@ class _Flattener:
             experiment=_experiment(top, self.lw), span=cd.span, reference=_reference(top),
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
             structural_parameters=tuple(sorted(self.ev.structural)),
+            external_objects=tuple(sorted(self.ev.external_objects.items())),
         )
 
     # ------------------------------------------------------------------ components
@@ -203,6 +205,9 @@ class _Flattener:
             p = self._prefix(prefix, comp, inst)
             if comp.is_builtin:
                 self._variables(comp, p)
+                continue
+            if is_external_object(comp.type.base):
+                object_of(self.lw, comp, (), comp.span)  # built once, before the run
                 continue
             if not comp.dims:
                 _check_no_each(comp.element.mod, comp)

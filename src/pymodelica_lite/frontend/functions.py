@@ -139,6 +139,11 @@ class FunctionBuilder:
                 if not el.protected and el.clause.type_prefix.variability
                 is A.Variability.CONSTANT and el.mod.binding is not None]
 
+    def function_of(self, name: str) -> ClassRef | None:
+        """The function class of the specialization `name` (None if it is none)."""
+        spec = self._specs.get(name)
+        return spec.ref if spec is not None else None
+
     # ------------------------------------------------------------------ bodies
     def body(self, name: str) -> F.FlatFunction:
         """The flat definition of the specialization `name` (its signature was built)."""

@@ -457,6 +457,11 @@ class ExpressionLowering:
             return self.ev.constant_value(comp, idx, span)
         name = N.element(comp.path, idx)
         self.ev.leaves[name] = (comp, idx)
+        if comp.prefix.variability is A.Variability.PARAMETER and \
+                comp.type.base.full_name == "String" and comp.mod.binding is not None:
+            # a String parameter is known while flattening (the compiled model has no
+            # strings): `Strings.isEmpty(fileName)` runs then (the MSL's table blocks)
+            return F.Lit(self.ev.variable_value(name, span, f"the String parameter '{name}'"))
         return F.Var(name)
 
     def leaves_of(self, comp: InstComponent, span: Span | None) -> Value:

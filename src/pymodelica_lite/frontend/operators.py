@@ -17,6 +17,9 @@ def binary(op: str, a: F.Expr, b: F.Expr) -> F.Expr:
         folded = binary_value(op, a.value, b.value)
         if folded is not None:
             return F.Lit(folded)
+    if isinstance(a, F.EnumLit) and isinstance(b, F.EnumLit) and a.type_name == b.type_name \
+            and op in ("==", "<>", "<", "<=", ">", ">="):
+        return F.Lit(binary_value(op, a.index, b.index))  # literals of one enumeration
     return F.Binary(op, a, b)
 
 

@@ -42,6 +42,15 @@ if TYPE_CHECKING:
 
 ClassDefinition = A.ClassDef | BuiltinType | EnumerationType
 
+# the predefined partial class ExternalObject (spec 12.9.7): an empty class that the
+# classes of external objects extend (frontend/externals.py recognizes them by it)
+_PREDEFINED = Span("<predefined>", 1, 1, 1, 1)
+EXTERNAL_OBJECT = A.ClassDef(
+    name="ExternalObject", restriction=A.Restriction.CLASS,
+    specifier=A.LongClassSpecifier(sections=(), end_name="ExternalObject",
+                                   end_span=_PREDEFINED, span=_PREDEFINED),
+    name_span=_PREDEFINED, span=_PREDEFINED)
+
 
 @dataclass(frozen=True, slots=True)
 class ClassRef:
@@ -194,13 +203,16 @@ class LookupScope:
             return ClassRef(BUILTIN_TYPES[name], self, name)
         if name in BUILTIN_ENUMS:
             return ClassRef(BUILTIN_ENUMS[name], self, name)
+        if name == "ExternalObject":
+            return ClassRef(EXTERNAL_OBJECT, self, name)
         lc = self.library.lookup((name,))
         if lc is None:
             return None
         return ClassRef(lc.definition, self, name)
 
     def top_names(self) -> list[str]:
-        return [*self.library.top_level_names(), *BUILTIN_TYPES, *BUILTIN_ENUMS]
+        return [*self.library.top_level_names(), *BUILTIN_TYPES, *BUILTIN_ENUMS,
+                "ExternalObject"]
 
     def package_instance(self, ref: ClassRef, span: Span | None = None):
         """The (unmodified) instance of a package or other class used as a namespace."""

@@ -45,6 +45,8 @@ class StructuralEvaluator:
         self.leaves: dict[str, tuple[InstComponent, tuple[int, ...]]] = {}
         # parameters whose values shaped the model (changing them needs a new flattening)
         self.structural: set[str] = set()
+        # external objects built so far, by flat name (frontend/externals.py)
+        self.external_objects: dict[str, object] = {}
         self._evaluating: set[object] = set()
         # lowered bindings by (id(expr), id(env)), holding both objects to keep ids unique
         self._lowered: dict[tuple[int, int], tuple[object, object, Value]] = {}
