@@ -122,8 +122,7 @@ _TABLE: tuple[tuple, ...] = (
     ("F410", "the model is not balanced: more or fewer equations than unknowns"),
     ("F411", "connector not balanced: flow and potential variables differ in number"),
     ("F412", "an input of a function assigned in its body"),
-    ("F413", ("an external object cannot be built or an external function refuses its "
-              "arguments (table data or file, column, unsupported table option)")),
+    ("F413", "an external object cannot be built, or an external function refuses its arguments"),
     ("S501", "structurally singular: the over- and under-determined parts are named"),
     ("S504", "index reduction failed"),
     ("S505", "state selection impossible: stateSelect attributes cannot be honoured"),

@@ -20,7 +20,7 @@ from ..flat import names as N
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
 from ..syntax import ast as A
 from . import arrays
-from .externals import external_entry, is_external_object, lower_constructor, lower_external
+from .externals import constructor_of, external_entry, is_external_object, lower_external
 from .lower import ExpressionLowering, lookup_function
 from .operators import binary
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
@@ -56,7 +56,8 @@ class CallLowering(ExpressionLowering):
             return self._builtin(target, call, env)
         rt = resolve_type(target)
         if is_external_object(rt.base):
-            return lower_constructor(self, rt.base, call, env)
+            ctor, entry = constructor_of(rt.base, env, call.span)
+            return lower_external(self, ctor, entry, call, env, function_signature(ctor))
         kind = rt.base.restriction
         if kind in (A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD):
             return self._record_constructor(rt.base, call, env)
@@ -199,7 +200,7 @@ class CallLowering(ExpressionLowering):
         that many outputs."""
         ext = external_entry(ref)
         if ext is not None and ext[2] is not None and outputs is None:
-            return lower_external(self, ref, ext, call, env)
+            return lower_external(self, ref, ext, call, env, function_signature(ref))
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "

@@ -71,30 +71,30 @@ def external_entry(ref: ClassRef) -> tuple[A.ExternalClause, str, X.ExternalFunc
     return clause, name, X.lookup(name)
 
 
-def lower_constructor(lw, cls: ClassRef, call: A.Call, env: Env) -> Value:
-    """`ExternalCombiTable1D(...)`: the call of the class's constructor function."""
+def constructor_of(cls: ClassRef, env: Env, span) -> tuple[ClassRef, tuple]:
+    """The constructor function of an external object class (spec 12.9.7) and its
+    implementation (`ExternalCombiTable1D(...)` calls it)."""
     inst = env.scope.package_instance(cls)
     el = inst.element("constructor")
     if not isinstance(el, ClassElement):
         raise FlattenError("F413", f"the external object class '{cls.full_name}' has no "
-                                   f"function 'constructor' (spec 12.9.7)", call.span)
+                                   f"function 'constructor' (spec 12.9.7)", span)
     ctor = el.ref()
     entry = external_entry(ctor)
     if entry is None or entry[2] is None or not entry[2].constructor:
         what = f"the external C function '{entry[1]}'" if entry else "a Modelica function"
         raise FlattenError("F409", f"the constructor of '{cls.full_name}' is {what}, which "
-                                   f"pml does not implement", call.span,
+                                   f"pml does not implement", span,
                            hint="pml builds the external objects of its registry only "
                                 "(pymodelica_lite/externals: ModelicaStandardTables)")
-    return lower_external(lw, ctor, entry, call, env)
+    return ctor, entry
 
 
-def lower_external(lw, ref: ClassRef, entry, call: A.Call, env: Env) -> Value:
-    """The value of a call of an implemented external C function (module docstring)."""
-    from .calls import function_signature  # calls imports this module
-
+def lower_external(lw, ref: ClassRef, entry, call: A.Call, env: Env, signature) -> Value:
+    """The value of a call of an implemented external C function (module docstring);
+    `signature` is the function's (inputs, outputs)."""
     clause, c_name, impl = entry
-    ins, outs = function_signature(ref)
+    ins, outs = signature
     args = lw.match_arguments(ins, call, env, f"'{ref.full_name}'")
     fenv = env.scope.package_instance(ref).env
     for p, a in zip(ins, args):
