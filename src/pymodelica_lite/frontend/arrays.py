@@ -124,6 +124,8 @@ def matrix_rows(rows: list[list[Value]], span: Span | None) -> Value:
 def fill(value: Value, dims: list[int]) -> Value:
     if not dims:
         return value
+    if 0 in dims:  # an empty array keeps every dimension: fill(0.0, 0, 2) is 0x2
+        return ArrayVal((*dims, *shape_of(value)), ())
     return from_rows([fill(value, dims[1:]) for _ in range(dims[0])])
 
 

@@ -24,6 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .. import externals as X
+from ..diagnostics import Note
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
@@ -164,12 +165,27 @@ def object_of(lw, comp, idx: tuple[int, ...], span) -> tuple[str, object]:
                            comp.span, hint=f"write '{comp.name} = "
                                            f"{comp.type.base.full_name.rsplit('.', 1)[-1]}"
                                            f"(...)'")
-    value = lw.ev.binding_value(b)
+    try:
+        value = lw.ev.binding_value(b)
+    except (FlattenError, InstantiationError) as e:
+        raise _with_components(e, comp) from None
     if not isinstance(value, ObjectVal):
         raise FlattenError("F413", f"the external object '{comp.path}' must be bound to a call "
                                    f"of its constructor", b.span)
     store[name] = value.data
     return name, value.data
+
+
+def _with_components(e, comp):
+    """The error `e` with notes naming the components the object belongs to (the user's
+    component, when the object is a library block's protected `tableID`)."""
+    notes, c = [], comp
+    while c is not None:
+        notes.append(Note(f"while building the external object '{comp.path}' of "
+                          f"'{c.path}', declared here", c.span))
+        c = c.owner.owner if c.owner is not None else None
+    d = e.diagnostics[0]
+    return type(e)(d.code, d.message, d.span, hint=d.hint, notes=(*d.notes, *notes[1:]))
 
 
 def _object(lw, v: Value, call: A.Call, what: str) -> tuple[str, object]:
@@ -187,6 +203,8 @@ def _known(lw, v: Value, call: A.Call, what: str, *, structural: bool):
         return v.data
     if isinstance(v, InstRef):
         return _object(lw, v, call, what)[1]
+    if isinstance(v, ArrayVal) and not v.items:
+        return []  # an empty table (its sizes are arguments of their own)
     try:
         if structural:
             return fold(_substitute(lw, v, call.span, what), call.span, what, None)
