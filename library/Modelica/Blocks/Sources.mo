@@ -188,6 +188,69 @@ package Sources "Signal sources (time functions)"
     y = p_deltaq*sdd;
   end KinematicPTP;
 
+  block CombiTimeTable "Table look-up in time: constant, linear or spline interpolation, from a matrix or a file"
+    extends Modelica.Blocks.Interfaces.MO(final nout = max(size(columns, 1), size(offset, 1)));
+    parameter Boolean tableOnFile = false "= true: the table is read from fileName";
+    parameter Real table[:, :] = fill(0.0, 0, 2) "Time in the first column, the values in the others";
+    parameter String tableName = "NoName" "Name of the table in the file";
+    parameter String fileName = "NoName" "File of the table (text format #1, or CSV)";
+    parameter String delimiter = "," "Column separator of a CSV file";
+    parameter Integer nHeaderLines = 0 "Lines before the values in a CSV file";
+    parameter Boolean verboseRead = true "Unused: pml prints nothing when it reads a file";
+    parameter Integer columns[:] = 2:size(table, 2) "The columns of the table that are outputs";
+    parameter Modelica.Blocks.Types.Smoothness smoothness = Modelica.Blocks.Types.Smoothness.LinearSegments
+      "How the table is interpolated";
+    parameter Modelica.Blocks.Types.Extrapolation extrapolation = Modelica.Blocks.Types.Extrapolation.LastTwoPoints
+      "How the table is continued before its first and after its last time";
+    parameter SI.Time timeScale(min = Modelica.Constants.eps) = 1 "Unit of the first column, in s";
+    parameter Real offset[:] = {0} "Added to the outputs (one for all, or one each)";
+    parameter SI.Time startTime = 0 "Before it the outputs are the offsets";
+    parameter SI.Time shiftTime = startTime "Time at which the table's first column starts";
+    parameter Modelica.Blocks.Types.TimeEvents timeEvents = Modelica.Blocks.Types.TimeEvents.Always
+      "Time events at the table's time points (linear segments; constant segments always have them)";
+    parameter Boolean verboseExtrapolation = false "Unused: pml gives no extrapolation warnings";
+    final parameter SI.Time t_min = t_minScaled*timeScale "First time of the table";
+    final parameter SI.Time t_max = t_maxScaled*timeScale "Last time of the table";
+    final parameter Real t_minScaled = Modelica.Blocks.Tables.Internal.getTimeTableTmin(tableID)
+      "First time of the table, in its own unit";
+    final parameter Real t_maxScaled = Modelica.Blocks.Tables.Internal.getTimeTableTmax(tableID)
+      "Last time of the table, in its own unit";
+  protected
+    final parameter Real p_offset[nout] = if size(offset, 1) == 1 then fill(offset[1], nout) else offset
+      "The offset of each output";
+    parameter Modelica.Blocks.Types.ExternalCombiTimeTable tableID = Modelica.Blocks.Types.ExternalCombiTimeTable(
+      if tableOnFile then tableName else "NoName", if tableOnFile then fileName else "NoName",
+      table, startTime/timeScale, columns, smoothness, extrapolation, shiftTime/timeScale,
+      if smoothness == Modelica.Blocks.Types.Smoothness.LinearSegments then timeEvents
+      elseif smoothness == Modelica.Blocks.Types.Smoothness.ConstantSegments then Modelica.Blocks.Types.TimeEvents.Always
+      else Modelica.Blocks.Types.TimeEvents.NoTimeEvents,
+      verboseRead, delimiter, nHeaderLines) "The table, built before the run";
+    discrete SI.Time nextTimeEvent(start = 0, fixed = true) "The next time event of the table";
+    discrete Real nextTimeEventScaled(start = 0, fixed = true) "The same, in the table's unit";
+    Real timeScaled "Time in the table's unit";
+  equation
+    timeScaled = time/timeScale;
+    // at each time event the next one is asked for; between two events the table's value
+    // comes from the interval that ends at the next one
+    when {time >= pre(nextTimeEvent), initial()} then
+      nextTimeEventScaled = Modelica.Blocks.Tables.Internal.getNextTimeEvent(tableID, timeScaled);
+      nextTimeEvent = if nextTimeEventScaled < Modelica.Constants.inf then nextTimeEventScaled*timeScale
+        else Modelica.Constants.inf;
+    end when;
+    for i in 1:nout loop
+      y[i] = p_offset[i] + Modelica.Blocks.Tables.Internal.getTimeTableValue(tableID, i, timeScaled,
+        nextTimeEventScaled, pre(nextTimeEventScaled));
+    end for;
+    annotation(Documentation(info="<html><p>The outputs interpolate the columns
+<code>columns</code> of the table in time (the first column, in units of
+<code>timeScale</code> seconds, starting at <code>shiftTime</code>), plus
+<code>offset</code>; before <code>startTime</code> they are the offsets.
+<code>smoothness</code> and <code>extrapolation</code> are those of
+Modelica.Blocks.Tables.CombiTable1Ds. A time given twice is a jump. Linear segments make
+time events where <code>timeEvents</code> says, constant segments at every time point, the
+splines none: between two events each output is one smooth function of time.</p></html>"));
+  end CombiTimeTable;
+
   block BooleanConstant "Output y = k (Boolean)"
     parameter Boolean k = true "Constant value of the output";
     extends Modelica.Blocks.Interfaces.partialBooleanSource;

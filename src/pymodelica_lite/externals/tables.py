@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import enum
 import math
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -346,10 +347,13 @@ def _time_value(obj: TimeTable, icol, t, nxt, order: int = 0):
     return ca.if_else(before, ca.SX(0), y)
 
 
+NO_EVENT = sys.float_info.max  # "no next event", as the C library's DBL_MAX
+
+
 def _next_event(obj: TimeTable, t):
-    """The next time event after t (scaled time; inf when there is none)."""
+    """The next time event after t (scaled time; NO_EVENT when there is none)."""
     ca = _ca()
-    inf = ca.SX(math.inf)
+    inf = ca.SX(NO_EVENT)
     eps = 1e-9 * (1 + ca.fabs(t))
     nxt = inf
     x = obj.curves[0].x if obj.curves else (0.0,)

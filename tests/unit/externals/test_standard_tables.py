@@ -208,7 +208,7 @@ def test_the_documentation_example_of_combitimetable():
     # MSL CombiTimeTable documentation: extrapolation LastTwoPoints, timeEvents = 2
     tab = _init_time(DOC_TABLE, events=T.TimeEvents.AtDiscontinuities)
     assert tab.events == (1.0,)
-    assert _call(NEXT, tab, 0.0) == 1.0 and _call(NEXT, tab, 1.0) == np.inf
+    assert _call(NEXT, tab, 0.0) == 1.0 and _call(NEXT, tab, 1.0) == T.NO_EVENT
     assert _at(tab, 1.0, nxt=1.0) == 0.0  # before the event at t = 1
     assert _at(tab, 1.0) == 1.0  # after it
     assert _at(tab, 1.5) == 2.5
@@ -249,7 +249,7 @@ def test_periodic_time_table_events_repeat_every_period():
 def test_smooth_time_tables_make_no_events_but_the_start():
     tab = _init_time(np.column_stack([X, Y]), S.ContinuousDerivative, start=-1.0,
                      events=T.TimeEvents.NoTimeEvents)
-    assert tab.events == () and _call(NEXT, tab, 0.0) == np.inf
+    assert tab.events == () and _call(NEXT, tab, 0.0) == T.NO_EVENT
     ref = Akima1DInterpolator(X, Y)
     assert _at(tab, 3.3) == pytest.approx(ref(3.3), abs=1e-13)
 

@@ -1,10 +1,11 @@
-"""The real MSL 4.1.0's table blocks (issue 12) simulate through pml's ExternalObject and
-ModelicaStandardTables: models of our own that use `Modelica.Blocks.Sources.CombiTimeTable`,
-`Modelica.Blocks.Tables.CombiTable1Ds` and `CombiTable2Ds` from the unmodified library
-(`--path`), against closed forms and scipy; the MSL's examples with tables
-(Rotational.CoupledClutches against Dymola's reference in the tube, HeatTransfer.Motor's
-periodic loss table). Skipped, saying why, without the MSL at ../shared/msl-4.1.0 (relative
-to the repository) or $PML_MSL."""
+"""The table blocks (issue 12) simulate through pml's ExternalObject and ModelicaStandardTables:
+models of our own that use `Modelica.Blocks.Sources.CombiTimeTable`,
+`Modelica.Blocks.Tables.CombiTable1Ds` and `CombiTable2Ds`, from the real, unmodified MSL
+4.1.0 (`--path`) and from the bundled library (the same names and parameters), against
+closed forms and scipy; the MSL's examples with tables (Rotational.CoupledClutches against
+Dymola's reference in the tube, HeatTransfer.Motor's periodic loss table). The real-MSL
+cases are skipped, saying why, without the MSL at ../shared/msl-4.1.0 (relative to the
+repository) or $PML_MSL."""
 
 from __future__ import annotations
 
@@ -24,10 +25,13 @@ ROOT = Path(__file__).resolve().parents[2]
 MSL = Path(os.environ.get("PML_MSL", ROOT.parent / "shared" / "msl-4.1.0"))
 REFERENCE = ROOT / "tests" / "reference" / "msl"
 
-pytestmark = pytest.mark.skipif(
+NEEDS_MSL = pytest.mark.skipif(
     not (MSL / "Modelica" / "package.mo").is_file(),
     reason=f"the MSL 4.1.0 sources are not at {MSL} (set PML_MSL to the folder that holds "
            f"Modelica/)")
+# the library the blocks come from: the real MSL on the path, or the bundled subset
+LIBRARIES = pytest.mark.parametrize("library", [pytest.param("msl", marks=NEEDS_MSL),
+                                                "bundled"])
 
 SOURCE = """
 package Tabs
@@ -77,8 +81,8 @@ AKIMA_X = np.array([0, 1, 2.5, 3, 4.2, 6, 7])
 AKIMA_Y = np.array([[0, 1], [0.5, 2], [2, 0], [2.2, 1], [1, 1], [1.5, 0], [3, 2]])
 
 
-def _compile(name: str, source: str = SOURCE) -> pml.Model:
-    return pml.compile(name, path=[MSL], source=source)
+def _compile(name: str, library: str, source: str = SOURCE) -> pml.Model:
+    return pml.compile(name, path=[MSL] if library == "msl" else [], source=source)
 
 
 def _doc_value(t):
@@ -102,8 +106,9 @@ def _doc_integral(t):
                                   np.linspace(1, s, 20001)) if s > 1 else 0.0 for s in t])
 
 
-def test_combitimetable_documentation_example_integrates_exactly():
-    m = _compile("Tabs.Doc")
+@LIBRARIES
+def test_combitimetable_documentation_example_integrates_exactly(library):
+    m = _compile("Tabs.Doc", library)
     r = m.simulate(stop_time=5, intervals=50, tolerance=1e-9)
     t = r["time"]
     assert list(t).count(1.0) == 2  # the jump at t = 1 is a time event: both limits
@@ -114,8 +119,9 @@ def test_combitimetable_documentation_example_integrates_exactly():
     assert r.stats.events >= 1  # the jump at t = 1 is a time event
 
 
-def test_timescale_offset_starttime_shifttime():
-    r = _compile("Tabs.Shifted").simulate(stop_time=8, intervals=80, tolerance=1e-9)
+@LIBRARIES
+def test_timescale_offset_starttime_shifttime(library):
+    r = _compile("Tabs.Shifted", library).simulate(stop_time=8, intervals=80, tolerance=1e-9)
     t = r["time"]
     table_time = (t - 1) / 2  # shiftTime/timeScale = 0.5 in table time
     expected = 1 + np.where(t < 1, 0.0, np.interp(table_time, [0, 1, 3], [0, 2, 3])
@@ -123,8 +129,9 @@ def test_timescale_offset_starttime_shifttime():
     np.testing.assert_allclose(r["src.y[1]"], expected, atol=1e-12)
 
 
-def test_combitable1ds_akima_agrees_with_scipy_and_pickles():
-    m = _compile("Tabs.Akima")
+@LIBRARIES
+def test_combitable1ds_akima_agrees_with_scipy_and_pickles(library):
+    m = _compile("Tabs.Akima", library)
     r = m.simulate(stop_time=7, intervals=70, tolerance=1e-10)
     t = r["time"]
     for k in (0, 1):
@@ -137,8 +144,9 @@ def test_combitable1ds_akima_agrees_with_scipy_and_pickles():
     np.testing.assert_allclose(again["t.y[1]"], r["t.y[1]"], rtol=0, atol=0)
 
 
-def test_combitable2ds_bilinear_agrees_with_scipy():
-    r = _compile("Tabs.Bilinear").simulate(stop_time=3, intervals=30, tolerance=1e-10)
+@LIBRARIES
+def test_combitable2ds_bilinear_agrees_with_scipy(library):
+    r = _compile("Tabs.Bilinear", library).simulate(stop_time=3, intervals=30, tolerance=1e-10)
     u1, u2 = np.array([0, 1, 3.0]), np.array([-1, 0, 2, 5.0])
     v = np.array([[1, 2, 0, 4], [3, -1, 2, 2], [0, 5, 1, 1.0]])
     ref = RegularGridInterpolator((u1, u2), v, bounds_error=False, fill_value=None)
@@ -148,34 +156,38 @@ def test_combitable2ds_bilinear_agrees_with_scipy():
     np.testing.assert_allclose(r["t.y"], ref(np.column_stack([t, 2 * t - 1])), atol=1e-8)
 
 
-def test_table_from_a_text_file(tmp_path):
+@LIBRARIES
+def test_table_from_a_text_file(tmp_path, library):
     path = tmp_path / "tables.txt"
     rows = "\n".join(f"{a} {b}" for a, b in DOC)
     path.write_text(f"#1\n# the documentation's table\ndouble tab1(6,2)\n{rows}\n",
                     encoding="utf-8")
     source = SOURCE.replace('"tables.txt"', f'"{path}"')
-    r = _compile("Tabs.FromFile", source).simulate(stop_time=5, intervals=50)
+    r = _compile("Tabs.FromFile", library, source).simulate(stop_time=5, intervals=50)
     np.testing.assert_allclose(r["src.y[1]"], _limits(_doc_value, r["time"]), atol=1e-9)
 
 
-def test_a_missing_table_file_names_the_file_and_the_users_component(tmp_path):
+@LIBRARIES
+def test_a_missing_table_file_names_the_file_and_the_users_component(tmp_path, library):
     source = SOURCE.replace('"tables.txt"', f'"{tmp_path / "nothere.txt"}"')
     with pytest.raises(PmlError) as info:
-        _compile("Tabs.FromFile", source)
+        _compile("Tabs.FromFile", library, source)
     d = info.value.diagnostics[0]
     assert d.code == "F413"
     assert "cannot read the table file" in d.message and "nothere.txt" in d.message
     assert any("'src'" in n.message for n in d.notes)
 
 
-def test_no_extrapolation_stops_the_run_outside_the_table():
-    m = _compile("Tabs.OutsideTable")
+@LIBRARIES
+def test_no_extrapolation_stops_the_run_outside_the_table(library):
+    m = _compile("Tabs.OutsideTable", library)
     with pytest.raises(PmlError) as info:
         m.simulate(stop_time=2)
     d = info.value.diagnostics[0]
     assert d.code.startswith("R7") and "t.y[1]" in d.message and "nan" in d.message
 
 
+@NEEDS_MSL
 @pytest.mark.slow
 def test_coupled_clutches_of_the_real_msl_pass_the_tube_test():
     name = "Modelica.Mechanics.Rotational.Examples.CoupledClutches"
@@ -189,6 +201,7 @@ def test_coupled_clutches_of_the_real_msl_pass_the_tube_test():
     assert all(c.passed for c in results), [c for c in results if not c.passed]
 
 
+@NEEDS_MSL
 @pytest.mark.slow
 def test_heat_transfer_motor_periodic_constant_loss_table():
     # lossTable: ConstantSegments, Periodic, [0, 100; 360, 1000; 600, 100] (W) over 2 h
