@@ -215,3 +215,44 @@ def test_heat_transfer_motor_periodic_constant_loss_table():
     np.testing.assert_allclose(r["lossTable.y[1]"][off_jumps], expected[off_jumps], rtol=0,
                                atol=0)
     assert r.stats.events >= 2 * 12 - 1  # each period's two jumps are time events
+
+
+BAD = """
+package Bad
+  model PassObject "an external object passed to a function with an algorithm"
+    function f
+      input Modelica.Blocks.Types.ExternalCombiTable1D tab;
+      input Real u;
+      output Real y;
+    algorithm
+      y := 2*Modelica.Blocks.Tables.Internal.getTable1DValue(tab, 1, u);
+    end f;
+    parameter Modelica.Blocks.Types.ExternalCombiTable1D tab =
+      Modelica.Blocks.Types.ExternalCombiTable1D("NoName", "NoName", [0, 0; 1, 1], {2},
+        Modelica.Blocks.Types.Smoothness.LinearSegments);
+    Real y = f(tab, time);
+  end PassObject;
+  model VariableTable "a table built from a variable"
+    Real x = time;
+    Modelica.Blocks.Tables.CombiTable1Ds t(table=[0, 0; 1, x]);
+  equation
+    t.u = time;
+  end VariableTable;
+  model Decreasing
+    Modelica.Blocks.Sources.CombiTimeTable s(table=[0, 0; 2, 1; 1, 2]);
+  end Decreasing;
+end Bad;
+"""
+
+
+@pytest.mark.parametrize("name, code, words", [
+    ("Bad.PassObject", "F409", "is the external object 'tab'"),
+    ("Bad.VariableTable", "I306", "its arguments must be parameters or constants"),
+    ("Bad.Decreasing", "F413", "must be increasing (rows 2 and 3: 2, 1)"),
+])
+def test_bad_tables_are_clear_errors(name, code, words):
+    with pytest.raises(PmlError) as info:
+        pml.compile(name, source=BAD)
+    d = info.value.diagnostics[0]
+    assert d.code == code and words in d.message, d.message
+    assert d.span is not None

@@ -235,6 +235,13 @@ class CallLowering(ExpressionLowering):
         values of its fields, in the order of the input's record type."""
         rec = record_type(param)
         if rec is None:
+            if isinstance(value, InstRef) and is_external_object(value.comp.type.base):
+                raise FlattenError(
+                    "F409", f"the argument '{param.name}' is the external object "
+                            f"'{value.comp.path}'; pml passes external objects only to the "
+                            f"external C functions it implements, not to a function with an "
+                            f"algorithm", span, hint="call the external function (e.g. "
+                    "Modelica.Blocks.Tables.Internal.getTable1DValue) in the model's equations")
             if isinstance(value, (InstRef, RecordVal)):
                 raise FlattenError("F404", f"the argument '{param.name}' must be a number or "
                                            f"an array, not a record", span)

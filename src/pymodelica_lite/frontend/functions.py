@@ -21,6 +21,7 @@ from ..flat import names as N
 from ..flat.builtins import BuiltinType, EnumerationType
 from ..syntax import ast as A
 from .calls import Signature, function_signature, record_fields, record_type, with_locals
+from .externals import is_external_object
 from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
 from .statements import Lowering, assignments
 from .values import ArrayVal, RecordVal, Value
@@ -294,6 +295,14 @@ def _param_type(el: ComponentElement) -> F.BaseType:
         return base.base
     if isinstance(base, EnumerationType):
         return F.BaseType.ENUMERATION
+    if is_external_object(rt.base):
+        raise FlattenError("F409", f"the function variable '{el.name}' is an external object "
+                                   f"('{rt.base.full_name}'); pml passes external objects only "
+                                   f"to the external C functions it implements, not to a "
+                                   f"function with an algorithm", el.decl.span,
+                           hint="call the table's external function (e.g. "
+                                "Modelica.Blocks.Tables.Internal.getTable1DValue) in the "
+                                "model's equations")
     raise FlattenError("F409", f"the function variable '{el.name}' has the class type "
                                f"'{rt.base.full_name}'; only records (and predefined types) "
                                f"can be passed to functions", el.decl.span)
