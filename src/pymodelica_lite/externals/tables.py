@@ -110,6 +110,12 @@ class Table1D:
     def u_min(self) -> float:
         return self.curves[0].x[0]
 
+    def summary(self) -> str:
+        """What the table holds, in a few words (`pml flatten`)."""
+        return (f"CombiTable1D of {len(self.curves[0].x)} rows, {len(self.curves)} "
+                f"column(s) from {self.source}, {self.smoothness.name}, "
+                f"{self.extrapolation.name}")
+
     @property
     def u_max(self) -> float:
         return self.curves[0].x[-1]
@@ -127,6 +133,13 @@ class TimeTable:
     events: tuple[float, ...]  # abscissae with a time event (unshifted), sorted
     source: str
 
+    def summary(self) -> str:
+        """What the table holds, in a few words (`pml flatten`)."""
+        return (f"CombiTimeTable of {len(self.curves[0].x)} rows, {len(self.curves)} "
+                f"column(s) from {self.source}, {self.smoothness.name}, "
+                f"{self.extrapolation.name}, startTime {self.start_time:g}, shiftTime "
+                f"{self.shift_time:g} (scaled), {len(self.events)} event time(s)")
+
 
 @dataclass(frozen=True, slots=True)
 class Table2D:
@@ -139,6 +152,11 @@ class Table2D:
     smoothness: Smoothness
     extrapolation: Extrapolation
     source: str
+
+    def summary(self) -> str:
+        """What the table holds, in a few words (`pml flatten`)."""
+        return (f"CombiTable2D of {len(self.u1)}x{len(self.u2)} points from {self.source}, "
+                f"{self.smoothness.name}, {self.extrapolation.name}")
 
 
 # ---------------------------------------------------------------------------------------

@@ -190,6 +190,9 @@ def print_flat(model: F.FlatModel) -> str:
         out.extend(function(f))
         out.append("")
     out.append(f"class {model.name}")
+    # external objects are data built while flattening: a comment says what each holds
+    out += [f"  // external object {n}: {getattr(obj, 'summary', lambda: type(obj).__name__)()}"
+            for n, obj in model.external_objects]
     out += ["  " + variable(v) for v in model.variables]
     if model.initial_equations:
         out.append("initial equation")
