@@ -184,7 +184,8 @@ def test_no_extrapolation_stops_the_run_outside_the_table(library):
     with pytest.raises(PmlError) as info:
         m.simulate(stop_time=2)
     d = info.value.diagnostics[0]
-    assert d.code.startswith("R7") and "t.y[1]" in d.message and "nan" in d.message
+    assert d.code == "R710" and "t.y[1]" in d.message and "nan" in d.message
+    assert "NoExtrapolation" in d.hint and info.value.time == pytest.approx(1.0, abs=1e-3)
 
 
 @NEEDS_MSL

@@ -113,8 +113,11 @@ def raise_not_finite(st: RunState, name: str, value: float, equation: tuple, t: 
     text, span = equation
     what = "not a number" if np.isnan(value) else "infinite"
     src = f" by the equation '{text}'" if text else ""
+    hint = "a function was evaluated outside its domain (sqrt or log of a negative " \
+           "number, a division by zero); check the equation and the values it uses"
+    if "ModelicaStandardTables_" in text:
+        hint = "a table with extrapolation = NoExtrapolation was asked for a value outside " \
+               "its abscissae (or: " + hint + ")"
     raise SimulationError(
         "R710", f"{name} = {value} ({what}) at t = {t:.6g} {when}: computed{src}", span,
-        hint="a function was evaluated outside its domain (sqrt or log of a negative "
-             "number, a division by zero); check the equation and the values it uses",
-        time=t, variables=[name])
+        hint=hint, time=t, variables=[name])

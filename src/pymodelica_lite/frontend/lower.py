@@ -460,8 +460,13 @@ class ExpressionLowering:
         if comp.prefix.variability is A.Variability.PARAMETER and \
                 comp.type.base.full_name == "String" and comp.mod.binding is not None:
             # a String parameter is known while flattening (the compiled model has no
-            # strings): `Strings.isEmpty(fileName)` runs then (the MSL's table blocks)
-            return F.Lit(self.ev.variable_value(name, span, f"the String parameter '{name}'"))
+            # strings): `Strings.isEmpty(fileName)` runs then (the MSL's table blocks);
+            # one whose value cannot be known then stays a variable, as before
+            try:
+                return F.Lit(self.ev.variable_value(name, span,
+                                                    f"the String parameter '{name}'"))
+            except InstantiationError:
+                pass
         return F.Var(name)
 
     def leaves_of(self, comp: InstComponent, span: Span | None) -> Value:
