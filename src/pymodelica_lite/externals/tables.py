@@ -278,15 +278,23 @@ def _ca():
     return ca
 
 
-def _piece(ca, x: tuple[float, ...], u, strict: bool = False):
-    """The number of abscissae <= u (< u with `strict`) as an SX."""
+# A piece is found by n comparisons and a coefficient picked by a chain of n if_else: the
+# SX virtual machine evaluates every node, so one evaluation costs O(n) (measured by
+# benchmarks/tables.py). CasADi 'linear' interpolants as binary-search lookups (O(log n))
+# were tried: their call nodes in the model's SX crash `substitute_inplace` (CasADi 3.8.2,
+# segmentation fault in backend/explicit.py), so the tables stay plain SX.
+
+
+def _piece(ca, x: tuple[float, ...], u):
+    """The number of abscissae <= u as an SX."""
     k = ca.SX(0)
     for xi in x:
-        k = k + (xi < u if strict else xi <= u)
+        k = k + (xi <= u)
     return k
 
 
 def _pick(ca, k, values: tuple[float, ...]):
+    """values[k] for an SX index k (0 <= k < len(values), beyond: the last)."""
     if all(v == values[0] for v in values):
         return ca.SX(values[0])
     return ca.conditional(k, [ca.SX(v) for v in values[:-1]], ca.SX(values[-1]))
@@ -360,7 +368,7 @@ def _time_value(obj: TimeTable, icol, t, nxt, order: int = 0):
         n_end = nxt - obj.shift_time
     k = _piece(ca, x, u)
     if events:
-        k = ca.fmin(k, _piece(ca, x, n_end - tol, strict=True))
+        k = ca.fmin(k, _piece(ca, x, n_end - tol))  # the abscissae before the event
     y = _outside_nan(ca, cv, u, obj.extrapolation, _poly(ca, cv, k, u, order))
     return ca.if_else(before, ca.SX(0), y)
 

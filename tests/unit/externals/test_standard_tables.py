@@ -66,6 +66,26 @@ def test_linear_segments_are_numpys_interp_inside_and_the_end_lines_outside():
     np.testing.assert_allclose(f(OUTSIDE), expected, atol=1e-13)
 
 
+def test_a_large_table_with_a_jump():
+    rng = np.random.default_rng(7)
+    x = np.sort(rng.uniform(0, 10, 300))
+    x[100] = x[101]  # a jump
+    y = np.sin(x) + rng.normal(0, 0.01, x.size)
+    us = np.concatenate([np.linspace(-1, 11, 3001), x])
+    linear = _fn(S.LinearSegments, E.LastTwoPoints, x, y)
+    small = np.searchsorted(x, us, side="right")  # the number of abscissae <= u
+    inside = (us >= x[0]) & (us < x[-1])
+    np.testing.assert_allclose(linear(us[inside]), np.interp(us[inside], x, y), atol=1e-12)
+    const = _fn(S.ConstantSegments, E.HoldLastPoint, x, y)
+    np.testing.assert_array_equal(const(us), y[np.clip(small - 1, 0, None)])
+    xs = np.unique(x)
+    ys = np.sin(xs)
+    akima = _fn(S.ContinuousDerivative, E.LastTwoPoints, xs, ys)
+    inside = (us >= xs[0]) & (us <= xs[-1])
+    np.testing.assert_allclose(akima(us[inside]), Akima1DInterpolator(xs, ys)(us[inside]),
+                               atol=1e-12)
+
+
 def test_hold_last_point_holds_the_end_values():
     for sm in S:
         f = _fn(sm, E.HoldLastPoint)
