@@ -48,13 +48,23 @@ def is_external_object(ref: ClassRef) -> bool:
     d = ref.definition
     if not isinstance(d, A.ClassDef) or not isinstance(d.specifier, A.LongClassSpecifier):
         return False
-    for el in d.specifier.elements:
-        if isinstance(el, A.ExtendsClause) and el.name.parts[-1] == "ExternalObject":
-            try:
-                return lookup_class(el.name, ref.env).definition is EXTERNAL_OBJECT
-            except Exception:  # noqa: BLE001 - a base that does not resolve is no ExternalObject
-                return False
-    return False
+    ext = _EXTENDS_NAMED.get(id(d))
+    if ext is None or ext[0] is not d:  # asked for every component: remembered per class
+        found = next((el for el in d.specifier.elements if isinstance(el, A.ExtendsClause)
+                      and el.name.parts[-1] == "ExternalObject"), None)
+        if len(_EXTENDS_NAMED) > 65536:
+            _EXTENDS_NAMED.clear()
+        ext = _EXTENDS_NAMED[id(d)] = (d, found)
+    if ext[1] is None:
+        return False
+    try:
+        return lookup_class(ext[1].name, ref.env).definition is EXTERNAL_OBJECT
+    except Exception:  # noqa: BLE001 - a base that does not resolve is no ExternalObject
+        return False
+
+
+# id(ClassDef) -> (the ClassDef, its `extends ExternalObject` clause or None)
+_EXTENDS_NAMED: dict[int, tuple[A.ClassDef, A.ExtendsClause | None]] = {}
 
 
 def external_entry(ref: ClassRef) -> tuple[A.ExternalClause, str, X.ExternalFunction | None] | None:
