@@ -2,10 +2,10 @@
 models of our own that use `Modelica.Blocks.Sources.CombiTimeTable`,
 `Modelica.Blocks.Tables.CombiTable1Ds` and `CombiTable2Ds`, from the real, unmodified MSL
 4.1.0 (`--path`) and from the bundled library (the same names and parameters), against
-closed forms and scipy; the MSL's examples with tables (Rotational.CoupledClutches against
-Dymola's reference in the tube, HeatTransfer.Motor's periodic loss table). The real-MSL
-cases are skipped, saying why, without the MSL at ../shared/msl-4.1.0 (relative to the
-repository) or $PML_MSL."""
+closed forms and scipy; HeatTransfer.Motor's periodic loss table (the real MSL's
+Rotational.CoupledClutches, whose clutches use tables, is in Dymola's tube in
+test_msl_reference.py). The real-MSL cases are skipped, saying why, without the MSL at
+../shared/msl-4.1.0 (relative to the repository) or $PML_MSL."""
 
 from __future__ import annotations
 
@@ -18,12 +18,10 @@ import pytest
 from scipy.interpolate import Akima1DInterpolator, RegularGridInterpolator
 
 import pymodelica_lite as pml
-from pymodelica_lite.compare import compare_results, read_csv
 from pymodelica_lite.errors import PmlError
 
 ROOT = Path(__file__).resolve().parents[2]
 MSL = Path(os.environ.get("PML_MSL", ROOT.parent / "shared" / "msl-4.1.0"))
-REFERENCE = ROOT / "tests" / "reference" / "msl"
 
 NEEDS_MSL = pytest.mark.skipif(
     not (MSL / "Modelica" / "package.mo").is_file(),
@@ -173,7 +171,7 @@ def test_a_missing_table_file_names_the_file_and_the_users_component(tmp_path, l
     with pytest.raises(PmlError) as info:
         _compile("Tabs.FromFile", library, source)
     d = info.value.diagnostics[0]
-    assert d.code == "F413"
+    assert d.code == "F414"
     assert "cannot read the table file" in d.message and "nothere.txt" in d.message
     assert any("'src'" in n.message for n in d.notes)
 
@@ -186,20 +184,6 @@ def test_no_extrapolation_stops_the_run_outside_the_table(library):
     d = info.value.diagnostics[0]
     assert d.code == "R710" and "t.y[1]" in d.message and "nan" in d.message
     assert "NoExtrapolation" in d.hint and info.value.time == pytest.approx(1.0, abs=1e-3)
-
-
-@NEEDS_MSL
-@pytest.mark.slow
-def test_coupled_clutches_of_the_real_msl_pass_the_tube_test():
-    name = "Modelica.Mechanics.Rotational.Examples.CoupledClutches"
-    folder = REFERENCE / name
-    signals = (folder / "comparisonSignals.txt").read_text(encoding="utf-8").split()
-    header, data = read_csv(folder / "CoupledClutches.csv")
-    m = pml.compile(name, path=[MSL])
-    r = m.simulate(start_time=0.0, stop_time=1.5, interval=0.0005, tolerance=1e-7)
-    results = compare_results((header, data), r, signals[1:], tol=2e-3)
-    assert [c.name for c in results] == signals[1:]
-    assert all(c.passed for c in results), [c for c in results if not c.passed]
 
 
 @NEEDS_MSL
@@ -249,7 +233,7 @@ end Bad;
 @pytest.mark.parametrize("name, code, words", [
     ("Bad.PassObject", "F409", "is the external object 'tab'"),
     ("Bad.VariableTable", "I306", "its arguments must be parameters or constants"),
-    ("Bad.Decreasing", "F413", "must be increasing (rows 2 and 3: 2, 1)"),
+    ("Bad.Decreasing", "F414", "must be increasing (rows 2 and 3: 2, 1)"),
 ])
 def test_bad_tables_are_clear_errors(name, code, words):
     with pytest.raises(PmlError) as info:

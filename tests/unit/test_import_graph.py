@@ -19,7 +19,7 @@ ROOT = "pymodelica_lite"
 
 # what each stage may import (besides itself); the modules at the top of the package
 # (diagnostics, resources, version, errors) are the base every stage may use
-BASE = {"diagnostics", "resources", "version", "errors"}
+BASE = {"diagnostics", "resources", "version", "errors", "atomic"}
 ALLOWED = {
     "base": set(),
     "syntax": {"base"},
@@ -27,15 +27,16 @@ ALLOWED = {
     "externals": {"base"},
     "frontend": {"base", "syntax", "flat", "externals"},
     "structure": {"base", "flat"},
-    "backend": {"base", "flat", "structure", "externals"},
+    "backend": {"base", "flat", "structure", "externals", "animate"},
+    "animate": {"base", "flat"},
     "compare": {"base"},
     "report": {"base", "flat", "backend"},
     "model_cache": {"base"},
     "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare",
             "model_cache", "externals"},
     "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api",
-            "report"},
-    "init": {"base", "api", "cli"},
+            "report", "animate"},
+    "init": {"base", "api", "cli", "animate"},
 }
 
 

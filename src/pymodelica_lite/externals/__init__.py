@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 
 class ExternalError(Exception):
-    """An external function refused its arguments (the caller adds the span: F413)."""
+    """An external function refused its arguments (the caller adds the span: F414)."""
 
     def __init__(self, message: str, hint: str | None = None) -> None:
         super().__init__(message)

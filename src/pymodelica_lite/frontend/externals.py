@@ -88,7 +88,7 @@ def constructor_of(cls: ClassRef, env: Env, span) -> tuple[ClassRef, tuple]:
     inst = env.scope.package_instance(cls)
     el = inst.element("constructor")
     if not isinstance(el, ClassElement):
-        raise FlattenError("F413", f"the external object class '{cls.full_name}' has no "
+        raise FlattenError("F414", f"the external object class '{cls.full_name}' has no "
                                    f"function 'constructor' (spec 12.9.7)", span)
     ctor = el.ref()
     entry = external_entry(ctor)
@@ -145,7 +145,7 @@ def lower_external(lw, ref: ClassRef, entry, call: A.Call, env: Env, signature) 
             values = [objects[i][1] if i in objects else v for i, v in enumerate(literal)]
             return _result(impl.evaluate(*values), output)
     except X.ExternalError as e:
-        raise FlattenError("F413", f"{what}: {e.message}", call.span, hint=e.hint) from None
+        raise FlattenError("F414", f"{what}: {e.message}", call.span, hint=e.hint) from None
     if impl.symbolic is None and not _has_locals(lw, c_args):
         raise FlattenError("F409", f"{what} is computed by pml only from values known before "
                                    f"the run; here an argument is a variable", call.span)
@@ -170,7 +170,7 @@ def object_of(lw, comp, idx: tuple[int, ...], span) -> tuple[str, object]:
                                    f"outside the subset", comp.span)
     b = comp.mod.binding
     if b is None:
-        raise FlattenError("F413", f"the external object '{comp.path}' has no binding: it is "
+        raise FlattenError("F414", f"the external object '{comp.path}' has no binding: it is "
                                    f"built by a call of its class's constructor (spec 12.9.7)",
                            comp.span, hint=f"write '{comp.name} = "
                                            f"{comp.type.base.full_name.rsplit('.', 1)[-1]}"
@@ -180,7 +180,7 @@ def object_of(lw, comp, idx: tuple[int, ...], span) -> tuple[str, object]:
     except (FlattenError, InstantiationError) as e:
         raise _with_components(e, comp) from None
     if not isinstance(value, ObjectVal):
-        raise FlattenError("F413", f"the external object '{comp.path}' must be bound to a call "
+        raise FlattenError("F414", f"the external object '{comp.path}' must be bound to a call "
                                    f"of its constructor", b.span)
     store[name] = value.data
     return name, value.data
