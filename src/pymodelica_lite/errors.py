@@ -124,6 +124,7 @@ _TABLE: tuple[tuple, ...] = (
     ("F412", "an input of a function assigned in its body"),
     ("F413", "a __pml_shape or __pml_animation annotation that cannot be drawn (it is ignored)",
      (Severity.WARNING,)),
+    ("F414", "an external object cannot be built, or an external function refuses its arguments"),
     ("F420", ("invalid use of overdetermined connectors: a connection graph without a root, "
               "a loop of branches")),
     ("S501", "structurally singular: the over- and under-determined parts are named"),

@@ -121,9 +121,6 @@ REAL_TUBE_XFAIL = {
     ANALOG + "OpAmps.Integrator": (
         "initialization: the Trapezoid source's 'initial algorithm' for its discrete count "
         "and T_start is counted as extra initial conditions (R703)"),
-    ROTATIONAL + "CoupledClutches": (
-        "the clutches' friction tables are ExternalObjects (Blocks.Types.ExternalCombiTable1D): "
-        "L210 'ExternalObject'"),
 }
 
 _models: dict[tuple[str, bool], pml.Model] = {}

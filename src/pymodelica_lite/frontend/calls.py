@@ -22,6 +22,7 @@ from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
 from ..syntax import ast as A
 from . import arrays
 from . import connection_graph as graph
+from .externals import constructor_of, external_entry, is_external_object, lower_external
 from .lower import ExpressionLowering, lookup_function
 from .modifiers import EMPTY, Mod
 from .operators import binary
@@ -74,6 +75,9 @@ class CallLowering(ExpressionLowering):
         if isinstance(target, str):
             return self._builtin(target, call, env)
         rt = resolve_type(target)
+        if is_external_object(rt.base):
+            ctor, entry = constructor_of(rt.base, env, call.span)
+            return lower_external(self, ctor, entry, call, env, function_signature(ctor))
         kind = rt.base.restriction
         if kind in (A.Restriction.RECORD, A.Restriction.OPERATOR_RECORD):
             return self._record_constructor(rt.base, call, env)
@@ -261,6 +265,9 @@ class CallLowering(ExpressionLowering):
         that many outputs; `bound` as for `match_arguments`; `defaults` are the input values
         a short function class gives (`function f = g(k = 2)`, the World's
         `gravityAcceleration`)."""
+        ext = external_entry(ref)
+        if ext is not None and ext[2] is not None and outputs is None:
+            return lower_external(self, ref, ext, call, env, function_signature(ref))
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
@@ -390,6 +397,13 @@ class CallLowering(ExpressionLowering):
         values of its fields, in the order of the input's record type."""
         rec = record_type(param)
         if rec is None:
+            if isinstance(value, InstRef) and is_external_object(value.comp.type.base):
+                raise FlattenError(
+                    "F409", f"the argument '{param.name}' is the external object "
+                            f"'{value.comp.path}'; pml passes external objects only to the "
+                            f"external C functions it implements, not to a function with an "
+                            f"algorithm", span, hint="call the external function (e.g. "
+                    "Modelica.Blocks.Tables.Internal.getTable1DValue) in the model's equations")
             if isinstance(value, (InstRef, RecordVal)):
                 raise FlattenError("F404", f"the argument '{param.name}' must be a number or "
                                            f"an array, not a record", span)

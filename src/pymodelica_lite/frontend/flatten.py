@@ -36,6 +36,7 @@ from .connection_graph import (
 )
 from .calls import function_signature
 from .connections import ConnectStatement, connection_equations, equality_constraint
+from .externals import is_external_object, object_of
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
 from .modifiers import EMPTY, Binding, Mod, Redeclaration, merge
@@ -211,6 +212,7 @@ class _Flattener:
             experiment=_experiment(top, self.lw), span=cd.span, reference=_reference(top),
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
             structural_parameters=tuple(sorted(self.ev.structural)),
+            external_objects=tuple(sorted(self.ev.external_objects.items())),
             drawing=self.drawing.drawing(top),
         )
 
@@ -285,6 +287,9 @@ class _Flattener:
             p = self._prefix(prefix, comp, inst)
             if comp.is_builtin:
                 self._variables(comp, p)
+                continue
+            if is_external_object(comp.type.base):
+                object_of(self.lw, comp, (), comp.span)  # built once, before the run
                 continue
             if not comp.dims:
                 _check_no_each(comp.element.mod, comp)
