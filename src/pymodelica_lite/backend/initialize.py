@@ -48,8 +48,12 @@ def initialize(st: RunState) -> None:
         st.p[v.initial_index] = 1.0
     c = conditions_from(st, w, t0, None)
     nx, nz = v.nx, v.nz
+    pu = list(v.init.param_unknowns)
     for _ in range(20):
         w = _solve(st, w, c, t0)
+        if pu:  # the relations and definitions read them (a counter set from time)
+            st.p = st.p.copy()
+            st.p[pu] = w[2 * nx + nz:]
         c_new = conditions_from(st, w, t0, c)
         # discrete variables defined outside when follow the relations (and may change
         # what the continuous equations give: solve again until both settle)

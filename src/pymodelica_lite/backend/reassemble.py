@@ -118,7 +118,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
         p_syms)
     asserts = _compile_asserts(system.assertions, ctx)
     pre_starts: dict[str, F.Expr] = {}
-    inits = _initial_conditions(model, ctx, names, pre_starts)
+    discrete_inits: list[str] = []
+    inits = _initial_conditions(model, ctx, names, pre_starts, discrete_inits)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
     start, start_sym = _start_values(model, params, ctx)
@@ -136,6 +137,10 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
                 pass  # not a parameter expression: the start value stays
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
+    # a discrete variable an initial equation gives (`initial equation c = integer(time)`,
+    # or an `initial algorithm` that assigns it) is an unknown of the initial system, as a
+    # fixed = false parameter is: solved at t0 with the continuous unknowns (spec 8.6)
+    fixed_false += [n for n in discrete_inits if n not in fixed_false]
     outputs = _outputs(original, aliases, symbols)
     # the derivatives the model writes (der(x) of its states), as other tools record them
     outputs += [(names[j], (names[j], 1.0, 0.0)) for j in system.derivative_vars()]
@@ -306,10 +311,13 @@ def _bounds(original: F.FlatModel, ctx) -> tuple:
 
 
 def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names,
-                        pre_starts: dict[str, F.Expr]) -> list[InitialCondition]:
+                        pre_starts: dict[str, F.Expr],
+                        discrete_inits: list[str]) -> list[InitialCondition]:
     """The initial equations and fixed starts of the continuous unknowns; `pre(v) = e` of
     a discrete variable v is not one of them: it gives v's value before the start
-    (`pre_starts`), from which the discrete definitions and when-clauses go on."""
+    (`pre_starts`), from which the discrete definitions and when-clauses go on. A
+    discrete variable on the left of an initial equation `v = e` (an `initial algorithm`
+    that assigns v gives one) is listed in `discrete_inits`: the equation determines it."""
     out = []
     discrete = {v.name for v in model.variables if v.variability is F.Variability.DISCRETE}
     for eq in model.initial_equations:
@@ -317,6 +325,12 @@ def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names,
             case F.FlatEquation(lhs=F.Call(func="pre", args=(F.Var(name=n),)), rhs=r) \
                     if n in discrete:
                 pre_starts[n] = r
+            case F.FlatEquation(lhs=F.Var(name=n), rhs=r) if n in discrete \
+                    and n not in discrete_inits and n in ctx.symbols:
+                discrete_inits.append(n)
+                out.append(InitialCondition(to_sx(_residual(eq.lhs, r), ctx, eq.span,
+                                                  no_event=True),
+                                            f"{n} = {show(r)}", eq.span, "initial equation"))
             # solved once, at the start: their relations make no events (no_event)
             case F.FlatEquation(lhs=l, rhs=r):
                 out.append(InitialCondition(to_sx(_residual(l, r), ctx, eq.span, no_event=True),
