@@ -18,6 +18,7 @@ from ..diagnostics import InternalError, Note
 from ..errors import StructureError
 from ..flat import ir as F
 from ..flat.builtins import BUILTIN_ENUMS
+from ..flat.sampling import expand_samples
 from ..structure.algorithms import algorithms_as_equations
 from ..structure.alias import AliasResult, eliminate_aliases
 from ..structure.derivative_alias import eliminate_derivative_aliases
@@ -57,6 +58,7 @@ class CompileTrace:
 
 def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) -> CompiledModel:
     """Compile a flat model for simulation (parameters stay inputs of the functions)."""
+    flat = expand_samples(flat)  # sample(start, interval): a counter and a time relation
     tr = CompileTrace(flat)
     t = time.perf_counter()
 

@@ -37,6 +37,8 @@ def _near_zero(v, g: np.ndarray) -> np.ndarray:
     """Which indicators are within NUMERICAL_ZERO of zero (a crossing is detected only
     beyond it); never a held step (floor, ceil, trunc: its indicator is its argument)."""
     steps = np.array([r.op in STEP_OPS for r in v.dae.relations], dtype=bool)
+    if len(v.time_events):  # nor a time event: time - T is exactly zero at its instant
+        steps = steps | v.time_events
     steps = steps.reshape(-1, *([1] * (np.ndim(g) - 1)))  # g: one value or a column per point
     return (np.abs(g) <= NUMERICAL_ZERO) & ~steps
 
@@ -119,6 +121,18 @@ def _crossing(st: RunState, i: int, indicator_values, t_a: float, t_b: float,
     v = st.variant
     op, held = v.dae.relations[i].op, st.c[i]
     k = crossing_offset(op, held, g_b)
+    if len(v.time_events) and v.time_events[i]:
+        # a time event (`time >= T_start`, a sample() tick): its indicator is a function
+        # of time alone here, so its instant is found on it, with no integration
+        x, xd, z = st.x, st.xd, st.z
+
+        def g(t):
+            return float(np.array(v.f_ind(x, xd, z, st.p, st.c, t)).ravel()[i]) - k
+
+        g_a = g(t_a)
+        if g_a != 0 and math.copysign(1, g_a) == math.copysign(1, g_b - k):
+            return t_a  # already due at the left point (a restart just past the tick)
+        return _locate(g, t_a, t_b, g_a, g_b - k)
     if relation_value(op, g_a) != held:
         # from just after t_a (where g has moved twice its distance from zero at its
         # rate) in doubling steps, to a point on the held side, then on to the far side
@@ -194,15 +208,20 @@ def _reacts_to(v, k: int, states: list[int]) -> bool:
     return any(d.x[j] in names for j in states)
 
 
-def apply_event(st: RunState, ahead: tuple[dict[int, float], bool] | None = None) -> None:
+def apply_event(st: RunState, ahead: tuple[dict[int, float], bool] | None = None,
+                before_p: np.ndarray | None = None) -> None:
     """The event iteration at the current instant (spec 8.6): each step evaluates the
     when-conditions on the discrete values and relations at its start, with pre(v) the
     values at the start of the step before (so that edge(b), and a condition on a
     variable assigned at this event, are seen), acts on those that rose since the step
     before, and goes on until nothing fires and no relation changes (R707 after 50).
     `ahead`: (values of relations, whatever their rate) for relations at zero that take
-    the side they were seen on (see handle_event)."""
+    the side they were seen on (see handle_event). `before_p`: the discrete values the
+    first step rises from, when not the current ones (the initialization's, for a
+    sample() tick at the start time)."""
     before = (st.p.copy(), st.c, st.p.copy())  # (values, relations, pre-values)
+    if before_p is not None:
+        before = (before_p, st.c, before_p)
     for _ in range(50):
         c_new = _conditions_at_state(st, ahead)
         changed = not np.array_equal(c_new, st.c)
@@ -217,11 +236,36 @@ def apply_event(st: RunState, ahead: tuple[dict[int, float], bool] | None = None
         if defined:
             _settle_mixed(st, now[0], ahead)
         if not changed and not fired:
-            return
+            break
         if not fired and np.array_equal(_conditions_at_state(st, ahead), st.c):
-            return
-    raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not converge",
-                          None, time=st.t)
+            break
+    else:
+        raise SimulationError("R707", f"the event iteration at t = {st.t:.6g} did not "
+                                      f"converge", None, time=st.t)
+    _advance_ticks(st, ahead)
+
+
+def _advance_ticks(st: RunState, ahead) -> None:
+    """After the event iteration at a sample() tick (flat.sampling): the counters of
+    the ticks that are due move on, so that sample() is false again from this instant
+    on; the relations, the discrete definitions and the continuous unknowns follow
+    (without acting on when-clauses: the instant is over for them)."""
+    v = st.variant
+    due = [c for c in v.whens if c.tick]
+    if not due:
+        return
+    args = (st.x, st.xd, st.z, st.p, st.c, st.t, st.p)
+    acting = [c for c in due if _condition(c, *args).any()]
+    if not acting:
+        return
+    new_p = st.p.copy()
+    for clause in acting:
+        for kind, index, fn in clause.actions:
+            new_p[index] = float(fn(*args))
+    st.p = new_p
+    st.c = _conditions_at_state(st, ahead)
+    define_discrete(st, st.x, st.xd, st.z, st.p)
+    resolve_algebraics(st)
 
 
 def _settle_mixed(st: RunState, pre: np.ndarray,
@@ -314,8 +358,8 @@ def fire_whens(st: RunState, before, after) -> bool:
     pre = np.array(after[0], dtype=float)
     new_x, new_p = st.x.copy(), np.array(after[0], dtype=float)
     for clause in st.variant.whens:
-        if clause.group in acted:
-            continue  # an earlier branch of the same when/elsewhen acted
+        if clause.group in acted or clause.tick:
+            continue  # an earlier branch of the same when/elsewhen acted (ticks: below)
         was = _condition(clause, x0, st.xd, st.z, before[0], before[1], t, before[2])
         now = _condition(clause, x0, st.xd, st.z, after[0], after[1], t, after[2])
         if np.any(now & ~was):  # a vector condition {c1, c2}: any element that rises

@@ -71,6 +71,10 @@ def initialize(st: RunState) -> None:
     for k, i in enumerate(v.init.param_unknowns):
         st.p[i] = w[2 * nx + nz + k]
     st.c, st.t = c, t0
+    # a sample() tick at the start time acts right after initialization (sample() is
+    # false during it): an event iteration that rises from the initialization's values
+    ticks = v.initial_index is not None and any(c.tick for c in v.whens)
+    was = st.p.copy() if ticks else None
     if v.initial_index is not None:
         st.p[v.initial_index] = 0.0
         if v.f_defs is not None:
@@ -79,8 +83,10 @@ def initialize(st: RunState) -> None:
             # sliding backward: startBackward is true at initialization, then false in
             # mode Backward)
             resolve_algebraics(st)
-            apply_event(st)
+            apply_event(st, before_p=was)
     initial_whens(st)
+    if ticks and v.f_defs is None:
+        apply_event(st, before_p=was)
     switch_states(st, initial=True)
     record_point(st)
 

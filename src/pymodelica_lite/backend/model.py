@@ -29,6 +29,7 @@ import numpy as np
 from ..diagnostics import Span
 from ..errors import SimulationError
 from ..flat import ir as F
+from ..flat.sampling import SAMPLE_PREFIX
 from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition
 from .dynamic_states import StateSelector
 from .explicit import blt_blocks, explicit_solution
@@ -50,6 +51,9 @@ class WhenClause:
     condition: ca.Function
     actions: tuple
     group: int  # its when-equation: one branch of a when/elsewhen acts per event
+    # the counter of a sample() (flat.sampling): it moves the tick on when the event
+    # iteration at the tick has ended, so that sample() is true all through it
+    tick: bool = False
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -151,6 +155,9 @@ class Variant:
     # the states' nominal values when some differ from 1: the integrators work on
     # x / x_scale (None: unscaled), see `_integrator`
     x_scale: np.ndarray | None = None
+    # per relation: its indicator depends on time and the discrete values only (`time >=
+    # T_start`, a sample() tick): a time event, located without integrating
+    time_events: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
     built: _Built = field(default_factory=_Built, init=False, repr=False, compare=False)
 
     def alg_solver(self) -> ca.Function | None:
@@ -272,7 +279,14 @@ def build_variant(d: DaeSystem) -> Variant:
             for k, (c, msg, level, span) in enumerate(d.asserts)),
         initial_index=d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None,
         terminal_index=_terminal_index(d), start_guess=_start_guess(d),
-        init=_initial_system(d, explicit_w), x_scale=_state_scale(d))
+        init=_initial_system(d, explicit_w), x_scale=_state_scale(d),
+        time_events=_time_events(d))
+
+
+def _time_events(d: DaeSystem) -> np.ndarray:
+    """Which relations are time events (see `Variant.time_events`)."""
+    w = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym)
+    return np.array([not ca.depends_on(r.indicator, w) for r in d.relations], dtype=bool)
 
 
 def _state_scale(d: DaeSystem) -> np.ndarray | None:
@@ -573,9 +587,11 @@ def _compile_whens(d: DaeSystem) -> tuple[WhenClause, ...]:
         acts = tuple((kind, index, value if kind == "terminate" else
                       ca.Function(f"when{k}_{i}", [*args, pre], [value]))
                      for i, (kind, index, value) in enumerate(actions))
+        tick = any(kind == "assign" and d.p[index].startswith(SAMPLE_PREFIX)
+                   for kind, index, _ in actions)
         out.append(WhenClause(condition=ca.Function(f"when{k}", [*args, pre], [cond]),
                               actions=acts,
-                              group=group))
+                              group=group, tick=tick))
     return tuple(out)
 
 

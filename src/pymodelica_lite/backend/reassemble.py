@@ -361,8 +361,8 @@ def _outputs(original: F.FlatModel, aliases: dict, symbols: dict[str, ca.SX]):
     results are filled in by indexing, and their expressions built as one gather)."""
     out = []
     for v in original.variables:
-        if v.type is F.BaseType.STRING:
-            continue
+        if v.type is F.BaseType.STRING or v.name.startswith("$"):
+            continue  # (`$sample1`: the hidden counters of flat.sampling)
         if v.name in symbols:
             out.append((v.name, (v.name, 1.0, 0.0)))
         elif v.name in aliases:

@@ -301,7 +301,7 @@ _ENTRIES = (
     _operator("smooth", 2, 2, "3.7.5"),
     _operator("homotopy", 2, 2, "3.7.4", params=("actual", "simplified"),
               defaults=(None, None)),
-    _operator("sample", 2, 2, "3.7.5", dynamic=True, runs=False),
+    _operator("sample", 2, 2, "3.7.5", dynamic=True),  # flat.sampling
     _operator("delay", 2, 3, "3.7.4", dynamic=True, runs=False),
     _operator("cardinality", 1, 1, "3.7.4", runs=False),
     _operator("inStream", 1, 1, "15.2", elementwise=True, runs=False),
