@@ -591,6 +591,33 @@ def _check_string(m: pml.Model) -> None:
     _close(r, "x", np.exp(-r.time), STATE)
 
 
+_SAMPLE = """
+model M
+  discrete Integer n(start = 0, fixed = true);
+  discrete Real tLast(start = -1, fixed = true);
+  Real clock(start = 0, fixed = true);
+equation
+  der(clock) = 1;
+  when sample(0.05, 0.1) then
+    n = pre(n) + 1;
+    tLast = clock;
+  end when;
+end M;
+"""
+
+
+def _check_sample(m: pml.Model) -> None:
+    """Ticks at 0.05 + 0.1 k, as time events (exact); n counts them, tLast = the last."""
+    r = _run(m)
+    ticks = 0.05 + 0.1 * np.arange(10)
+    np.testing.assert_allclose(r.stats.event_times, ticks, atol=1e-12)
+    ok = _away_from_events(r)
+    n = np.searchsorted(ticks, r.time, side="right")
+    _close(r, "n", n, mask=ok)
+    last = np.where(n >= 1, ticks[np.maximum(n - 1, 0)], -1.0)
+    np.testing.assert_allclose(r["tLast"][ok], last[ok], atol=1e-9)
+
+
 OPERATOR_CASES = {
     "der": Case(_DER, _check_der),
     "pre": Case(_PRE, _check_pre),
@@ -606,6 +633,7 @@ OPERATOR_CASES = {
     "terminate": Case(_TERMINATE, _check_terminate),
     "Integer": Case(_INTEGER, _check_integer),
     "String": Case(_STRING.format(bound="0.1"), _check_string),
+    "sample": Case(_SAMPLE, _check_sample),
 }
 
 CASES: dict[str, Case] = {**MATH_CASES, **ARRAY_CASES, **OPERATOR_CASES}
@@ -615,17 +643,6 @@ CASES: dict[str, Case] = {**MATH_CASES, **ARRAY_CASES, **OPERATOR_CASES}
 # Built-ins the back end cannot run: refused at flattening (never at compile)
 
 REFUSED = {
-    "sample": """
-model M
-  discrete Integer n(start = 0, fixed = true);
-  Real clock(start = 0, fixed = true);
-equation
-  der(clock) = 1;
-  when sample(0, 0.1) then
-    n = pre(n) + 1;
-  end when;
-end M;
-""",
     "delay": """
 model M
   Real clock(start = 0, fixed = true);

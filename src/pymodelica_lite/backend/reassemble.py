@@ -383,7 +383,7 @@ def _compile_whens(whens, ctx: SymbolContext, action_ctx: SymbolContext,
         for cond, body in w.branches:
             c = to_sx(cond, ctx, w.span)
             actions = []
-            for eq in body:
+            for eq in _without_ifs(body, p_names):
                 match eq:
                     case F.FlatCallEquation(call=F.Call(func="reinit", args=(F.Var(name=n), e))):
                         if n not in state_names:
@@ -406,6 +406,44 @@ def _compile_whens(whens, ctx: SymbolContext, action_ctx: SymbolContext,
                             "C605", "inside a when-equation only 'discrete = expression' and "
                                     "reinit(...) can be simulated yet", eq.span)
             out.append((c, tuple(actions), group))
+    return out
+
+
+def _without_ifs(body, p_names: list[str]) -> list:
+    """The equations of a when-clause with its if-equations as assignments of
+    if-expressions: `if c then a = e1; else a = e2; end if;` is `a = if c then e1 else
+    e2`; a variable that a branch does not assign keeps its value there (pre(a), spec
+    8.3.5: a when-clause assigns only what it names). Other equations pass unchanged."""
+    out = []
+    for eq in body:
+        if not isinstance(eq, F.FlatIfEquation):
+            out.append(eq)
+            continue
+        branches = [(c, _assigned(_without_ifs(b, p_names), p_names)) for c, b in eq.branches]
+        else_ = _assigned(_without_ifs(eq.else_body, p_names), p_names)
+        if branches and all(b is not None for _, b in branches) and else_ is not None:
+            names = list(dict.fromkeys(n for _, b in [*branches, (None, else_)] for n in b))
+            for n in names:
+                keep = F.Call("pre", (F.Var(n),))
+                value = else_.get(n, keep)
+                for c, b in reversed(branches):
+                    value = F.IfExp(c, b.get(n, keep), value)
+                out.append(F.FlatEquation(F.Var(n), value, eq.origin, eq.span))
+        else:
+            out.append(eq)  # not assignments only: refused below, with its span
+    return out
+
+
+def _assigned(body, p_names: list[str]) -> dict[str, F.Expr] | None:
+    """{name: value} of equations `v = e` of discrete variables, or None if the body
+    has anything else."""
+    out = {}
+    for eq in body:
+        match eq:
+            case F.FlatEquation(lhs=F.Var(name=n), rhs=e) if n in p_names:
+                out[n] = e
+            case _:
+                return None
     return out
 
 

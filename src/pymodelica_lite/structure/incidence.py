@@ -199,17 +199,70 @@ def _discrete_definitions(model: F.FlatModel, discrete: set[str]):
                 if isinstance(e, F.FlatEquation) and isinstance(e.lhs, F.Var)}
     free = discrete - assigned
     out, seen = [], set()
+
+    def define(eq, target, value) -> None:
+        seen.add(target.name)
+        out.append((eq, DiscreteDefinition(target.name, value, eq.span,
+                                           f"{show(eq.lhs)} = {show(eq.rhs)}")))
+
+    aliases = []  # `a = b` of two free discrete variables: oriented below
     for eq in model.equations:
+        if isinstance(eq, F.FlatIfEquation):
+            d = _if_definition(eq, free - seen)
+            if d is not None:
+                seen.add(d.name)
+                out.append((eq, d))
+            continue
         if not isinstance(eq, F.FlatEquation):
+            continue
+        if isinstance(eq.lhs, F.Var) and isinstance(eq.rhs, F.Var) and \
+                eq.lhs.name in free and eq.rhs.name in free:
+            aliases.append(eq)
             continue
         for target, value in ((eq.lhs, eq.rhs), (eq.rhs, eq.lhs)):
             if isinstance(target, F.Var) and target.name in free and \
                     target.name not in seen and target.name not in _names_now(value):
-                seen.add(target.name)
-                out.append((eq, DiscreteDefinition(target.name, value, eq.span,
-                                                   f"{show(eq.lhs)} = {show(eq.rhs)}")))
+                define(eq, target, value)
                 break
+    # a connection set of Boolean signals (`booleanPulse.y = triac.fire1`, `thyristor.fire
+    # = triac.fire1`) is oriented from the member another equation defines: taken in
+    # their order, the alias would define the source's output and leave its own
+    # equation without a variable (S501)
+    while aliases:
+        rest = []
+        for eq in aliases:
+            a, b = eq.lhs, eq.rhs
+            if (a.name in seen) != (b.name in seen):
+                target, value = (b, a) if a.name in seen else (a, b)
+                define(eq, target, value)
+            else:
+                rest.append(eq)
+        if len(rest) == len(aliases):
+            eq = next((e for e in rest if e.lhs.name not in seen), None)
+            if eq is None:
+                break  # both sides defined elsewhere: left to the continuous system
+            define(eq, eq.lhs, eq.rhs)
+            rest.remove(eq)
+        aliases = rest
     return out
+
+
+def _if_definition(eq: F.FlatIfEquation, free: set[str]) -> DiscreteDefinition | None:
+    """An if-equation each of whose branches is one equation `v = e_k` of the same free
+    discrete variable v (the MSL's digital sources: `if sampling then y = ... else y =
+    quiet; end if`): the definition `v = if c_1 then e_1 elseif ... else e_else`."""
+    bodies = [b for _, b in eq.branches] + [eq.else_body]
+    if not all(len(b) == 1 and isinstance(b[0], F.FlatEquation) and isinstance(b[0].lhs, F.Var)
+               for b in bodies):
+        return None
+    name = bodies[0][0].lhs.name
+    if name not in free or any(b[0].lhs.name != name or name in _names_now(b[0].rhs)
+                               for b in bodies):
+        return None
+    value = eq.else_body[0].rhs
+    for c, body in reversed(eq.branches):
+        value = F.IfExp(c, body[0].rhs, value)
+    return DiscreteDefinition(name, value, eq.span, f"{name} = {show(value)}")
 
 
 def _residual(lhs: F.Expr, rhs: F.Expr) -> F.Expr:
@@ -220,15 +273,27 @@ def _residual(lhs: F.Expr, rhs: F.Expr) -> F.Expr:
     return F.Binary("-", lhs, rhs)
 
 
+def _body_residuals(body) -> list[F.Expr]:
+    """The residuals of one branch of an if-equation, a nested if-equation giving its
+    own (IdealSwitchWithArc: `if off then if quenched then ... else ... end if; else`)."""
+    out: list[F.Expr] = []
+    for e in body:
+        if isinstance(e, F.FlatEquation):
+            out.append(_residual(e.lhs, e.rhs))
+        elif isinstance(e, F.FlatIfEquation):
+            out.extend(r for r, _ in _if_residuals(e))
+    return out
+
+
 def _if_residuals(eq: F.FlatIfEquation) -> list[tuple[F.Expr, str]]:
-    branches = [(c, [e for e in body if isinstance(e, F.FlatEquation)]) for c, body in eq.branches]
-    else_eqs = [e for e in eq.else_body if isinstance(e, F.FlatEquation)]
-    n = len(else_eqs)
+    branches = [(c, _body_residuals(body)) for c, body in eq.branches]
+    else_res = _body_residuals(eq.else_body)
+    n = min([len(else_res), *(len(r) for _, r in branches)])
     out = []
     for k in range(n):
-        res = _residual(else_eqs[k].lhs, else_eqs[k].rhs)
+        res = else_res[k]
         for c, eqs in reversed(branches):
-            res = F.IfExp(c, _residual(eqs[k].lhs, eqs[k].rhs), res)
+            res = F.IfExp(c, eqs[k], res)
         out.append((res, f"equation {k + 1} of an if-equation"))
     return out
 
