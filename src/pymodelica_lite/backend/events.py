@@ -137,7 +137,12 @@ def _crossing(st: RunState, i: int, indicator_values, t_a: float, t_b: float,
         # from just after t_a (where g has moved twice its distance from zero at its
         # rate) in doubling steps, to a point on the held side, then on to the far side
         dg = float(np.array(v.f_dind(st.x, st.xd, st.z, st.p, st.c, t_a)).ravel()[i])
-        step = 2 * abs(g_a) / abs(dg) if dg else 0.0
+        # its distance from the switching point: from the bound of the held interval
+        # for a step (integer(u) just below 66 after the event that made it 66: its
+        # argument, 66 away from zero, asked for a step past t_b, and the event was
+        # found at t_a again and again, for ever: AD_DA_conversion)
+        gap = abs(g_a - crossing_offset(op, held, g_a))
+        step = 2 * gap / abs(dg) if dg else 0.0
         step = max(step, 1e-12 * max(1.0, abs(t_a)))
         prev, g_prev, seen_held = t_a, g_a, False
         while True:
@@ -324,7 +329,9 @@ def _conditions_at_state(st: RunState,
     out[still] = st.c[still]
     values, any_rate = ahead if ahead is not None else ({}, False)
     for i, value in values.items():
-        if abs(g[i]) <= 1e-9 * (1.0 + abs(dg[i])) and (any_rate or abs(dg[i]) <= 1e-9):
+        # (a step's switching points are the integers its argument crosses)
+        gap = g[i] - round(g[i]) if v.dae.relations[i].op in STEP_OPS else g[i]
+        if abs(gap) <= 1e-9 * (1.0 + abs(dg[i])) and (any_rate or abs(dg[i]) <= 1e-9):
             out[i] = value
     return out
 
