@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from e2e_models import compile_model
 
+import pymodelica_lite as pml
 from pymodelica_lite.errors import SimulationError, SimulationWarning
 
 L, G = 1.0, 9.81
@@ -106,3 +107,26 @@ def test_a_literal_start_under_overridden_parameters_warns_only_on_another_branc
     res, caught = _run("BranchPendulum", stop_time=0.1, parameters={"theta0": 0.3})
     assert res["y"][0] == pytest.approx(-math.cos(0.3), abs=1e-9)
     assert "R714" not in _codes(caught)
+
+
+def test_a_fixed_start_of_a_variable_that_is_no_state_fixes_its_state():
+    """y(fixed = true) with y = x1^3 + x1 fixes the state x1 (= 0.5); the state left
+    without a condition is x2, which starts from its start value. (Taken by name, the
+    start value went to x1, which no condition names, and the initial system was
+    singular, R704: the real MSL's GenerationOfFMUs pattern.)"""
+    src = """
+model FixedAlgebraic
+  Real x1;
+  Real x2(start = 3);
+  Real y(start = 0.625, fixed = true);
+equation
+  y = x1^3 + x1;
+  der(x1) = -x1;
+  der(x2) = -x2;
+end FixedAlgebraic;
+"""
+    with pytest.warns(UserWarning, match=r"x2 = 3\.0 \(start value\)"):
+        r = pml.compile("FixedAlgebraic", source=src).simulate(stop_time=1.0, tolerance=1e-9)
+    assert r["x1"][0] == pytest.approx(0.5, abs=1e-10)
+    assert r["x1"][-1] == pytest.approx(0.5 * math.exp(-1.0), rel=1e-7)
+    assert r["x2"][-1] == pytest.approx(3.0 * math.exp(-1.0), rel=1e-7)

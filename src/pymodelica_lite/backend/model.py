@@ -440,7 +440,8 @@ def _initial_system(d: DaeSystem, explicit_w: ca.SX | None) -> InitialSystem:
              for ic in d.initial_conditions]
     w = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym, pu)
     n_eq = residual.shape[0] + len(conds)
-    extra = _start_value_conditions(d, w.shape[0] - n_eq) if n_eq < w.shape[0] else []
+    extra = _start_value_conditions(d, w.shape[0] - n_eq, ca.vertcat(residual, *conds), w) \
+        if n_eq < w.shape[0] else []
     conds += [c for c, _ in extra]
     n_eq += len(extra)
     ok = n_eq == w.shape[0]
@@ -454,21 +455,54 @@ def _initial_system(d: DaeSystem, explicit_w: ca.SX | None) -> InitialSystem:
                          direct=direct)
 
 
-def _start_value_conditions(d: DaeSystem, missing: int) -> list[tuple[ca.SX, str]]:
-    """`x = start` for up to `missing` states that no initial condition mentions."""
+def _start_value_conditions(d: DaeSystem, missing: int, g: ca.SX,
+                            w: ca.SX) -> list[tuple[ca.SX, str]]:
+    """`x = start` for up to `missing` states that no initial condition mentions; when
+    those leave the initial system g(w) = 0 structurally singular, the states whose
+    start each raises its structural rank instead (in the order of the states). A
+    fixed start of a variable that is not a state fixes a state through the equations
+    (GenerationOfFMUs: directInertia's inertia.phi is fixed, inverseInertia's
+    inertia.phi, joined to it, was chosen as the state: its start value as well made
+    the sine's equation determine nothing, R704)."""
     mentioned = set()
     for ic in d.initial_conditions:
         for s in ca.symvar(ic.residual):
             mentioned.add(s.name())
+    order = [i for i, n in enumerate(d.x) if n not in mentioned]
+    chosen = order[:missing]
+    if len(chosen) < missing or _structural_rank(g, w, chosen) < w.shape[0]:
+        rest = [i for i in range(len(d.x)) if d.x[i] in mentioned]
+        better, rank = [], _structural_rank(g, w, [])
+        for i in order + rest:
+            if len(better) >= missing:
+                break
+            r = _structural_rank(g, w, [*better, i])
+            if r > rank:
+                better, rank = [*better, i], r
+        if len(better) == missing:  # else singular whatever is chosen: as it was
+            chosen = better
     out = []
-    for i, name in enumerate(d.x):
-        if len(out) >= missing:
-            break
-        if name not in mentioned:
-            value = d.start_sym.get(name, ca.SX(d.start.get(name, 0.0)))
-            out.append((d.x_sym[i] - value,
-                        f"{name} = {d.start.get(name, 0.0)} (start value)"))
+    for i in sorted(chosen):
+        name = d.x[i]
+        value = d.start_sym.get(name, ca.SX(d.start.get(name, 0.0)))
+        out.append((d.x_sym[i] - value, f"{name} = {d.start.get(name, 0.0)} (start value)"))
     return out
+
+
+def _structural_rank(g: ca.SX, w: ca.SX, states: list[int]) -> int:
+    """The structural rank of the rows of g and one row `x_i` per state in `states`,
+    in the unknowns w (a maximum matching of their incidence)."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import maximum_bipartite_matching
+
+    rows, cols = ca.jacobian(g, w).sparsity().get_triplet()
+    n = g.shape[0]
+    rows = [*rows, *range(n, n + len(states))]
+    cols = [*cols, *states]
+    if not rows:
+        return 0
+    inc = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n + len(states), w.shape[0]))
+    return int(np.count_nonzero(maximum_bipartite_matching(inc, perm_type="column") >= 0))
 
 
 def _direct_initialization(d: DaeSystem, conds: list, explicit_w) -> ca.Function | None:
