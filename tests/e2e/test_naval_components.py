@@ -278,12 +278,11 @@ end Slide;
 """
 
 
-@pytest.mark.xfail(strict=True, reason="the inductor's current lacks an initial condition, but pml "
-                   "fixes body.v[2] (a state it selected, structurally tied to surge.s by r0 = e0*s) "
-                   "at its start value instead: the initial system is over-determined, R704 naming "
-                   "an unrelated equation (the library's simulations give the joints "
-                   "stateSelect = always to avoid it)")
 def test_initial_equations_on_a_prismatic_joint_without_state_select():
+    """The inductor's current lacks an initial condition: it starts from its start value,
+    not body.v[2] (a state structurally tied to surge.s by r0 = e0*s, fixed with it: the
+    initial system was singular, R704, before the start values were chosen by structural
+    rank)."""
     res = pml.compile("Slide", source=SLIDE).simulate()
     # v' = 1 - v from rest: v = 1 - exp(-t); the RL loop decays from its start value
     assert res["surge.v"][-1] == pytest.approx(1 - math.exp(-1), rel=1e-4)
