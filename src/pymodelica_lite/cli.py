@@ -14,10 +14,12 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
-from . import api, report
+from . import animate, api, report
+from .backend.results import SimResult, save_figure
+from .compare import read_csv
 from .diagnostics import PmlError, render
 from .errors import lookup
-from .flat.printer import print_flat
+from .flat.printer import print_drawing, print_flat
 from .syntax.dump import dump
 from .syntax.printer import print_stored_definition
 from .version import __version__
@@ -95,10 +97,10 @@ def _parser() -> argparse.ArgumentParser:
                                       "(aliases, incidence, index reduction, states) or the DAE "
                                       "handed to CasADi.")
     dump.add_argument("model", metavar="MODEL", help=_MODEL_HELP)
-    dump.add_argument("--stage", choices=("flat", "structure", "dae"), default="flat",
+    dump.add_argument("--stage", choices=("flat", "structure", "dae", "drawing"), default="flat",
                       help="which form: the flat model (default), the structural analysis "
-                           "(aliases, incidence, differentiated equations, states) or the "
-                           "DAE given to CasADi")
+                           "(aliases, incidence, differentiated equations, states), the "
+                           "DAE given to CasADi, or the drawing pml animate draws")
     dump.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
     _add_redeclare_option(dump)
     _add_path_option(dump)
@@ -167,11 +169,79 @@ def _parser() -> argparse.ArgumentParser:
     _add_redeclare_option(cmp)
     _add_path_option(cmp)
 
+    _add_animate_parser(sub)
+    _add_sweep_parser(sub)
+
     explain = sub.add_parser("explain", help="explain a diagnostic code (e.g. F411)",
                              description="Print the phase and the meaning of a diagnostic "
                                          "code such as P102 or F411.")
     explain.add_argument("code", metavar="CODE", help="a diagnostic code, e.g. F411")
     return ap
+
+
+def _add_sweep_parser(sub) -> None:
+    sw = sub.add_parser(
+        "sweep", help="simulate a model at many parameter points (on Dask) and tabulate outputs",
+        description="Simulate a model at many points (a grid, Latin hypercube or Sobol "
+                    "samples, or a CSV of points) on a local Dask cluster or an existing "
+                    "one, and write one row per point (parameters, outputs, status, error, "
+                    "wall time). TARGET is a model, or a TOML study file that describes the "
+                    "sweep (then only the run, simulation and plot options apply).")
+    sw.add_argument("target", metavar="MODEL-or-STUDY.toml",
+                    help=_MODEL_HELP + "; or a .toml study file")
+    sw.add_argument("--file", "-f", metavar="FILE", help="the file that defines the model")
+    sw.add_argument("--param", "-P", action="append", default=[], metavar="NAME=VALUES",
+                    help="a swept parameter (repeatable): values 'k=1,2,3', a range "
+                         "'k=1.5:3.5' (sampled by lhs/sobol), 'k=1.5:3.5:5' (5 grid values), "
+                         "'k=1e-3:1e-1:log' or 'k=1e-3:1e-1:5:log' (log scale)")
+    sw.add_argument("--choose", action="append", default=[], metavar="COMPONENT=CLASS,...",
+                    help="a swept redeclaration (repeatable): the classes to try for a "
+                         "replaceable component, e.g. 'boat.energy.panel=Pkg.A,Pkg.B'")
+    _add_redeclare_option(sw)
+    sw.add_argument("--keep", action="append", default=[], metavar="NAME=EXPR",
+                    help="an output (repeatable): a variable name (its final value) or "
+                         "NAME=EXPRESSION, e.g. 'v=mean(velocity_m_s, stop - 5, stop)'; "
+                         "functions: final initial at mean integral max min rms std, abs "
+                         "sqrt exp log log10 sin cos tan tanh sign")
+    sw.add_argument("--design", choices=("grid", "lhs", "sobol", "points"),
+                    help="grid: every combination (default); lhs, sobol: --samples points; "
+                         "points: the rows of --points")
+    sw.add_argument("--samples", type=int, metavar="N", help="number of lhs/sobol samples")
+    sw.add_argument("--seed", type=int, metavar="S", help="seed of the lhs/sobol samples "
+                                                          "(default 0)")
+    sw.add_argument("--points", metavar="FILE.csv",
+                    help="a CSV of points: one column per parameter (a column of class "
+                         "names is a redeclaration)")
+    sw.add_argument("--start-time", type=float, metavar="T", help="start time of each run")
+    sw.add_argument("--stop-time", type=float, metavar="T", help="stop time of each run")
+    sw.add_argument("--tolerance", type=float, metavar="TOL", help="relative tolerance")
+    grid = sw.add_mutually_exclusive_group()
+    grid.add_argument("--interval", type=float, metavar="DT", help="output interval in s")
+    grid.add_argument("--intervals", type=int, metavar="N", help="number of output intervals")
+    sw.add_argument("--workers", "-j", type=int, metavar="N",
+                    help="processes of the local cluster (default: the number of cores, "
+                         "at most 8)")
+    sw.add_argument("--scheduler", metavar="ADDRESS",
+                    help="use a running Dask cluster (e.g. tcp://host:8786) instead of a "
+                         "local one")
+    sw.add_argument("--batch", type=int, metavar="N", help="points per task (default: "
+                                                           "several tasks per worker)")
+    sw.add_argument("-o", "--output", metavar="FILE",
+                    help="write the results to FILE (.parquet or .csv); if it exists, the "
+                         "points in it are skipped (the sweep resumes)")
+    sw.add_argument("--restart", action="store_true",
+                    help="ignore the points already in --output and run them all again")
+    sw.add_argument("--retry-failed", action="store_true",
+                    help="run the failed points of --output again")
+    sw.add_argument("--plot", metavar="FILE.png",
+                    help="scatter of two outputs (--axes) with the Pareto front, beside "
+                         "parallel coordinates of all columns")
+    sw.add_argument("--axes", nargs="+", metavar="COLUMN[:min|:max]",
+                    help="X Y [COLOR] of the plot; ':min'/':max' are the directions of the "
+                         "Pareto front (default: X min, Y max; COLOR counts when marked)")
+    sw.add_argument("--quiet", "-q", action="store_true",
+                    help="print only errors (no progress bar, no summary)")
+    _add_path_option(sw)
 
 
 _INTEGER = re.compile(r"[+-]?[0-9]+")
@@ -417,6 +487,11 @@ def _cmd_dump(args: argparse.Namespace) -> int:
                                                 cache=not args.no_cache, check=False,
                                                 redeclare=_redeclarations(args.redeclare))))
         return EXIT_OK
+    if args.stage == "drawing":  # what pml animate draws, the names resolved
+        sys.stdout.write(print_drawing(api.flatten(
+            name, args.path, file=file, cache=not args.no_cache, check=False,
+            redeclare=_redeclarations(args.redeclare)).drawing))
+        return EXIT_OK
     from .backend.dump import dump_dae, dump_structure  # lazy: CasADi (see api._LAZY)
 
     model = api.compile(name, args.path, file=file, cache=not args.no_cache,
@@ -541,13 +616,117 @@ def _run_for_comparison(model, args: argparse.Namespace, overrides: dict):
     return res, at
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from . import sweep_cli  # the sweep's options and summary live beside the sweep
+
+    return sweep_cli.run(args)
+
+
 def _no_progress(t: float) -> None:
     """The progress callback of `pml compare` (no bar: several models run in turn)."""
 
 
+def _add_animate_parser(sub) -> None:
+    ani = sub.add_parser(
+        "animate", help="simulate one or more models and animate their drawings side by side",
+        description="Simulate each model (its experiment, or --stop-time) and write the "
+                    "animation of its drawing (the components' __pml_shape annotations): "
+                    "several models side by side on one time axis. .gif needs Pillow "
+                    "(installed with matplotlib), .mp4 needs ffmpeg; .png writes the one "
+                    "frame at --at.")
+    ani.add_argument("models", metavar="MODEL", nargs="+", help=_MODEL_HELP)
+    ani.add_argument("--file", "-f", metavar="FILE", help="the file that defines the models")
+    ani.add_argument("-o", "--output", metavar="FILE", required=True,
+                     help="the animation: .gif, .mp4 (ffmpeg), or .png for one frame")
+    ani.add_argument("--fps", type=float, default=animate.DEFAULT_FPS, metavar="N",
+                     help=f"frames per second of playback (default {animate.DEFAULT_FPS:g})")
+    ani.add_argument("--duration", type=float, metavar="S",
+                     help=f"length of the animation in s (default: the simulated time, at "
+                          f"most {animate.MAX_DURATION:g} s: a longer run plays faster)")
+    ani.add_argument("--result", action="append", default=[], metavar="RES.csv",
+                     help="animate a result written before (pml simulate -o RES.csv, all "
+                          "variables) instead of simulating: one per MODEL, in order; the "
+                          "model gives the drawing")
+    ani.add_argument("--at", type=float, metavar="T",
+                     help="the time of the frame a .png shows (default: the stop time)")
+    ani.add_argument("--stop-time", type=float, metavar="T",
+                     help="stop time in s (default: the experiment annotation, else 1)")
+    ani.add_argument("--tolerance", type=float, metavar="TOL",
+                     help="relative tolerance of the integrator")
+    _add_override_option(ani)
+    _add_redeclare_option(ani)
+    ani.add_argument("--quiet", "-q", action="store_true", help="print only errors")
+    _add_path_option(ani)
+
+
+_ANIMATION_FORMATS = (*sorted(animate.WRITERS), ".png")
+
+
+def _saved_result(path: str, model) -> SimResult:
+    """A result CSV written by `pml simulate -o` as a result of `model` (which gives the
+    units and the drawing)."""
+    try:
+        header, data = read_csv(path)
+    except OSError as e:
+        raise _UsageError(f"--result: cannot read '{path}': {e.strerror or e}") from None
+    except (ValueError, StopIteration):
+        raise _UsageError(f"--result: '{path}' is not a result CSV (a header of quoted "
+                          f"names, then rows of numbers)") from None
+    if not header or header[0] != "time" or data.ndim != 2 or len(data) < 2:
+        raise _UsageError(f"--result: '{path}' is not a result CSV with a time column and "
+                          f"two or more rows")
+    return SimResult(model.name, data[:, 0], header[1:], data[:, 1:].T,
+                     units=model.compiled.dae.units, drawing=model.flat.drawing)
+
+
+def _cmd_animate(args: argparse.Namespace) -> int:
+    _writable("-o/--output", args.output, _ANIMATION_FORMATS)
+    for option, value in (("--fps", args.fps), ("--duration", args.duration)):
+        if value is not None and not value > 0:
+            raise _UsageError(f"{option} must be positive, not {value:g}")
+    if not args.output.lower().endswith(".png"):
+        animate.check_writable(args.output)  # ffmpeg for .mp4: before any simulation
+    if args.result and len(args.result) != len(args.models):
+        n, k = len(args.models), len(args.result)
+        raise _UsageError(f"--result: give one result file per MODEL ({n} model"
+                          f"{'s' if n != 1 else ''}, {k} file{'s' if k != 1 else ''})")
+    overrides = _overrides(args.override)
+    redeclare = _redeclarations(args.redeclare)
+    results = []
+    for k, name in enumerate(args.models):
+        file = args.file
+        if api.looks_like_file(name):
+            name, file = "", name
+        model = api.compile(name, args.path, file=file, cache=not args.no_cache,
+                            parameters=overrides or None, redeclare=redeclare,
+                            cache_model=not args.no_cache)
+        animate.check_drawn(model.name, model.flat.drawing)  # before the run, not after
+        if args.result:
+            results.append(_saved_result(args.result[k], model))
+            continue
+        results.append(model.simulate(stop_time=args.stop_time, tolerance=args.tolerance,
+                                      parameters=overrides or None, progress=_no_progress))
+    path = Path(args.output)
+    if path.suffix.lower() == ".png":
+        t = args.at if args.at is not None else max(r.time[-1] for r in results)
+        anim = animate.animate(results, fps=args.fps, duration=args.duration)
+        frame = int(abs(anim.times - t).argmin())
+        save_figure(anim.draw_frame(frame), path)
+        what = f"the frame at t = {anim.times[frame]:g} s"
+    else:
+        anim = animate.animate(results, fps=args.fps, duration=args.duration)
+        if not args.quiet:
+            print(f"drawing {anim.frames} frames ...", file=sys.stderr, flush=True)
+        anim.save(path)
+        what = f"{anim.frames} frames, {args.fps:g} fps"
+    if not args.quiet:
+        print(f"animation written to {path} ({what})")
+    return EXIT_OK
+
+
 _COMMANDS = {"check": _cmd_check, "parse": _cmd_parse, "flatten": _cmd_flatten,
              "simulate": _cmd_simulate, "dump": _cmd_dump, "explain": _cmd_explain,
-             "compare": _cmd_compare}
+             "compare": _cmd_compare, "animate": _cmd_animate, "sweep": _cmd_sweep}
 
 
 def _warning_text(message) -> str:

@@ -28,7 +28,7 @@ from .diagnostics import PmlError, Severity
 __all__ = ["CODES", "ErrorCode", "SimulationWarning", "Phase", "lookup", "main", "markdown", "ParseError", "LoadError",
            "LookupError_", "InstantiationError", "FlattenError", "BalanceError",
            "StructureError", "CompileError", "SimulationError", "ParameterError",
-           "ArgumentError"]
+           "ArgumentError", "AnimationError", "SweepError"]
 
 
 class Phase(enum.Enum):
@@ -122,6 +122,10 @@ _TABLE: tuple[tuple, ...] = (
     ("F410", "the model is not balanced: more or fewer equations than unknowns"),
     ("F411", "connector not balanced: flow and potential variables differ in number"),
     ("F412", "an input of a function assigned in its body"),
+    ("F413", "a __pml_shape or __pml_animation annotation that cannot be drawn (it is ignored)",
+     (Severity.WARNING,)),
+    ("F420", ("invalid use of overdetermined connectors: a connection graph without a root, "
+              "a loop of branches")),
     ("S501", "structurally singular: the over- and under-determined parts are named"),
     ("S504", "index reduction failed"),
     ("S505", "state selection impossible: stateSelect attributes cannot be honoured"),
@@ -151,6 +155,13 @@ _TABLE: tuple[tuple, ...] = (
     ("R713", "a value outside its min/max attributes at an output point", (Severity.WARNING,)),
     ("R714", "initialization converged far from the start values (perhaps another solution)",
      (Severity.WARNING,)),
+    ("R720", "nothing to animate (no component has a __pml_shape), or a drawing not evaluable"),
+    ("R721", "an animation that cannot be written: unknown file type, or no writer (ffmpeg)"),
+    ("R730", ("a sweep that cannot be run as described: its study file, parameters, values, "
+              "design or settings")),
+    ("R731", "an output expression of a sweep that cannot be parsed or names an unknown variable"),
+    ("R732", "a sweep's result file holds another study: it cannot be resumed"),
+    ("R733", "pml sweep needs packages that are not installed (dask, distributed, pandas, pyarrow)"),
 )
 
 _BY_LETTER = {p.letter: p for p in Phase}
@@ -298,6 +309,19 @@ class ArgumentError(PmlError):
         self.argument = argument
         self.name = name
         self.detail = detail
+
+
+class AnimationError(PmlError):
+    """An animation of a result that cannot be drawn or written (R720, R721)."""
+
+    phase = "simulate"
+
+
+class SweepError(PmlError):
+    """A sweep that cannot be run (R730-R733): its description, an output expression, a
+    result file of another study, or the missing packages it needs."""
+
+    phase = "simulate"
 
 
 if __name__ == "__main__":

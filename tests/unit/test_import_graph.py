@@ -19,22 +19,29 @@ ROOT = "pymodelica_lite"
 
 # what each stage may import (besides itself); the modules at the top of the package
 # (diagnostics, resources, version, errors) are the base every stage may use
-BASE = {"diagnostics", "resources", "version", "errors"}
+BASE = {"diagnostics", "resources", "version", "errors", "atomic"}
 ALLOWED = {
     "base": set(),
     "syntax": {"base"},
     "flat": {"base"},
     "frontend": {"base", "syntax", "flat"},
     "structure": {"base", "flat"},
-    "backend": {"base", "flat", "structure"},
+    "backend": {"base", "flat", "structure", "animate"},
+    "animate": {"base", "flat"},
     "compare": {"base"},
     "report": {"base", "flat", "backend"},
     "model_cache": {"base"},
     "api": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare",
             "model_cache"},
     "cli": {"base", "syntax", "flat", "frontend", "structure", "backend", "compare", "api",
-            "report"},
-    "init": {"base", "api", "cli"},
+            "report", "animate", "sweep_cli"},
+    "sweep_expr": {"base"},
+    "sweep_study": {"base", "sweep_expr"},
+    "sweep_results": {"base", "backend"},
+    "sweep": {"base", "flat", "backend", "api", "sweep_expr", "sweep_study", "sweep_results"},
+    "sweep_plot": {"base", "backend"},
+    "sweep_cli": {"base", "cli", "sweep", "sweep_study", "sweep_plot"},
+    "init": {"base", "api", "cli", "animate", "sweep"},
 }
 
 

@@ -14,21 +14,34 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from ..errors import FlattenError
+from ..diagnostics import Note, PmlError
+from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
 from ..flat.builtins import BUILTINS, REDUCTIONS, Kind, fold_builtin
 from ..syntax import ast as A
 from . import arrays
+from . import connection_graph as graph
 from .lower import ExpressionLowering, lookup_function
+from .modifiers import EMPTY, Mod
 from .operators import binary
-from .scope import ClassRef, ComponentElement, Env, LookupScope, lookup_class, resolve_type
+from .scope import (
+    ClassRef,
+    ComponentElement,
+    Env,
+    LookupScope,
+    lookup_class,
+    lookup_first,
+    resolve_type,
+)
 from .values import (
     ArrayVal,
+    FunctionVal,
     InstRef,
     RecordVal,
     Value,
     array_map,
+    from_python,
     from_rows,
     index_tuples,
     shape_of,
@@ -50,6 +63,13 @@ class CallLowering(ExpressionLowering):
     """Expressions with calls (see the module docstring)."""
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
+        if not call.func.is_global and len(call.func.parts) == 1:
+            fv = env.iterators.get(call.func.parts[0].name)
+            if isinstance(fv, FunctionVal):  # a functional input called (spec 12.4.2)
+                return self._function_call(fv.ref, call, env, bound=fv.bound)
+        query = _graph_query(call, env)
+        if query is not None:
+            return self._graph_query(query, call, env)
         target = lookup_function(call.func, env)
         if isinstance(target, str):
             return self._builtin(target, call, env)
@@ -60,7 +80,42 @@ class CallLowering(ExpressionLowering):
         if kind not in (A.Restriction.FUNCTION, A.Restriction.OPERATOR_FUNCTION):
             raise FlattenError("F404", f"'{call.func.dotted}' is a {kind.value}, not a function",
                                call.span)
-        return self._function_call(rt.base, call, env)
+        return self._function_call(rt.base, call, env, defaults=rt.mod)
+
+    def _graph_query(self, kind: str, call: A.Call, env: Env) -> Value:
+        """`Connections.isRoot(A.R)`, `Connections.rooted(A.R)` (spec 9.4.1) or
+        `cardinality(c)`: a placeholder answered once all connect equations are known."""
+        if len(call.args) != 1 or call.named:
+            what = "a connector" if kind == graph.CARDINALITY else \
+                "an overdetermined record or type in a connector"
+            raise FlattenError("F404", f"{kind}() takes one argument, {what}", call.span)
+        self.graph_queries = True
+        return graph.query(kind, graph.node_name(self.lower(call.args[0], env),
+                                                 call.args[0].span))
+
+    def function_argument(self, func: A.Name, named, env: Env, span) -> FunctionVal:
+        """`function g(p = v)` as an argument (spec 12.4.2.1): the function `g` with the
+        inputs named bound to their values; they must be inputs of `g`."""
+        cref = A.ComponentRef(parts=tuple(A.RefPart(name=n, span=func.span)
+                                          for n in func.parts),
+                              is_global=func.is_global, span=func.span)
+        target = lookup_function(cref, env)
+        if isinstance(target, str):
+            raise FlattenError("F409", f"the built-in '{target}' cannot be passed as a function "
+                                       f"argument", span, hint="wrap it in a Modelica function")
+        ref = resolve_type(target).base
+        if ref.restriction not in (A.Restriction.FUNCTION, A.Restriction.OPERATOR_FUNCTION):
+            raise FlattenError("F404", f"'{func}' is a {ref.restriction.value}, not a "
+                                       f"function", span)
+        ins, _ = function_signature(ref)
+        names = [p.name for p in ins]
+        bound = []
+        for na in named:
+            if na.name not in names:
+                raise FlattenError("F404", f"'{ref.full_name}' has no input '{na.name}'",
+                                   na.span, hint="its inputs are: " + ", ".join(names))
+            bound.append((na.name, self.lower(na.value, env)))
+        return FunctionVal(ref, tuple(bound))
 
     # ------------------------------------------------------------------ built-ins
     def _builtin(self, name: str, call: A.Call, env: Env) -> Value:
@@ -79,6 +134,8 @@ class CallLowering(ExpressionLowering):
         if not b.runs:
             raise FlattenError("F409", f"{name}() is outside the subset: pml cannot simulate it "
                                        f"yet (spec {b.spec})", call.span)
+        if name == "getInstanceName":
+            return F.Lit(_instance_name(env))
         if name == "smooth":
             order = self.lower(call.args[0], env)
             return array_map(lambda e: F.Call("smooth", (order, e)),
@@ -145,15 +202,21 @@ class CallLowering(ExpressionLowering):
 
     # ------------------------------------------------------------------ functions
     def match_arguments(self, params: list[ComponentElement], call: A.Call, env: Env,
-                        what: str) -> list[Value]:
-        """Positional, then named, then default arguments (spec 12.4.1)."""
+                        what: str, bound=(), defaults: Mod = EMPTY) -> list[Value]:
+        """Positional, then named, then default arguments (spec 12.4.1); `bound` are the
+        (name, value) of the inputs a function argument binds (spec 12.4.2.1); a binding in
+        `defaults` (the modification of a short function class) comes before the
+        declaration's own default."""
         slots: list[Value | None] = [None] * len(params)
-        if len(call.args) > len(params):
-            raise FlattenError("F404", f"{what} takes {len(params)} argument(s), "
-                                       f"{len(call.args)} given", call.span)
-        for i, a in enumerate(call.args):
-            slots[i] = self.lower(a, env)
         names = [p.name for p in params]
+        for n, v in bound:
+            slots[names.index(n)] = v
+        free = [i for i, x in enumerate(slots) if x is None]
+        if len(call.args) > len(free):
+            raise FlattenError("F404", f"{what} takes {len(free)} argument(s), "
+                                       f"{len(call.args)} given", call.span)
+        for i, a in zip(free, call.args):
+            slots[i] = self.lower(a, env)
         for na in call.named:
             if na.name not in names:
                 raise FlattenError("F404", f"{what} has no argument '{na.name}'", na.span,
@@ -166,7 +229,8 @@ class CallLowering(ExpressionLowering):
         # defaults may refer to earlier arguments: lower them with those bound
         for k, p in enumerate(params):
             if slots[k] is None:
-                b = p.mod.binding
+                given = defaults.sub(p.name) if defaults.subs else None
+                b = given.binding if given is not None and given.binding else p.mod.binding
                 if b is None:
                     raise FlattenError("F404", f"{what}: no value for argument '{p.name}'",
                                        call.span)
@@ -191,24 +255,47 @@ class CallLowering(ExpressionLowering):
                                        f"left side has {n} places", call.span)
         return self._function_call(rt.base, call, env, outputs=n)
 
-    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None):
+    def _function_call(self, ref: ClassRef, call: A.Call, env: Env, outputs: int | None = None,
+                       bound=(), defaults: Mod = EMPTY):
         """The value of the call (its first output), or with `outputs` a list of the first
-        that many outputs."""
+        that many outputs; `bound` as for `match_arguments`; `defaults` are the input values
+        a short function class gives (`function f = g(k = 2)`, the World's
+        `gravityAcceleration`)."""
         ins, outs = function_signature(ref)
         if not outs:
             raise FlattenError("F404", f"the function '{ref.full_name}' has no output and "
                                        f"cannot be used in an expression", call.span)
-        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'")
-        self.check_argument_shapes(ref, ins, args, call.span)
-        g = env.scope
+        args = self.match_arguments(ins, call, env, f"'{ref.full_name}'", bound, defaults)
+        if any(isinstance(a, FunctionVal) for a in args):
+            return self._with_function_arguments(ref, ins, args, call, outputs)
+        return self.apply_function(ref, args, env.scope, call.span, outputs)
+
+    def apply_function(self, ref: ClassRef, args: list[Value], g: LookupScope, span,
+                       outputs: int | None = None):
+        """The call of the function `ref` with the values of all its inputs, in order
+        (as `_function_call`; also used for the generated `equalityConstraint` calls of
+        broken connections, spec 9.4.2)."""
+        ins, _ = function_signature(ref)
+        if outputs is None:
+            mapped = self._vectorized(ref, ins, args, g, span)
+            if mapped is not None:
+                return mapped
+        self.check_argument_shapes(ref, ins, args, span)
         flat_args = tuple(x for p, a in zip(ins, args)
-                          for x in self._leaf_args(p, a, g, call.span))
-        if outputs is None and all(_is_literal(a) for a in flat_args) and not any(
-                isinstance(a, (InstRef, RecordVal)) for a in args):
-            result = self.ev.interpret(ref, list(args), call.span)
+                          for x in self._leaf_args(p, a, g, span))
+        plain = not any(isinstance(a, (InstRef, RecordVal)) for a in args)
+        if plain and all(_is_literal(a) for a in flat_args):
+            result = self.ev.interpret(ref, list(args), span, outputs)
             if result is not None:
                 return result
-        sig: Signature = self.ev.specialize(ref, tuple(shape_of(a) for a in args))
+        try:
+            sig: Signature = self.ev.specialize(ref, tuple(shape_of(a) for a in args))
+        except FlattenError as e:
+            if not plain or "is not known from the sizes" not in e.diagnostics[0].message:
+                raise
+            # an output's size depends on an input's value (spec 12.4.4): the arguments
+            # must be known at translation (parameters become structural), the call is run
+            return self._run_now(ref, ins, args, span, outputs, e)
         # the outputs in terms of their leaves; each leaf is one call (the back end runs
         # the body once per call site): an array element `y[2]` or a record field `h.L`
         where: dict[str, tuple[int, str]] = {}
@@ -221,6 +308,81 @@ class CallLowering(ExpressionLowering):
         values = [_map_leaves(v, lambda n: F.Call(sig.name, flat_args, *where[n]))
                   for v in sig.results[:1 if outputs is None else outputs]]
         return values[0] if outputs is None else values
+
+    def _with_function_arguments(self, ref: ClassRef, ins, args: list[Value], call: A.Call,
+                                 outputs: int | None):
+        """A call with functions among its arguments (spec 12.4.2): run while flattening,
+        on the arguments' values (parameters become structural); pml compiles no function
+        that takes a function."""
+        def known(v: Value, what: str) -> Value:
+            if isinstance(v, FunctionVal):
+                return FunctionVal(v.ref, tuple((n, known(x, f"the argument '{n}' of "
+                                                             f"'{v.ref.full_name}'"))
+                                               for n, x in v.bound))
+            try:
+                return from_python(self.fold(v, call.span, what))
+            except InstantiationError as e:
+                raise FlattenError(
+                    "F409", f"'{ref.full_name}' takes a function argument, so pml runs it "
+                            f"while translating, and {what} is not known then "
+                            f"({e.diagnostics[0].message})", call.span,
+                    hint="pass parameters or constants to a function that takes a "
+                         "function") from None
+
+        values = [known(a, f"the argument '{p.name}'") for p, a in zip(ins, args)]
+        result = self.ev.interpret(ref, values, call.span, outputs)
+        if result is None:
+            raise FlattenError("F409", f"pml cannot run '{ref.full_name}', which takes a "
+                                       f"function argument, while translating", call.span)
+        return result
+
+    def _run_now(self, ref: ClassRef, ins, args: list[Value], span,
+                 outputs: int | None, why: FlattenError):
+        """The value of a call whose output sizes depend on its inputs' values: run on the
+        arguments' values (F409 `why`, said more fully, when they are not known)."""
+        d = why.diagnostics[0]
+        known = []
+        for p, a in zip(ins, args):
+            try:
+                known.append(from_python(self.fold(a, span, f"the argument '{p.name}'")))
+            except InstantiationError as e:
+                raise FlattenError(
+                    "F409", f"{d.message}: they depend on the value of the argument "
+                            f"'{p.name}', which is not known at translation "
+                            f"({e.diagnostics[0].message})", span,
+                    hint="pass parameters or constants to a function whose output sizes "
+                         "depend on its inputs' values",
+                    notes=[Note("the size is declared here", d.span)]) from None
+        result = self.ev.interpret(ref, known, span, outputs)
+        if result is None:
+            raise FlattenError("F409", f"{d.message}, and pml cannot run the function while "
+                                       f"translating", span, hint=d.hint,
+                               notes=[Note("the size is declared here", d.span)])
+        return result
+
+    def _vectorized(self, ref: ClassRef, ins, args: list[Value], g: LookupScope, span):
+        """A function of scalar inputs called with arrays for some of them is applied
+        element by element (spec 12.4.6), or None where it is not such a call."""
+        if not any(isinstance(a, ArrayVal) for a in args):
+            return None
+        shape = None
+        for el, a in zip(ins, args):
+            if not isinstance(a, ArrayVal) or self.declared_sizes(el, el.env) != () \
+                    or record_type(el) is not None:
+                continue
+            if shape is not None and a.shape != shape:
+                raise FlattenError("F401", f"the arguments of the vectorized call of "
+                                           f"'{ref.full_name}' have different sizes", span)
+            shape = a.shape
+        if shape is None:
+            return None
+        mapped = [i for i, (el, a) in enumerate(zip(ins, args)) if isinstance(a, ArrayVal)
+                  and a.shape == shape and self.declared_sizes(el, el.env) == ()]
+        items = []
+        for k in range(len(index_tuples(shape))):
+            items.append(self.apply_function(
+                ref, [a.items[k] if i in mapped else a for i, a in enumerate(args)], g, span))
+        return ArrayVal(shape, tuple(items))
 
     def _leaf_args(self, param: ComponentElement, value: Value, g: LookupScope,
                    span) -> list[F.Expr]:
@@ -266,18 +428,27 @@ class CallLowering(ExpressionLowering):
         return RecordVal(ref.full_name, tuple((f.name, v) for f, v in zip(fields, values)))
 
     # ------------------------------------------------------------------ sizes
-    def declared_sizes(self, el: ComponentElement, env: Env, *,
-                       strict: bool = False) -> tuple[int | None, ...]:
+    def declared_sizes(self, el: ComponentElement, env: Env, *, strict: bool = False,
+                       local_names: frozenset[str] = frozenset()) -> tuple[int | None, ...]:
         """The declared sizes of a function variable (None for ':' or a size that cannot be
-        evaluated here, such as one given by an input's value); `strict`: an error in the
-        size expression itself (an unknown name, say) is reported, not taken as unknown."""
+        evaluated here, such as one given by an input's value: a size that reads one of
+        the function's `local_names` is not a model variable of that name); `strict`: an
+        error in the size expression itself (an unknown name, say) is reported, not taken
+        as unknown."""
         out: list[int | None] = []
-        for s in (*el.clause.type_subscripts, *el.decl.subscripts):
+        own = [(s, with_locals(el.env, env)) for s in (*el.clause.type_subscripts,
+                                                       *el.decl.subscripts)]
+        for s, senv in [*own, *_type_dims(el)]:
             if isinstance(s, A.Colon):
                 out.append(None)
                 continue
             try:
-                n = self.evaluate(s, with_locals(el.env, env), f"the size of '{el.name}'")
+                v = self.lower(s, senv)
+                if local_names and not isinstance(v, ArrayVal) and \
+                        F.variable_names(v) & local_names:
+                    out.append(None)
+                    continue
+                n = self.fold(v, s.span, f"the size of '{el.name}'")
                 if isinstance(n, bool) or not isinstance(n, int) or n < 0:
                     raise FlattenError("F404", f"the size of '{el.name}' must be a non-negative "
                                                f"Integer, found {n!r}", s.span)
@@ -309,6 +480,33 @@ class CallLowering(ExpressionLowering):
 # operators whose argument must be a variable (spec 3.7.4, 3.7.5: pre, edge and change
 # name a variable's value before an event; der of an expression is outside the subset)
 _OF_A_VARIABLE = frozenset({"der", "pre", "edge", "change"})
+
+
+def _type_dims(el: ComponentElement) -> list:
+    """The array dimensions a function variable's type brings (`type Orientation =
+    Real[3, 3]`), with the scope each is evaluated in; after the declaration's own."""
+    if not el.clause.type_name.parts or el.clause.type_name.parts[0] in _PREDEFINED:
+        return []
+    try:
+        rt = resolve_type(lookup_class(el.clause.type_name, el.env))
+    except PmlError:  # an unknown type is reported where the variable is declared
+        return []
+    return list(rt.dims)
+
+
+_PREDEFINED = frozenset({"Real", "Integer", "Boolean", "String"})
+
+
+def _graph_query(call: A.Call, env: Env) -> str | None:
+    """The graph query a call is (spec 9.4.1; `rooted` alone is the deprecated form, unless
+    the name is declared), or `cardinality` (spec 3.7.4.3, answered with the connects),
+    or None."""
+    name = call.func.dotted
+    if name in graph.QUERIES and (name != graph.CARDINALITY or lookup_first(name, env) is None):
+        return name
+    if name == "rooted" and lookup_first("rooted", env) is None:
+        return graph.ROOTED
+    return None
 
 
 def _check_variables(name: str, v: Value, call: A.Call) -> None:
@@ -358,6 +556,19 @@ def _literal_syntax(value, span) -> A.Expr:
     if isinstance(value, int):
         return A.IntegerLit(value=value, span=span)
     return A.RealLit(text=repr(float(value)), span=span)
+
+
+def _instance_name(env: Env) -> str:
+    """getInstanceName() where `env`'s code is (spec 3.7.4): the name of the model being
+    translated, then the path of the instance the call is written in ("Model.a.b"); in a
+    function, the function's name."""
+    inst = env.instance
+    if inst.path is None:
+        return inst.full_name
+    root = inst
+    while root.owner is not None:
+        root = root.owner.owner
+    return f"{root.full_name}.{inst.path}" if inst.path else root.full_name
 
 
 def _conversion(name: str, args: list[Value]) -> Value:

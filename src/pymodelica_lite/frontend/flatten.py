@@ -22,9 +22,20 @@ from ..diagnostics import Diagnostic, Note, Span, register_source
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
+from ..flat.balance import equation_variables
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
-from .connections import ConnectStatement, connection_equations
+from .drawing import DrawingCollector
+from .connection_graph import (
+    GraphStatement,
+    SpanningForest,
+    answer_elsewhere,
+    has_query,
+    node_name,
+    resolve_queries,
+)
+from .calls import function_signature
+from .connections import ConnectStatement, connection_equations, equality_constraint
 from .instance import ClassInstance, InstanceContext, InstComponent
 from .library import Library
 from .modifiers import EMPTY, Binding, Mod, Redeclaration, merge
@@ -151,10 +162,12 @@ class _Flattener:
         self.algorithms: list[F.FlatAlgorithm] = []
         self.initial_algorithms: list[F.FlatAlgorithm] = []
         self.connects: list[ConnectStatement] = []
+        self.graph_statements: list[GraphStatement] = []
         # flow variable -> (flat name, span) of its connector
         self.flow_vars: dict[str, tuple[str, Span]] = {}
         self.checked_connectors: set[str] = set()
         self.unbound_inputs: list[InstComponent] = []
+        self.drawing = DrawingCollector(self.lw, ctx.warnings)
 
     # ------------------------------------------------------------------ model
     def model(self, ref: ClassRef, values: Mapping[str, float | int | bool],
@@ -181,7 +194,12 @@ class _Flattener:
         top = ClassInstance.create(ref, mod, path="", owner=None, ctx=self.ctx,
                                    created=lambda inst: setattr(env, "instance", inst))
         self.instance(top, _Prefix())
-        self.equations.extend(connection_equations(self.connects, self.flow_vars, self.lw))
+        connected, forest, cardinality = connection_equations(
+            self.connects, self.flow_vars, self.lw, self.graph_statements)
+        self.equations.extend(connected)
+        if self.lw.graph_queries:
+            self._answer_graph_queries(forest, cardinality)
+        self._present_bus_signals()
         functions = self.ev.functions.collect([
             *self.variables, *self.equations, *self.initial_equations, *self.algorithms,
             *self.initial_algorithms])
@@ -193,7 +211,68 @@ class _Flattener:
             experiment=_experiment(top, self.lw), span=cd.span, reference=_reference(top),
             unbound_inputs=tuple(_unbound(c) for c in self.unbound_inputs),
             structural_parameters=tuple(sorted(self.ev.structural)),
+            drawing=self.drawing.drawing(top),
         )
+
+    def _present_bus_signals(self) -> None:
+        """Drop the signals declared in expandable connectors that are only potentially
+        present (spec 9.1.3): those whose connection set (the connects between buses)
+        holds no variable of another connector and that no other equation, algorithm or
+        binding uses; their connection equations go with them."""
+        bus = set()
+        for v in self.variables:
+            entry = self.ev.leaves.get(v.name)
+            comp = entry[0] if entry is not None else None
+            if comp is not None and comp.owner is not None and \
+                    comp.owner.definition.restriction is A.Restriction.EXPANDABLE_CONNECTOR \
+                    and comp.prefix.variability not in (A.Variability.PARAMETER,
+                                                        A.Variability.CONSTANT):
+                bus.add(v.name)
+        if not bus:
+            return
+        parent: dict[str, str] = {}
+
+        def root(n: str) -> str:
+            while parent.get(n, n) != n:
+                n = parent[n]
+            return n
+
+        links, used = [], set()
+        for eq in self.equations:
+            if isinstance(eq, F.FlatEquation) and eq.origin.kind is \
+                    F.OriginKind.CONNECT_EQUALITY and isinstance(eq.lhs, F.Var) and \
+                    isinstance(eq.rhs, F.Var):
+                links.append(eq)
+                parent[root(eq.lhs.name)] = root(eq.rhs.name)
+            else:
+                equation_variables(eq, used)
+        for eq in self.initial_equations:
+            equation_variables(eq, used)
+        for alg in (*self.algorithms, *self.initial_algorithms):
+            _statement_variables(alg.statements, used)
+        for v in self.variables:
+            if v.binding is not None:
+                used |= F.variable_names(v.binding)
+        linked = {n for eq in links for n in (eq.lhs.name, eq.rhs.name)}
+        present = {root(n) for n in linked | used if n not in bus or n in used}
+        gone = {n for n in bus if root(n) not in present}
+        self.variables = [v for v in self.variables if v.name not in gone]
+        dropped = {id(eq) for eq in links if eq.lhs.name in gone}
+        self.equations = [eq for eq in self.equations if id(eq) not in dropped]
+    def _answer_graph_queries(self, forest: SpanningForest, cardinality: dict[str, int]) -> None:
+        """Connections.isRoot/rooted answered from the spanning trees, cardinality from the
+        connects; the if-equations they decide resolved (spec 9.4, 8.3.4)."""
+        def fold(c, span):
+            return self.lw.fold(c, span, "the condition of an if-equation")
+
+        spans = {st.nodes[0]: st.span for st in self.graph_statements}
+        for eqs in (self.equations, self.initial_equations):
+            eqs[:] = resolve_queries(eqs, forest, spans, cardinality, self._is_parameter_expr,
+                                     fold)
+        self.variables, self.algorithms = answer_elsewhere(
+            self.variables, self.algorithms, forest, spans, cardinality)
+        _, self.initial_algorithms = answer_elsewhere(
+            [], self.initial_algorithms, forest, spans, cardinality)
 
     # ------------------------------------------------------------------ components
     def instance(self, inst: ClassInstance, prefix: _Prefix) -> None:
@@ -222,7 +301,9 @@ class _Flattener:
                                     sub.definition.name_span)])
                 if comp.is_connector:
                     self._check_connector(sub, comp)
+                drawn = self.drawing.enter(sub)
                 self.instance(sub, p)
+                self.drawing.leave(drawn)
                 self._structured_binding(comp, idx, sub, p)
         self._sections(inst)
 
@@ -233,7 +314,7 @@ class _Flattener:
                 inst.definition.restriction is A.Restriction.EXPANDABLE_CONNECTOR:
             return
         self.checked_connectors.add(inst.full_name)
-        flows, potentials = _connector_counts(inst)
+        flows, potentials = _connector_counts(inst, self._residue_size)
         if potentials and flows != len(potentials) or flows and not potentials:
             raise FlattenError(
                 "F411", f"the connector '{inst.full_name}' is not balanced: it has {flows} flow "
@@ -242,6 +323,19 @@ class _Flattener:
                 hint="a physical connector pairs each potential variable (e.g. a position) "
                      "with one flow variable (e.g. a force); signals are declared input or "
                      "output", notes=[Note(f"used by '{comp.path}'", comp.span)])
+
+    def _residue_size(self, constraint: ClassRef) -> int:
+        """The size of the output of an equalityConstraint function (spec 9.4.1: a
+        constant)."""
+        _, outs = function_signature(constraint)
+        sizes = self.lw.declared_sizes(outs[0], outs[0].env, strict=True) if outs else None
+        if not outs or len(outs) != 1 or any(n is None for n in sizes) or len(sizes) != 1:
+            raise FlattenError(
+                "F420", f"'{constraint.full_name}' must have one output, a vector 'residue[n]' "
+                        f"of a constant size n", constraint.span,
+                hint="the equalityConstraint of an overdetermined record returns the "
+                     "non-redundant residuals of R1 = R2 (spec 9.4.1)")
+        return sizes[0]
 
     def _prefix(self, outer: _Prefix, comp: InstComponent, inst: ClassInstance) -> _Prefix:
         var = _VARIABILITY[comp.prefix.variability]
@@ -319,7 +413,7 @@ class _Flattener:
         for idx in (index_tuples(dims) if dims else [()]):
             name = N.element(comp.path, idx)
             self.ev.leaves[name] = (comp, idx)
-            attrs = tuple((n, _scalar_attr(element_of(v, idx, comp.span, comp.path), n, comp))
+            attrs = tuple((n, self._attr(n, element_of(v, idx, comp.span, comp.path), comp))
                           for n, v in attr_values)
             value = element_of(binding, idx, comp.span, comp.path) if binding is not None else None
             if isinstance(value, (ArrayVal, InstRef, RecordVal)):
@@ -342,6 +436,16 @@ class _Flattener:
                 self.equations.append(F.FlatEquation(
                     F.Var(name), value, F.EquationOrigin(F.OriginKind.BINDING, name),
                     mod.binding.span))
+
+    def _attr(self, name: str, v: Value, comp: InstComponent) -> F.Expr:
+        """An attribute's scalar value; `fixed` is a parameter expression (spec 4.9.4),
+        evaluated now, as the later phases read it as a literal."""
+        e = _scalar_attr(v, name, comp)
+        if name == "fixed" and not isinstance(e, F.Lit):
+            value = self.lw.fold(e, comp.span, f"the fixed attribute of '{comp.path}'")
+            if isinstance(value, bool):
+                return F.Lit(value)
+        return e
 
     def _structured_binding(self, comp: InstComponent, idx, sub: ClassInstance,
                             p: _Prefix) -> None:
@@ -383,7 +487,8 @@ class _Flattener:
                 return _equate(self.lw.lower(lhs, env), self.lw.lower(rhs, env), origin,
                                eq.span, self.lw)
             case A.CallEquation(call=call):
-                return [self._call_equation(call, env, origin, eq.span, in_when)]
+                done = self._call_equation(call, env, origin, eq.span, in_when)
+                return [] if done is None else [done]
             case A.ConnectEquation(a=a, b=b):
                 if in_when:
                     raise FlattenError("F407", "connect cannot be used inside a when-equation",
@@ -420,7 +525,8 @@ class _Flattener:
 
     def _if(self, eq: A.IfEquation, env: Env, origin, in_when: bool) -> list[F.AnyEquation]:
         conds = [self.lw.lower(c, env) for c, _ in eq.branches]
-        if all(self._is_parameter_expr(c) for c in conds):
+        asks_graph = any(has_query(c) for c in conds)  # decided once the graph is built
+        if not asks_graph and all(self._is_parameter_expr(c) for c in conds):
             # a parameter if-equation is resolved now (spec 8.3.4)
             for (cond, body), c in zip(eq.branches, conds):
                 if self.lw.fold(c, cond.span, "the condition of an if-equation"):
@@ -439,12 +545,15 @@ class _Flattener:
             counts.append(_count(eqs))
         else_eqs = [x for e in eq.else_body for x in self._equation(e, env, origin,
                                                                     in_when=in_when)]
-        if not in_when and any(n != _count(else_eqs) for n in counts):
+        if not in_when and not asks_graph and any(n != _count(else_eqs) for n in counts):
             raise FlattenError(
                 "F408", "the branches of this if-equation have different numbers of equations "
                         f"({', '.join(map(str, counts))} and {_count(else_eqs)} in 'else')",
                 eq.span, hint="with a condition that changes during simulation every branch "
                               "must have the same number of equations (add an 'else')")
+        if not in_when and any(isinstance(x, F.FlatIfEquation)
+                               for body in (*(b for _, b in branches), else_eqs) for x in body):
+            return _unnested(branches, else_eqs, origin, eq.span)
         return [F.FlatIfEquation(tuple(branches), tuple(else_eqs), origin, eq.span)]
 
     def _is_parameter_expr(self, e: F.Expr) -> bool:
@@ -455,6 +564,8 @@ class _Flattener:
             comp = entry[0]
             if comp.prefix.variability not in (A.Variability.PARAMETER, A.Variability.CONSTANT):
                 return False
+            if _computed_at_initialization(comp):
+                return False  # its value is known after initialization, not now
         return not _has_dynamic_call(e)
 
     def _call_equation(self, call: A.Call, env: Env, origin, span: Span, in_when: bool):
@@ -473,16 +584,47 @@ class _Flattener:
                                       origin, span)
         if name in ("assert", "terminate"):
             return F.FlatCallEquation(self.lw.lower_assert_like(call, env), origin, span)
+        if name in _GRAPH_STATEMENTS:
+            if in_when:
+                raise FlattenError("F420", f"{name} cannot be used inside a when-equation", span)
+            self.graph_statements.append(self._graph_statement(call, env, span))
+            return None
         raise FlattenError("F404", f"'{name}(...)' cannot stand alone as an equation", span,
                            hint="a call used as an equation must be assert, terminate or reinit")
+
+
+    def _graph_statement(self, call: A.Call, env: Env, span: Span) -> GraphStatement:
+        """`Connections.branch(a, b)`, `root(a)` or `potentialRoot(a, priority=p)`."""
+        kind = call.func.dotted.split(".")[1]
+        n = 2 if kind == "branch" else 1
+        extra = list(call.args[n:]) + [na.value for na in call.named if na.name == "priority"]
+        bad = [na.name for na in call.named if na.name != "priority" or kind != "potentialRoot"]
+        if len(call.args) < n or bad or len(extra) > (1 if kind == "potentialRoot" else 0):
+            raise FlattenError("F404", f"wrong arguments of {call.func.dotted}: it takes "
+                                       f"{'two records' if n == 2 else 'one record'}"
+                                       f"{' and priority=p' if kind == 'potentialRoot' else ''}",
+                               span)
+        nodes = tuple(node_name(self.lw.lower(a, env), a.span) for a in call.args[:n])
+        priority = 0
+        if extra:
+            priority = self.lw.evaluate(extra[0], env, "the priority of a potential root")
+            if not isinstance(priority, int) or isinstance(priority, bool) or priority < 0:
+                raise FlattenError("F404", "the priority of Connections.potentialRoot must be an "
+                                           "Integer >= 0", extra[0].span)
+        return GraphStatement(kind, nodes, span, priority)
 
 
 # ---------------------------------------------------------------------------------------
 # Helpers
 
+_GRAPH_STATEMENTS = frozenset({"Connections.branch", "Connections.root",
+                               "Connections.potentialRoot"})
 
-def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
-    """(scalar flow variables, names of non-causal potential variables) of a connector."""
+
+def _connector_counts(inst: ClassInstance, residues) -> tuple[int, list[str]]:
+    """(scalar flow variables, names of non-causal potential variables) of a connector; an
+    overdetermined record counts as the size of its equalityConstraint's residue
+    (`residues(function)`, spec 9.3.1)."""
     flows, potentials = 0, []
     for el in inst.component_elements():
         comp = inst.component(el.name)
@@ -494,7 +636,12 @@ def _connector_counts(inst: ClassInstance) -> tuple[int, list[str]]:
             n *= d
         if not comp.is_builtin:
             for idx in (comp.indices() if comp.dims else [()]):
-                f, p = _connector_counts(comp.instance(idx))
+                sub = comp.instance(idx)
+                constraint = equality_constraint(sub)
+                if constraint is not None:
+                    potentials += [N.element(el.name, idx)] * residues(constraint)
+                    continue
+                f, p = _connector_counts(sub, residues)
                 flows += f
                 potentials += [f"{el.name}.{x}" for x in p]
             continue
@@ -586,6 +733,49 @@ def _scalar_attr(v: Value, name: str, comp: InstComponent) -> F.Expr:
     return v
 
 
+def _unnested(branches, else_eqs, origin, span) -> list[F.AnyEquation]:
+    """An if-equation with if-equations in its branches as one if-equation per equation
+    place, the conditions joined: `if a then (if b then e1 else e2) else e3` is
+    `if a and b then e1 elseif a then e2 else e3` (the k-th equations of the branches
+    form the k-th equation, as for any if-equation). Other items of the branches (asserts)
+    stay in an if-equation of their own."""
+    out: list[F.AnyEquation] = []
+    others = [(c, tuple(x for x in body if not isinstance(x, (F.FlatEquation,
+                                                             F.FlatIfEquation))))
+              for c, body in branches]
+    other_else = tuple(x for x in else_eqs if not isinstance(x, (F.FlatEquation,
+                                                               F.FlatIfEquation)))
+    if other_else or any(b for _, b in others):
+        out.append(F.FlatIfEquation(tuple(others), other_else, origin, span))
+    for chain, last in _joined(branches, else_eqs):
+        out.append(F.FlatIfEquation(tuple((c, (e,)) for c, e in chain), (last,), origin,
+                                    span))
+    return out
+
+
+def _places(body):
+    """The equation places of an if-equation's branch: for each equation, the chain of
+    (condition, equation) that gives it and the equation when no condition holds."""
+    for x in body:
+        if isinstance(x, F.FlatEquation):
+            yield [], x
+        elif isinstance(x, F.FlatIfEquation):
+            yield from _joined(x.branches, x.else_body)
+
+
+def _joined(branches, else_body):
+    """The places of an if-equation (see `_places`), its branches' places joined."""
+    places = [list(_places(list(b))) for _, b in branches]
+    for k, (conds, last) in enumerate(_places(list(else_body))):
+        chain = []
+        for (c, _), ps in zip(branches, places):
+            inner, inner_last = ps[k]
+            chain.extend((F.Binary("and", c, d), e) for d, e in inner)
+            chain.append((c, inner_last))
+        chain.extend(conds)
+        yield chain, last
+
+
 def _count(eqs) -> int:
     n = 0
     for e in eqs:
@@ -596,6 +786,43 @@ def _count(eqs) -> int:
         elif isinstance(e, F.FlatWhenEquation):
             n += _count(e.branches[0][1]) if e.branches else 0
     return n
+
+
+def _statement_variables(stmts, out: set[str]) -> None:
+    """The names of the variables that algorithm statements read or assign, into `out`."""
+    for st in stmts:
+        match st:
+            case F.FlatAssign(target=t, value=v):
+                out |= F.variable_names(t) | F.variable_names(v)
+            case F.FlatCallStatement(call=c):
+                out |= F.variable_names(c)
+            case F.FlatIfStatement(branches=bs, else_body=eb):
+                for c, body in bs:
+                    out |= F.variable_names(c)
+                    _statement_variables(body, out)
+                _statement_variables(eb, out)
+            case F.FlatWhenStatement(branches=bs):
+                for c, body in bs:
+                    out |= F.variable_names(c)
+                    _statement_variables(body, out)
+            case F.FlatForStatement(range=r, body=body):
+                out |= F.variable_names(r)
+                _statement_variables(body, out)
+            case F.FlatWhileStatement(condition=c, body=body):
+                out |= F.variable_names(c)
+                _statement_variables(body, out)
+
+
+def _computed_at_initialization(comp) -> bool:
+    """A parameter without binding whose `fixed = false`: initialization computes it (its
+    initial equations or initial algorithm), so the flat model cannot use its value (spec
+    8.6); an if-equation on it stays an if-equation, constant during the run."""
+    if comp.prefix.variability is not A.Variability.PARAMETER or comp.mod.binding is not None:
+        return False
+    fixed = comp.mod.sub("fixed")
+    if fixed is None or fixed.binding is None:
+        return False
+    return isinstance(fixed.binding.expr, A.BoolLit) and fixed.binding.expr.value is False
 
 
 def _var_names(e) -> list[str]:

@@ -87,6 +87,7 @@ class ExpressionLowering:
         self.ev = ev
         self._depth = 0  # nesting of the expression being lowered
         self._in_connect = False  # lowering the arguments of a connect equation
+        self.graph_queries = False  # a Connections.isRoot/rooted was lowered (spec 9.4)
 
     def lower(self, expr: A.Expr, env: Env) -> Value:
         """The value of `expr` in `env` (see the module docstring)."""
@@ -100,6 +101,8 @@ class ExpressionLowering:
             match expr:  # the most frequent first
                 case A.ComponentRef():
                     return self.lower_ref(expr, env)
+                case A.FunctionPartial(func=func, named=named):
+                    return self.function_argument(func, named, env, expr.span)
                 case A.BinaryOp():
                     return self._binary(expr, env)
                 case A.IntegerLit(value=v):
@@ -142,6 +145,10 @@ class ExpressionLowering:
 
     def lower_call(self, call: A.Call, env: Env) -> Value:
         """A call (implemented by `frontend.calls.CallLowering`)."""
+        raise NotImplementedError
+
+    def function_argument(self, func: A.Name, named, env: Env, span) -> Value:
+        """A function partial application (implemented by `frontend.calls.CallLowering`)."""
         raise NotImplementedError
 
     # ------------------------------------------------------------------ evaluation
@@ -249,10 +256,29 @@ class ExpressionLowering:
             result = self.lower(expr.else_value, env)
         for c, v in reversed(pending):
             if shape_of(v) != shape_of(result):
-                raise FlattenError("F401", "the branches of an if-expression have different "
-                                           "sizes", expr.span)
-            result = array_map(lambda t, e, c=c: F.IfExp(c, t, e), v, result)
+                # branches of different sizes: the condition must be a parameter expression,
+                # and only the branch it takes is the value
+                result = v if self._size_condition(c, expr) else result
+                continue
+            result = _if_value(c, v, result, expr.span)
         return result
+
+    def _size_condition(self, c: F.Expr, expr: A.IfExpr) -> bool:
+        """The value of the condition `c` of an if-expression whose branches differ in
+        size (a parameter expression: the parameters it reads become structural)."""
+        try:
+            x = self.fold(c, expr.span, "the condition of an if-expression whose branches "
+                                        "have different sizes")
+        except InstantiationError as e:
+            raise FlattenError("F401", "the branches of an if-expression have different sizes "
+                                       "and its condition is not known at translation: "
+                                       + e.diagnostics[0].message, expr.span,
+                               hint="branches of different sizes need a parameter condition "
+                                    "(Modelica spec, if-expressions)") from None
+        if not isinstance(x, bool):
+            raise FlattenError("F404", f"the condition of an if-expression must be a Boolean, "
+                                       f"found {x!r}", expr.span)
+        return x
 
     def _range(self, expr: A.Range, env: Env) -> Value:
         start = self._bound(expr.start, env, "the start of a range")
@@ -370,10 +396,28 @@ class ExpressionLowering:
         if len(subs) > len(value.shape):
             raise FlattenError("F403", f"{len(subs)} subscripts for an array with "
                                        f"{len(value.shape)} dimensions", span)
-        selections = [self._selection(s, n, env) for s, n in
-                      zip(subs, value.shape, strict=False)]
+        selections, dynamic = [], {}
+        for pos, (s, n) in enumerate(zip(subs, value.shape, strict=False)):
+            try:
+                selections.append(self._selection(s, n, env))
+            except InstantiationError as e:
+                index = self._dynamic_index(s, n, env, e)
+                dynamic[pos] = index
+                selections.append(([1], False))  # stands for the element chosen at run time
         selections += [(list(range(1, n + 1)), True) for n in value.shape[len(subs):]]
+        if dynamic:
+            return _gather(lambda idx: _choose(value, list(idx), dynamic, span), selections)
         return _gather(lambda idx: value.at(idx), selections)
+
+    def _dynamic_index(self, sub, size: int, env: Env, error: InstantiationError) -> F.Expr:
+        """A scalar subscript known only at run time (an Integer input of a function,
+        `R.T[sequence[3], :]`): its expression, else the error that it cannot be folded."""
+        if error.code != "I306" or isinstance(sub, A.Colon):
+            raise error
+        v = self.lower(sub, env.with_iterator(END_MARK, F.Lit(size)))
+        if isinstance(v, ArrayVal) or not F.variable_names(v):
+            raise error
+        return v
 
     def _selection(self, sub, size: int, env: Env) -> tuple[list[int], bool]:
         """The indices one subscript selects, and whether it keeps its dimension."""
@@ -405,7 +449,7 @@ class ExpressionLowering:
                 "F406", f"'{comp.path}' is a conditional component that is not present "
                         f"(its condition is false)", cref.span,
                 hint="a disabled conditional component may only appear in connect equations")
-        if comp.element.decl.condition is not None and not self._in_connect:
+        if comp.element.condition() is not None and not self._in_connect:
             raise FlattenError(
                 "F406", f"'{comp.path}' is a conditional component: it may only be modified or "
                         f"used in connect equations (spec 4.4.5), not in expressions", cref.span,
@@ -457,6 +501,11 @@ class ExpressionLowering:
             return self.ev.constant_value(comp, idx, span)
         name = N.element(comp.path, idx)
         self.ev.leaves[name] = (comp, idx)
+        if comp.prefix.variability is A.Variability.PARAMETER and \
+                comp.type.base.full_name == "String" and comp.mod.binding is not None:
+            # a String parameter is known while flattening (the compiled model has no
+            # strings): `Strings.isEmpty(fileName)` runs then (the MSL's table blocks)
+            return F.Lit(self.ev.variable_value(name, span, f"the String parameter '{name}'"))
         return F.Var(name)
 
     def leaves_of(self, comp: InstComponent, span: Span | None) -> Value:
@@ -538,6 +587,43 @@ def did_you_mean(name: str, candidates: list[str]) -> str | None:
     return ("did you mean " + " or ".join(f"'{c}'" for c in close) + "?") if close else None
 
 
+def _if_value(c: F.Expr, then: Value, else_: Value, span) -> Value:
+    """`if c then then else else_` element by element, and field by field for records
+    (the MSL's `R_rel = if ... then Frames.planarRotation(...) else ...`)."""
+    if isinstance(then, RecordVal) and isinstance(else_, RecordVal):
+        names = [n for n, _ in then.fields]
+        if names != [n for n, _ in else_.fields]:
+            raise FlattenError("F401", "the branches of an if-expression are records with "
+                                       "different fields", span)
+        return RecordVal(then.type_name, tuple(
+            (n, _if_value(c, a, b, span)) for (n, a), (_, b) in zip(then.fields, else_.fields)))
+    if isinstance(then, ArrayVal) and isinstance(else_, ArrayVal) and any(
+            isinstance(x, RecordVal) for x in then.items):
+        return ArrayVal(then.shape, tuple(_if_value(c, a, b, span)
+                                          for a, b in zip(then.items, else_.items)))
+    return array_map(lambda t, e: F.IfExp(c, t, e), then, else_)
+
+
+def _choose(value: ArrayVal, idx: list[int], dynamic: dict[int, F.Expr], span) -> Value:
+    """The element `idx` of `value` where the positions in `dynamic` are chosen at run
+    time: `if i == 1 then v[1] elseif i == 2 then v[2] ...` (each a scalar expression)."""
+    if not dynamic:
+        item = value.at(tuple(idx))
+        if isinstance(item, (InstRef, RecordVal, ArrayVal)):
+            raise FlattenError("F409", "a subscript known only at run time must select "
+                                       "numbers, not records", span)
+        return item
+    pos = min(dynamic)
+    rest = {k: v for k, v in dynamic.items() if k != pos}
+    index = dynamic[pos]
+    n = value.shape[pos]
+    out = _choose(value, idx[:pos] + [n] + idx[pos + 1:], rest, span)
+    for k in range(n - 1, 0, -1):
+        out = F.IfExp(F.Binary("==", index, F.Lit(k)),
+                      _choose(value, idx[:pos] + [k] + idx[pos + 1:], rest, span), out)
+    return out
+
+
 def _gather(get, selections: list[tuple[list[int], bool]]) -> Value:
     shape = tuple(len(s) for s, keep in selections if keep)
     items = tuple(get(idx) for idx in itertools.product(*(s for s, _ in selections)))
@@ -562,6 +648,9 @@ def lookup_function(name: A.ComponentRef, env: Env) -> ClassRef | str:
         if found is None:
             raise LookupError_("L210", f"unknown function '{dotted}'", name.span,
                                hint=did_you_mean(dotted, [*BUILTINS, *visible_names(env)]))
+        member = _component_function(found, parts) if len(parts) > 1 else None
+        if member is not None:
+            return member
         raise LookupError_("L213", f"'{dotted}' is a component, not a function", name.span)
     ref = found.cls
     if isinstance(ref.definition, BuiltinType) and len(parts) == 1 and dotted in BUILTINS:
@@ -569,3 +658,23 @@ def lookup_function(name: A.ComponentRef, env: Env) -> ClassRef | str:
     for p in parts[1:]:
         ref = member_class(ref, p.name, env.scope, name.span)
     return ref
+
+
+def _component_function(found, parts) -> ClassRef | None:
+    """The function `c.f` named through a scalar component `c` whose class declares it
+    (spec 5.3.2: the MultiBody World's `world.gravityAcceleration`), as a class of that
+    component's instance, so that its modifications refer to the component's values."""
+    if found.component is None or found.instance is None:
+        return None
+    comp = found.instance.component(parts[0].name)
+    for i, part in enumerate(parts[1:], 1):
+        comp = comp.outer_target or comp
+        if comp.is_builtin or comp.dims or part.subscripts or parts[i - 1].subscripts:
+            return None
+        el = comp.instance(()).element(part.name)
+        if isinstance(el, ClassElement) and i == len(parts) - 1:
+            return el.ref()
+        if not isinstance(el, ComponentElement):
+            return None
+        comp = comp.instance(()).component(part.name)
+    return None
