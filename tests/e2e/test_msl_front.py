@@ -92,9 +92,6 @@ def test_filter_example_starts_steady_and_follows_the_step():
         np.testing.assert_allclose(res[f"{name}.y"][-1], 1.1, rtol=1e-3)
 
 
-@pytest.mark.xfail(strict=True, reason="needs discrete alias equations oriented by what "
-                                       "defines them (branch mslevents): S501 on "
-                                       "part.subControlBus.myBooleanSignal = ...")
 def test_bus_usage_passes_its_signals_through_expandable_connectors():
     """Blocks.Examples.BusUsage: the declared signals of the expandable ControlBus that
     nothing connects (realSignal2) are not present (spec 9.1.3); the connected ones carry

@@ -118,9 +118,6 @@ STATES_XFAIL = {
 
 # The real MSL's examples that cannot pass yet (strict), with the reason.
 REAL_TUBE_XFAIL = {
-    ANALOG + "OpAmps.Integrator": (
-        "initialization: the Trapezoid source's 'initial algorithm' for its discrete count "
-        "and T_start is counted as extra initial conditions (R703)"),
     ROTATIONAL + "CoupledClutches": (
         "the clutches' friction tables are ExternalObjects (Blocks.Types.ExternalCombiTable1D): "
         "L210 'ExternalObject'"),

@@ -198,6 +198,26 @@ def _discrete_definitions(model: F.FlatModel, discrete: set[str]):
                 for _, body in w.branches for e in body
                 if isinstance(e, F.FlatEquation) and isinstance(e.lhs, F.Var)}
     free = discrete - assigned
+    plain = _definitions_in_order(model, free, oriented=False)
+    if len(plain) == sum(isinstance(eq, (F.FlatEquation, F.FlatIfEquation))
+                         and _defines_some(eq, free) for eq in model.equations):
+        return plain  # every candidate equation defines a variable: nothing to orient
+    oriented = _definitions_in_order(model, free, oriented=True)
+    return oriented if len(oriented) > len(plain) else plain
+
+
+def _defines_some(eq, free: set[str]) -> bool:
+    """Whether an equation could define a free discrete variable at all."""
+    if isinstance(eq, F.FlatIfEquation):
+        return _if_definition(eq, free) is not None
+    return any(isinstance(t, F.Var) and t.name in free and t.name not in _names_now(v)
+               for t, v in ((eq.lhs, eq.rhs), (eq.rhs, eq.lhs)))
+
+
+def _definitions_in_order(model: F.FlatModel, free: set[str], oriented: bool):
+    """The definitions taken equation by equation (the first that can define a variable
+    does); with `oriented`, the aliases `a = b` of two free variables are taken last and
+    oriented from the member another equation defines."""
     out, seen = [], set()
 
     def define(eq, target, value) -> None:
@@ -215,7 +235,7 @@ def _discrete_definitions(model: F.FlatModel, discrete: set[str]):
             continue
         if not isinstance(eq, F.FlatEquation):
             continue
-        if isinstance(eq.lhs, F.Var) and isinstance(eq.rhs, F.Var) and \
+        if oriented and isinstance(eq.lhs, F.Var) and isinstance(eq.rhs, F.Var) and \
                 eq.lhs.name in free and eq.rhs.name in free:
             aliases.append(eq)
             continue
