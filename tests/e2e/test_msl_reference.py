@@ -117,11 +117,7 @@ STATES_XFAIL = {
 }
 
 # The real MSL's examples that cannot pass yet (strict), with the reason.
-REAL_TUBE_XFAIL = {
-    ANALOG + "OpAmps.Integrator": (
-        "initialization: the Trapezoid source's 'initial algorithm' for its discrete count "
-        "and T_start is counted as extra initial conditions (R703)"),
-}
+REAL_TUBE_XFAIL: dict[str, str] = {}
 
 _models: dict[tuple[str, bool], pml.Model] = {}
 

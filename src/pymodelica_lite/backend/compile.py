@@ -19,6 +19,7 @@ from ..diagnostics import InternalError, Note
 from ..errors import StructureError
 from ..flat import ir as F
 from ..flat.builtins import BUILTIN_ENUMS
+from ..flat.sampling import expand_samples
 from ..structure.algorithms import algorithms_as_equations
 from ..structure.alias import AliasResult, eliminate_aliases
 from ..structure.derivative_alias import eliminate_derivative_aliases
@@ -73,6 +74,7 @@ def compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None = None) 
 
 
 def _compile_flat(flat: F.FlatModel, parameters: dict[str, float] | None) -> CompiledModel:
+    flat = expand_samples(flat)  # sample(start, interval): a counter and a time relation
     tr = CompileTrace(flat)
     t = time.perf_counter()
 

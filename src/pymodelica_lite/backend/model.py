@@ -29,6 +29,7 @@ import numpy as np
 from ..diagnostics import Span
 from ..errors import SimulationError
 from ..flat import ir as F
+from ..flat.sampling import SAMPLE_PREFIX
 from .dae import INITIAL_FLAG, TERMINAL_FLAG, DaeSystem, InitialCondition
 from .dynamic_states import StateSelector
 from .explicit import blt_blocks, explicit_solution
@@ -50,6 +51,9 @@ class WhenClause:
     condition: ca.Function
     actions: tuple
     group: int  # its when-equation: one branch of a when/elsewhen acts per event
+    # the counter of a sample() (flat.sampling): it moves the tick on when the event
+    # iteration at the tick has ended, so that sample() is true all through it
+    tick: bool = False
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -153,6 +157,9 @@ class Variant:
     # the states' nominal values when some differ from 1: the integrators work on
     # x / x_scale (None: unscaled), see `_integrator`
     x_scale: np.ndarray | None = None
+    # per relation: its indicator depends on time and the discrete values only (`time >=
+    # T_start`, a sample() tick): a time event, located without integrating
+    time_events: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
     built: _Built = field(default_factory=_Built, init=False, repr=False, compare=False)
 
     def alg_solver(self) -> ca.Function | None:
@@ -277,7 +284,14 @@ def build_variant(d: DaeSystem) -> Variant:
             for k, (c, msg, level, span) in enumerate(d.asserts)),
         initial_index=d.p.index(INITIAL_FLAG) if INITIAL_FLAG in d.p else None,
         terminal_index=_terminal_index(d), start_guess=_start_guess(d),
-        init=_initial_system(d, explicit_w), x_scale=_state_scale(d))
+        init=_initial_system(d, explicit_w), x_scale=_state_scale(d),
+        time_events=_time_events(d))
+
+
+def _time_events(d: DaeSystem) -> np.ndarray:
+    """Which relations are time events (see `Variant.time_events`)."""
+    w = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym)
+    return np.array([not ca.depends_on(r.indicator, w) for r in d.relations], dtype=bool)
 
 
 def _state_scale(d: DaeSystem) -> np.ndarray | None:
@@ -431,7 +445,8 @@ def _initial_system(d: DaeSystem, explicit_w: ca.SX | None) -> InitialSystem:
              for ic in d.initial_conditions]
     w = ca.vertcat(d.x_sym, d.xd_sym, d.z_sym, pu)
     n_eq = residual.shape[0] + len(conds)
-    extra = _start_value_conditions(d, w.shape[0] - n_eq) if n_eq < w.shape[0] else []
+    extra = _start_value_conditions(d, w.shape[0] - n_eq, ca.vertcat(residual, *conds), w) \
+        if n_eq < w.shape[0] else []
     conds += [c for c, _ in extra]
     n_eq += len(extra)
     ok = n_eq == w.shape[0]
@@ -445,21 +460,54 @@ def _initial_system(d: DaeSystem, explicit_w: ca.SX | None) -> InitialSystem:
                          direct=direct)
 
 
-def _start_value_conditions(d: DaeSystem, missing: int) -> list[tuple[ca.SX, str]]:
-    """`x = start` for up to `missing` states that no initial condition mentions."""
+def _start_value_conditions(d: DaeSystem, missing: int, g: ca.SX,
+                            w: ca.SX) -> list[tuple[ca.SX, str]]:
+    """`x = start` for up to `missing` states that no initial condition mentions; when
+    those leave the initial system g(w) = 0 structurally singular, the states whose
+    start each raises its structural rank instead (in the order of the states). A
+    fixed start of a variable that is not a state fixes a state through the equations
+    (GenerationOfFMUs: directInertia's inertia.phi is fixed, inverseInertia's
+    inertia.phi, joined to it, was chosen as the state: its start value as well made
+    the sine's equation determine nothing, R704)."""
     mentioned = set()
     for ic in d.initial_conditions:
         for s in ca.symvar(ic.residual):
             mentioned.add(s.name())
+    order = [i for i, n in enumerate(d.x) if n not in mentioned]
+    chosen = order[:missing]
+    if len(chosen) < missing or _structural_rank(g, w, chosen) < w.shape[0]:
+        rest = [i for i in range(len(d.x)) if d.x[i] in mentioned]
+        better, rank = [], _structural_rank(g, w, [])
+        for i in order + rest:
+            if len(better) >= missing:
+                break
+            r = _structural_rank(g, w, [*better, i])
+            if r > rank:
+                better, rank = [*better, i], r
+        if len(better) == missing:  # else singular whatever is chosen: as it was
+            chosen = better
     out = []
-    for i, name in enumerate(d.x):
-        if len(out) >= missing:
-            break
-        if name not in mentioned:
-            value = d.start_sym.get(name, ca.SX(d.start.get(name, 0.0)))
-            out.append((d.x_sym[i] - value,
-                        f"{name} = {d.start.get(name, 0.0)} (start value)"))
+    for i in sorted(chosen):
+        name = d.x[i]
+        value = d.start_sym.get(name, ca.SX(d.start.get(name, 0.0)))
+        out.append((d.x_sym[i] - value, f"{name} = {d.start.get(name, 0.0)} (start value)"))
     return out
+
+
+def _structural_rank(g: ca.SX, w: ca.SX, states: list[int]) -> int:
+    """The structural rank of the rows of g and one row `x_i` per state in `states`,
+    in the unknowns w (a maximum matching of their incidence)."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import maximum_bipartite_matching
+
+    rows, cols = ca.jacobian(g, w).sparsity().get_triplet()
+    n = g.shape[0]
+    rows = [*rows, *range(n, n + len(states))]
+    cols = [*cols, *states]
+    if not rows:
+        return 0
+    inc = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n + len(states), w.shape[0]))
+    return int(np.count_nonzero(maximum_bipartite_matching(inc, perm_type="column") >= 0))
 
 
 def _direct_initialization(d: DaeSystem, conds: list, explicit_w) -> ca.Function | None:
@@ -579,9 +627,11 @@ def _compile_whens(d: DaeSystem) -> tuple[WhenClause, ...]:
         acts = tuple((kind, index, value if kind == "terminate" else
                       ca.Function(f"when{k}_{i}", [*args, pre], [value]))
                      for i, (kind, index, value) in enumerate(actions))
+        tick = any(kind == "assign" and d.p[index].startswith(SAMPLE_PREFIX)
+                   for kind, index, _ in actions)
         out.append(WhenClause(condition=ca.Function(f"when{k}", [*args, pre], [cond]),
                               actions=acts,
-                              group=group))
+                              group=group, tick=tick))
     return tuple(out)
 
 

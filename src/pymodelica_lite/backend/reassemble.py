@@ -125,7 +125,8 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
             if ca.depends_on(r.indicator, pre_p):
                 r.indicator = ca.substitute(r.indicator, pre_p, ca.vertcat(*p_syms))
     pre_starts: dict[str, F.Expr] = {}
-    inits = _initial_conditions(model, ctx, names, pre_starts)
+    discrete_inits: list[str] = []
+    inits = _initial_conditions(model, ctx, names, pre_starts, discrete_inits)
     c_sym = ca.vertcat(*[r.symbol for r in ctx.relations]) if ctx.relations else ca.SX(0, 1)
 
     start, start_sym = _start_values(model, params, ctx)
@@ -143,6 +144,10 @@ def reassemble(system: ContinuousSystem, red: IndexReduction, sel: StateSelectio
                 pass  # not a parameter expression: the start value stays
     fixed_false = [v.name for v in pvars if v.binding is None and isinstance(
         v.attribute("fixed"), F.Lit) and v.attribute("fixed").value is False]
+    # a discrete variable an initial equation gives (`initial equation c = integer(time)`,
+    # or an `initial algorithm` that assigns it) is an unknown of the initial system, as a
+    # fixed = false parameter is: solved at t0 with the continuous unknowns (spec 8.6)
+    fixed_false += [n for n in discrete_inits if n not in fixed_false]
     outputs = _outputs(original, aliases, symbols)
     # the derivatives the model writes (der(x) of its states), as other tools record them
     outputs += [(names[j], (names[j], 1.0, 0.0)) for j in system.derivative_vars()]
@@ -313,10 +318,13 @@ def _bounds(original: F.FlatModel, ctx) -> tuple:
 
 
 def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names,
-                        pre_starts: dict[str, F.Expr]) -> list[InitialCondition]:
+                        pre_starts: dict[str, F.Expr],
+                        discrete_inits: list[str]) -> list[InitialCondition]:
     """The initial equations and fixed starts of the continuous unknowns; `pre(v) = e` of
     a discrete variable v is not one of them: it gives v's value before the start
-    (`pre_starts`), from which the discrete definitions and when-clauses go on."""
+    (`pre_starts`), from which the discrete definitions and when-clauses go on. A
+    discrete variable on the left of an initial equation `v = e` (an `initial algorithm`
+    that assigns v gives one) is listed in `discrete_inits`: the equation determines it."""
     out = []
     discrete = {v.name for v in model.variables if v.variability is F.Variability.DISCRETE}
     for eq in model.initial_equations:
@@ -324,6 +332,12 @@ def _initial_conditions(model: F.FlatModel, ctx: SymbolContext, names,
             case F.FlatEquation(lhs=F.Call(func="pre", args=(F.Var(name=n),)), rhs=r) \
                     if n in discrete:
                 pre_starts[n] = r
+            case F.FlatEquation(lhs=F.Var(name=n), rhs=r) if n in discrete \
+                    and n not in discrete_inits and n in ctx.symbols:
+                discrete_inits.append(n)
+                out.append(InitialCondition(to_sx(_residual(eq.lhs, r), ctx, eq.span,
+                                                  no_event=True),
+                                            f"{n} = {show(r)}", eq.span, "initial equation"))
             # solved once, at the start: their relations make no events (no_event)
             case F.FlatEquation(lhs=l, rhs=r):
                 out.append(InitialCondition(to_sx(_residual(l, r), ctx, eq.span, no_event=True),
@@ -354,8 +368,8 @@ def _outputs(original: F.FlatModel, aliases: dict, symbols: dict[str, ca.SX]):
     results are filled in by indexing, and their expressions built as one gather)."""
     out = []
     for v in original.variables:
-        if v.type is F.BaseType.STRING:
-            continue
+        if v.type is F.BaseType.STRING or v.name.startswith("$"):
+            continue  # (`$sample1`: the hidden counters of flat.sampling)
         if v.name in symbols:
             out.append((v.name, (v.name, 1.0, 0.0)))
         elif v.name in aliases:
@@ -376,7 +390,7 @@ def _compile_whens(whens, ctx: SymbolContext, action_ctx: SymbolContext,
         for cond, body in w.branches:
             c = to_sx(cond, ctx, w.span)
             actions = []
-            for eq in body:
+            for eq in _without_ifs(body, p_names):
                 match eq:
                     case F.FlatCallEquation(call=F.Call(func="reinit", args=(F.Var(name=n), e))):
                         if n not in state_names:
@@ -399,6 +413,44 @@ def _compile_whens(whens, ctx: SymbolContext, action_ctx: SymbolContext,
                             "C605", "inside a when-equation only 'discrete = expression' and "
                                     "reinit(...) can be simulated yet", eq.span)
             out.append((c, tuple(actions), group))
+    return out
+
+
+def _without_ifs(body, p_names: list[str]) -> list:
+    """The equations of a when-clause with its if-equations as assignments of
+    if-expressions: `if c then a = e1; else a = e2; end if;` is `a = if c then e1 else
+    e2`; a variable that a branch does not assign keeps its value there (pre(a), spec
+    8.3.5: a when-clause assigns only what it names). Other equations pass unchanged."""
+    out = []
+    for eq in body:
+        if not isinstance(eq, F.FlatIfEquation):
+            out.append(eq)
+            continue
+        branches = [(c, _assigned(_without_ifs(b, p_names), p_names)) for c, b in eq.branches]
+        else_ = _assigned(_without_ifs(eq.else_body, p_names), p_names)
+        if branches and all(b is not None for _, b in branches) and else_ is not None:
+            names = list(dict.fromkeys(n for _, b in [*branches, (None, else_)] for n in b))
+            for n in names:
+                keep = F.Call("pre", (F.Var(n),))
+                value = else_.get(n, keep)
+                for c, b in reversed(branches):
+                    value = F.IfExp(c, b.get(n, keep), value)
+                out.append(F.FlatEquation(F.Var(n), value, eq.origin, eq.span))
+        else:
+            out.append(eq)  # not assignments only: refused below, with its span
+    return out
+
+
+def _assigned(body, p_names: list[str]) -> dict[str, F.Expr] | None:
+    """{name: value} of equations `v = e` of discrete variables, or None if the body
+    has anything else."""
+    out = {}
+    for eq in body:
+        match eq:
+            case F.FlatEquation(lhs=F.Var(name=n), rhs=e) if n in p_names:
+                out[n] = e
+            case _:
+                return None
     return out
 
 

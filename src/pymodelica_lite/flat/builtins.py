@@ -302,7 +302,7 @@ _ENTRIES = (
     _operator("homotopy", 2, 2, "3.7.4", params=("actual", "simplified"),
               defaults=(None, None)),
     Builtin("getInstanceName", 0, 0, Kind.CONVERSION, "3.7.4"),  # a String, while flattening
-    _operator("sample", 2, 2, "3.7.5", dynamic=True, runs=False),
+    _operator("sample", 2, 2, "3.7.5", dynamic=True),  # flat.sampling
     _operator("delay", 2, 3, "3.7.4", dynamic=True, runs=False),
     # answered from the connect equations once they are all known (frontend.connections)
     _operator("cardinality", 1, 1, "3.7.4"),
