@@ -43,7 +43,7 @@ from ..diagnostics import Span
 from ..errors import LoadError
 from ..resources import user_cache_dir
 from ..syntax import ast as A
-from ..syntax.fastparse import LazyAnnotation, LazyModification
+from ..syntax.fastparse import LazyAnnotation, LazyModification, lazy_node
 from ..syntax.grammar import grammar_text
 from ..syntax.parser import parse
 from ..version import __version__
@@ -137,28 +137,15 @@ class _LazyBody:
         return _materialize(node)
 
 
+@lazy_node(lambda node: _materialize(node))
 class _LazyClassDef(A.ClassDef):
     """A `ClassDef` read from the cache whose body is not unpickled yet. The first read of
     `specifier` (or a comparison, hash or repr) loads it; the node then becomes an
-    `A.ClassDef` (its `__class__` is reassigned; the layouts are the same), so nothing
-    downstream can tell a loaded stub from a parsed node."""
+    `A.ClassDef` (`lazy_node`), so nothing downstream can tell a loaded stub from a parsed
+    node."""
 
     __slots__ = ()
     specifier = _LazyBody()
-
-    def __eq__(self, other):
-        _materialize(self)
-        if type(other) is _LazyClassDef:
-            _materialize(other)
-        return self == other  # now between ClassDefs, whichever side came first
-
-    def __hash__(self):
-        _materialize(self)
-        return hash(self)
-
-    def __repr__(self):
-        _materialize(self)
-        return repr(self)
 
 
 def is_lazy(cd: A.ClassDef) -> bool:

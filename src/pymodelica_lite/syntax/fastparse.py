@@ -560,29 +560,42 @@ class _LazyModification:
         return _materialize(node)
 
 
+def lazy_node(build):
+    """A class decorator for a stand-in of a frozen AST node whose content is not built yet
+    (source text here, a pickled body in the parse cache): `build(node)` builds it and
+    reassigns the node's `__class__` to the real one (the layouts are the same). The
+    decorated class's comparison, hash and repr build the node first, so nothing
+    downstream can tell it from a node built eagerly."""
+
+    def decorate(cls):
+        def __eq__(self, other):  # noqa: N807 - the special method itself
+            build(self)
+            if type(other) is cls:
+                build(other)
+            return self == other  # now between real nodes, whichever side came first
+
+        def __hash__(self):  # noqa: N807
+            build(self)
+            return hash(self)
+
+        def __repr__(self):  # noqa: N807
+            build(self)
+            return repr(self)
+
+        cls.__eq__, cls.__hash__, cls.__repr__ = __eq__, __hash__, __repr__
+        return cls
+
+    return decorate
+
+
+@lazy_node(lambda node: _materialize(node))
 class LazyAnnotation(A.Annotation):
     """An `Annotation` whose class modification is still source text (`_src`, with the
     position of its '(' in `_at`). The first read of `modification` (or a comparison, hash
-    or repr) parses it; the node then becomes an `A.Annotation` (its `__class__` is
-    reassigned; the layouts are the same), so nothing downstream can tell it from an
-    annotation parsed eagerly."""
+    or repr) parses it; the node then becomes an `A.Annotation` (`lazy_node`)."""
 
     __slots__ = ()
     modification = _LazyModification()
-
-    def __eq__(self, other):
-        _materialize(self)
-        if type(other) is LazyAnnotation:
-            _materialize(other)
-        return self == other
-
-    def __hash__(self):
-        _materialize(self)
-        return hash(self)
-
-    def __repr__(self):
-        _materialize(self)
-        return repr(self)
 
 
 class _LazyArguments:
@@ -594,6 +607,7 @@ class _LazyArguments:
         return _materialize_arguments(node)
 
 
+@lazy_node(lambda node: _materialize_arguments(node))
 class LazyModification(A.ClassModification):
     """A `ClassModification` nested in an annotation (`Icon(...)` in `annotation(Icon(...),
     experiment(...))`) whose arguments are still source text (`_src`, `_at` as in
@@ -603,20 +617,6 @@ class LazyModification(A.ClassModification):
 
     __slots__ = ()
     arguments = _LazyArguments()
-
-    def __eq__(self, other):
-        _materialize_arguments(self)
-        if type(other) is LazyModification:
-            _materialize_arguments(other)
-        return self == other
-
-    def __hash__(self):
-        _materialize_arguments(self)
-        return hash(self)
-
-    def __repr__(self):
-        _materialize_arguments(self)
-        return repr(self)
 
 
 def _lazy_modification(src: str, line: int, col: int, span: Span) -> LazyModification:
