@@ -66,20 +66,21 @@ def count_equations(eqs) -> int:
     return n
 
 
-def _assigned(stmts, out: set[str]) -> None:
+def assigned_names(stmts, out: set[str]) -> None:
+    """Add to `out` the names that the statements `stmts` assign, at any depth."""
     for s in stmts:
         match s:
             case F.FlatAssign(target=F.Var(name=n)):
                 out.add(n)
             case F.FlatIfStatement(branches=bs, else_body=eb):
                 for _, body in bs:
-                    _assigned(body, out)
-                _assigned(eb, out)
+                    assigned_names(body, out)
+                assigned_names(eb, out)
             case F.FlatForStatement(body=body) | F.FlatWhileStatement(body=body):
-                _assigned(body, out)
+                assigned_names(body, out)
             case F.FlatWhenStatement(branches=bs):
                 for _, body in bs:
-                    _assigned(body, out)
+                    assigned_names(body, out)
 
 
 def unknowns(model: F.FlatModel) -> list[F.FlatVar]:
@@ -99,7 +100,7 @@ def check_balance(model: F.FlatModel, diagnose=None) -> BalanceReport:
         _equation_vars(eq, used)
     for alg in model.algorithms:
         assigned: set[str] = set()
-        _assigned(alg.statements, assigned)
+        assigned_names(alg.statements, assigned)
         n_eq += len(assigned)
         used |= assigned
     if n_eq == len(unk):

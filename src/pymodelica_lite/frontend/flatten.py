@@ -22,7 +22,7 @@ from ..diagnostics import Diagnostic, Note, Span, register_source
 from ..errors import FlattenError, InstantiationError
 from ..flat import ir as F
 from ..flat import names as N
-from ..flat.balance import equation_variables
+from ..flat.balance import assigned_names, equation_variables
 from ..flat.builtins import ENUM_ATTRS, BuiltinType, EnumerationType, is_dynamic
 from ..syntax import ast as A
 from .drawing import DrawingCollector
@@ -1034,24 +1034,22 @@ def _discrete_when_assigned(variables, equations, algorithms) -> tuple[F.FlatVar
                     for _, body in branches:
                         equations_in(body, True)
 
-    def statements_in(sts, in_when: bool) -> None:
+    def statements_in(sts) -> None:  # the when-statements at any depth
         for st in sts:
             match st:
-                case F.FlatAssign(target=F.Var(name=n)) if in_when:
-                    assigned.add(n)
                 case F.FlatWhenStatement(branches=branches):
                     for _, body in branches:
-                        statements_in(body, True)
+                        assigned_names(body, assigned)
                 case F.FlatIfStatement(branches=branches, else_body=else_body):
                     for _, body in branches:
-                        statements_in(body, in_when)
-                    statements_in(else_body, in_when)
+                        statements_in(body)
+                    statements_in(else_body)
                 case F.FlatForStatement(body=body) | F.FlatWhileStatement(body=body):
-                    statements_in(body, in_when)
+                    statements_in(body)
 
     equations_in(equations, False)
     for alg in algorithms:
-        statements_in(alg.statements, False)
+        statements_in(alg.statements)
     if not assigned:
         return tuple(variables)
     return tuple(dataclasses.replace(v, variability=F.Variability.DISCRETE)
